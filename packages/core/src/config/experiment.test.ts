@@ -1,0 +1,87 @@
+import { describe, expect, it } from 'vitest';
+import { encodeGenome } from '../controller/genome.js';
+import { ConfigError, experimentConfigJsonSchema, parseExperimentConfig, resolveExperiment } from './experiment.js';
+
+function errorOf(input: unknown): ConfigError {
+  try {
+    parseExperimentConfig(input);
+  } catch (error) {
+    if (error instanceof ConfigError) return error;
+    throw error;
+  }
+  throw new Error('expected the config to be rejected');
+}
+
+describe('ExperimentConfig', () => {
+  it('fills every default: the paper\'s walker, network 21:30:30:30:4', () => {
+    const config = parseExperimentConfig({});
+    expect(config).toMatchObject({
+      version: 1,
+      skeleton: 'walker-v1',
+      observation: 'paper',
+      network: { hidden: [30, 30, 30] },
+      fitness: { preset: 'walk', weights: {} },
+      optimizer: { id: 'de' },
+      noise: 'seeded',
+      seed: 1,
+      population: 64,
+      episodeSeconds: 10,
+      initialPopulation: [],
+    });
+    expect(resolveExperiment(config).layout.sizes).toEqual([21, 30, 30, 30, 4]);
+    expect(resolveExperiment(config).steps).toBe(600);
+  });
+
+  it('parsing is idempotent, so a stored config means the same thing when read back', () => {
+    const config = parseExperimentConfig({ skeleton: 'hopper', optimizer: { id: 'ga' }, fitness: { preset: 'jump' } });
+    expect(parseExperimentConfig(JSON.parse(JSON.stringify(config)))).toEqual(config);
+    expect(config.skeleton).toBe('hopper-v1');
+  });
+
+  it.each([
+    [{ episodeSeconds: 61 }, 'episodeSeconds'],
+    [{ population: 5000 }, 'population'],
+    [{ population: 1 }, 'population'],
+    [{ network: { hidden: [30, 30, 30, 30, 30, 30, 30] } }, 'network.hidden'],
+    [{ network: { hidden: [257] } }, 'network.hidden[0]'],
+    [{ skeleton: 'spider' }, 'skeleton'],
+    [{ noise: 'quantum' }, 'noise'],
+    [{ optimizer: { id: 'pso' } }, 'optimizer.id'],
+    [{ optimizer: { id: 'de', params: { F: 5 } } }, 'optimizer.params.F'],
+    [{ fitness: { weights: { flying: 1 } } }, 'fitness.weights'],
+    [{ seed: -1 }, 'seed'],
+    [{ colour: 'red' }, '(root)'],
+  ])('rejects %j naming %s', (input, path) => {
+    const error = errorOf(input);
+    expect(error.issues.map((i) => i.path)).toContain(path);
+    expect(error.message).toContain(path);
+  });
+
+  it('checks initialPopulation genomes against the network', () => {
+    const good = encodeGenome(new Float32Array(resolveExperiment(parseExperimentConfig({})).layout.genomeLength));
+    expect(parseExperimentConfig({ initialPopulation: [good] }).initialPopulation).toEqual([good]);
+    const short = encodeGenome(new Float32Array(10));
+    expect(errorOf({ initialPopulation: [good, short] }).message).toMatch(
+      /initialPopulation\[1\]: genome has 10 values but the network 21:30:30:30:4 needs 2644/,
+    );
+    expect(errorOf({ initialPopulation: ['***'] }).message).toMatch(/initialPopulation\[0\]: invalid base64/);
+    expect(errorOf({ population: 4, initialPopulation: [good, good, good, good, good] }).message).toMatch(
+      /initialPopulation has 5 genomes but population is 4/,
+    );
+  });
+
+  it('accepts a custom skeleton and validates it in place', () => {
+    const walker = parseExperimentConfig({}).skeleton;
+    expect(typeof walker).toBe('string');
+    const custom = { ...resolveExperiment(parseExperimentConfig({})).skeleton, id: 'mywalker-v1' };
+    expect(parseExperimentConfig({ skeleton: custom }).skeleton).toMatchObject({ id: 'mywalker-v1' });
+    const broken = { ...custom, pelvis: 'nothing' };
+    expect(errorOf({ skeleton: broken }).message).toMatch(/skeleton\.pelvis: unknown body "nothing"/);
+  });
+
+  it('exports a JSON Schema with the bounds', () => {
+    const schema = experimentConfigJsonSchema() as { properties: Record<string, { maximum?: number }> };
+    expect(schema.properties.episodeSeconds?.maximum).toBe(60);
+    expect(schema.properties.population?.maximum).toBe(4096);
+  });
+});

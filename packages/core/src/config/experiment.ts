@@ -1,0 +1,211 @@
+import { z } from 'zod';
+import { decodeGenome } from '../controller/genome.js';
+import { networkLayout, type NetworkLayout } from '../controller/layout.js';
+import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPresetId } from '../fitness/presets.js';
+import { FITNESS_TERM_IDS, type FitnessTermId } from '../fitness/terms.js';
+import { PHYSICS } from '../physics/constants.js';
+import { OBSERVATION_PRESETS, observationSize } from '../observation/observation.js';
+import { optimizers } from '../optim/registry.js';
+import { getBuiltInSkeleton, resolveSkeletonId } from '../skeleton/registry.js';
+import { formatPath, skeletonSpecSchema, type SkeletonSpec } from '../skeleton/spec.js';
+
+/**
+ * ExperimentConfig: one validated JSON object that fully determines a run.
+ * Parsing fills every default, so a stored config says everything; parsing
+ * a parsed config again gives it back unchanged.
+ *
+ * Bounds keep any valid config cheap enough to re-simulate on the server.
+ */
+export const CONFIG_VERSION = 1;
+export const LIMITS = {
+  maxEpisodeSeconds: 60,
+  maxHiddenLayers: 6,
+  maxLayerUnits: 256,
+  minPopulation: 4,
+  maxPopulation: 4096,
+  maxGenerations: 100_000,
+  maxSeed: 0xffff_ffff,
+} as const;
+
+export const DEFAULT_HIDDEN_LAYERS = [30, 30, 30];
+export const NOISE_KINDS = ['builtin', 'seeded', 'chaos'] as const;
+
+const termWeightsSchema = z.partialRecord(z.enum(FITNESS_TERM_IDS as [FitnessTermId, ...FitnessTermId[]]), z.number().finite());
+
+const fitnessSchema = z
+  .object({
+    preset: z.enum(FITNESS_PRESET_IDS as [FitnessPresetId, ...FitnessPresetId[]]).default('walk'),
+    /** Overrides of the preset's weights, by term id; 0 removes a term. */
+    weights: termWeightsSchema.default({}),
+    /** End episodes when the pelvis drops below the skeleton's pelvisMinHeight; default from the preset. */
+    terminate: z.boolean().optional(),
+  })
+  .strict();
+
+const optimizerSchema = z
+  .object({
+    id: z.string().default('de'),
+    params: z.record(z.string(), z.unknown()).default({}),
+  })
+  .strict();
+
+const baseSchema = z
+  .object({
+    version: z.literal(CONFIG_VERSION).default(CONFIG_VERSION),
+    /** A built-in skeleton's id or short name ("walker" means the newest walker), or a whole SkeletonSpec. */
+    skeleton: z.union([z.string(), skeletonSpecSchema]).default('walker-v1'),
+    observation: z.enum(OBSERVATION_PRESETS).default('paper'),
+    network: z
+      .object({
+        hidden: z
+          .array(z.int().min(1).max(LIMITS.maxLayerUnits))
+          .max(LIMITS.maxHiddenLayers)
+          .default(DEFAULT_HIDDEN_LAYERS),
+      })
+      .strict()
+      .prefault({}),
+    fitness: fitnessSchema.prefault({}),
+    optimizer: optimizerSchema.prefault({}),
+    noise: z.enum(NOISE_KINDS).default('seeded'),
+    seed: z.int().min(0).max(LIMITS.maxSeed).default(1),
+    population: z.int().min(LIMITS.minPopulation).max(LIMITS.maxPopulation).default(64),
+    generations: z.int().min(1).max(LIMITS.maxGenerations).default(100),
+    episodeSeconds: z.number().positive().max(LIMITS.maxEpisodeSeconds).default(10),
+    /** Base64 little-endian float32 genomes placed, in order, at the start of generation 0. */
+    initialPopulation: z.array(z.string()).max(LIMITS.maxPopulation).default([]),
+  })
+  .strict();
+
+export const experimentConfigSchema = baseSchema.transform((config, ctx) => {
+  let skeleton: string | SkeletonSpec = config.skeleton;
+  let spec: SkeletonSpec;
+  if (typeof skeleton === 'string') {
+    const id = resolveSkeletonId(skeleton);
+    if (id === undefined) {
+      ctx.addIssue({ code: 'custom', path: ['skeleton'], message: `unknown skeleton "${skeleton}"`, input: skeleton });
+      return z.NEVER;
+    }
+    skeleton = id;
+    spec = getBuiltInSkeleton(id);
+  } else {
+    spec = skeleton;
+  }
+
+  const optimizer = optimizers.get(config.optimizer.id);
+  if (!optimizer) {
+    ctx.addIssue({
+      code: 'custom',
+      path: ['optimizer', 'id'],
+      message: `unknown optimizer "${config.optimizer.id}" (known: ${[...optimizers.keys()].join(', ')})`,
+      input: config.optimizer.id,
+    });
+    return z.NEVER;
+  }
+  const params = optimizer.paramsSchema.safeParse(config.optimizer.params);
+  if (!params.success) {
+    for (const issue of params.error.issues) {
+      ctx.addIssue({ code: 'custom', path: ['optimizer', 'params', ...(issue.path as (string | number)[])], message: issue.message, input: config.optimizer.params });
+    }
+    return z.NEVER;
+  }
+
+  const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, spec.joints.length]);
+  if (spec.joints.length === 0) {
+    ctx.addIssue({ code: 'custom', path: ['skeleton'], message: 'the skeleton has no joints, so there is nothing to control', input: config.skeleton });
+    return z.NEVER;
+  }
+  if (config.initialPopulation.length > config.population) {
+    ctx.addIssue({
+      code: 'custom',
+      path: ['initialPopulation'],
+      message: `initialPopulation has ${config.initialPopulation.length} genomes but population is ${config.population}`,
+      input: config.initialPopulation,
+    });
+  }
+  config.initialPopulation.forEach((text, i) => {
+    const problem = genomeProblem(text, layout);
+    if (problem) ctx.addIssue({ code: 'custom', path: ['initialPopulation', i], message: problem, input: text });
+  });
+
+  return { ...config, skeleton, optimizer: { id: config.optimizer.id, params: params.data as Record<string, unknown> } };
+});
+
+function genomeProblem(text: string, layout: NetworkLayout): string | undefined {
+  let genome: Float32Array;
+  try {
+    genome = decodeGenome(text);
+  } catch (error) {
+    return (error as Error).message;
+  }
+  if (genome.length !== layout.genomeLength) {
+    return `genome has ${genome.length} values but the network ${layout.sizes.join(':')} needs ${layout.genomeLength}`;
+  }
+  const bad = genome.findIndex((v) => !Number.isFinite(v));
+  return bad >= 0 ? `genome value ${bad} is not a finite number` : undefined;
+}
+
+export type ExperimentConfig = z.output<typeof experimentConfigSchema>;
+export type ExperimentConfigInput = z.input<typeof experimentConfigSchema>;
+
+export class ConfigError extends Error {
+  override readonly name = 'ConfigError';
+  constructor(
+    message: string,
+    /** Each problem with the path of the field it concerns. */
+    readonly issues: { path: string; message: string }[],
+  ) {
+    super(message);
+  }
+}
+
+function configError(title: string, error: z.ZodError): ConfigError {
+  const issues = error.issues.map((issue) => ({ path: formatPath(issue.path as (string | number)[]), message: issue.message }));
+  return new ConfigError(`${title}:\n${issues.map((i) => `${i.path}: ${i.message}`).join('\n')}`, issues);
+}
+
+/** Validates and fills defaults; throws a ConfigError whose message names each bad field. */
+export function parseExperimentConfig(input: unknown): ExperimentConfig {
+  const parsed = experimentConfigSchema.safeParse(input);
+  if (parsed.success) return parsed.data;
+  throw configError('invalid experiment config', parsed.error);
+}
+
+/** Everything a parsed config implies, computed once. */
+export interface ResolvedExperiment {
+  config: ExperimentConfig;
+  skeleton: SkeletonSpec;
+  layout: NetworkLayout;
+  weights: Partial<Record<FitnessTermId, number>>;
+  terminate: boolean;
+  /** Physics steps per episode. */
+  steps: number;
+}
+
+export function resolveExperiment(config: ExperimentConfig): ResolvedExperiment {
+  const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+  const preset = fitnessPresets[config.fitness.preset];
+  return {
+    config,
+    skeleton,
+    layout: networkLayout([observationSize(skeleton, config.observation), ...config.network.hidden, skeleton.joints.length]),
+    weights: { ...preset.weights, ...config.fitness.weights },
+    terminate: config.fitness.terminate ?? preset.terminate,
+    steps: Math.round(config.episodeSeconds / PHYSICS.timeStep),
+  };
+}
+
+export function skeletonIdOf(config: ExperimentConfig): string {
+  return typeof config.skeleton === 'string' ? config.skeleton : config.skeleton.id;
+}
+
+/** JSON Schema (draft 2020-12) of the config as a user writes it. */
+export function experimentConfigJsonSchema(): object {
+  return z.toJSONSchema(baseSchema, { io: 'input', unrepresentable: 'any' });
+}
+
+/** Parses a user's SkeletonSpec on its own, with errors that name the field. */
+export function parseSkeletonSpec(input: unknown): SkeletonSpec {
+  const parsed = skeletonSpecSchema.safeParse(input);
+  if (parsed.success) return parsed.data;
+  throw configError('invalid skeleton', parsed.error);
+}

@@ -1,0 +1,30 @@
+import type { FitnessTermId } from './terms.js';
+
+export interface FitnessPreset {
+  readonly weights: Readonly<Partial<Record<FitnessTermId, number>>>;
+  /** End the episode when the pelvis drops below the skeleton's pelvisMinHeight. */
+  readonly terminate: boolean;
+  readonly description: string;
+}
+
+/** The paper's core actions. */
+export const fitnessPresets = {
+  walk: {
+    weights: { distance: 1 },
+    terminate: true,
+    description: 'the paper\'s walker criterion: distance to the right, ending the episode when the pelvis drops too low',
+  },
+  stand: {
+    weights: { timeStanding: 1, uprightness: 2, energy: -0.2 },
+    terminate: true,
+    description: 'stay up and upright for as long as possible, with little effort',
+  },
+  jump: {
+    weights: { jumpHeight: 10, uprightness: 1, timeStanding: 0.1 },
+    terminate: true,
+    description: 'raise the pelvis as high as possible and land upright',
+  },
+} as const satisfies Record<string, FitnessPreset>;
+
+export type FitnessPresetId = keyof typeof fitnessPresets;
+export const FITNESS_PRESET_IDS = Object.keys(fitnessPresets) as FitnessPresetId[];

@@ -1,0 +1,124 @@
+import { Box, Circle, RevoluteJoint, Vec2, World, setTrigonometry, type Body } from 'planck';
+import { atan2, cos, sin } from '../math/detmath.js';
+import type { BodySpec, SkeletonSpec } from '../skeleton/spec.js';
+import { PHYSICS } from './constants.js';
+
+// planck's rotations must round the same in every engine (see the patch in patches/).
+setTrigonometry({ sin, cos, atan2 });
+
+/** Character fixtures share this negative group: its limbs never collide with each other. */
+const CHARACTER_GROUP = -1;
+
+/** One character on flat ground in its own planck world. */
+export class CharacterWorld {
+  readonly spec: SkeletonSpec;
+  readonly world: World;
+  /** In spec order. */
+  readonly bodies: Body[];
+  /** In spec order. */
+  readonly joints: RevoluteJoint[];
+  readonly spawnAngles: Float64Array;
+  readonly pelvisIndex: number;
+  readonly footIndices: number[];
+  private readonly parentOfJoint: Body[];
+  private readonly childOfJoint: Body[];
+  private readonly maxTorques: Float64Array;
+
+  constructor(spec: SkeletonSpec) {
+    this.spec = spec;
+    this.world = new World({ gravity: new Vec2(0, PHYSICS.gravity) });
+    const ground = this.world.createBody({ type: 'static' });
+    const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
+    ground.createFixture({
+      shape: new Box(halfLength, PHYSICS.groundThickness / 2, new Vec2(PHYSICS.groundStart + halfLength, -PHYSICS.groundThickness / 2), 0),
+      friction: PHYSICS.groundFriction,
+    });
+
+    const byName = new Map<string, Body>();
+    this.bodies = spec.bodies.map((bodySpec) => {
+      const body = this.createBody(bodySpec);
+      byName.set(bodySpec.name, body);
+      return body;
+    });
+    this.spawnAngles = Float64Array.from(spec.bodies, (b) => b.angle);
+    this.pelvisIndex = spec.bodies.findIndex((b) => b.name === spec.pelvis);
+    this.footIndices = spec.feet.map((name) => spec.bodies.findIndex((b) => b.name === name));
+    this.parentOfJoint = spec.joints.map((j) => byName.get(j.parent)!);
+    this.childOfJoint = spec.joints.map((j) => byName.get(j.child)!);
+    this.maxTorques = Float64Array.from(spec.joints, (j) => j.maxTorque);
+    this.joints = spec.joints.map((jointSpec, i) => {
+      const joint = new RevoluteJoint(
+        {
+          lowerAngle: jointSpec.lowerAngle,
+          upperAngle: jointSpec.upperAngle,
+          enableLimit: true,
+          collideConnected: false,
+        },
+        this.parentOfJoint[i]!,
+        this.childOfJoint[i]!,
+        new Vec2(jointSpec.anchor.x, jointSpec.anchor.y),
+      );
+      this.world.createJoint(joint);
+      return joint;
+    });
+  }
+
+  private createBody(spec: BodySpec): Body {
+    const body = this.world.createBody({
+      type: 'dynamic',
+      position: new Vec2(spec.position.x, spec.position.y),
+      angle: spec.angle,
+    });
+    const fixture = { density: spec.density, friction: spec.friction, filterGroupIndex: CHARACTER_GROUP };
+    if (spec.shape === 'box') {
+      body.createFixture({ ...fixture, shape: new Box(spec.width / 2, spec.height / 2) });
+    } else {
+      const half = spec.length / 2;
+      body.createFixture({ ...fixture, shape: new Box(spec.radius, half) });
+      body.createFixture({ ...fixture, shape: new Circle(new Vec2(0, half), spec.radius) });
+      body.createFixture({ ...fixture, shape: new Circle(new Vec2(0, -half), spec.radius) });
+    }
+    return body;
+  }
+
+  /**
+   * Applies controller outputs in [-1, 1] (clamped) as joint torques for the
+   * next step: +τ on the child, -τ on the parent. Writes the applied
+   * torques (N·m) into `applied` when given. Returns the step's effort,
+   * the sum of (τ / max τ)².
+   */
+  applyControls(controls: ArrayLike<number>, applied?: Float64Array): number {
+    let effort = 0;
+    for (let j = 0; j < this.joints.length; j++) {
+      const u = controls[j]!;
+      const clamped = u > 1 ? 1 : u < -1 ? -1 : u;
+      const torque = clamped * this.maxTorques[j]!;
+      this.childOfJoint[j]!.applyTorque(torque, true);
+      this.parentOfJoint[j]!.applyTorque(-torque, true);
+      effort += clamped * clamped;
+      if (applied) applied[j] = torque;
+    }
+    return effort;
+  }
+
+  /** Applies torques (N·m, already within limits) as recorded by applyControls. */
+  applyTorques(torques: ArrayLike<number>): void {
+    for (let j = 0; j < this.joints.length; j++) {
+      const torque = torques[j]!;
+      this.childOfJoint[j]!.applyTorque(torque, true);
+      this.parentOfJoint[j]!.applyTorque(-torque, true);
+    }
+  }
+
+  step(): void {
+    this.world.step(PHYSICS.timeStep, PHYSICS.velocityIterations, PHYSICS.positionIterations);
+  }
+
+  /** Whether a body touches the ground. */
+  touchesGround(bodyIndex: number): boolean {
+    for (let edge = this.bodies[bodyIndex]!.getContactList(); edge; edge = edge.next ?? null) {
+      if (edge.contact.isTouching() && edge.other?.isStatic()) return true;
+    }
+    return false;
+  }
+}

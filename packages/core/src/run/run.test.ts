@@ -1,0 +1,86 @@
+import { describe, expect, it } from 'vitest';
+import { parseExperimentConfig, resolveExperiment } from '../config/experiment.js';
+import { encodeGenome, randomGenome } from '../controller/genome.js';
+import { createRng } from '../rng/factory.js';
+import { continueRun, runExperiment } from './local.js';
+import { ExperimentRun } from './run.js';
+
+const small = { population: 8, generations: 4, episodeSeconds: 1.5 } as const;
+
+describe('run', () => {
+  it.each(['de', 'ga'])('same config and seed give the same history and best genome (%s)', (id) => {
+    const config = { ...small, optimizer: { id } };
+    const a = runExperiment(config);
+    const b = runExperiment(JSON.parse(JSON.stringify(config)));
+    expect(b.history).toEqual(a.history);
+    expect(b.best).toEqual(a.best);
+    const c = runExperiment({ ...config, seed: 2 });
+    expect(c.history).not.toEqual(a.history);
+  });
+
+  it('checkpoint and resume end bit-identical to an uninterrupted run, for every noise kind but builtin', () => {
+    for (const noise of ['seeded', 'chaos'] as const) {
+      const config = { ...small, noise, generations: 5 };
+      const straight = runExperiment(config);
+      const first = ExperimentRun.create(config);
+      continueRun(first, { untilGeneration: 2 });
+      const saved = JSON.parse(JSON.stringify(first.checkpoint()));
+      const resumed = ExperimentRun.restore(saved);
+      expect(resumed.generation).toBe(2);
+      continueRun(resumed);
+      expect(resumed.history).toEqual(straight.history);
+      expect(resumed.best).toEqual(straight.best);
+      expect(resumed.checkpoint()).toEqual(straight.checkpoint());
+    }
+  });
+
+  it('honours the initial population: its genomes are generation 0\'s first candidates', () => {
+    const layout = resolveExperiment(parseExperimentConfig(small)).layout;
+    const seeds = [randomGenome(layout, createRng('seeded', 42)), randomGenome(layout, createRng('seeded', 43))];
+    for (const id of ['de', 'ga']) {
+      const run = ExperimentRun.create({ ...small, optimizer: { id }, initialPopulation: seeds.map(encodeGenome) });
+      const candidates = run.ask();
+      expect(candidates.length).toBe(8);
+      expect(Array.from(candidates[0]!)).toEqual(Array.from(seeds[0]!));
+      expect(Array.from(candidates[1]!)).toEqual(Array.from(seeds[1]!));
+    }
+  });
+
+  it('records per-generation statistics', () => {
+    const run = runExperiment(small);
+    expect(run.history.map((h) => h.generation)).toEqual([0, 1, 2, 3]);
+    for (const h of run.history) {
+      expect(h.best).toBeGreaterThanOrEqual(h.mean);
+      expect(h.std).toBeGreaterThanOrEqual(0);
+      expect(h.diversity).toBeGreaterThan(0);
+    }
+    expect(run.history.at(-1)!.evaluations).toBe(32);
+    expect(run.best!.fitness).toBe(Math.max(...run.history.map((h) => h.best)));
+    expect(() => run.ask()).toThrow(/finished/);
+  });
+
+  it('rejects a corrupt checkpoint with the field named', () => {
+    const checkpoint = JSON.parse(JSON.stringify(runExperiment(small).checkpoint()));
+    checkpoint.rngState = { kind: 'seeded', words: [1, 2] };
+    expect(() => ExperimentRun.restore(checkpoint)).toThrow(/invalid checkpoint: rngState/);
+  });
+});
+
+describe('learning', () => {
+  it('DE on the walk preset clearly improves the walker\'s best distance within a small budget', () => {
+    // Budget: population 32 x 30 generations = 960 episodes of 4 s (about 5 s here), network 21:12:4.
+    const run = runExperiment({
+      population: 32,
+      generations: 30,
+      episodeSeconds: 4,
+      seed: 3,
+      network: { hidden: [12] },
+      optimizer: { id: 'de', params: { F: 0.5, CR: 0.9 } },
+    });
+    const first = run.history[0]!.best;
+    const last = run.best!.fitness;
+    console.log(`learning: walker DE best distance ${first.toFixed(3)} m (generation 0) -> ${last.toFixed(3)} m (after 30 generations)`);
+    expect(last).toBeGreaterThan(first + 0.2);
+    expect(last).toBeGreaterThan(first * 1.2);
+  });
+});

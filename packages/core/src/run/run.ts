@@ -1,0 +1,252 @@
+import { z } from 'zod';
+import { parseExperimentConfig, resolveExperiment, type ExperimentConfig, type ResolvedExperiment } from '../config/experiment.js';
+import { decodeGenome, encodeGenome, randomGenome, type Genome } from '../controller/genome.js';
+import type { FitnessTerms } from '../fitness/terms.js';
+import { sqrt } from '../math/detmath.js';
+import { getOptimizer, type AnyOptimizer } from '../optim/registry.js';
+import type { JsonValue } from '../optim/types.js';
+import { createRng, restoreRng } from '../rng/factory.js';
+import { rngStateSchema } from '../rng/schema.js';
+import type { Rng } from '../rng/types.js';
+
+/** One generation's figures. */
+export interface GenerationStats {
+  generation: number;
+  best: number;
+  mean: number;
+  std: number;
+  /** RMS distance of the generation's genomes from their centroid: how spread the search still is. */
+  diversity: number;
+  /** Episodes evaluated so far in the run. */
+  evaluations: number;
+}
+
+export interface BestSolution {
+  genome: string;
+  fitness: number;
+  terms: FitnessTerms;
+  generation: number;
+}
+
+/** What an evaluator returns per candidate. */
+export interface Evaluation {
+  fitness: number;
+  terms: FitnessTerms;
+}
+
+export const CHECKPOINT_VERSION = 1;
+
+/** Everything a run needs to continue bit-identically (JSON). */
+export interface RunCheckpoint {
+  version: typeof CHECKPOINT_VERSION;
+  config: ExperimentConfig;
+  /** Generations completed. */
+  generation: number;
+  optimizerState: JsonValue;
+  rngState: z.infer<typeof rngStateSchema>;
+  history: GenerationStats[];
+  best: BestSolution | null;
+}
+
+const jsonValue: z.ZodType<JsonValue> = z.lazy(() =>
+  z.union([z.null(), z.boolean(), z.number(), z.string(), z.array(jsonValue), z.record(z.string(), jsonValue)]),
+);
+const termsSchema = z.record(z.string(), z.number()) as unknown as z.ZodType<FitnessTerms>;
+
+export const runCheckpointSchema = z
+  .object({
+    version: z.literal(CHECKPOINT_VERSION),
+    config: z.unknown(),
+    generation: z.int().min(0),
+    optimizerState: jsonValue,
+    rngState: rngStateSchema,
+    history: z.array(
+      z.object({
+        generation: z.int(),
+        best: z.number(),
+        mean: z.number(),
+        std: z.number(),
+        diversity: z.number(),
+        evaluations: z.int(),
+      }),
+    ),
+    best: z.object({ genome: z.string(), fitness: z.number(), terms: termsSchema, generation: z.int() }).nullable(),
+  })
+  .strict();
+
+/**
+ * The generation loop ask -> evaluate -> tell, with the evaluation left to
+ * the caller (core's EpisodeRunner, a worker pool, ...). Checkpoints are
+ * taken between generations.
+ */
+export class ExperimentRun {
+  readonly experiment: ResolvedExperiment;
+  private readonly optimizer: AnyOptimizer;
+  private readonly params: unknown;
+  private readonly rng: Rng;
+  private state: JsonValue;
+  private pending: Genome[] | undefined;
+  private generationCount: number;
+  private readonly historyList: GenerationStats[];
+  private bestSolution: BestSolution | null;
+
+  private constructor(args: {
+    config: ExperimentConfig;
+    rng: Rng;
+    state?: JsonValue;
+    generation: number;
+    history: GenerationStats[];
+    best: BestSolution | null;
+  }) {
+    this.experiment = resolveExperiment(args.config);
+    this.optimizer = getOptimizer(args.config.optimizer.id);
+    this.params = this.optimizer.paramsSchema.parse(args.config.optimizer.params);
+    this.rng = args.rng;
+    this.generationCount = args.generation;
+    this.historyList = args.history;
+    this.bestSolution = args.best;
+    this.state = args.state ?? this.initialState();
+  }
+
+  /** A new run; `configInput` is validated (ConfigError names the bad field). */
+  static create(configInput: unknown): ExperimentRun {
+    const config = parseExperimentConfig(configInput);
+    return new ExperimentRun({ config, rng: createRng(config.noise, config.seed), generation: 0, history: [], best: null });
+  }
+
+  static restore(checkpointInput: unknown): ExperimentRun {
+    const parsed = runCheckpointSchema.safeParse(checkpointInput);
+    if (!parsed.success) {
+      throw new Error(`invalid checkpoint: ${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')}`);
+    }
+    const checkpoint = parsed.data;
+    return new ExperimentRun({
+      config: parseExperimentConfig(checkpoint.config),
+      rng: restoreRng(checkpoint.rngState),
+      state: checkpoint.optimizerState,
+      generation: checkpoint.generation,
+      history: checkpoint.history,
+      best: checkpoint.best,
+    });
+  }
+
+  get config(): ExperimentConfig {
+    return this.experiment.config;
+  }
+  get generation(): number {
+    return this.generationCount;
+  }
+  get done(): boolean {
+    return this.generationCount >= this.experiment.config.generations;
+  }
+  get history(): readonly GenerationStats[] {
+    return this.historyList;
+  }
+  get best(): BestSolution | null {
+    return this.bestSolution;
+  }
+
+  /** Generation 0: the config's initialPopulation first, then random genomes from the run's Rng. */
+  private initialState(): JsonValue {
+    const { config, layout } = this.experiment;
+    const population: Genome[] = config.initialPopulation.map(decodeGenome);
+    while (population.length < config.population) population.push(randomGenome(layout, this.rng));
+    return this.optimizer.init({
+      params: this.params,
+      dimension: layout.genomeLength,
+      populationSize: config.population,
+      initialPopulation: population,
+      rng: this.rng,
+    });
+  }
+
+  /** The candidates of the current generation (the same array until `tell`). */
+  ask(): Genome[] {
+    if (this.done) throw new Error('the run has finished all its generations');
+    if (!this.pending) {
+      const { state, candidates } = this.optimizer.ask(this.state, this.params, this.rng);
+      this.state = state;
+      this.pending = candidates;
+    }
+    return this.pending;
+  }
+
+  /** Reports the evaluations of `ask()`'s candidates, in order. */
+  tell(evaluations: readonly Evaluation[]): GenerationStats {
+    const candidates = this.pending;
+    if (!candidates) throw new Error('tell() without a pending ask()');
+    if (evaluations.length !== candidates.length) {
+      throw new Error(`tell() got ${evaluations.length} evaluations for ${candidates.length} candidates`);
+    }
+    const fitness = evaluations.map((e) => e.fitness);
+    this.state = this.optimizer.tell(this.state, this.params, candidates, fitness, this.rng);
+    this.pending = undefined;
+
+    let bestIndex = 0;
+    for (let i = 1; i < fitness.length; i++) if (fitness[i]! > fitness[bestIndex]!) bestIndex = i;
+    const best = fitness[bestIndex]!;
+    if (this.bestSolution === null || best > this.bestSolution.fitness) {
+      this.bestSolution = {
+        genome: encodeGenome(candidates[bestIndex]!),
+        fitness: best,
+        terms: { ...evaluations[bestIndex]!.terms },
+        generation: this.generationCount,
+      };
+    }
+    const previous = this.historyList[this.historyList.length - 1];
+    const stats: GenerationStats = {
+      generation: this.generationCount,
+      best,
+      ...meanAndStd(fitness),
+      diversity: diversity(candidates),
+      evaluations: (previous?.evaluations ?? 0) + candidates.length,
+    };
+    this.historyList.push(stats);
+    this.generationCount++;
+    return stats;
+  }
+
+  /** A JSON snapshot between generations. */
+  checkpoint(): RunCheckpoint {
+    if (this.pending) throw new Error('checkpoint() between ask() and tell(): finish the generation first');
+    return structuredCloneJson({
+      version: CHECKPOINT_VERSION,
+      config: this.experiment.config,
+      generation: this.generationCount,
+      optimizerState: this.state,
+      rngState: this.rng.getState(),
+      history: this.historyList,
+      best: this.bestSolution,
+    });
+  }
+}
+
+function structuredCloneJson<T>(value: T): T {
+  return JSON.parse(JSON.stringify(value)) as T;
+}
+
+function meanAndStd(values: readonly number[]): { mean: number; std: number } {
+  let sum = 0;
+  for (const v of values) sum += v;
+  const mean = sum / values.length;
+  let squares = 0;
+  for (const v of values) squares += (v - mean) * (v - mean);
+  return { mean, std: sqrt(squares / values.length) };
+}
+
+function diversity(genomes: readonly Genome[]): number {
+  const n = genomes.length;
+  const dimension = genomes[0]?.length ?? 0;
+  if (n === 0 || dimension === 0) return 0;
+  let total = 0;
+  for (let d = 0; d < dimension; d++) {
+    let sum = 0;
+    for (let i = 0; i < n; i++) sum += genomes[i]![d]!;
+    const centre = sum / n;
+    for (let i = 0; i < n; i++) {
+      const delta = genomes[i]![d]! - centre;
+      total += delta * delta;
+    }
+  }
+  return sqrt(total / n);
+}

@@ -1,0 +1,11 @@
+// Entry point @crowdanim/core/schema: configs, SkeletonSpec and the built-in
+// skeletons, without tfjs or planck, for code that must stay small.
+export * from './skeleton/spec.js';
+export * from './skeleton/registry.js';
+export * from './config/experiment.js';
+export * from './fitness/terms.js';
+export * from './fitness/presets.js';
+export * from './observation/observation.js';
+export * from './controller/layout.js';
+export * from './controller/genome.js';
+export * from './physics/constants.js';
