@@ -40,6 +40,13 @@ importers:
       zod:
         specifier: ^4.1.0
         version: 4.6.7
+    devDependencies:
+      esbuild:
+        specifier: 0.28.2
+        version: 0.28.2
+      playwright-core:
+        specifier: 1.66.0
+        version: 1.66.0
 
 packages:
 
@@ -707,6 +714,11 @@ packages:
     engines: {node: '>=24.0'}
     peerDependencies:
       stage-js: ^1.0.0-alpha.12
+
+  playwright-core@1.66.0:
+    resolution: {integrity: sha512-VjAtmvoI0E5oNYeas7l4sVNybr2Q0fW67YLQGdXQgYvG4YV2DivtSDRaKnVuJuRYhqE6lBs/Mbq7B0FELupSjA==}
+    engines: {node: '>=20'}
+    hasBin: true
 
   postcss@8.5.35:
     resolution: {integrity: sha512-BcO2AITrmcLMT9E6ePMePF2b8zIO3bDQrwcojnCZFncJ0V5cdITS09TOST7mj1wm/lCCMPmwkYUX3kY5zdLifA==}
@@ -1435,6 +1447,8 @@ snapshots:
   planck@1.5.0(patch_hash=cd65acaaaaf040d29b3c97bc7c8d0d9057884191674de1ef05cacf5edab4e2df)(stage-js@1.0.2):
     dependencies:
       stage-js: 1.0.2
+
+  playwright-core@1.66.0: {}
 
   postcss@8.5.35:
     dependencies:

@@ -4,6 +4,12 @@ export const PHYSICS = {
   timeStep: 1 / 60,
   velocityIterations: 8,
   positionIterations: 3,
+  /**
+   * No time-of-impact sub-stepping: limbs move far less than their own
+   * thickness per step and the ground is 1 m thick, so tunnelling cannot
+   * happen, and continuous collision cost most of the step time.
+   */
+  continuousPhysics: false,
   /** m/s². */
   gravity: -9.81,
   /** The ground's top is y = 0 from x = groundStart to groundEnd (m). */

@@ -1,0 +1,75 @@
+/**
+ * The cross-engine determinism cases: seeded episodes and short runs whose
+ * bytes must be identical in Node and in Chromium. Their SHA-256 hashes are
+ * committed in golden.json (regenerate with `pnpm --filter @crowdanim/core
+ * golden:update` after a deliberate change of motion, which also needs new
+ * skeleton ids).
+ *
+ * This module only imports what a browser page can load: core's episode and
+ * run code, no Node APIs.
+ */
+import { parseExperimentConfig, resolveExperiment } from '../../src/config/experiment.js';
+import { randomGenome } from '../../src/controller/genome.js';
+import { EpisodeRunner } from '../../src/episode/episode.js';
+import { runExperiment } from '../../src/run/local.js';
+import { createRng } from '../../src/rng/factory.js';
+
+export interface GoldenCase {
+  name: string;
+  /** The bytes that must match: a clip, or a run's history and best genome. */
+  bytes: () => Uint8Array;
+}
+
+const episodeCase = (name: string, config: object, genomeSeed: number): GoldenCase => ({
+  name,
+  bytes: () => {
+    const experiment = resolveExperiment(parseExperimentConfig(config));
+    const genome = randomGenome(experiment.layout, createRng('seeded', genomeSeed));
+    // Scaled-up weights make violent motions, which expose any rounding difference fastest.
+    for (let i = 0; i < genome.length; i++) genome[i] = genome[i]! * 2.5;
+    const result = new EpisodeRunner(experiment).run(genome);
+    const fitness = new Float64Array([result.fitness, ...Object.values(result.terms)]);
+    return concat(result.clip, new Uint8Array(fitness.buffer));
+  },
+});
+
+const runCase = (name: string, config: object): GoldenCase => ({
+  name,
+  bytes: () => {
+    const run = runExperiment(config);
+    const history = new Float64Array(run.history.flatMap((h) => [h.best, h.mean, h.std, h.diversity]));
+    return concat(new Uint8Array(history.buffer), new TextEncoder().encode(run.best?.genome ?? ''));
+  },
+});
+
+function concat(...parts: Uint8Array[]): Uint8Array {
+  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
+  let o = 0;
+  for (const p of parts) {
+    out.set(p, o);
+    o += p.length;
+  }
+  return out;
+}
+
+export const goldenCases: GoldenCase[] = [
+  ...[1, 2, 3, 4, 5, 6].map((seed) => episodeCase(`walker-episode-${seed}`, { episodeSeconds: 8, fitness: { terminate: false } }, seed)),
+  episodeCase('walker-extended-episode', { observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }, 11),
+  episodeCase('hopper-episode', { skeleton: 'hopper', episodeSeconds: 8, fitness: { preset: 'jump', terminate: false } }, 12),
+  episodeCase('dinosaur-episode', { skeleton: 'dinosaur', observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }, 13),
+  runCase('walker-de-seeded-run', { population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'de' }, noise: 'seeded', seed: 5 }),
+  runCase('walker-ga-chaos-run', { population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, noise: 'chaos', seed: 6 }),
+  runCase('hopper-ga-seeded-run', { skeleton: 'hopper', population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, seed: 7 }),
+];
+
+/** Hex SHA-256 with Web Crypto, available in Node 20 and every browser. */
+export async function sha256Hex(bytes: Uint8Array): Promise<string> {
+  const digest = await crypto.subtle.digest('SHA-256', bytes as Uint8Array<ArrayBuffer>);
+  return Array.from(new Uint8Array(digest), (b) => b.toString(16).padStart(2, '0')).join('');
+}
+
+export async function computeGoldenHashes(): Promise<Record<string, string>> {
+  const hashes: Record<string, string> = {};
+  for (const c of goldenCases) hashes[c.name] = await sha256Hex(c.bytes());
+  return hashes;
+}

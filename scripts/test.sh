@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The whole test suite: type check, then every package's vitest tests (and,
+# once they exist, the Playwright e2e tests), ending with "N passed, N failed".
+set -u
+cd "$(dirname "$0")/.."
+rm -rf test-results
+if ! pnpm typecheck; then
+  echo "typecheck failed"
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+pnpm test:unit
+unit=$?
+node scripts/test-summary.mjs
+summary=$?
+exit $((unit != 0 || summary != 0))
