@@ -59,6 +59,16 @@ describe('run', () => {
     expect(() => run.ask()).toThrow(/finished/);
   });
 
+  it('keeps a hall of fame of the best distinct genomes, best first', () => {
+    const run = runExperiment({ ...small, generations: 3 });
+    const fame = run.hallOfFame;
+    expect(fame.length).toBe(16);
+    expect(new Set(fame.map((f) => f.genome)).size).toBe(16);
+    for (let i = 1; i < fame.length; i++) expect(fame[i - 1]!.fitness).toBeGreaterThanOrEqual(fame[i]!.fitness);
+    expect(fame[0]).toEqual(run.best);
+    expect(fame[0]!.fitness).toBe(Math.max(...run.history.map((h) => h.best)));
+  });
+
   it('rejects a corrupt checkpoint with the field named', () => {
     const checkpoint = JSON.parse(JSON.stringify(runExperiment(small).checkpoint()));
     checkpoint.rngState = { kind: 'seeded', words: [1, 2] };

@@ -36,6 +36,9 @@ export interface Evaluation {
 
 export const CHECKPOINT_VERSION = 1;
 
+/** How many of the best distinct genomes a run keeps (publishing takes its top N from them). */
+export const HALL_OF_FAME_SIZE = 16;
+
 /** Everything a run needs to continue bit-identically (JSON). */
 export interface RunCheckpoint {
   version: typeof CHECKPOINT_VERSION;
@@ -45,7 +48,8 @@ export interface RunCheckpoint {
   optimizerState: JsonValue;
   rngState: z.infer<typeof rngStateSchema>;
   history: GenerationStats[];
-  best: BestSolution | null;
+  /** The best distinct genomes evaluated so far, best first (at most HALL_OF_FAME_SIZE). */
+  hallOfFame: BestSolution[];
 }
 
 const jsonValue: z.ZodType<JsonValue> = z.lazy(() =>
@@ -70,7 +74,7 @@ export const runCheckpointSchema = z
         evaluations: z.int(),
       }),
     ),
-    best: z.object({ genome: z.string(), fitness: z.number(), terms: termsSchema, generation: z.int() }).nullable(),
+    hallOfFame: z.array(z.object({ genome: z.string(), fitness: z.number(), terms: termsSchema, generation: z.int() })).max(HALL_OF_FAME_SIZE),
   })
   .strict();
 
@@ -88,7 +92,7 @@ export class ExperimentRun {
   private pending: Genome[] | undefined;
   private generationCount: number;
   private readonly historyList: GenerationStats[];
-  private bestSolution: BestSolution | null;
+  private readonly fame: BestSolution[];
 
   private constructor(args: {
     config: ExperimentConfig;
@@ -96,7 +100,7 @@ export class ExperimentRun {
     state?: JsonValue;
     generation: number;
     history: GenerationStats[];
-    best: BestSolution | null;
+    hallOfFame: BestSolution[];
   }) {
     this.experiment = resolveExperiment(args.config);
     this.optimizer = getOptimizer(args.config.optimizer.id);
@@ -104,14 +108,14 @@ export class ExperimentRun {
     this.rng = args.rng;
     this.generationCount = args.generation;
     this.historyList = args.history;
-    this.bestSolution = args.best;
+    this.fame = args.hallOfFame;
     this.state = args.state ?? this.initialState();
   }
 
   /** A new run; `configInput` is validated (ConfigError names the bad field). */
   static create(configInput: unknown): ExperimentRun {
     const config = parseExperimentConfig(configInput);
-    return new ExperimentRun({ config, rng: createRng(config.noise, config.seed), generation: 0, history: [], best: null });
+    return new ExperimentRun({ config, rng: createRng(config.noise, config.seed), generation: 0, history: [], hallOfFame: [] });
   }
 
   static restore(checkpointInput: unknown): ExperimentRun {
@@ -126,7 +130,7 @@ export class ExperimentRun {
       state: checkpoint.optimizerState,
       generation: checkpoint.generation,
       history: checkpoint.history,
-      best: checkpoint.best,
+      hallOfFame: checkpoint.hallOfFame,
     });
   }
 
@@ -142,8 +146,13 @@ export class ExperimentRun {
   get history(): readonly GenerationStats[] {
     return this.historyList;
   }
+  /** The best genome evaluated so far. */
   get best(): BestSolution | null {
-    return this.bestSolution;
+    return this.fame[0] ?? null;
+  }
+  /** The best distinct genomes evaluated so far, best first. */
+  get hallOfFame(): readonly BestSolution[] {
+    return this.fame;
   }
 
   /** Generation 0: the config's initialPopulation first, then random genomes from the run's Rng. */
@@ -182,16 +191,11 @@ export class ExperimentRun {
     this.state = this.optimizer.tell(this.state, this.params, candidates, fitness, this.rng);
     this.pending = undefined;
 
-    let bestIndex = 0;
-    for (let i = 1; i < fitness.length; i++) if (fitness[i]! > fitness[bestIndex]!) bestIndex = i;
-    const best = fitness[bestIndex]!;
-    if (this.bestSolution === null || best > this.bestSolution.fitness) {
-      this.bestSolution = {
-        genome: encodeGenome(candidates[bestIndex]!),
-        fitness: best,
-        terms: { ...evaluations[bestIndex]!.terms },
-        generation: this.generationCount,
-      };
+    let best = -Infinity;
+    for (let i = 0; i < fitness.length; i++) {
+      const f = fitness[i]!;
+      if (f > best) best = f;
+      this.considerForHallOfFame(candidates[i]!, evaluations[i]!);
     }
     const previous = this.historyList[this.historyList.length - 1];
     const stats: GenerationStats = {
@@ -206,6 +210,22 @@ export class ExperimentRun {
     return stats;
   }
 
+  /**
+   * Keeps the HALL_OF_FAME_SIZE best distinct genomes. Ties keep the earlier
+   * one first, so the order never depends on anything but the run itself.
+   */
+  private considerForHallOfFame(genome: Genome, evaluation: Evaluation): void {
+    const fame = this.fame;
+    const worst = fame[fame.length - 1];
+    if (fame.length >= HALL_OF_FAME_SIZE && worst !== undefined && !(evaluation.fitness > worst.fitness)) return;
+    const encoded = encodeGenome(genome);
+    if (fame.some((entry) => entry.genome === encoded)) return;
+    let at = fame.findIndex((entry) => evaluation.fitness > entry.fitness);
+    if (at < 0) at = fame.length;
+    fame.splice(at, 0, { genome: encoded, fitness: evaluation.fitness, terms: { ...evaluation.terms }, generation: this.generationCount });
+    if (fame.length > HALL_OF_FAME_SIZE) fame.pop();
+  }
+
   /** A JSON snapshot between generations. */
   checkpoint(): RunCheckpoint {
     if (this.pending) throw new Error('checkpoint() between ask() and tell(): finish the generation first');
@@ -216,7 +236,7 @@ export class ExperimentRun {
       optimizerState: this.state,
       rngState: this.rng.getState(),
       history: this.historyList,
-      best: this.bestSolution,
+      hallOfFame: this.fame,
     });
   }
 }
