@@ -1,0 +1,168 @@
+import { readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+
+/** Bad command-line input: the CLI prints the message and exits with 2. */
+export class UsageError extends Error {
+  override readonly name = 'UsageError';
+}
+
+export const HELP = `Usage: pnpm batch [options]
+
+Evolves a controller headlessly on worker threads.
+
+Experiment (override the --config file field by field):
+  --config FILE          a whole ExperimentConfig as JSON
+  --skeleton ID          walker | hopper | dinosaur, or a versioned id (walker-v1)
+  --optimizer ID         de | ga
+  --population N         individuals per generation (4..4096)
+  --generations N        generations to run
+  --seed N               seed of the run's noise generator (0..4294967295)
+  --noise KIND           seeded | chaos | builtin (builtin is not reproducible)
+  --episode-seconds S    episode length in seconds (at most 60)
+  --observation PRESET   paper | extended
+  --hidden LIST          hidden layer sizes, e.g. 30,30,30 (empty for none)
+  --fitness PRESET       walk | stand | jump
+
+Execution:
+  --workers N            worker threads (default: one per core)
+  --out FILE             write the result (config, history, best genome and terms)
+  --checkpoint FILE      save everything the run needs after every generation
+  --resume FILE          continue from a checkpoint (needs no other flag)
+  --seed-from URL        put the server's top-rated solutions of the same skeleton
+                         and network into the initial population (with --top)
+  --publish URL          post the best distinct solutions to the server (with --top)
+  --top N                how many solutions --seed-from and --publish take (default 5)
+  --help                 this text
+
+Exit codes: 0 success, 2 bad arguments or config, 1 failure.`;
+
+export interface BatchOptions {
+  config?: string;
+  overrides: Record<string, unknown>;
+  workers?: number;
+  out?: string;
+  checkpoint?: string;
+  resume?: string;
+  seedFrom?: string;
+  publish?: string;
+  top: number;
+  help: boolean;
+}
+
+const OPTIONS = {
+  config: { type: 'string' },
+  skeleton: { type: 'string' },
+  optimizer: { type: 'string' },
+  population: { type: 'string' },
+  generations: { type: 'string' },
+  seed: { type: 'string' },
+  noise: { type: 'string' },
+  'episode-seconds': { type: 'string' },
+  observation: { type: 'string' },
+  hidden: { type: 'string' },
+  fitness: { type: 'string' },
+  workers: { type: 'string' },
+  out: { type: 'string' },
+  checkpoint: { type: 'string' },
+  resume: { type: 'string' },
+  'seed-from': { type: 'string' },
+  publish: { type: 'string' },
+  top: { type: 'string' },
+  help: { type: 'boolean' },
+} as const;
+
+function integer(flag: string, text: string, min: number): number {
+  if (!/^-?\d+$/.test(text.trim())) throw new UsageError(`--${flag} must be an integer, got "${text}"`);
+  const value = Number(text);
+  if (value < min) throw new UsageError(`--${flag} must be at least ${min}, got ${value}`);
+  return value;
+}
+
+function url(flag: string, text: string): string {
+  try {
+    const parsed = new URL(text);
+    if (parsed.protocol !== 'http:' && parsed.protocol !== 'https:') throw new Error('not http');
+    return text.replace(/\/+$/, '');
+  } catch {
+    throw new UsageError(`--${flag} must be an http(s) URL such as http://127.0.0.1:3000, got "${text}"`);
+  }
+}
+
+export function parseBatchArgs(argv: string[]): BatchOptions {
+  let values: ReturnType<typeof parseArgs<{ options: typeof OPTIONS; strict: true; allowPositionals: false }>>['values'];
+  try {
+    ({ values } = parseArgs({ args: argv, options: OPTIONS, strict: true, allowPositionals: false }));
+  } catch (error) {
+    throw new UsageError(`${(error as Error).message} (see --help)`);
+  }
+  const overrides: Record<string, unknown> = {};
+  if (values.skeleton !== undefined) overrides.skeleton = values.skeleton;
+  if (values.optimizer !== undefined) overrides.optimizer = values.optimizer;
+  if (values.population !== undefined) overrides.population = integer('population', values.population, 1);
+  if (values.generations !== undefined) overrides.generations = integer('generations', values.generations, 1);
+  if (values.seed !== undefined) overrides.seed = integer('seed', values.seed, 0);
+  if (values.noise !== undefined) overrides.noise = values.noise;
+  if (values['episode-seconds'] !== undefined) {
+    const seconds = Number(values['episode-seconds']);
+    if (!Number.isFinite(seconds)) throw new UsageError(`--episode-seconds must be a number, got "${values['episode-seconds']}"`);
+    overrides.episodeSeconds = seconds;
+  }
+  if (values.observation !== undefined) overrides.observation = values.observation;
+  if (values.hidden !== undefined) {
+    const text = values.hidden.trim();
+    overrides.hidden = text === '' ? [] : text.split(',').map((part) => integer('hidden', part, 1));
+  }
+  if (values.fitness !== undefined) overrides.fitness = values.fitness;
+  const options: BatchOptions = {
+    overrides,
+    top: values.top === undefined ? 5 : integer('top', values.top, 1),
+    help: values.help ?? false,
+  };
+  if (values.config !== undefined) options.config = values.config;
+  if (values.workers !== undefined) options.workers = integer('workers', values.workers, 1);
+  if (values.out !== undefined) options.out = values.out;
+  if (values.checkpoint !== undefined) options.checkpoint = values.checkpoint;
+  if (values.resume !== undefined) options.resume = values.resume;
+  if (values['seed-from'] !== undefined) options.seedFrom = url('seed-from', values['seed-from']);
+  if (values.publish !== undefined) options.publish = url('publish', values.publish);
+  if (options.resume !== undefined) {
+    const conflicting = [...Object.keys(overrides), ...(options.config ? ['config'] : []), ...(options.seedFrom ? ['seed-from'] : [])];
+    if (conflicting.length > 0) {
+      throw new UsageError(`--resume continues the checkpoint's own experiment; drop ${conflicting.map((f) => `--${f}`).join(', ')}`);
+    }
+  }
+  return options;
+}
+
+/** The config file (if any) with the flags applied on top, not yet validated. */
+export function composeConfig(options: BatchOptions): Record<string, unknown> {
+  let base: Record<string, unknown> = {};
+  if (options.config !== undefined) {
+    let text: string;
+    try {
+      text = readFileSync(options.config, 'utf8');
+    } catch (error) {
+      throw new UsageError(`--config ${options.config}: cannot read the file (${(error as NodeJS.ErrnoException).code ?? (error as Error).message})`);
+    }
+    try {
+      base = JSON.parse(text) as Record<string, unknown>;
+    } catch (error) {
+      throw new UsageError(`--config ${options.config}: not valid JSON (${(error as Error).message})`);
+    }
+    if (typeof base !== 'object' || base === null || Array.isArray(base)) throw new UsageError(`--config ${options.config}: must hold a JSON object`);
+  }
+  const config: Record<string, unknown> = { ...base };
+  const o = options.overrides;
+  for (const key of ['skeleton', 'population', 'generations', 'seed', 'noise', 'episodeSeconds', 'observation'] as const) {
+    if (o[key] !== undefined) config[key] = o[key];
+  }
+  const section = (key: string) => ({ ...((base[key] as Record<string, unknown> | undefined) ?? {}) });
+  if (o.optimizer !== undefined) {
+    const optimizer = section('optimizer');
+    // A different optimiser does not take the other's parameters.
+    config.optimizer = optimizer.id === o.optimizer ? { ...optimizer } : { id: o.optimizer };
+  }
+  if (o.hidden !== undefined) config.network = { ...section('network'), hidden: o.hidden };
+  if (o.fitness !== undefined) config.fitness = { ...section('fitness'), preset: o.fitness };
+  return config;
+}
