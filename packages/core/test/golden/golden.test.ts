@@ -5,18 +5,8 @@ import { chromium } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { computeGoldenHashes, goldenCases } from './cases.js';
 
-/** Debian's Chromium (see README); override with CHROMIUM_PATH. */
-export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-export const CHROMIUM_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+const launch = JSON.parse(readFileSync(new URL('../../../../scripts/chromium.json', import.meta.url), 'utf8')) as { executablePath: string; args: string[] };
+const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? launch.executablePath;
 
 const golden = JSON.parse(readFileSync(new URL('./golden.json', import.meta.url), 'utf8')) as Record<string, string>;
 
@@ -38,7 +28,7 @@ describe('cross-engine determinism (golden hashes)', () => {
       write: false,
       logLevel: 'silent',
     });
-    const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+    const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: launch.args });
     try {
       const page = await browser.newPage();
       const errors: string[] = [];
