@@ -181,7 +181,7 @@ export async function main(argv: string[]): Promise<number> {
   if (job.options.publish !== undefined) {
     const distinct = run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i).slice(0, job.options.top);
     try {
-      const outcomes = await publishSolutions(job.options.publish, run.config, distinct);
+      const outcomes = await publishSolutions(job.options.publish, distinct.map((solution) => ({ config: run.config, solution })));
       for (const o of outcomes) {
         console.error(o.accepted ? `publish: accepted fitness ${o.fitness} as solution ${o.id}` : `publish: rejected fitness ${o.fitness}: ${o.error}`);
       }

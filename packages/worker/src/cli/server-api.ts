@@ -89,17 +89,16 @@ export interface PublishOutcome {
   error?: string;
 }
 
-/** Posts solutions through the API with a rater token it creates; reports each one's fate. */
+/** Posts solutions, each with the config that scores it, through the API with one rater token it creates; reports each one's fate. */
 export async function publishSolutions(
   base: string,
-  config: ExperimentConfig,
-  solutions: readonly BestSolution[],
+  items: readonly { config: ExperimentConfig; solution: BestSolution }[],
 ): Promise<PublishOutcome[]> {
   const rater = await json(await request(base, '/api/raters', { method: 'POST' }), raterSchema, 'creating a rater');
-  // The genome alone is the solution: seed genomes are not part of what it means.
-  const published = { ...config, initialPopulation: [] };
   const outcomes: PublishOutcome[] = [];
-  for (const solution of solutions) {
+  for (const { config, solution } of items) {
+    // The genome alone is the solution: seed genomes are not part of what it means.
+    const published = { ...config, initialPopulation: [] };
     const response = await request(base, '/api/solutions', {
       method: 'POST',
       headers: { 'content-type': 'application/json', authorization: `Bearer ${rater.token}` },

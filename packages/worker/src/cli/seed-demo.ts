@@ -1,0 +1,88 @@
+/**
+ * `pnpm seed:demo`: the gallery's demo content, made by this batch tool.
+ * Runs a short batch for each entry of DEMO_RUNS (every built-in skeleton,
+ * several presets and both optimisers) on worker threads and
+ *
+ *   - by default rewrites packages/server/demo/solutions.json, the set a
+ *     fresh server database starts with (the server re-simulates each one
+ *     when it loads them), or
+ *   - with --publish URL posts each run's best to a running server.
+ *
+ * Options: --out FILE (another demo file), --publish URL, --workers N.
+ * Exit codes: 0 success, 2 bad arguments, 1 failure.
+ */
+import { availableParallelism } from 'node:os';
+import { resolve } from 'node:path';
+import { parseArgs } from 'node:util';
+import { ExperimentRun, skeletonIdOf } from '@crowdanim/core/sim';
+import { createNodePool } from '../node/node-pool.js';
+import { driveRun } from '../run-driver.js';
+import { writeJsonAtomic } from './files.js';
+import { publishSolutions } from './server-api.js';
+
+export const SEED_COMMAND = 'pnpm seed:demo';
+/** Keep in step with packages/server/src/demo/schema.ts, which validates the file when the server loads it. */
+export const DEMO_SET_VERSION = 1;
+const DEFAULT_OUT = new URL('../../../server/demo/solutions.json', import.meta.url).pathname;
+const BUDGET = { population: 16, generations: 10, episodeSeconds: 8 } as const;
+
+export const DEMO_RUNS: { name: string; config: Record<string, unknown> }[] = [
+  { name: 'walker, walk, DE seed 1', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
+  { name: 'walker, walk, GA seed 2', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 2 } },
+  { name: 'walker, stand, DE seed 3', config: { skeleton: 'walker', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 3 } },
+  { name: 'walker, jump, DE seed 4', config: { skeleton: 'walker', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 4 } },
+  { name: 'hopper, walk, DE seed 1', config: { skeleton: 'hopper', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
+  { name: 'hopper, jump, DE seed 2', config: { skeleton: 'hopper', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 2 } },
+  { name: 'hopper, stand, GA seed 3', config: { skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
+  { name: 'dinosaur, walk, DE seed 1', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
+  { name: 'dinosaur, stand, DE seed 2', config: { skeleton: 'dinosaur', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 2 } },
+  { name: 'dinosaur, walk, GA seed 3', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 3 } },
+];
+
+async function main(argv: string[]): Promise<number> {
+  let values: { out?: string; publish?: string; workers?: string };
+  try {
+    ({ values } = parseArgs({ args: argv, options: { out: { type: 'string' }, publish: { type: 'string' }, workers: { type: 'string' } }, strict: true }));
+  } catch (error) {
+    console.error(`seed:demo: ${(error as Error).message}`);
+    return 2;
+  }
+  const workers = values.workers === undefined ? availableParallelism() : Number(values.workers);
+  if (!Number.isInteger(workers) || workers < 1) {
+    console.error(`seed:demo: --workers must be a positive integer, got "${values.workers}"`);
+    return 2;
+  }
+  const out = resolve(process.env.INIT_CWD ?? process.cwd(), values.out ?? DEFAULT_OUT);
+  const pool = createNodePool({ workers });
+  const solutions = [];
+  const runs: ExperimentRun[] = [];
+  try {
+    for (const { name, config } of DEMO_RUNS) {
+      const started = performance.now();
+      const run = ExperimentRun.create({ ...BUDGET, ...config });
+      await driveRun(run, pool);
+      const best = run.best!;
+      runs.push(run);
+      solutions.push({ name, skeleton: skeletonIdOf(run.config), config: run.config, genome: best.genome, fitness: best.fitness, generation: best.generation });
+      console.log(`${name.padEnd(28)} fitness ${best.fitness.toFixed(4).padStart(9)}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s`);
+    }
+  } finally {
+    await pool.close();
+  }
+  if (values.publish !== undefined) {
+    const outcomes = await publishSolutions(values.publish, runs.map((run) => ({ config: run.config, solution: run.best! })));
+    outcomes.forEach((o, i) => console.log(`${DEMO_RUNS[i]!.name}: ${o.accepted ? `published as solution ${o.id}` : `rejected: ${o.error}`}`));
+    return outcomes.every((o) => o.accepted) ? 0 : 1;
+  }
+  writeJsonAtomic(out, { version: DEMO_SET_VERSION, command: SEED_COMMAND, solutions });
+  console.log(`${solutions.length} demo solutions written to ${out}`);
+  return 0;
+}
+
+main(process.argv.slice(2)).then(
+  (code) => process.exit(code),
+  (error: unknown) => {
+    console.error(`seed:demo: ${(error as Error).message}`);
+    process.exit(1);
+  },
+);
