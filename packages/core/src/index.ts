@@ -3,3 +3,4 @@
 export * from './sim.js';
 export * from './math/detmath.js';
 export * from './controller/tfjs-model.js';
+export * from './critic/train.js';

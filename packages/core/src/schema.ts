@@ -9,3 +9,5 @@ export * from './observation/observation.js';
 export * from './controller/layout.js';
 export * from './controller/genome.js';
 export * from './physics/constants.js';
+export * from './critic/features.js';
+export * from './critic/model.js';

@@ -1,5 +1,6 @@
 import { z } from 'zod';
 import { decodeGenome } from '../controller/genome.js';
+import { criticModelSchema } from '../critic/model.js';
 import { networkLayout, type NetworkLayout } from '../controller/layout.js';
 import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPresetId } from '../fitness/presets.js';
 import { FITNESS_TERM_IDS, type FitnessTermId } from '../fitness/terms.js';
@@ -39,8 +40,15 @@ const fitnessSchema = z
     weights: termWeightsSchema.default({}),
     /** End episodes when the pelvis drops below the skeleton's pelvisMinHeight; default from the preset. */
     terminate: z.boolean().optional(),
+    /** The naturalness critic the `naturalness` term scores with (carried in the config so re-simulation matches). */
+    critic: criticModelSchema.optional(),
   })
-  .strict();
+  .strict()
+  .superRefine((fitness, ctx) => {
+    if ((fitness.weights.naturalness ?? 0) !== 0 && fitness.critic === undefined) {
+      ctx.addIssue({ code: 'custom', path: ['critic'], message: 'the naturalness term needs a critic model (fitness.critic)', input: fitness });
+    }
+  });
 
 const optimizerSchema = z
   .object({

@@ -3,6 +3,8 @@ import { parseExperimentConfig, resolveExperiment, skeletonIdOf, type ResolvedEx
 import { checkGenome, type Genome } from '../controller/genome.js';
 import { ControllerKernel } from '../controller/kernel.js';
 import { combineTerms, computeTerms, type EpisodeStats, type FitnessTerms } from '../fitness/terms.js';
+import { motionFeatures } from '../critic/features.js';
+import { CriticScorer } from '../critic/model.js';
 import { cos } from '../math/detmath.js';
 import { writeObservation } from '../observation/observation.js';
 import { PHYSICS } from '../physics/constants.js';
@@ -44,10 +46,13 @@ export class EpisodeRunner {
   readonly experiment: ResolvedExperiment;
   private readonly kernel: ControllerKernel;
   private readonly frames: Float32Array;
+  private readonly critic: CriticScorer | undefined;
 
   constructor(experiment: ResolvedExperiment) {
     this.experiment = experiment;
     this.kernel = new ControllerKernel(experiment.layout);
+    const critic = experiment.config.fitness.critic;
+    this.critic = critic ? new CriticScorer(critic) : undefined;
     this.frames = new Float32Array((Math.floor(experiment.steps / STEPS_PER_FRAME) + 1) * experiment.skeleton.bodies.length * 3);
   }
 
@@ -55,6 +60,8 @@ export class EpisodeRunner {
     const { skeleton, config, steps, layout } = this.experiment;
     checkGenome(genome, layout);
     const recordClip = options.recordClip ?? true;
+    // The critic judges the recorded motion, so its frames are kept even when no clip is wanted.
+    const recordFrames = recordClip || this.critic !== undefined;
     const terminate = this.experiment.terminate && !options.ignoreTermination;
     const world = new CharacterWorld(skeleton);
     const pelvis = world.bodies[world.pelvisIndex]!;
@@ -79,9 +86,10 @@ export class EpisodeRunner {
       effortSum: 0,
       standingSteps: 0,
       dt: PHYSICS.timeStep,
+      naturalness: 0,
     };
     let frameCount = 0;
-    if (recordClip) frameCount = this.recordFrame(world, frameCount);
+    if (recordFrames) frameCount = this.recordFrame(world, frameCount);
 
     for (let s = 0; s < steps; s++) {
       writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input);
@@ -99,7 +107,7 @@ export class EpisodeRunner {
       }
       const standing = centre.y >= skeleton.pelvisMinHeight;
       if (standing) stats.standingSteps++;
-      if (recordClip && stats.steps % STEPS_PER_FRAME === 0) frameCount = this.recordFrame(world, frameCount);
+      if (recordFrames && stats.steps % STEPS_PER_FRAME === 0) frameCount = this.recordFrame(world, frameCount);
       if (terminate && !standing) {
         stats.terminated = true;
         break;
@@ -107,6 +115,9 @@ export class EpisodeRunner {
     }
     stats.pelvisEndX = pelvis.getWorldCenter().x;
     stats.seconds = stats.steps * PHYSICS.timeStep;
+    if (this.critic) {
+      stats.naturalness = this.critic.score(motionFeatures({ flat: this.frames, frameCount, fps: CLIP_FPS }, skeleton, config.episodeSeconds));
+    }
 
     const terms = computeTerms(stats);
     const fitness = combineTerms(terms, this.experiment.weights);

@@ -27,6 +27,8 @@ export interface EpisodeStats {
   standingSteps: number;
   /** Physics step (s). */
   dt: number;
+  /** The naturalness critic's score of the episode's motion in [0, 1]; 0 when the config carries no critic. */
+  naturalness: number;
 }
 
 /** A term's value for an episode. */
@@ -77,6 +79,12 @@ export const fitnessTerms = {
     unit: 's',
     description: 'simulated time with the pelvis at or above the skeleton\'s pelvisMinHeight',
     compute: (s) => s.standingSteps * s.dt,
+  },
+  naturalness: {
+    id: 'naturalness',
+    unit: '[0, 1]',
+    description: 'the naturalness critic\'s score of the motion (needs fitness.critic, a model trained on the crowd\'s ratings)',
+    compute: (s) => s.naturalness,
   },
 } as const satisfies Record<string, FitnessTermDefinition>;
 

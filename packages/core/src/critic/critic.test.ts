@@ -1,0 +1,117 @@
+import { describe, expect, it } from 'vitest';
+import { decodeClip } from '../clip/codec.js';
+import { parseExperimentConfig, resolveExperiment } from '../config/experiment.js';
+import { randomGenome } from '../controller/genome.js';
+import { buildTfjsModel, initTfjs, tfjsForward } from '../controller/tfjs-model.js';
+import { runEpisode } from '../episode/episode.js';
+import { sin } from '../math/detmath.js';
+import { createRng } from '../rng/factory.js';
+import { getBuiltInSkeleton } from '../skeleton/registry.js';
+import { FEATURE_COUNT, FEATURE_NAMES, framesOf, motionFeatures, type FrameSource } from './features.js';
+import { CriticScorer, criticLayout, rocAuc } from './model.js';
+import { trainCritic, type CriticSample } from './train.js';
+
+const walker = getBuiltInSkeleton('walker');
+const feature = (values: Float32Array, name: (typeof FEATURE_NAMES)[number]) => values[FEATURE_NAMES.indexOf(name)]!;
+
+/** A synthetic walker clip: every body at its spawn pose, the legs' joints driven by `swing(t, side)`. */
+function synthetic(seconds: number, swing: (t: number, side: 0 | 1) => number): FrameSource {
+  const fps = 30;
+  const frames = Math.round(seconds * fps) + 1;
+  const flat: number[] = [];
+  for (let f = 0; f < frames; f++) {
+    const t = f / fps;
+    for (const body of walker.bodies) {
+      const side = body.name.endsWith('_left') ? 0 : 1;
+      flat.push(body.position.x + 0.5 * t, body.position.y, body.name === 'torso' ? 0 : body.name.startsWith('thigh') ? swing(t, side) : 0);
+    }
+  }
+  return { flat, frameCount: frames, fps };
+}
+
+describe('motion features', () => {
+  it('describe a still, upright character as upright, unhurried and without jitter', () => {
+    const still = motionFeatures(synthetic(4, () => 0), walker, 4);
+    expect(still.length).toBe(FEATURE_COUNT);
+    expect(feature(still, 'survival')).toBe(1);
+    expect(feature(still, 'upright')).toBe(1);
+    expect(feature(still, 'jitter')).toBe(0);
+    expect(feature(still, 'flailing')).toBe(0);
+    expect(feature(still, 'speed')).toBeCloseTo(0.5, 5);
+  });
+
+  it('see alternating legs, and jitter in a shaking motion', () => {
+    const gait = motionFeatures(synthetic(4, (t, side) => 0.4 * sin(2 * Math.PI * t + side * Math.PI)), walker, 4);
+    expect(feature(gait, 'alternation')).toBeLessThan(-0.95);
+    const inStep = motionFeatures(synthetic(4, (t) => 0.4 * sin(2 * Math.PI * t)), walker, 4);
+    expect(feature(inStep, 'alternation')).toBeGreaterThan(0.95);
+    const shaking = motionFeatures(synthetic(4, (t) => (Math.round(t * 30) % 2 === 0 ? 0.3 : -0.3)), walker, 4);
+    expect(feature(shaking, 'jitter')).toBeGreaterThan(0.9);
+    expect(feature(shaking, 'jerk')).toBeGreaterThan(feature(gait, 'jerk'));
+  });
+
+  it('are computed from a real episode\'s clip the same way the episode does', () => {
+    const config = parseExperimentConfig({ episodeSeconds: 3 });
+    const experiment = resolveExperiment(config);
+    const result = runEpisode(config, randomGenome(experiment.layout, createRng('seeded', 4)));
+    const values = motionFeatures(framesOf(decodeClip(result.clip)), walker, 3);
+    expect(values.every(Number.isFinite)).toBe(true);
+    expect(feature(values, 'survival')).toBeLessThanOrEqual(1);
+  });
+});
+
+/** Samples whose vote share is a hidden function of two features, as a crowd's would be. */
+function crowd(count: number, seed: number): CriticSample[] {
+  const rng = createRng('seeded', seed);
+  return Array.from({ length: count }, () => {
+    const features = Array.from({ length: FEATURE_COUNT }, () => rng.next());
+    const natural = features[1]! - 0.8 * features[9]! > 0.1;
+    return { features, target: natural ? 0.7 + 0.3 * rng.next() : 0.3 * rng.next(), votes: 10 };
+  });
+}
+
+describe('naturalness critic', () => {
+  it('learns a hidden rule from rated samples: held-out AUC above 0.85, same Rng same model', async () => {
+    const samples = crowd(160, 1);
+    const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 150 });
+    const b = await trainCritic(samples, createRng('seeded', 9), { epochs: 150 });
+    console.log(`critic: held-out AUC ${a.metrics.auc.toFixed(3)}, accuracy ${a.metrics.accuracy.toFixed(3)} (${a.metrics.trainSamples} train, ${a.metrics.heldOutSamples} held out)`);
+    expect(a.metrics.auc).toBeGreaterThan(0.85);
+    expect(b.model).toEqual(a.model);
+  });
+
+  it('scores bit-identically to its tfjs model', async () => {
+    const tf = await initTfjs();
+    const { model } = await trainCritic(crowd(40, 2), createRng('seeded', 3), { epochs: 5 });
+    const layout = criticLayout(model);
+    const reference = buildTfjsModel(layout, (await import('../controller/genome.js')).decodeGenome(model.weights));
+    const scorer = new CriticScorer(model);
+    for (const sample of crowd(20, 5)) {
+      const standardised = Float32Array.from(sample.features as number[], (x, k) => (x - model.mean[k]!) / model.scale[k]!);
+      expect(scorer.score(sample.features)).toBe((tfjsForward(reference, standardised)[0]! + 1) / 2);
+    }
+    reference.dispose();
+    expect(tf.getBackend()).toBe('cpu');
+  });
+
+  it('computes the ROC AUC with ties counted half', () => {
+    expect(rocAuc([0.9, 0.8, 0.1], [true, true, false])).toBe(1);
+    expect(rocAuc([0.5, 0.5], [true, false])).toBe(0.5);
+    expect(rocAuc([0.2, 0.9], [true, false])).toBe(0);
+    expect(rocAuc([0.2], [true])).toBeNaN();
+  });
+
+  it('becomes the naturalness fitness term, carried in the config', async () => {
+    const { model } = await trainCritic(crowd(40, 2), createRng('seeded', 3), { epochs: 5 });
+    expect(() => parseExperimentConfig({ fitness: { weights: { naturalness: 1 } } })).toThrow(/fitness\.critic: the naturalness term needs a critic model/);
+    const config = parseExperimentConfig({ episodeSeconds: 3, fitness: { preset: 'walk', weights: { naturalness: 2 }, critic: model } });
+    const genome = randomGenome(resolveExperiment(config).layout, createRng('seeded', 8));
+    const result = runEpisode(config, genome);
+    expect(result.terms.naturalness).toBeGreaterThan(0);
+    expect(result.terms.naturalness).toBeLessThan(1);
+    expect(result.fitness).toBe(result.terms.distance + 2 * result.terms.naturalness);
+    const again = runEpisode(JSON.parse(JSON.stringify(config)), genome);
+    expect(again.fitness).toBe(result.fitness);
+    expect(runEpisode({ episodeSeconds: 3 }, genome).terms.naturalness).toBe(0);
+  });
+});
