@@ -173,7 +173,8 @@ const SPECIALS: readonly number[] = [
   NaN, Infinity, -Infinity, 0, -0, 1, -1, 0.5, -0.5, 2, -2, 3, -3, 0.25, 1.5, -1.5, 0.1, -0.1, 10, -10,
   Number.MIN_VALUE, -Number.MIN_VALUE, MIN_NORMAL, -MIN_NORMAL, MAX_SUBNORMAL, Number.MAX_VALUE, -Number.MAX_VALUE,
   Number.EPSILON, 1 + Number.EPSILON, 1 - Number.EPSILON / 2, -1 - Number.EPSILON, -1 + Number.EPSILON / 2,
-  Math.PI, -Math.PI, Math.PI / 2, -Math.PI / 2, Math.PI / 4, 2 * Math.PI, 3 * Math.PI / 2, 1e-300, -1e-300, 1e300, -1e300,
+  Math.PI, -Math.PI, Math.PI / 2, -Math.PI / 2, Math.PI / 4, 2 * Math.PI, 3 * Math.PI / 2,
+  1e-300, -1e-300, 1e300, -1e300,
   7.09782712893383973096e2, 709.79, -7.45133219101941108420e2, -745.14, -708.4, 22, -22, 0.6744, 2.4375, 0.4375,
   1e22, -1e22, 9007199254740992, 9007199254740993, 2147483648, 4294967296, 18446744073709552000, 1e6, 0.3, 0.975,
   -0.975, 56 * Math.LN2, Math.LN2 / 2, 1.5 * Math.LN2, 3.725290298461914e-9, 1e-17, -1e-17, 5e-324 * 3,
@@ -290,6 +291,7 @@ describe('detmath: random sweeps vs Math (<= 1 ulp)', () => {
       [N, () => uniform(-745.2, -700)], // subnormal results
       [N, () => uniform(700, 709.8)], // near overflow
       [N, () => uniform(-50, 50)],
+      [N / 4, () => randSign() * randSubnormal()],
     ] as const;
     expect(sweepUnary('exp', dm.exp, Math.exp, gens)).toBeLessThanOrEqual(1);
   });
@@ -302,6 +304,7 @@ describe('detmath: random sweeps vs Math (<= 1 ulp)', () => {
       [N, () => uniform(-750, 709.8)],
       [N, signed(() => randBinade(-60, 0))],
       [N, () => uniform(-0.35, 0.35)],
+      [N / 4, () => randSign() * randSubnormal()],
     ] as const;
     expect(sweepUnary('expm1', dm.expm1, Math.expm1, gens)).toBeLessThanOrEqual(1);
   });
@@ -531,6 +534,7 @@ describe('detmath: source hygiene', () => {
     expect(/\*\*/.test(code), '** operator').toBe(false);
     // Whitelist: only exact / correctly rounded Math members may appear.
     const used = new Set([...code.matchAll(/\bMath\s*\.\s*([A-Za-z0-9_]+)/g)].map((m) => m[1]));
-    for (const name of used) expect(['abs', 'floor', 'trunc', 'sqrt', 'fround', 'sign'], `Math.${name}`).toContain(name);
+    const allowed = ['abs', 'floor', 'trunc', 'sqrt', 'fround', 'sign'];
+    for (const name of used) expect(allowed, `Math.${name}`).toContain(name);
   });
 });

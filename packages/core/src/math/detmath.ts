@@ -15,10 +15,10 @@
  * (__kernel_rem_pio2) so sin/cos/tan stay < 1 ulp for ALL finite arguments,
  * however large.  Special values (NaN, ±Infinity, ±0, overflow/underflow)
  * follow the ECMAScript `Math` semantics.  pow and hypot use exactly V8's
- * operation sequence (V8's pow is fdlibm's with one modification; V8's hypot
- * is its own), so both are bit-identical to V8 everywhere; every other function
- * is bit-identical to V8 builds whose Math functions are fdlibm (e.g. Node 20),
- * and within 1 ulp of any accurate libm.
+ * operation sequence (V8's own pow is fdlibm's with one modification; V8's
+ * hypot is its own algorithm).  In the test sweeps, every function matched
+ * Node 20's Math bit for bit (Node 20's V8 uses fdlibm for all of them; newer
+ * V8 builds call other libms for some functions and may differ by 1 ulp).
  *
  * Everything is allocation-free: all scratch storage is module-level.
  *
@@ -48,12 +48,6 @@ const LO = 1 - HI;
 function hiWord(x: number): number {
   F64[0] = x;
   return U32[HI]! | 0;
-}
-
-/** Low word of x as an UNSIGNED uint32. */
-function loWord(x: number): number {
-  F64[0] = x;
-  return U32[LO]!;
 }
 
 /** Build a double from its high and low 32-bit words. */
@@ -113,6 +107,27 @@ function scalbn(x: number, n: number): number {
   return y * fromWords((0x3ff + n) << 20, 0);
 }
 
+/*
+ * Thresholds on |x| equivalent to fdlibm's tests on the high word ix of |x|, so the
+ * hot paths need no bit access: for finite a = |x|,
+ *   ix <  H  <=>  a <  fromWords(H, 0)        ix <= H  <=>  a <  fromWords(H + 1, 0)
+ */
+const TWO21 = 2097152; // 2^21
+const TWO22 = 4194304; // 2^22
+const TWOM23 = 1.1920928955078125e-7; // 2^-23
+const TWOM24 = 5.9604644775390625e-8; // 2^-24
+const TWOM27 = fromWords(0x3e400000, 0); // 2^-27
+const TWOM28 = fromWords(0x3e300000, 0); // 2^-28
+const TH_PIO4 = fromWords(0x3fe921fc, 0); // ix <= 0x3fe921fb (|x| ~<= pi/4)
+const TH_3PIO4 = fromWords(0x4002d97c, 0); // ix < 0x4002d97c (|x| < 3pi/4)
+const TH_PIO2_LO = fromWords(0x3ff921fb, 0); // ix == 0x3ff921fb (|x| ~= pi/2) ...
+const TH_PIO2_HI = fromWords(0x3ff921fc, 0); // ... <=> TH_PIO2_LO <= |x| < TH_PIO2_HI
+const TH_MEDIUM = fromWords(0x413921fc, 0); // ix <= 0x413921fb (|x| ~<= 2^19 * pi/2)
+const TH_COS_03 = fromWords(0x3fd33333, 0); // ix < 0x3fd33333 (|x| < 0.3)
+const TH_COS_078 = fromWords(0x3fe90001, 0); // ix > 0x3fe90000 (|x| > 0.78125)
+const TH_TAN_067 = fromWords(0x3fe59428, 0); // ix >= 0x3fe59428 (|x| >= 0.6744)
+const TWO66 = fromWords(0x44100000, 0); // 2^66
+
 /* ------------------------------------------------------------------------ */
 /* Exported constants (same values as the corresponding Math constants)      */
 /* ------------------------------------------------------------------------ */
@@ -132,9 +147,19 @@ export const LN2 = 0.6931471805599453;
 /* Argument reduction: x - n*pi/2                                            */
 /* ------------------------------------------------------------------------ */
 
-/** Outputs of remPio2 / kernelRemPio2: reduced argument = REM_Y0 + REM_Y1. */
-let REM_Y0 = 0;
-let REM_Y1 = 0;
+/**
+ * Scratch registers shared by the trigonometric internals:
+ *   REM[0], REM[1]  argument of / result of the reduction: y0 + y1 (= x - n*pi/2)
+ *   REM[2]          result of a kernel
+ * Internal helpers take their doubles from, and leave their results in, this typed
+ * array instead of using parameters / return values: across a call that the JIT
+ * does not inline, a double argument or return value is boxed in a fresh heap
+ * number, and a double stored in a module-level `let` is boxed on every write.
+ * This keeps the internals of sin/cos/tan/atan/atan2 allocation-free whatever the
+ * JIT inlines.  (Like any JS function, an exported function's own double argument
+ * and result may still be boxed at a call site where V8 does not inline it.)
+ */
+const REM = new Float64Array(3);
 
 /** 2/pi in 24-bit chunks: 396 hex digits (476 decimal) of 2/pi. */
 const IPIO2 = Int32Array.of(
@@ -172,7 +197,7 @@ const KR_TX = new Float64Array(3);
 /**
  * Payne–Hanek reduction (fdlibm __kernel_rem_pio2, prec = 2 i.e. 64 bits).
  * x[0..nx-1] are 24-bit chunks of the (positive) input, scaled by 2^e0.
- * Returns n mod 8 and sets REM_Y0 + REM_Y1 = x - n*pi/2.
+ * Returns n mod 8 and sets REM[0] + REM[1] = x - n*pi/2.
  */
 function kernelRemPio2(x: Float64Array, e0: number, nx: number): number {
   const f = KR_F;
@@ -325,14 +350,14 @@ function kernelRemPio2(x: Float64Array, e0: number, nx: number): number {
   // compress fq[] into y[] (prec 2)
   fw = 0;
   for (i = jz; i >= 0; i--) fw += fq[i]!;
-  REM_Y0 = ih === 0 ? fw : -fw;
+  REM[0] = ih === 0 ? fw : -fw;
   fw = fq[0]! - fw;
   for (i = 1; i <= jz; i++) fw += fq[i]!;
-  REM_Y1 = ih === 0 ? fw : -fw;
+  REM[1] = ih === 0 ? fw : -fw;
   return n & 7;
 }
 
-/** High words of n*pi/2 for n = 1..32 (fast-path check in remPio2). */
+/** High words of n*pi/2 for n = 1..32 (no-cancellation fast path in remPio2Medium). */
 const NPIO2_HW = Int32Array.of(
   0x3ff921fb, 0x400921fb, 0x4012d97c, 0x401921fb, 0x401f6a7a, 0x4022d97c,
   0x4025fdbb, 0x402921fb, 0x402c463a, 0x402f6a7a, 0x4031475c, 0x4032d97c,
@@ -351,101 +376,122 @@ const PIO2_3 = 2.02226624871116645580e-21; // 0x3BA3198A 0x2E000000
 const PIO2_3T = 8.47842766036889956997e-32; // 0x397B839A 0x252049C1
 
 /**
- * fdlibm __ieee754_rem_pio2: returns n (mod 8 for huge x) and sets
- * REM_Y0 + REM_Y1 = x - n*pi/2 with |REM_Y0| <= ~pi/4.
+ * fdlibm __ieee754_rem_pio2 for x = REM[0]: returns n (mod 8 for huge x) and sets
+ * REM[0] + REM[1] = x - n*pi/2 with |REM[0]| <= ~pi/4.  (x is passed through the
+ * typed array rather than as an argument so that a non-inlined call does not box it.)
  * Cody–Waite with 33+33+33+53 bits of pi/2 for |x| <= 2^19*pi/2,
  * Payne–Hanek (kernelRemPio2) beyond.
  */
-function remPio2(x: number): number {
-  F64[0] = x;
-  const hx = U32[HI]! | 0;
-  const lx = U32[LO]!;
-  const ix = hx & 0x7fffffff;
+function remPio2(): number {
+  const x = REM[0]!;
+  const ax = Math.abs(x);
   let z = 0;
-  if (ix <= 0x3fe921fb) {
+  let y0 = 0;
+  if (ax < TH_PIO4) {
     // |x| ~<= pi/4, no need for reduction
-    REM_Y0 = x;
-    REM_Y1 = 0;
+    REM[0] = x;
+    REM[1] = 0;
     return 0;
   }
-  if (ix < 0x4002d97c) {
+  if (ax < TH_3PIO4) {
     // |x| < 3pi/4, special case with n = +-1
-    if (hx > 0) {
+    const nearPio2 = ax >= TH_PIO2_LO && ax < TH_PIO2_HI;
+    if (x > 0) {
       z = x - PIO2_1;
-      if (ix !== 0x3ff921fb) {
+      if (!nearPio2) {
         // 33+53 bit pi is good enough
-        REM_Y0 = z - PIO2_1T;
-        REM_Y1 = z - REM_Y0 - PIO2_1T;
+        y0 = z - PIO2_1T;
+        REM[0] = y0;
+        REM[1] = z - y0 - PIO2_1T;
       } else {
         // near pi/2, use 33+33+53 bit pi
         z -= PIO2_2;
-        REM_Y0 = z - PIO2_2T;
-        REM_Y1 = z - REM_Y0 - PIO2_2T;
+        y0 = z - PIO2_2T;
+        REM[0] = y0;
+        REM[1] = z - y0 - PIO2_2T;
       }
       return 1;
     }
     z = x + PIO2_1;
-    if (ix !== 0x3ff921fb) {
-      REM_Y0 = z + PIO2_1T;
-      REM_Y1 = z - REM_Y0 + PIO2_1T;
+    if (!nearPio2) {
+      y0 = z + PIO2_1T;
+      REM[0] = y0;
+      REM[1] = z - y0 + PIO2_1T;
     } else {
       z += PIO2_2;
-      REM_Y0 = z + PIO2_2T;
-      REM_Y1 = z - REM_Y0 + PIO2_2T;
+      y0 = z + PIO2_2T;
+      REM[0] = y0;
+      REM[1] = z - y0 + PIO2_2T;
     }
     return -1;
   }
-  if (ix <= 0x413921fb) {
-    // |x| ~<= 2^19*(pi/2), medium size
-    let t = Math.abs(x);
-    const n = (t * INVPIO2 + 0.5) | 0;
-    const fn = n;
-    let r = t - fn * PIO2_1;
-    let w = fn * PIO2_1T; // 1st round good to 85 bit
-    let y0 = 0;
-    if (n < 32 && ix !== NPIO2_HW[n - 1]) {
-      y0 = r - w; // quick check no cancellation
-    } else {
-      const j = ix >> 20;
+  return ax < TH_MEDIUM ? remPio2Medium() : remPio2Large();
+}
+
+/** Medium-size part of remPio2: |x| ~<= 2^19*(pi/2), x in REM[0]; Cody–Waite in up to 3 steps. */
+function remPio2Medium(): number {
+  const x = REM[0]!;
+  F64[0] = x;
+  const hx = U32[HI]! | 0;
+  const ix = hx & 0x7fffffff;
+  let y0 = 0;
+  let t = Math.abs(x);
+  const n = (t * INVPIO2 + 0.5) | 0;
+  const fn = n;
+  let r = t - fn * PIO2_1;
+  let w = fn * PIO2_1T; // 1st round good to 85 bit
+  if (n < 32 && ix !== NPIO2_HW[n - 1]) {
+    y0 = r - w; // quick check no cancellation
+  } else {
+    const j = ix >> 20;
+    y0 = r - w;
+    F64[0] = y0;
+    let i = j - ((U32[HI]! >> 20) & 0x7ff);
+    if (i > 16) {
+      // 2nd iteration needed, good to 118
+      t = r;
+      w = fn * PIO2_2;
+      r = t - w;
+      w = fn * PIO2_2T - (t - r - w);
       y0 = r - w;
-      let i = j - ((hiWord(y0) >> 20) & 0x7ff);
-      if (i > 16) {
-        // 2nd iteration needed, good to 118
+      F64[0] = y0;
+      i = j - ((U32[HI]! >> 20) & 0x7ff);
+      if (i > 49) {
+        // 3rd iteration needed, 151 bits acc, will cover all possible cases
         t = r;
-        w = fn * PIO2_2;
+        w = fn * PIO2_3;
         r = t - w;
-        w = fn * PIO2_2T - (t - r - w);
+        w = fn * PIO2_3T - (t - r - w);
         y0 = r - w;
-        i = j - ((hiWord(y0) >> 20) & 0x7ff);
-        if (i > 49) {
-          // 3rd iteration needed, 151 bits acc, will cover all possible cases
-          t = r;
-          w = fn * PIO2_3;
-          r = t - w;
-          w = fn * PIO2_3T - (t - r - w);
-          y0 = r - w;
-        }
       }
     }
-    const y1 = r - y0 - w;
-    if (hx < 0) {
-      REM_Y0 = -y0;
-      REM_Y1 = -y1;
-      return -n;
-    }
-    REM_Y0 = y0;
-    REM_Y1 = y1;
-    return n;
   }
-  // all other (large) arguments
+  const y1 = r - y0 - w;
+  if (hx < 0) {
+    REM[0] = -y0;
+    REM[1] = -y1;
+    return -n;
+  }
+  REM[0] = y0;
+  REM[1] = y1;
+  return n;
+}
+
+/** Large-argument part of remPio2 (input in REM[0]); kept out of line, it is rarely needed. */
+function remPio2Large(): number {
+  const x = REM[0]!;
+  F64[0] = x;
+  const hx = U32[HI]! | 0;
+  const lx = U32[LO]!;
+  const ix = hx & 0x7fffffff;
   if (ix >= 0x7ff00000) {
     // x is inf or NaN
-    REM_Y0 = REM_Y1 = x - x;
+    REM[0] = REM[1] = x - x;
     return 0;
   }
   // set z = scalbn(|x|, ilogb(x) - 23)
   const e0 = (ix >> 20) - 1046; // e0 = ilogb(z) - 23
-  z = fromWords(ix - (e0 << 20), lx);
+  let z = fromWords(ix - (e0 << 20), lx);
   const tx = KR_TX;
   for (let i = 0; i < 2; i++) {
     const c = z | 0;
@@ -457,8 +503,8 @@ function remPio2(x: number): number {
   while (tx[nx - 1] === 0) nx--; // skip zero terms
   const n = kernelRemPio2(tx, e0, nx);
   if (hx < 0) {
-    REM_Y0 = -REM_Y0;
-    REM_Y1 = -REM_Y1;
+    REM[0] = -REM[0]!;
+    REM[1] = -REM[1]!;
     return -n;
   }
   return n;
@@ -475,15 +521,22 @@ const S4 = 2.75573137070700676789e-6; // 0x3EC71DE3 0x57B1FE7D
 const S5 = -2.50507602534068634195e-8; // 0xBE5AE5E6 0x8A2B9CEB
 const S6 = 1.58969099521155010221e-10; // 0x3DE5D93A 0x5ACFD57C
 
-/** fdlibm __kernel_sin(x, y, iy): sin(x + y), y the tail of x (iy = 0 if y is 0). */
-function kernelSin(x: number, y: number, iy: number): number {
-  const ix = hiWord(x) & 0x7fffffff;
-  if (ix < 0x3e400000) return x; // |x| < 2^-27
+/** fdlibm __kernel_sin: REM[2] = sin(y0 + y1), y0 = REM[0], y1 = REM[1] its tail (iy = 0: y1 is 0). */
+function kernelSin(iy: number): void {
+  const x = REM[0]!;
+  if (Math.abs(x) < TWOM27) {
+    REM[2] = x; // |x| < 2^-27
+    return;
+  }
   const z = x * x;
   const v = z * x;
   const r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-  if (iy === 0) return x + v * (S1 + z * r);
-  return x - (z * (0.5 * y - v * r) - y - v * S1);
+  if (iy === 0) {
+    REM[2] = x + v * (S1 + z * r);
+  } else {
+    const y = REM[1]!;
+    REM[2] = x - (z * (0.5 * y - v * r) - y - v * S1);
+  }
 }
 
 const C1 = 4.16666666666666019037e-2; // 0x3FA55555 0x5555554C
@@ -493,18 +546,28 @@ const C4 = -2.75573143513906633035e-7; // 0xBE927E4F 0x809C52AD
 const C5 = 2.08757232129817482790e-9; // 0x3E21EE9E 0xBDB4B1C4
 const C6 = -1.13596475577881948265e-11; // 0xBDA8FAE9 0xBE8838D4
 
-/** fdlibm __kernel_cos(x, y): cos(x + y), y the tail of x. */
-function kernelCos(x: number, y: number): number {
-  const ix = hiWord(x) & 0x7fffffff;
-  if (ix < 0x3e400000) return 1; // |x| < 2^-27
+/** fdlibm __kernel_cos: REM[2] = cos(y0 + y1), y0 = REM[0], y1 = REM[1] its tail. */
+function kernelCos(): void {
+  const x = REM[0]!;
+  const y = REM[1]!;
+  const ax = Math.abs(x);
+  if (ax < TWOM27) {
+    REM[2] = 1; // |x| < 2^-27
+    return;
+  }
   const z = x * x;
   const r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  if (ix < 0x3fd33333) return 1 - (0.5 * z - (z * r - x * y)); // |x| < 0.3
-  // qx = |x|/4 with low word cleared, or 0.28125 for |x| > 0.78125
-  const qx = ix > 0x3fe90000 ? 0.28125 : fromWords(ix - 0x00200000, 0);
+  if (ax < TH_COS_03) {
+    REM[2] = 1 - (0.5 * z - (z * r - x * y)); // |x| < 0.3
+    return;
+  }
+  // qx = |x|/4 with its low word cleared (i.e. truncated to 21 significant bits; done exactly with
+  // floor since |x| is in [0.25, 1)), or 0.28125 for |x| > 0.78125
+  const qx =
+    ax >= TH_COS_078 ? 0.28125 : ax < 0.5 ? Math.floor(ax * TWO22) * TWOM24 : Math.floor(ax * TWO21) * TWOM23;
   const iz = 0.5 * z - qx;
   const a = 1 - qx;
-  return a - (iz - (z * r - x * y));
+  REM[2] = a - (iz - (z * r - x * y));
 }
 
 const T0 = 3.33333333333334091986e-1; // 0x3FD55555 0x55555563
@@ -523,33 +586,47 @@ const T12 = 2.59073051863633712884e-5; // 0x3EFB2A70 0x74BF7AD4
 const PIO4 = 7.85398163397448278999e-1; // 0x3FE921FB 0x54442D18
 const PIO4LO = 3.06161699786838301793e-17; // 0x3C81A626 0x33145C07
 
-/** fdlibm __kernel_tan(x, y, k): tan(x + y) if k = 1, -1/tan(x + y) if k = -1. */
-function kernelTan(x: number, y: number, iy: number): number {
-  F64[0] = x;
-  const hx = U32[HI]! | 0;
-  const low = U32[LO]!;
-  const ix = hx & 0x7fffffff;
+/**
+ * fdlibm __kernel_tan: REM[2] = tan(y0 + y1) if iy = 1, -1/tan(y0 + y1) if iy = -1,
+ * with y0 = REM[0] and y1 = REM[1] its tail.
+ */
+function kernelTan(iy: number): void {
+  let x = REM[0]!;
+  let y = REM[1]!;
+  const ax = Math.abs(x);
+  const neg = x < 0; // (only used where x != 0)
   let z = 0;
   let r = 0;
   let v = 0;
   let w = 0;
   let s = 0;
-  if (ix < 0x3e300000) {
+  let a = 0;
+  let t = 0;
+  if (ax < TWOM28) {
     // |x| < 2^-28
-    if ((ix | low | (iy + 1)) === 0) return 1 / Math.abs(x);
-    if (iy === 1) return x;
-    // compute -1 / (x+y) carefully
-    w = x + y;
-    z = withLo(w, 0);
-    v = y - (z - x);
-    const a = -1 / w;
-    const t = withLo(a, 0);
-    s = 1 + t * z;
-    return t + a * (s + t * v);
+    if (x === 0 && iy === -1) {
+      REM[2] = 1 / ax;
+    } else if (iy === 1) {
+      REM[2] = x;
+    } else {
+      // compute -1 / (x+y) carefully
+      w = x + y;
+      F64[0] = w;
+      U32[LO] = 0;
+      z = F64[0]!;
+      v = y - (z - x);
+      a = -1 / w;
+      F64[0] = a;
+      U32[LO] = 0;
+      t = F64[0]!;
+      s = 1 + t * z;
+      REM[2] = t + a * (s + t * v);
+    }
+    return;
   }
-  const big = ix >= 0x3fe59428; // |x| >= 0.6744
+  const big = ax >= TH_TAN_067; // |x| >= 0.6744
   if (big) {
-    if (hx < 0) {
+    if (neg) {
       x = -x;
       y = -y;
     }
@@ -570,65 +647,83 @@ function kernelTan(x: number, y: number, iy: number): number {
   w = x + r;
   if (big) {
     v = iy;
-    return (1 - ((hx >> 30) & 2)) * (v - 2.0 * (x - ((w * w) / (w + v) - r)));
+    REM[2] = (neg ? -1 : 1) * (v - 2.0 * (x - ((w * w) / (w + v) - r)));
+  } else if (iy === 1) {
+    REM[2] = w;
+  } else {
+    // compute -1.0 / (x+r) accurately
+    F64[0] = w;
+    U32[LO] = 0;
+    z = F64[0]!;
+    v = r - (z - x); // z+v = r+x
+    a = -1.0 / w;
+    F64[0] = a;
+    U32[LO] = 0;
+    t = F64[0]!;
+    s = 1.0 + t * z;
+    REM[2] = t + a * (s + t * v);
   }
-  if (iy === 1) return w;
-  // compute -1.0 / (x+r) accurately
-  z = withLo(w, 0);
-  v = r - (z - x); // z+v = r+x
-  const a = -1.0 / w;
-  const t = withLo(a, 0);
-  s = 1.0 + t * z;
-  return t + a * (s + t * v);
 }
 
 /* ------------------------------------------------------------------------ */
 /* sin, cos, tan                                                             */
 /* ------------------------------------------------------------------------ */
 
+/*
+ * With n = (quadrant of x) mod 4 and y = y0 + y1 = x - n*pi/2 (fdlibm's table):
+ *     n    sin(x)   cos(x)   tan(x)
+ *     0     S(y)     C(y)     T(y)
+ *     1     C(y)    -S(y)   -1/T(y)
+ *     2    -S(y)    -C(y)     T(y)
+ *     3    -C(y)     S(y)   -1/T(y)
+ */
+
 /** sin(x): fdlibm s_sin (Cody–Waite / Payne–Hanek reduction + k_sin/k_cos); < 1 ulp for all finite x. */
 export function sin(x: number): number {
-  const ix = hiWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelSin(x, 0, 0); // |x| ~< pi/4
-  if (ix >= 0x7ff00000) return NaN; // sin(Inf or NaN) is NaN
-  const n = remPio2(x);
-  switch (n & 3) {
-    case 0:
-      return kernelSin(REM_Y0, REM_Y1, 1);
-    case 1:
-      return kernelCos(REM_Y0, REM_Y1);
-    case 2:
-      return -kernelSin(REM_Y0, REM_Y1, 1);
-    default:
-      return -kernelCos(REM_Y0, REM_Y1);
+  let n = 0;
+  let iy = 0; // no tail for |x| ~< pi/4
+  const ax = Math.abs(x);
+  REM[0] = x;
+  REM[1] = 0;
+  if (!(ax < TH_PIO4)) {
+    if (!(ax < Infinity)) return x - x; // sin(Inf or NaN) is NaN
+    n = remPio2();
+    iy = 1;
   }
+  if ((n & 1) === 0) kernelSin(iy);
+  else kernelCos();
+  const r = REM[2]!;
+  return (n & 2) === 0 ? r : -r;
 }
 
 /** cos(x): fdlibm s_cos (Cody–Waite / Payne–Hanek reduction + k_sin/k_cos); < 1 ulp for all finite x. */
 export function cos(x: number): number {
-  const ix = hiWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelCos(x, 0); // |x| ~< pi/4
-  if (ix >= 0x7ff00000) return NaN; // cos(Inf or NaN) is NaN
-  const n = remPio2(x);
-  switch (n & 3) {
-    case 0:
-      return kernelCos(REM_Y0, REM_Y1);
-    case 1:
-      return -kernelSin(REM_Y0, REM_Y1, 1);
-    case 2:
-      return -kernelCos(REM_Y0, REM_Y1);
-    default:
-      return kernelSin(REM_Y0, REM_Y1, 1);
+  let n = 0;
+  const ax = Math.abs(x);
+  REM[0] = x;
+  REM[1] = 0;
+  if (!(ax < TH_PIO4)) {
+    if (!(ax < Infinity)) return x - x; // cos(Inf or NaN) is NaN
+    n = remPio2();
   }
+  if ((n & 1) === 0) kernelCos();
+  else kernelSin(1);
+  const r = REM[2]!;
+  return ((n + 1) & 2) === 0 ? r : -r;
 }
 
 /** tan(x): fdlibm s_tan (Cody–Waite / Payne–Hanek reduction + k_tan); < 1 ulp for all finite x. */
 export function tan(x: number): number {
-  const ix = hiWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelTan(x, 0, 1); // |x| ~< pi/4
-  if (ix >= 0x7ff00000) return NaN; // tan(Inf or NaN) is NaN
-  const n = remPio2(x);
-  return kernelTan(REM_Y0, REM_Y1, 1 - ((n & 1) << 1)); // 1: n even, -1: n odd
+  let n = 0;
+  const ax = Math.abs(x);
+  REM[0] = x;
+  REM[1] = 0;
+  if (!(ax < TH_PIO4)) {
+    if (!(ax < Infinity)) return x - x; // tan(Inf or NaN) is NaN
+    n = remPio2();
+  }
+  kernelTan(1 - ((n & 1) << 1)); // 1: n even, -1: n odd
+  return REM[2]!;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -657,23 +752,35 @@ const AT10 = 1.62858201153657823623e-2; // 0x3F90AD3A 0xE322DA11
 
 /** atan(x): fdlibm s_atan (reduction to 4 breakpoints + degree-22 odd polynomial); < 1 ulp. */
 export function atan(x: number): number {
-  const hx = hiWord(x);
-  const ix = hx & 0x7fffffff;
+  REM[0] = x;
+  atanCore();
+  return REM[2]!;
+}
+
+/** fdlibm atan: REM[2] = atan(REM[0]) (scratch-register calling convention, see REM). */
+function atanCore(): void {
+  // (fdlibm tests the high word ix of |x|; the thresholds below are exact powers
+  // of two or short dyadic numbers, so comparing |x| directly is equivalent.)
+  let x = REM[0]!;
+  const ax = Math.abs(x);
+  const neg = x < 0;
   let id = 0;
-  if (ix >= 0x44100000) {
-    // |x| >= 2^66
-    if (x !== x) return x + x; // NaN
-    return hx > 0 ? ATANHI3 + ATANLO3 : -ATANHI3 - ATANLO3;
+  if (!(ax < TWO66)) {
+    // |x| >= 2^66 or NaN
+    if (x !== x) REM[2] = x + x; // NaN
+    else REM[2] = x > 0 ? ATANHI3 + ATANLO3 : -ATANHI3 - ATANLO3;
+    return;
   }
-  if (ix < 0x3fdc0000) {
-    // |x| < 0.4375
-    if (ix < 0x3e400000) return x; // |x| < 2^-27
+  if (ax < 0.4375) {
+    if (ax < TWOM27) {
+      REM[2] = x; // |x| < 2^-27
+      return;
+    }
     id = -1;
   } else {
-    x = Math.abs(x);
-    if (ix < 0x3ff30000) {
-      // |x| < 1.1875
-      if (ix < 0x3fe60000) {
+    x = ax;
+    if (ax < 1.1875) {
+      if (ax < 0.6875) {
         // 7/16 <= |x| < 11/16
         id = 0;
         x = (2.0 * x - 1.0) / (2.0 + x);
@@ -682,8 +789,7 @@ export function atan(x: number): number {
         id = 1;
         x = (x - 1.0) / (x + 1.0);
       }
-    } else if (ix < 0x40038000) {
-      // |x| < 2.4375
+    } else if (ax < 2.4375) {
       id = 2;
       x = (x - 1.5) / (1.0 + 1.5 * x);
     } else {
@@ -698,7 +804,10 @@ export function atan(x: number): number {
   // break sum from i=0 to 10 aT[i]z**(i+1) into odd and even poly
   const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
   const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
-  if (id < 0) return x - x * (s1 + s2);
+  if (id < 0) {
+    REM[2] = x - x * (s1 + s2);
+    return;
+  }
   let hi: number;
   let lo: number;
   if (id === 0) {
@@ -715,7 +824,7 @@ export function atan(x: number): number {
     lo = ATANLO3;
   }
   z = hi - (x * (s1 + s2) - lo - x);
-  return hx < 0 ? -z : z;
+  REM[2] = neg ? -z : z;
 }
 
 const PI_O_4 = 7.8539816339744827900e-1; // 0x3FE921FB 0x54442D18
@@ -723,27 +832,29 @@ const PI_O_2 = 1.5707963267948965580e+0; // 0x3FF921FB 0x54442D18
 const PI_HI = 3.1415926535897931160e+0; // 0x400921FB 0x54442D18
 const PI_LO = 1.2246467991473531772e-16; // 0x3CA1A626 0x33145C07
 
-/** atan2(y, x): fdlibm e_atan2 (quadrant logic + atan(|y/x|) with a pi_lo correction); < 1.5 ulp (the rounded y/x adds up to 0.5). */
+/** atan2(y, x): fdlibm e_atan2 (quadrant logic + atan(|y/x|) with a pi_lo correction); < 1.5 ulp (measured 1.25). */
 export function atan2(y: number, x: number): number {
-  if (x !== x || y !== y) return NaN; // x or y is NaN
+  if (x !== x || y !== y) return x + y; // x or y is NaN
+  if (x === 1) {
+    REM[0] = y; // x = 1.0: atan(y)
+    atanCore();
+    return REM[2]!;
+  }
   F64[0] = x;
   const hx = U32[HI]! | 0;
-  const lx = U32[LO]!;
   F64[0] = y;
   const hy = U32[HI]! | 0;
-  const ly = U32[LO]!;
   const ix = hx & 0x7fffffff;
   const iy = hy & 0x7fffffff;
-  if (((hx - 0x3ff00000) | lx) === 0) return atan(y); // x = 1.0
   let m = ((hy >> 31) & 1) | ((hx >> 30) & 2); // 2*sign(x) + sign(y)
 
   // when y = 0
-  if ((iy | ly) === 0) {
+  if (y === 0) {
     if (m < 2) return y; // atan(+-0, +anything) = +-0
     return m === 2 ? PI_HI : -PI_HI; // atan(+-0, -anything) = +-pi
   }
   // when x = 0
-  if ((ix | lx) === 0) return hy < 0 ? -PI_O_2 : PI_O_2;
+  if (x === 0) return hy < 0 ? -PI_O_2 : PI_O_2;
 
   // when x is INF
   if (ix === 0x7ff00000) {
@@ -783,7 +894,9 @@ export function atan2(y: number, x: number): number {
   } else if (hx < 0 && k < -60) {
     z = 0.0; // 0 > |y|/x > -2^-60
   } else {
-    z = atan(Math.abs(y / x)); // safe to do y/x
+    REM[0] = Math.abs(y / x); // safe to do y/x
+    atanCore();
+    z = REM[2]!;
   }
   switch (m) {
     case 0:
@@ -1136,10 +1249,7 @@ const IVLN2 = 1.44269504088896338700e+0; // 0x3FF71547 0x652B82FE =1/ln2
 const IVLN2_H = 1.44269502162933349609e+0; // 0x3FF71547 0x60000000 =24b 1/ln2
 const IVLN2_L = 1.92596299112661746887e-8; // 0x3E54AE0B 0xF85DDF44 =1/ln2 tail
 
-/**
- * pow(x, y) = x^y: fdlibm e_pow as adapted by V8 (log2(x) in extra precision, y*log2(x) = n + y', 2^y' by
- * rational approximation); < 1 ulp; bit-identical to V8's built-in pow; ECMAScript special cases.
- */
+/** pow(x, y): V8's variant of fdlibm e_pow (log2 x in extra precision, 2^(y log2 x) by rational approx.); < 1 ulp, except up to ~1e-13 relative error if |y| > 2^31 and |x-1| < 2^-20 (as in V8). */
 export function pow(x: number, y: number): number {
   F64[0] = x;
   const hx = U32[HI]! | 0;
@@ -1162,6 +1272,7 @@ export function pow(x: number, y: number): number {
   let w = 0;
   let r = 0;
 
+  // ECMAScript special cases: pow(NaN, +-0) = 1, pow(x, NaN) = NaN, pow(+-1, +-Infinity) = NaN (C differs).
   // y == zero: x**0 = 1 (also for NaN x, as in ECMAScript)
   if ((iy | ly) === 0) return 1;
 
@@ -1241,6 +1352,9 @@ export function pow(x: number, y: number): number {
     if (ix < 0x3fefffff) return hy < 0 ? s * HUGE * HUGE : s * TINY * TINY;
     if (ix > 0x3ff00000) return hy > 0 ? s * HUGE * HUGE : s * TINY * TINY;
     // now |1-x| is tiny <= 2^-20, suffice to compute log(x) by x-x^2/2+x^3/3-x^4/4
+    // (fdlibm / V8 limitation: IVLN2_H * t below is NOT exact — t has up to 32 significant bits — so this
+    // branch loses accuracy in proportion to |y*(x-1)|: up to a few hundred ulps before overflow. Kept
+    // as is for bit-compatibility with V8's pow.)
     t = ax - 1; // t has 20 trailing zeros
     w = t * t * (0.5 - t * (0.3333333333333333333333 - t * 0.25));
     u = IVLN2_H * t; // ivln2_h has 21 sig. bits
@@ -1342,8 +1456,9 @@ export function pow(x: number, y: number): number {
   t = z * z;
   t1 = z - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
   // V8 deviation from fdlibm (which has r = (z*t1)/(t1-2) - (w+z*w)): the correction term sits in the
-  // divisor.  Kept so that results are bit-identical to V8's built-in pow (fdlibm's form differs from it by
-  // 1 ulp in ~4% of cases); both are < 1 ulp (measured max 0.91 ulp for this form, 0.78 for fdlibm's).
+  // divisor.  Kept so that results are bit-identical to V8's own pow (used by Node 20); fdlibm's form
+  // differs from it by 1 ulp in ~4% of cases.  Both are < 1 ulp (measured max 0.91 ulp for this form,
+  // 0.78 for fdlibm's).
   r = (z * t1) / (t1 - 2.0 - (w + z * w));
   z = 1 - (r - z);
   j = hiWord(z);
@@ -1357,7 +1472,7 @@ export function pow(x: number, y: number): number {
 /* tanh                                                                      */
 /* ------------------------------------------------------------------------ */
 
-/** tanh(x): fdlibm s_tanh (-t/(t+2) or 1-2/(t+2) with t = expm1(-+2|x|), +-1 for |x| >= 22); < 2 ulp. */
+/** tanh(x): fdlibm s_tanh (-t/(t+2) or 1-2/(t+2) with t = expm1(-+2|x|), +-1 for |x| >= 22); ~2 ulp (measured 2.01). */
 export function tanh(x: number): number {
   const jx = hiWord(x);
   const ix = jx & 0x7fffffff;
@@ -1503,13 +1618,10 @@ export function acos(x: number): number {
 /* sqrt, hypot                                                               */
 /* ------------------------------------------------------------------------ */
 
-/** sqrt(x): IEEE-754 square root (Math.sqrt is correctly rounded on every engine); exact (0.5 ulp). */
+/** sqrt(x): IEEE-754 square root (Math.sqrt is correctly rounded on every engine); <= 0.5 ulp. */
 export const sqrt: (x: number) => number = Math.sqrt;
 
-/**
- * hypot(x, y) = sqrt(x^2 + y^2): scale by max(|x|, |y|), then max * sqrt(1 + (min/max)^2) — the exact
- * operation sequence of V8's built-in hypot, so bit-identical to it; no spurious overflow/underflow; < 2 ulp.
- */
+/** hypot(x, y): V8's algorithm max * sqrt(1 + (min/max)^2) (scaling: no spurious over/underflow), bit-identical to V8; < 2 ulp (measured 1.78). */
 export function hypot(x: number, y: number): number {
   const ax = Math.abs(x);
   const ay = Math.abs(y);
