@@ -1,0 +1,283 @@
+/**
+ * `pnpm --filter @crowdanim/server bench`: the crowd server under load, on
+ * loopback.
+ *
+ * 1. The real server (src/main.ts as a child process: helmet, pino request
+ *    logs to a file, zod validation, rate limits raised out of the way but
+ *    still evaluated, SQLite in WAL mode on a temporary file) with a few
+ *    thousand stored solutions. 16 raters, each on its own keep-alive
+ *    connection (one autocannon instance each, so each keeps its token),
+ *    loop "POST /api/tasks, POST /api/tasks/:id/rating" for DURATION_S.
+ * 2. The ceiling: the same two requests against a bare Express 5 + helmet
+ *    app (bench/bare-app.ts) with no database or logic.
+ * 3. Re-simulation: median round trip of uploading a paper walker (10 s,
+ *    21:30:30:30:4, no early termination: all 600 steps) to the real server.
+ *
+ * Prints a table, then `key: value` lines: ratings_per_s, p99_ms (per
+ * request, both kinds), bare_round_trips_per_s, ratio_vs_bare, resim_ms.
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { once } from 'node:events';
+import { closeSync, mkdtempSync, openSync, readFileSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import autocannon from 'autocannon';
+import { decodeGenome, encodeGenome, parseExperimentConfig, runEpisode } from '@crowdanim/core/sim';
+import { SERVER_DIR } from '../src/config/paths.js';
+import { migrate } from '../src/db/migrate.js';
+import { openDatabase } from '../src/db/open.js';
+import { readDemoSet } from '../src/demo/load.js';
+import { createRepositories } from '../src/repositories/index.js';
+import { drawShuffle } from '../src/services/tasks.js';
+
+const RATERS = Number(process.env.BENCH_RATERS ?? 16);
+const DURATION_S = Number(process.env.BENCH_DURATION_S ?? 10);
+const SOLUTIONS = Number(process.env.BENCH_SOLUTIONS ?? 4000);
+const UPLOADS = 15;
+const RAISED = '10000000';
+
+async function freePort(): Promise<number> {
+  const server = createServer();
+  server.listen(0, '127.0.0.1');
+  await once(server, 'listening');
+  const port = (server.address() as { port: number }).port;
+  server.close();
+  await once(server, 'close');
+  return port;
+}
+
+/**
+ * Starts a child with its stdout on a file (the request logs go straight to
+ * disk, as in production, not through a pipe this busy process would have
+ * to drain) and waits for its "listening on URL" line there.
+ */
+async function startChild(args: string[], env: Record<string, string>, logFile: string): Promise<{ child: ChildProcess; url: string }> {
+  const port = await freePort();
+  const out = openSync(logFile, 'w');
+  const child = spawn(process.execPath, args, {
+    cwd: SERVER_DIR,
+    env: { ...process.env, NODE_ENV: 'production', PORT: String(port), ...env },
+    stdio: ['ignore', out, 'inherit'],
+  });
+  closeSync(out);
+  let exited = false;
+  child.once('exit', () => (exited = true));
+  for (const started = Date.now(); Date.now() - started < 60_000; ) {
+    const match = /listening on (http:\/\/\S+)/.exec(readFileSync(logFile, 'utf8'));
+    if (match) return { child, url: match[1]! };
+    if (exited) throw new Error(`${args.join(' ')} exited with ${child.exitCode} before listening`);
+    await new Promise((resolve) => setTimeout(resolve, 50));
+  }
+  throw new Error(`${args.join(' ')} did not listen within 60 s`);
+}
+
+async function stop(child: ChildProcess): Promise<void> {
+  if (child.exitCode !== null) return;
+  child.kill('SIGTERM');
+  await once(child, 'exit');
+}
+
+/** CPU seconds a process has used (user + system, all threads), from /proc; NaN where there is no /proc. */
+function cpuSeconds(pid: number | undefined): number {
+  try {
+    const fields = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1]!.split(' ');
+    return (Number(fields[11]) + Number(fields[12])) / 100;
+  } catch {
+    return NaN;
+  }
+}
+
+interface LoadResult {
+  roundTripsPerS: number;
+  requestsPerS: number;
+  p50: number;
+  p99: number;
+  errors: number;
+  non2xx: number;
+  /** Server CPU time per round trip (ms). */
+  cpuMsPerTrip: number;
+}
+
+function percentile(sorted: Float64Array, p: number): number {
+  if (sorted.length === 0) return NaN;
+  return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))]!;
+}
+
+/** Each autocannon instance's per-loop context: its rater's header and the task in hand. */
+interface RaterContext {
+  auth: string;
+  taskId?: number | undefined;
+}
+const ctx = (context: object) => context as RaterContext;
+
+/** RATERS autocannon instances of one connection each, all at once, for DURATION_S. */
+async function load(url: string, tokens: string[], pid: number | undefined): Promise<LoadResult> {
+  let votes = 0;
+  const cpuBefore = cpuSeconds(pid);
+  const latencies: number[] = [];
+  const instances = tokens.map((token) =>
+    autocannon({
+      url,
+      connections: 1,
+      pipelining: 1,
+      duration: DURATION_S,
+      initialContext: { auth: `Bearer ${token}` },
+      requests: [
+        {
+          method: 'POST',
+          path: '/api/tasks',
+          setupRequest: (req, context) => ({ ...req, headers: { ...req.headers, authorization: ctx(context).auth } }),
+          onResponse: (status, body, context) => {
+            ctx(context).taskId = status === 201 ? (JSON.parse(body) as { taskId: number }).taskId : undefined;
+          },
+        },
+        {
+          method: 'POST',
+          setupRequest: (req, context) => {
+            const { auth, taskId } = ctx(context);
+            // No task (204): returning nothing restarts this rater's loop.
+            if (taskId === undefined) return undefined as unknown as typeof req;
+            return {
+              ...req,
+              path: `/api/tasks/${taskId}/rating`,
+              headers: { ...req.headers, authorization: auth, 'content-type': 'application/json' },
+              body: `{"value":${taskId % 2}}`,
+            };
+          },
+          onResponse: (status) => {
+            if (status === 201) votes++;
+          },
+        },
+      ],
+    }),
+  );
+  for (const instance of instances) {
+    (instance as unknown as NodeJS.EventEmitter).on('response', (_client: unknown, _status: number, _bytes: number, ms: number) => latencies.push(ms));
+  }
+  const results = await Promise.all(instances);
+  const cpu = cpuSeconds(pid) - cpuBefore;
+  const sorted = Float64Array.from(latencies).sort();
+  const seconds = results.reduce((s, r) => Math.max(s, r.duration), 0);
+  return {
+    roundTripsPerS: votes / seconds,
+    requestsPerS: latencies.length / seconds,
+    p50: percentile(sorted, 50),
+    p99: percentile(sorted, 99),
+    errors: results.reduce((n, r) => n + r.errors + r.timeouts, 0),
+    non2xx: results.reduce((n, r) => n + r.non2xx, 0),
+    cpuMsPerTrip: (cpu * 1000) / votes,
+  };
+}
+
+function seedDatabase(file: string): void {
+  const db = openDatabase(file);
+  migrate(db);
+  const repos = createRepositories(db);
+  const demo = readDemoSet().solutions.find((s) => s.skeleton === 'walker-v1')!;
+  const config = parseExperimentConfig(demo.config);
+  const result = runEpisode(config, decodeGenome(demo.genome));
+  db.transaction(() => {
+    for (let i = 0; i < SOLUTIONS; i++) {
+      repos.solutions.insert({
+        skeleton: 'walker-v1',
+        network: '21:30:30:30:4',
+        fitness: result.fitness,
+        source: 'batch',
+        parentId: null,
+        generation: 0,
+        contributorId: null,
+        createdAt: Date.now(),
+        shuffle: drawShuffle(),
+        terms: JSON.stringify(result.terms),
+        config: JSON.stringify(config),
+        genome: Buffer.from(decodeGenome(demo.genome).buffer),
+        clip: result.clip,
+      });
+    }
+  })();
+  db.close();
+}
+
+async function createRaters(url: string, n: number): Promise<string[]> {
+  const tokens: string[] = [];
+  for (let i = 0; i < n; i++) {
+    const res = await fetch(`${url}/api/raters`, { method: 'POST' });
+    tokens.push(((await res.json()) as { token: string }).token);
+  }
+  return tokens;
+}
+
+async function resimulation(url: string, token: string): Promise<{ median: number; min: number }> {
+  const demo = readDemoSet().solutions.find((s) => s.skeleton === 'walker-v1' && s.name.includes('walk'))!;
+  const config = { skeleton: 'walker-v1', episodeSeconds: 10, fitness: { preset: 'walk', terminate: false } };
+  const genome = decodeGenome(demo.genome);
+  const fitness = runEpisode(config, genome).fitness;
+  const body = JSON.stringify({ config, genome: encodeGenome(genome), fitness, source: 'batch' });
+  const times: number[] = [];
+  for (let i = 0; i < UPLOADS + 3; i++) {
+    const start = performance.now();
+    const res = await fetch(`${url}/api/solutions`, {
+      method: 'POST',
+      headers: { authorization: `Bearer ${token}`, 'content-type': 'application/json' },
+      body,
+    });
+    await res.arrayBuffer();
+    if (res.status !== 201) throw new Error(`upload answered ${res.status}`);
+    if (i >= 3) times.push(performance.now() - start);
+  }
+  times.sort((a, b) => a - b);
+  return { median: times[Math.floor(times.length / 2)]!, min: times[0]! };
+}
+
+const dir = mkdtempSync(join(process.env.BENCH_TMP ?? tmpdir(), 'crowdanim-bench-'));
+const dbFile = join(dir, 'bench.db');
+const children: ChildProcess[] = [];
+try {
+  console.log(`seeding ${SOLUTIONS} solutions into ${dbFile} ...`);
+  seedDatabase(dbFile);
+
+  const server = await startChild(
+    [...(process.env.BENCH_PROFILE ? ['--cpu-prof', `--cpu-prof-dir=${process.env.BENCH_PROFILE}`] : []), '--import', 'tsx', 'src/main.ts', '--db', dbFile],
+    {
+      CROWDANIM_DEMO: '0',
+      CROWDANIM_LOG_LEVEL: process.env.BENCH_LOG_LEVEL ?? 'info',
+      CROWDANIM_TARGET_VOTES: '10',
+      CROWDANIM_RATE_IP: RAISED,
+      CROWDANIM_RATE_RATER: RAISED,
+      CROWDANIM_RATE_RATER_CREATION: RAISED,
+      CROWDANIM_RATE_UPLOAD: RAISED,
+    },
+    join(dir, 'server.log'),
+  );
+  children.push(server.child);
+  const tokens = await createRaters(server.url, RATERS + 1);
+  const uploader = tokens.pop()!;
+  console.log(`crowd server at ${server.url}: ${RATERS} raters, ${DURATION_S} s ...`);
+  const crowd = await load(server.url, tokens, server.child.pid);
+  const resim = await resimulation(server.url, uploader);
+  await stop(server.child);
+
+  const bare = await startChild([...(process.env.BENCH_PROFILE ? ['--cpu-prof', `--cpu-prof-dir=${process.env.BENCH_PROFILE}/bare`] : []), '--import', 'tsx', 'bench/bare-app.ts'], {}, join(dir, 'bare.log'));
+  children.push(bare.child);
+  console.log(`bare Express 5 + helmet at ${bare.url}: ${RATERS} raters, ${DURATION_S} s ...`);
+  const ceiling = await load(bare.url, tokens, bare.child.pid);
+  await stop(bare.child);
+
+  const row = (name: string, r: LoadResult) =>
+    `${name.padEnd(22)} ${r.roundTripsPerS.toFixed(0).padStart(10)} ${r.requestsPerS.toFixed(0).padStart(10)} ${r.p50.toFixed(2).padStart(8)} ${r.p99.toFixed(2).padStart(8)} ${String(r.errors).padStart(7)} ${String(r.non2xx).padStart(7)} ${r.cpuMsPerTrip.toFixed(3).padStart(12)}`;
+  console.log('');
+  console.log(`${'target'.padEnd(22)} ${'trips/s'.padStart(10)} ${'req/s'.padStart(10)} ${'p50 ms'.padStart(8)} ${'p99 ms'.padStart(8)} ${'errors'.padStart(7)} ${'non2xx'.padStart(7)} ${'cpu ms/trip'.padStart(12)}`);
+  console.log(row('crowd server', crowd));
+  console.log(row('bare express+helmet', ceiling));
+  console.log(`walker upload (600 steps, re-simulated): median ${resim.median.toFixed(1)} ms, fastest ${resim.min.toFixed(1)} ms over ${UPLOADS}`);
+  console.log('');
+  console.log(`ratings_per_s: ${crowd.roundTripsPerS.toFixed(1)}`);
+  console.log(`p99_ms: ${crowd.p99.toFixed(2)}`);
+  console.log(`bare_round_trips_per_s: ${ceiling.roundTripsPerS.toFixed(1)}`);
+  console.log(`ratio_vs_bare: ${(crowd.roundTripsPerS / ceiling.roundTripsPerS).toFixed(3)}`);
+  console.log(`resim_ms: ${resim.median.toFixed(1)}`);
+} finally {
+  for (const child of children) if (child.exitCode === null) child.kill('SIGKILL');
+  rmSync(dir, { recursive: true, force: true });
+}

@@ -1,0 +1,178 @@
+import { isAbsolute, resolve } from 'node:path';
+import { z } from 'zod';
+import { DEFAULT_CLIENT_DIR, DEFAULT_DB_FILE } from './paths.js';
+
+/**
+ * The server's settings, from the environment and the command line. Every
+ * variable is documented in packages/server/README.md; bad values are
+ * reported together, naming each variable, and main.ts exits with code 2.
+ */
+export class SettingsError extends Error {
+  override readonly name = 'SettingsError';
+}
+
+const int = (min: number, max: number) =>
+  z
+    .string()
+    .trim()
+    .regex(/^-?\d+$/, 'must be a whole number')
+    .transform(Number)
+    .pipe(z.int().min(min, `must be at least ${min}`).max(max, `must be at most ${max}`));
+
+const flag = z
+  .string()
+  .trim()
+  .toLowerCase()
+  .pipe(z.enum(['1', '0', 'true', 'false', 'yes', 'no', 'on', 'off'], 'must be 1 or 0 (or true/false)'))
+  .transform((v) => ['1', 'true', 'yes', 'on'].includes(v));
+
+const LOG_LEVELS = ['fatal', 'error', 'warn', 'info', 'debug', 'trace', 'silent'] as const;
+
+const envSchema = z.object({
+  PORT: int(0, 65535).default(3000),
+  HOST: z.string().trim().min(1, 'must not be empty').default('127.0.0.1'),
+  CROWDANIM_DB: z.string().trim().min(1, 'must not be empty').optional(),
+  CROWDANIM_TARGET_VOTES: int(1, 1000).default(10),
+  CROWDANIM_LEASE_S: int(1, 86_400).default(600),
+  CROWDANIM_ASSIGNMENT: z.enum(['fewest', 'active'], 'must be "fewest" or "active"').default('fewest'),
+  CROWDANIM_RATE_WINDOW_S: int(1, 86_400).default(60),
+  CROWDANIM_RATE_IP: int(0, 10_000_000).default(1200),
+  CROWDANIM_RATE_RATER: int(0, 10_000_000).default(600),
+  CROWDANIM_RATE_RATER_CREATION: int(0, 10_000_000).default(30),
+  CROWDANIM_RATE_UPLOAD: int(0, 10_000_000).default(60),
+  CROWDANIM_BODY_LIMIT_KB: int(1, 1_048_576).default(3072),
+  CROWDANIM_RESIM_WORKERS: int(1, 16).default(1),
+  CROWDANIM_RESIM_TIMEOUT_MS: int(100, 600_000).default(10_000),
+  CROWDANIM_RESIM_QUEUE: int(1, 10_000).default(32),
+  CROWDANIM_CORS_ORIGINS: z.string().trim().default(''),
+  CROWDANIM_TRUST_PROXY: z.string().trim().default(''),
+  CROWDANIM_CLIENT_DIR: z.string().trim().min(1, 'must not be empty').optional(),
+  CROWDANIM_DEMO: flag.default(true),
+  CROWDANIM_LOG_LEVEL: z.enum(LOG_LEVELS, `must be one of ${LOG_LEVELS.join(', ')}`).optional(),
+  CROWDANIM_SHUTDOWN_TIMEOUT_MS: int(0, 600_000).default(10_000),
+});
+
+export type LogLevel = (typeof LOG_LEVELS)[number];
+
+export interface RateLimits {
+  windowMs: number;
+  /** Requests to /api per client IP per window (0: no limit). */
+  perIp: number;
+  /** Authenticated requests per rater per window. */
+  perRater: number;
+  /** POST /api/raters per client IP per window. */
+  raterCreation: number;
+  /** POST /api/solutions per rater per window. */
+  upload: number;
+}
+
+export interface Settings {
+  port: number;
+  host: string;
+  /** Absolute path of the SQLite file, or ":memory:". */
+  dbFile: string;
+  targetVotes: number;
+  leaseSeconds: number;
+  assignment: 'fewest' | 'active';
+  rateLimits: RateLimits;
+  bodyLimitBytes: number;
+  resim: { workers: number; timeoutMs: number; maxQueue: number };
+  /** Allowed CORS origins; empty means CORS off. "*" allows any origin. */
+  corsOrigins: string[];
+  /** Express's "trust proxy" setting; false unless configured. */
+  trustProxy: boolean | number | string;
+  clientDir: string;
+  loadDemo: boolean;
+  logLevel: LogLevel;
+  shutdownTimeoutMs: number;
+}
+
+export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE]
+  --db FILE   the SQLite database (overrides CROWDANIM_DB; ":memory:" keeps nothing)
+  --help      this text
+Environment variables: see packages/server/README.md.`;
+
+export interface Arguments {
+  db?: string;
+  help: boolean;
+}
+
+export function parseArguments(argv: readonly string[]): Arguments {
+  const args: Arguments = { help: false };
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i]!;
+    if (arg === '--') continue;
+    if (arg === '--help' || arg === '-h') args.help = true;
+    else if (arg === '--db') {
+      const value = argv[++i];
+      if (value === undefined || value.startsWith('--')) throw new SettingsError('--db needs a file name');
+      args.db = value;
+    } else if (arg.startsWith('--db=')) args.db = arg.slice('--db='.length);
+    else throw new SettingsError(`unknown argument "${arg}"\n${USAGE}`);
+  }
+  if (args.db !== undefined && args.db.trim() === '') throw new SettingsError('--db needs a file name');
+  return args;
+}
+
+/**
+ * A relative path given by the user (variable or flag) is taken from the
+ * folder the command was started in: pnpm's INIT_CWD when run through pnpm
+ * (which changes into the package), else the process's working directory.
+ */
+function userPath(path: string, env: NodeJS.ProcessEnv): string {
+  if (path === ':memory:' || isAbsolute(path)) return path;
+  return resolve(env.INIT_CWD ?? process.cwd(), path);
+}
+
+function parseTrustProxy(value: string): boolean | number | string {
+  if (value === '' || value === 'false') return false;
+  if (value === 'true') return true;
+  if (/^\d+$/.test(value)) return Number(value);
+  return value;
+}
+
+export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = []): Settings {
+  const args = parseArguments(argv);
+  // Empty variables count as unset, as in most shells' "VAR= cmd".
+  const present = Object.fromEntries(Object.entries(env).filter(([, v]) => v !== undefined && v !== ''));
+  const parsed = envSchema.safeParse(present);
+  if (!parsed.success) {
+    const lines = parsed.error.issues.map((issue) => {
+      const name = String(issue.path[0] ?? '(environment)');
+      return `  ${name}=${JSON.stringify(present[name] ?? '')}: ${issue.message}`;
+    });
+    throw new SettingsError(`invalid environment:\n${lines.join('\n')}`);
+  }
+  const e = parsed.data;
+  const corsOrigins = e.CROWDANIM_CORS_ORIGINS.split(',')
+    .map((o) => o.trim())
+    .filter(Boolean);
+  for (const origin of corsOrigins) {
+    if (origin !== '*' && !/^https?:\/\/[^/\s]+$/.test(origin)) {
+      throw new SettingsError(`invalid environment:\n  CROWDANIM_CORS_ORIGINS: "${origin}" is not an origin like https://example.org (or *)`);
+    }
+  }
+  return {
+    port: e.PORT,
+    host: e.HOST,
+    dbFile: args.db !== undefined ? userPath(args.db, env) : e.CROWDANIM_DB !== undefined ? userPath(e.CROWDANIM_DB, env) : DEFAULT_DB_FILE,
+    targetVotes: e.CROWDANIM_TARGET_VOTES,
+    leaseSeconds: e.CROWDANIM_LEASE_S,
+    assignment: e.CROWDANIM_ASSIGNMENT,
+    rateLimits: {
+      windowMs: e.CROWDANIM_RATE_WINDOW_S * 1000,
+      perIp: e.CROWDANIM_RATE_IP,
+      perRater: e.CROWDANIM_RATE_RATER,
+      raterCreation: e.CROWDANIM_RATE_RATER_CREATION,
+      upload: e.CROWDANIM_RATE_UPLOAD,
+    },
+    bodyLimitBytes: e.CROWDANIM_BODY_LIMIT_KB * 1024,
+    resim: { workers: e.CROWDANIM_RESIM_WORKERS, timeoutMs: e.CROWDANIM_RESIM_TIMEOUT_MS, maxQueue: e.CROWDANIM_RESIM_QUEUE },
+    corsOrigins,
+    trustProxy: parseTrustProxy(e.CROWDANIM_TRUST_PROXY),
+    clientDir: e.CROWDANIM_CLIENT_DIR !== undefined ? userPath(e.CROWDANIM_CLIENT_DIR, env) : DEFAULT_CLIENT_DIR,
+    loadDemo: e.CROWDANIM_DEMO,
+    logLevel: e.CROWDANIM_LOG_LEVEL ?? (env.NODE_ENV === 'test' ? 'silent' : 'info'),
+    shutdownTimeoutMs: e.CROWDANIM_SHUTDOWN_TIMEOUT_MS,
+  };
+}

@@ -1,0 +1,50 @@
+import { decodeGenome, parseExperimentConfig, runEpisode, skeletonIdOf, builtInSkeletons } from '@crowdanim/core/sim';
+import { pino } from 'pino';
+import request from 'supertest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ResimPool } from '../resim/pool.js';
+import { makeApp } from '../test-support/harness.js';
+import { loadDemoSet, readDemoSet } from './load.js';
+
+const set = readDemoSet();
+
+describe('the committed demo set', () => {
+  it('has solutions for every built-in skeleton', () => {
+    for (const id of Object.keys(builtInSkeletons)) {
+      expect(set.solutions.filter((s) => s.skeleton === id).length, id).toBeGreaterThanOrEqual(3);
+    }
+    expect(set.command).toBe('pnpm seed:demo');
+  });
+
+  it.each(set.solutions.map((s) => [s.name, s] as const))('%s re-simulates to its stored fitness', (_name, demo) => {
+    const config = parseExperimentConfig(demo.config);
+    expect(skeletonIdOf(config)).toBe(demo.skeleton);
+    expect(runEpisode(config, decodeGenome(demo.genome)).fitness).toBe(demo.fitness);
+  });
+});
+
+describe('loadDemoSet', () => {
+  let pool: ResimPool;
+  beforeAll(async () => {
+    pool = new ResimPool({ size: 1 });
+    await pool.ready();
+  });
+  afterAll(() => pool.close());
+
+  it('loads a fresh database once, verifying each solution, and skips one that does not re-simulate', async () => {
+    const h = makeApp({ resim: pool });
+    const tampered = structuredClone(set);
+    tampered.solutions[0]!.fitness += 1;
+    const logger = pino({ level: 'silent' });
+    const first = await loadDemoSet(h.app.locals.repos, h.app.locals.services.solutions, logger, tampered);
+    expect(first.ran).toBe(true);
+    expect(first.loaded).toBe(set.solutions.length - 1);
+    expect(first.skipped).toEqual([{ name: set.solutions[0]!.name, reason: expect.stringContaining('re-simulated fitness') as unknown }]);
+    const again = await loadDemoSet(h.app.locals.repos, h.app.locals.services.solutions, logger, set);
+    expect(again).toEqual({ ran: false, loaded: 0, skipped: [] });
+    const page = (await request(h.app).get('/api/solutions?limit=100').expect(200)).body as { items: { id: number; fitness: number }[] };
+    expect(page.items).toHaveLength(set.solutions.length - 1);
+    const detail = (await request(h.app).get(`/api/solutions/${page.items[0]!.id}`)).body as { source: string };
+    expect(detail.source).toBe('demo');
+  });
+});

@@ -1,0 +1,37 @@
+import type { Request, Response } from 'express';
+import { raterOf } from '../http/auth.js';
+import type { Input } from '../http/validate.js';
+import type { listQuerySchema, solutionIdParams, uploadBodySchema } from '../http/schemas.js';
+import type { Services } from '../services/index.js';
+
+type UploadInput = Input<{ body: typeof uploadBodySchema }>;
+type IdInput = Input<{ params: typeof solutionIdParams }>;
+type ListInput = Input<{ query: typeof listQuerySchema }>;
+
+export const uploadSolution = (services: Services) => async (input: UploadInput, _req: Request, res: Response) => {
+  const result = await services.solutions.upload(raterOf(res), input.body);
+  res.status(201).location(`/api/solutions/${result.id}`).json(result);
+};
+
+export const listSolutions = (services: Services) => (input: ListInput, _req: Request, res: Response) => {
+  res.json(services.solutions.list(input.query));
+};
+
+export const getSolution = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
+  res.json(services.solutions.get(input.params.id));
+};
+
+/** Solutions never change, so their binaries may be cached for good. */
+const IMMUTABLE = 'public, max-age=31536000, immutable';
+
+export const getClip = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
+  const clip = services.solutions.clip(input.params.id);
+  res.setHeader('Cache-Control', IMMUTABLE);
+  res.type('application/octet-stream').send(clip);
+};
+
+export const getGenome = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
+  const genome = services.solutions.genome(input.params.id);
+  res.setHeader('Cache-Control', IMMUTABLE);
+  res.type('application/octet-stream').send(genome);
+};

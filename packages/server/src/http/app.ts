@@ -1,0 +1,108 @@
+import express, { type Express } from 'express';
+import type { Logger } from 'pino';
+import { DEFAULT_CLIENT_DIR } from '../config/paths.js';
+import type { Db } from '../db/open.js';
+import { migrate } from '../db/migrate.js';
+import { createRepositories, type Repositories } from '../repositories/index.js';
+import { ResimFailedError } from '../resim/errors.js';
+import { apiRouter, type ApiLimiters } from '../routes/api.js';
+import type { AssignmentPolicyId } from '../services/assignment.js';
+import { createServices, type Services } from '../services/index.js';
+import type { Resimulator } from '../services/solutions.js';
+import { clientRouter } from './client.js';
+import { errorHandler } from './errors.js';
+import { createLogger, requestLogger } from './logging.js';
+import { clientIpResolver, RateLimiter } from './rate-limit.js';
+import { cors, securityHeaders } from './security.js';
+
+export interface RateLimitSettings {
+  windowMs: number;
+  perIp: number;
+  perRater: number;
+  raterCreation: number;
+  upload: number;
+}
+
+export interface AppOptions {
+  /** An open database; createApp applies the migrations it lacks. */
+  db: Db;
+  /** Re-simulates uploads (main.ts passes its worker pool). Without one, uploads answer 503. */
+  resim?: Resimulator;
+  targetVotes?: number;
+  leaseSeconds?: number;
+  assignment?: AssignmentPolicyId;
+  rateLimits?: Partial<RateLimitSettings>;
+  bodyLimitBytes?: number;
+  corsOrigins?: readonly string[];
+  trustProxy?: boolean | number | string;
+  /** The built client's folder (default packages/client/dist). */
+  clientDir?: string;
+  /** Default: silent when NODE_ENV is test, else info on stdout. */
+  logger?: Logger;
+  /** The clock (ms since the epoch); tests move it to expire leases. */
+  now?: () => number;
+}
+
+export const DEFAULT_RATE_LIMITS: RateLimitSettings = { windowMs: 60_000, perIp: 1200, perRater: 600, raterCreation: 30, upload: 60 };
+export const DEFAULT_BODY_LIMIT_BYTES = 3072 * 1024;
+
+export interface CrowdApp extends Express {
+  locals: Express['locals'] & { services: Services; repos: Repositories; logger: Logger };
+}
+
+const noResim: Resimulator = {
+  run: () => Promise.reject(new ResimFailedError('this server was started without re-simulation workers')),
+};
+
+/**
+ * The crowd server as an Express app, without listening: security headers,
+ * request logs, the /api routes, the built client, one error middleware.
+ */
+export function createApp(options: AppOptions): CrowdApp {
+  const now = options.now ?? Date.now;
+  const logger = options.logger ?? createLogger(process.env.NODE_ENV === 'test' ? 'silent' : 'info');
+  migrate(options.db);
+  const repos = createRepositories(options.db);
+  const services = createServices(
+    repos,
+    options.resim ?? noResim,
+    {
+      targetVotes: options.targetVotes ?? 10,
+      leaseSeconds: options.leaseSeconds ?? 600,
+      assignment: options.assignment ?? 'fewest',
+    },
+    now,
+  );
+  const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
+  const limiters: ApiLimiters = {
+    perIp: new RateLimiter(rates.perIp, rates.windowMs, now),
+    perRater: new RateLimiter(rates.perRater, rates.windowMs, now),
+    raterCreation: new RateLimiter(rates.raterCreation, rates.windowMs, now),
+    upload: new RateLimiter(rates.upload, rates.windowMs, now),
+  };
+
+  const app = express() as CrowdApp;
+  app.disable('x-powered-by');
+  app.set('trust proxy', options.trustProxy ?? false);
+  app.set('etag', false);
+  app.locals.services = services;
+  app.locals.repos = repos;
+  app.locals.logger = logger;
+
+  app.use(requestLogger(logger));
+  app.use(securityHeaders());
+  if (options.corsOrigins && options.corsOrigins.length > 0) app.use('/api', cors(options.corsOrigins));
+  app.use(
+    '/api',
+    apiRouter({
+      db: options.db,
+      services,
+      limiters,
+      bodyLimitBytes: options.bodyLimitBytes ?? DEFAULT_BODY_LIMIT_BYTES,
+      clientIp: clientIpResolver(options.trustProxy ?? false),
+    }),
+  );
+  app.use(clientRouter(options.clientDir ?? DEFAULT_CLIENT_DIR));
+  app.use(errorHandler(logger));
+  return app;
+}

@@ -1,0 +1,87 @@
+import type { RequestHandler } from 'express';
+import { ApiError } from '../errors.js';
+
+interface Bucket {
+  tokens: number;
+  updated: number;
+}
+
+/**
+ * Token buckets by key: each key may make `limit` requests in a burst and
+ * regains `limit` per window, continuously. Idle keys are forgotten once
+ * their bucket would be full again. A limit of 0 turns the limiter off.
+ */
+export class RateLimiter {
+  private readonly buckets = new Map<string, Bucket>();
+  private readonly perMs: number;
+  private lastSweep: number;
+
+  constructor(
+    readonly limit: number,
+    readonly windowMs: number,
+    private readonly now: () => number = Date.now,
+  ) {
+    this.perMs = limit / windowMs;
+    this.lastSweep = now();
+  }
+
+  get enabled(): boolean {
+    return this.limit > 0;
+  }
+
+  /** Takes one token; returns 0 when allowed, else the seconds until one is available. */
+  take(key: string): number {
+    if (!this.enabled) return 0;
+    const now = this.now();
+    if (now - this.lastSweep >= this.windowMs) this.sweep(now);
+    let bucket = this.buckets.get(key);
+    if (!bucket) {
+      bucket = { tokens: this.limit, updated: now };
+      this.buckets.set(key, bucket);
+    } else {
+      bucket.tokens = Math.min(this.limit, bucket.tokens + (now - bucket.updated) * this.perMs);
+      bucket.updated = now;
+    }
+    if (bucket.tokens >= 1) {
+      bucket.tokens -= 1;
+      return 0;
+    }
+    return Math.max(1, Math.ceil((1 - bucket.tokens) / this.perMs / 1000));
+  }
+
+  get size(): number {
+    return this.buckets.size;
+  }
+
+  private sweep(now: number): void {
+    this.lastSweep = now;
+    for (const [key, bucket] of this.buckets) {
+      if (bucket.tokens + (now - bucket.updated) * this.perMs >= this.limit) this.buckets.delete(key);
+    }
+  }
+}
+
+export function rateLimited(what: string, retryAfterS: number): ApiError {
+  return new ApiError(429, 'rate_limited', `too many requests (${what}); retry in ${retryAfterS} s`, { 'Retry-After': String(retryAfterS) });
+}
+
+/** Middleware: one token per request from the bucket `key(req, res)` names. */
+export function rateLimit(limiter: RateLimiter, what: string, key: (req: Parameters<RequestHandler>[0], res: Parameters<RequestHandler>[1]) => string): RequestHandler {
+  return (req, res, next) => {
+    const wait = limiter.take(key(req, res));
+    if (wait > 0) next(rateLimited(what, wait));
+    else next();
+  };
+}
+
+export type ClientIp = (req: Parameters<RequestHandler>[0]) => string;
+
+/**
+ * How to find the client's address: the socket's peer, or, with "trust
+ * proxy" set, what Express derives from X-Forwarded-For (req.ip, which
+ * costs more per request).
+ */
+export function clientIpResolver(trustProxy: boolean | number | string): ClientIp {
+  if (trustProxy === false) return (req) => req.socket.remoteAddress ?? 'unknown';
+  return (req) => req.ip ?? req.socket.remoteAddress ?? 'unknown';
+}

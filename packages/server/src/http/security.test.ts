@@ -1,0 +1,110 @@
+import { mkdtempSync, mkdirSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import request from 'supertest';
+import { describe, expect, it } from 'vitest';
+import { openDatabase } from '../db/open.js';
+import { errorCode, makeApp } from '../test-support/harness.js';
+
+describe('security headers', () => {
+  it('sends helmet\'s headers with a CSP the client works under, and no X-Powered-By', async () => {
+    const { app } = makeApp();
+    const res = await request(app).get('/api/health');
+    const csp = res.headers['content-security-policy'] as string;
+    expect(csp).toContain("default-src 'self'");
+    expect(csp).toContain("script-src 'self'");
+    expect(csp).toContain("worker-src 'self' blob:");
+    expect(csp).toContain("style-src 'self' 'unsafe-inline'");
+    expect(csp).toContain("connect-src 'self'");
+    expect(csp).toContain("frame-ancestors 'none'");
+    expect(csp).not.toContain('upgrade-insecure-requests');
+    expect(res.headers['x-content-type-options']).toBe('nosniff');
+    expect(res.headers['x-frame-options']).toBe('SAMEORIGIN');
+    expect(res.headers['referrer-policy']).toBe('no-referrer');
+    expect(res.headers['x-powered-by']).toBeUndefined();
+    expect(res.headers['x-request-id']).toMatch(/^[0-9a-f-]{36}$/);
+  });
+});
+
+describe('CORS', () => {
+  it('is off unless configured', async () => {
+    const { app } = makeApp();
+    const res = await request(app).get('/api/health').set('Origin', 'https://elsewhere.example');
+    expect(res.headers['access-control-allow-origin']).toBeUndefined();
+    const preflight = await request(app).options('/api/tasks').set('Origin', 'https://elsewhere.example').set('Access-Control-Request-Method', 'POST');
+    expect(preflight.headers['access-control-allow-origin']).toBeUndefined();
+  });
+
+  it('allows the configured origins only', async () => {
+    const { app } = makeApp({ corsOrigins: ['https://studio.example'] });
+    const ok = await request(app).get('/api/health').set('Origin', 'https://studio.example');
+    expect(ok.headers['access-control-allow-origin']).toBe('https://studio.example');
+    const preflight = await request(app)
+      .options('/api/tasks')
+      .set('Origin', 'https://studio.example')
+      .set('Access-Control-Request-Method', 'POST')
+      .expect(204);
+    expect(preflight.headers['access-control-allow-headers']).toContain('Authorization');
+    const other = await request(app).get('/api/health').set('Origin', 'https://evil.example');
+    expect(other.headers['access-control-allow-origin']).toBeUndefined();
+  });
+});
+
+describe('rate limits', () => {
+  it('limits requests per IP address (429 rate_limited)', async () => {
+    const { app, clock } = makeApp({ rateLimits: { perIp: 5, windowMs: 10_000 } });
+    for (let i = 0; i < 5; i++) await request(app).get('/api/health').expect(200);
+    const res = await request(app).get('/api/stats').expect(429);
+    expect(errorCode(res)).toBe('rate_limited');
+    expect(res.headers['retry-after']).toBe('2');
+    clock.advance(2_000);
+    await request(app).get('/api/health').expect(200);
+  });
+
+  it('limits requests per rater', async () => {
+    const { app } = makeApp({ rateLimits: { perRater: 3 } });
+    const { token } = (await request(app).post('/api/raters').expect(201)).body as { token: string };
+    for (let i = 0; i < 3; i++) await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(204);
+    const res = await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(429);
+    expect(errorCode(res)).toBe('rate_limited');
+  });
+});
+
+describe('unexpected errors', () => {
+  it('are a plain 500 internal, without stack trace or SQL', async () => {
+    const db = openDatabase(':memory:');
+    const { app } = makeApp({ db });
+    db.close();
+    const res = await request(app).get('/api/stats').expect(500);
+    expect(res.body).toEqual({ error: { code: 'internal', message: 'internal server error' } });
+  });
+});
+
+describe('the client', () => {
+  it('without a build, serves a page saying the client is not built yet (and never for /api)', async () => {
+    const { app } = makeApp();
+    for (const path of ['/', '/gallery/12']) {
+      const res = await request(app).get(path).expect(200).expect('Content-Type', /html/);
+      expect(res.text).toContain('not built yet');
+      expect(res.headers['content-security-policy']).toBeDefined();
+    }
+    expect((await request(app).get('/api/unknown')).status).toBe(404);
+  });
+
+  it('serves the build with an SPA fallback', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-client-'));
+    mkdirSync(join(dir, 'assets'));
+    writeFileSync(join(dir, 'index.html'), '<!doctype html><title>studio</title><div id="root"></div>');
+    writeFileSync(join(dir, 'assets', 'app-1234.js'), 'console.log(1)');
+    const { app } = makeApp({ clientDir: dir });
+    const index = await request(app).get('/').expect(200).expect('Content-Type', /html/);
+    expect(index.text).toContain('<title>studio</title>');
+    expect(index.headers['cache-control']).toBe('no-cache');
+    const deep = await request(app).get('/rate/5').expect(200);
+    expect(deep.text).toContain('<title>studio</title>');
+    const asset = await request(app).get('/assets/app-1234.js').expect(200).expect('Content-Type', /javascript/);
+    expect(asset.headers['cache-control']).toContain('immutable');
+    await request(app).get('/assets/missing-1.js').expect(404);
+    expect((await request(app).post('/')).status).toBe(404);
+  });
+});

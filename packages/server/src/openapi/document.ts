@@ -1,0 +1,253 @@
+import { experimentConfigJsonSchema } from '@crowdanim/core/schema';
+import { z } from 'zod';
+import { uploadBodySchema, voteBodySchema } from '../http/schemas.js';
+import { SERVER_VERSION } from '../version.js';
+
+type Json = Record<string, unknown>;
+
+const ref = (name: string) => ({ $ref: `#/components/schemas/${name}` });
+const json = (schema: Json) => ({ 'application/json': { schema } });
+const binary = { 'application/octet-stream': { schema: { type: 'string', format: 'binary' } } };
+
+function errorResponse(description: string, codes: string[]): Json {
+  return { description: `${description} (code: ${codes.join(', ')})`, content: json(ref('Error')) };
+}
+
+const idParameter = (name: string, what: string) => ({
+  name,
+  in: 'path',
+  required: true,
+  description: `the ${what}'s id (a positive integer)`,
+  schema: { type: 'integer', minimum: 1 },
+});
+
+const nullableNumber = { type: ['number', 'null'] };
+const aggregateProps = {
+  average: { ...nullableNumber, minimum: 0, maximum: 1, description: 'mean vote; null before the first vote' },
+  votes: { type: 'integer', minimum: 0 },
+  good: { type: ['boolean', 'null'], description: 'average >= 0.5; null before the first vote' },
+};
+
+const summaryProps = {
+  id: { type: 'integer' },
+  skeleton: { type: 'string', description: 'versioned skeleton id, e.g. walker-v1' },
+  network: { type: 'string', description: 'layer sizes, e.g. 21:30:30:30:4' },
+  fitness: { type: 'number' },
+  ...aggregateProps,
+  score: { type: 'number', description: '95% Wilson lower bound of the average (the rating sort key); 0 without votes' },
+  createdAt: { type: 'string', format: 'date-time' },
+};
+
+const bearer = [{ bearer: [] }];
+const rateLimited = errorResponse('rate limit reached; see Retry-After', ['rate_limited']);
+const unauthorized = errorResponse('no or unknown token', ['unauthorized']);
+
+/** The OpenAPI 3.1 description of the HTTP API. */
+export function openApiDocument(): Json {
+  const uploadSchema = z.toJSONSchema(uploadBodySchema, { io: 'input', unrepresentable: 'any' }) as Json;
+  const { $schema: _ignored, ...upload } = uploadSchema;
+  const { $schema: _ignoredConfig, ...config } = experimentConfigJsonSchema() as Json;
+  const { $schema: _ignoredVote, ...vote } = z.toJSONSchema(voteBodySchema, { io: 'input' }) as Json;
+  return {
+    openapi: '3.1.0',
+    info: {
+      title: 'crowdanim crowd server',
+      version: SERVER_VERSION,
+      description:
+        'Stores solutions (re-simulated and verified on upload), hands out rating tasks, records votes and aggregates them. Errors are `{ error: { code, message } }`.',
+    },
+    servers: [{ url: '/' }],
+    components: {
+      securitySchemes: { bearer: { type: 'http', scheme: 'bearer', description: 'the token from POST /api/raters' } },
+      schemas: {
+        Error: {
+          type: 'object',
+          required: ['error'],
+          properties: {
+            error: {
+              type: 'object',
+              required: ['code', 'message'],
+              properties: { code: { type: 'string' }, message: { type: 'string' } },
+            },
+          },
+        },
+        ExperimentConfig: config,
+        Upload: { ...upload, properties: { ...(upload.properties as Json), config: ref('ExperimentConfig') } },
+        Vote: vote,
+        SolutionSummary: { type: 'object', properties: summaryProps, required: Object.keys(summaryProps) },
+        Solution: {
+          type: 'object',
+          properties: {
+            ...summaryProps,
+            config: ref('ExperimentConfig'),
+            terms: { type: 'object', additionalProperties: { type: 'number' } },
+            source: { type: 'string', enum: ['browser', 'batch', 'api', 'demo'] },
+            generation: { type: ['integer', 'null'] },
+            parentId: { type: ['integer', 'null'] },
+            children: { type: 'array', items: { type: 'integer' }, description: 'ids of the solutions that name this one as parent' },
+          },
+        },
+        Task: {
+          type: 'object',
+          required: ['taskId', 'solutionId', 'expiresAt'],
+          properties: { taskId: { type: 'integer' }, solutionId: { type: 'integer' }, expiresAt: { type: 'string', format: 'date-time' } },
+        },
+        VoteResult: { type: 'object', properties: { solutionId: { type: 'integer' }, ...aggregateProps } },
+        Stats: {
+          type: 'object',
+          properties: {
+            solutions: { type: 'integer' },
+            raters: { type: 'integer' },
+            ratings: { type: 'integer' },
+            complete: { type: 'integer', description: 'solutions with at least targetVotes votes' },
+            openTasks: { type: 'integer' },
+            targetVotes: { type: 'integer' },
+          },
+        },
+      },
+    },
+    paths: {
+      '/api/health': {
+        get: {
+          summary: 'liveness',
+          responses: {
+            200: {
+              description: 'up',
+              content: json({ type: 'object', properties: { ok: { const: true }, version: { type: 'string' } } }),
+            },
+          },
+        },
+      },
+      '/api/raters': {
+        post: {
+          summary: 'create an anonymous rater',
+          responses: {
+            201: {
+              description: 'the rater and its bearer token (shown once)',
+              content: json({ type: 'object', properties: { raterId: { type: 'string' }, token: { type: 'string' } } }),
+            },
+            429: rateLimited,
+          },
+        },
+      },
+      '/api/solutions': {
+        post: {
+          summary: 'upload a solution; the server re-simulates it and requires the exact fitness',
+          security: bearer,
+          requestBody: { required: true, content: json(ref('Upload')) },
+          responses: {
+            201: {
+              description: 'stored with the server\'s own fitness, terms and clip',
+              content: json({ type: 'object', properties: { id: { type: 'integer' }, fitness: { type: 'number' }, terms: { type: 'object' } } }),
+            },
+            400: errorResponse('malformed', ['invalid_json', 'invalid_request']),
+            401: unauthorized,
+            413: errorResponse('body too large', ['payload_too_large']),
+            422: errorResponse('well-formed but invalid', ['invalid_config', 'unknown_skeleton', 'invalid_genome', 'unknown_parent', 'fitness_mismatch']),
+            429: rateLimited,
+            503: errorResponse('re-simulation not possible now; see Retry-After', ['server_busy', 'resimulation_timeout', 'resimulation_unavailable']),
+          },
+        },
+        get: {
+          summary: 'list solutions, one page at a time',
+          parameters: [
+            { name: 'skeleton', in: 'query', schema: { type: 'string' }, description: 'a skeleton id or short name (walker)' },
+            { name: 'sort', in: 'query', schema: { type: 'string', enum: ['rating', 'fitness', 'recent'], default: 'rating' } },
+            { name: 'limit', in: 'query', schema: { type: 'integer', minimum: 1, maximum: 100, default: 20 } },
+            { name: 'cursor', in: 'query', schema: { type: 'string' }, description: 'nextCursor of the previous page' },
+          ],
+          responses: {
+            200: {
+              description: 'a page; nextCursor is null on the last one',
+              content: json({
+                type: 'object',
+                properties: { items: { type: 'array', items: ref('SolutionSummary') }, nextCursor: { type: ['string', 'null'] } },
+              }),
+            },
+            400: errorResponse('bad query', ['invalid_request']),
+          },
+        },
+      },
+      '/api/solutions/{id}': {
+        get: {
+          summary: 'one solution',
+          parameters: [idParameter('id', 'solution')],
+          responses: { 200: { description: 'the solution', content: json(ref('Solution')) }, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
+      '/api/solutions/{id}/clip': {
+        get: {
+          summary: 'the recorded motion (core\'s binary clip format)',
+          parameters: [idParameter('id', 'solution')],
+          responses: { 200: { description: 'the clip', content: binary }, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
+      '/api/solutions/{id}/genome': {
+        get: {
+          summary: 'the genome: little-endian float32 values',
+          parameters: [idParameter('id', 'solution')],
+          responses: { 200: { description: 'the genome', content: binary }, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
+      '/api/tasks': {
+        post: {
+          summary: 'the rater\'s open task, or a new one',
+          security: bearer,
+          responses: {
+            201: { description: 'the task (the same one until it is rated or expires)', content: json(ref('Task')) },
+            204: { description: 'nothing is left for this rater' },
+            401: unauthorized,
+            429: rateLimited,
+          },
+        },
+      },
+      '/api/tasks/{taskId}/rating': {
+        post: {
+          summary: 'rate the task\'s solution: 1 natural and life-like, 0 not',
+          security: bearer,
+          parameters: [idParameter('taskId', 'task')],
+          requestBody: { required: true, content: json(ref('Vote')) },
+          responses: {
+            201: { description: 'recorded; the solution\'s new aggregate', content: json(ref('VoteResult')) },
+            400: errorResponse('malformed', ['invalid_json', 'invalid_request']),
+            401: unauthorized,
+            403: errorResponse('the task was issued to another rater', ['forbidden']),
+            404: errorResponse('no such task', ['not_found']),
+            409: errorResponse('already rated, or the lease expired', ['task_used', 'task_expired']),
+            429: rateLimited,
+          },
+        },
+      },
+      '/api/stats': {
+        get: { summary: 'counts', responses: { 200: { description: 'counts', content: json(ref('Stats')) } } },
+      },
+      '/api/openapi.json': {
+        get: { summary: 'this document', responses: { 200: { description: 'OpenAPI 3.1', content: json({ type: 'object' }) } } },
+      },
+      '/api/export/solutions': {
+        get: {
+          summary: 'every solution with its aggregates, streamed',
+          parameters: [{ name: 'format', in: 'query', schema: { type: 'string', enum: ['json', 'csv'], default: 'json' } }],
+          responses: {
+            200: {
+              description: 'a JSON array or CSV with a header row',
+              content: { 'application/json': { schema: { type: 'array', items: { type: 'object' } } }, 'text/csv': { schema: { type: 'string' } } },
+            },
+          },
+        },
+      },
+      '/api/export/votes': {
+        get: {
+          summary: 'every vote (pseudonymous rater, solution, value, time), streamed',
+          parameters: [{ name: 'format', in: 'query', schema: { type: 'string', enum: ['json', 'csv'], default: 'json' } }],
+          responses: {
+            200: {
+              description: 'a JSON array or CSV with a header row',
+              content: { 'application/json': { schema: { type: 'array', items: { type: 'object' } } }, 'text/csv': { schema: { type: 'string' } } },
+            },
+          },
+        },
+      },
+    },
+  };
+}

@@ -1,0 +1,86 @@
+import type { Db } from '../db/open.js';
+
+export interface TaskRow {
+  id: number;
+  rater_id: string;
+  solution_id: number;
+  issued_at: number;
+  expires_at: number;
+  used: number;
+  released: number;
+}
+
+/** A task with its solution's current vote counts and flags (what a vote needs). */
+export interface TaskForVote extends TaskRow {
+  vote_sum: number;
+  vote_count: number;
+  uncertain: number;
+  settled: number;
+}
+
+export class TasksRepository {
+  private readonly releaseExpiredStmt;
+  private readonly openForRaterStmt;
+  private readonly insertStmt;
+  private readonly forVoteStmt;
+  private readonly markUsedStmt;
+  private readonly countOpenStmt;
+  private readonly nextExpiryStmt;
+
+  constructor(db: Db) {
+    this.releaseExpiredStmt = db
+      .prepare<[number], number>(
+        'UPDATE tasks INDEXED BY tasks_open_by_rater SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= ? RETURNING solution_id',
+      )
+      .pluck();
+    this.openForRaterStmt = db.prepare<[string, number], TaskRow>(
+      `SELECT * FROM tasks INDEXED BY tasks_open_by_rater
+       WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1`,
+    );
+    this.insertStmt = db.prepare<[string, number, number, number]>(
+      'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at) VALUES (?, ?, ?, ?)',
+    );
+    this.forVoteStmt = db.prepare<[number], TaskForVote>(
+      `SELECT t.*, s.vote_sum, s.vote_count, s.uncertain, s.settled
+       FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ?`,
+    );
+    this.markUsedStmt = db.prepare<[number]>('UPDATE tasks SET used = 1 WHERE id = ? AND used = 0 AND released = 0');
+    this.nextExpiryStmt = db
+      .prepare<[], number | null>('SELECT min(expires_at) FROM tasks INDEXED BY tasks_open_by_rater WHERE used = 0 AND released = 0')
+      .pluck();
+    this.countOpenStmt = db
+      .prepare<[number], number>('SELECT count(*) FROM tasks WHERE used = 0 AND released = 0 AND expires_at > ?')
+      .pluck();
+  }
+
+  /** Marks every lease that expired by `now` as released; returns their solutions (one entry per lease). */
+  releaseExpired(now: number): number[] {
+    return this.releaseExpiredStmt.all(now);
+  }
+
+  openForRater(raterId: string, now: number): TaskRow | undefined {
+    return this.openForRaterStmt.get(raterId, now);
+  }
+
+  insert(raterId: string, solutionId: number, issuedAt: number, expiresAt: number): number {
+    return Number(this.insertStmt.run(raterId, solutionId, issuedAt, expiresAt).lastInsertRowid);
+  }
+
+  forVote(id: number): TaskForVote | undefined {
+    return this.forVoteStmt.get(id);
+  }
+
+  /** Returns false when the task was not open (used or released meanwhile). */
+  markUsed(id: number): boolean {
+    return this.markUsedStmt.run(id).changes === 1;
+  }
+
+  /** The earliest expiry among open leases, or undefined without any. */
+  nextExpiry(): number | undefined {
+    return this.nextExpiryStmt.get() ?? undefined;
+  }
+
+  countOpen(now: number): number {
+    return this.countOpenStmt.get(now)!;
+  }
+}

@@ -1,0 +1,198 @@
+import request from 'supertest';
+import { describe, expect, it } from 'vitest';
+import { newToken } from '../services/tokens.js';
+import { errorCode, insertSolution, makeApp, newRater, snapshot, type Harness } from '../test-support/harness.js';
+
+type TaskBody = { taskId: number; solutionId: number; expiresAt: string };
+
+async function ask(h: Harness, auth: string) {
+  return request(h.app).post('/api/tasks').set('Authorization', auth);
+}
+
+async function vote(h: Harness, auth: string, taskId: number, value: 0 | 1) {
+  return request(h.app).post(`/api/tasks/${taskId}/rating`).set('Authorization', auth).send({ value });
+}
+
+/** Per solution: votes, the stored open-lease count, and the open tasks actually in the table. */
+function loads(h: Harness) {
+  return h.db
+    .prepare(
+      `SELECT s.id, s.vote_count AS votes, s.open_leases AS leases,
+        (SELECT count(*) FROM tasks t WHERE t.solution_id = s.id AND t.used = 0 AND t.released = 0) AS openTasks
+       FROM solutions s ORDER BY s.id`,
+    )
+    .all() as { id: number; votes: number; leases: number; openTasks: number }[];
+}
+
+describe('POST /api/tasks', () => {
+  it('needs a rater (401)', async () => {
+    const h = makeApp();
+    insertSolution(h.app);
+    const before = snapshot(h.db);
+    expect(errorCode(await request(h.app).post('/api/tasks'))).toBe('unauthorized');
+    expect((await request(h.app).post('/api/tasks').set('Authorization', `Bearer ${newToken()}`)).status).toBe(401);
+    expect(snapshot(h.db)).toEqual(before);
+  });
+
+  it('issues a lease, and asking again returns the same open task', async () => {
+    const h = makeApp({ leaseSeconds: 600 });
+    const id = insertSolution(h.app);
+    const { auth } = await newRater(h.app);
+    const first = await ask(h, auth);
+    expect(first.status).toBe(201);
+    const task = first.body as TaskBody;
+    expect(task.solutionId).toBe(id);
+    expect(task.expiresAt).toBe(new Date(h.clock.now() + 600_000).toISOString());
+    h.clock.advance(10_000);
+    const again = await ask(h, auth);
+    expect(again.status).toBe(201);
+    expect(again.body).toEqual(task);
+    expect(loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
+  });
+
+  it('answers 204 when nothing is left: no solutions, only the rater\'s own, or all rated', async () => {
+    const h = makeApp();
+    const a = await newRater(h.app);
+    expect((await ask(h, a.auth)).status).toBe(204);
+    insertSolution(h.app, { contributorId: a.raterId });
+    expect((await ask(h, a.auth)).status).toBe(204);
+    const other = insertSolution(h.app);
+    const task = (await ask(h, a.auth)).body as TaskBody;
+    expect(task.solutionId).toBe(other);
+    await vote(h, a.auth, task.taskId, 1);
+    expect((await ask(h, a.auth)).status).toBe(204);
+  });
+
+  it('gives the solution with the fewest votes plus open leases first', async () => {
+    const h = makeApp();
+    const s1 = insertSolution(h.app);
+    const s2 = insertSolution(h.app);
+    const s3 = insertSolution(h.app);
+    const r1 = await newRater(h.app);
+    const r2 = await newRater(h.app);
+    const r3 = await newRater(h.app);
+    const t1 = (await ask(h, r1.auth)).body as TaskBody;
+    const t2 = (await ask(h, r2.auth)).body as TaskBody;
+    const t3 = (await ask(h, r3.auth)).body as TaskBody;
+    // Three raters, three solutions at load 0: each gets a different one.
+    expect(new Set([t1.solutionId, t2.solutionId, t3.solutionId])).toEqual(new Set([s1, s2, s3]));
+    await vote(h, r1.auth, t1.taskId, 1);
+    await vote(h, r2.auth, t2.taskId, 1);
+    // r1 has rated t1's solution; of the two left at load 1 it gets one it has not rated.
+    const next = (await ask(h, r1.auth)).body as TaskBody;
+    expect(next.solutionId).not.toBe(t1.solutionId);
+    expect(loads(h).every((l) => l.leases === l.openTasks)).toBe(true);
+  });
+
+  it('breaks ties at random', async () => {
+    const h = makeApp({ leaseSeconds: 1 });
+    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    const counts = new Map(ids.map((id) => [id, 0]));
+    const { auth } = await newRater(h.app);
+    for (let i = 0; i < 200; i++) {
+      const task = (await ask(h, auth)).body as TaskBody;
+      counts.set(task.solutionId, counts.get(task.solutionId)! + 1);
+      h.clock.advance(1000); // the lease expires; every load is 0 again
+    }
+    // Uniform would be 50 each; a fixed order would give one of them all 200.
+    for (const count of counts.values()) expect(count).toBeGreaterThan(20);
+  });
+
+  it('never lets votes plus open leases exceed the target', async () => {
+    const h = makeApp({ targetVotes: 2 });
+    const id = insertSolution(h.app);
+    const raters = [await newRater(h.app), await newRater(h.app), await newRater(h.app)];
+    const t0 = (await ask(h, raters[0]!.auth)).body as TaskBody;
+    const t1 = (await ask(h, raters[1]!.auth)).body as TaskBody;
+    expect([t0.solutionId, t1.solutionId]).toEqual([id, id]);
+    expect((await ask(h, raters[2]!.auth)).status).toBe(204);
+    await vote(h, raters[0]!.auth, t0.taskId, 1);
+    await vote(h, raters[1]!.auth, t1.taskId, 0);
+    expect((await ask(h, raters[2]!.auth)).status).toBe(204);
+    expect(loads(h)).toEqual([{ id, votes: 2, leases: 0, openTasks: 0 }]);
+    expect((await request(h.app).get('/api/stats')).body).toMatchObject({ solutions: 1, ratings: 2, complete: 1, openTasks: 0 });
+  });
+
+  it('hands an expired lease back: the slot goes to another rater, and the old task is 409 task_expired', async () => {
+    const h = makeApp({ targetVotes: 1, leaseSeconds: 60 });
+    const id = insertSolution(h.app);
+    const slow = await newRater(h.app);
+    const quick = await newRater(h.app);
+    const stale = (await ask(h, slow.auth)).body as TaskBody;
+    expect((await ask(h, quick.auth)).status).toBe(204);
+    h.clock.advance(60_000);
+    const fresh = (await ask(h, quick.auth)).body as TaskBody;
+    expect(fresh.solutionId).toBe(id);
+    expect(loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
+
+    const before = snapshot(h.db);
+    const late = await vote(h, slow.auth, stale.taskId, 1);
+    expect(late.status).toBe(409);
+    expect(errorCode(late)).toBe('task_expired');
+    expect(snapshot(h.db)).toEqual(before);
+    expect((await vote(h, quick.auth, fresh.taskId, 1)).status).toBe(201);
+  });
+
+  it('keeps the invariants through a random mix of asking, voting and expiring', async () => {
+    const target = 3;
+    const h = makeApp({ targetVotes: target, leaseSeconds: 30 });
+    for (let i = 0; i < 5; i++) insertSolution(h.app);
+    const raters = await Promise.all(Array.from({ length: 8 }, () => newRater(h.app)));
+    const open = new Map<string, TaskBody>();
+    let seed = 12345;
+    const random = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    for (let step = 0; step < 300; step++) {
+      const rater = raters[Math.floor(random() * raters.length)]!;
+      const roll = random();
+      if (roll < 0.45) {
+        const res = await ask(h, rater.auth);
+        if (res.status === 201) open.set(rater.raterId, res.body as TaskBody);
+      } else if (roll < 0.9) {
+        const task = open.get(rater.raterId);
+        if (task) {
+          const res = await vote(h, rater.auth, task.taskId, random() < 0.5 ? 0 : 1);
+          expect([201, 409]).toContain(res.status);
+          open.delete(rater.raterId);
+        }
+      } else {
+        h.clock.advance(31_000);
+      }
+      // The sweep runs on the next assignment; expired-but-unswept leases may still be counted, never fewer.
+      for (const l of loads(h)) {
+        expect(l.votes + l.leases).toBeLessThanOrEqual(target);
+        expect(l.leases).toBe(l.openTasks);
+      }
+    }
+    const perRater = h.db.prepare('SELECT rater_id, solution_id, count(*) AS n FROM ratings GROUP BY 1, 2 HAVING n > 1').all();
+    expect(perRater).toEqual([]);
+  });
+});
+
+describe('policy active', () => {
+  it('prefers uncertain solutions and retires one once its interval excludes 0.5 after 5 votes', async () => {
+    const h = makeApp({ assignment: 'active', targetVotes: 10 });
+    const clear = insertSolution(h.app);
+    const raters = await Promise.all(Array.from({ length: 8 }, () => newRater(h.app)));
+    // Five votes of 1 on the only solution: the 95% interval is [0.57, 1].
+    for (const rater of raters.slice(0, 5)) {
+      const task = (await ask(h, rater.auth)).body as TaskBody;
+      expect(task.solutionId).toBe(clear);
+      expect((await vote(h, rater.auth, task.taskId, 1)).status).toBe(201);
+    }
+    expect((await ask(h, raters[5]!.auth)).status).toBe(204);
+    // A new solution (uncertain: no votes) is served.
+    const fresh = insertSolution(h.app);
+    expect(((await ask(h, raters[5]!.auth)).body as TaskBody).solutionId).toBe(fresh);
+  });
+
+  it('asks about a split solution before a clear one with fewer votes', async () => {
+    const h = makeApp({ assignment: 'active', targetVotes: 10 });
+    const split = insertSolution(h.app);
+    const clear = insertSolution(h.app);
+    const set = h.db.prepare('UPDATE solutions SET vote_sum = ?, vote_count = ?, load = ?, wilson_lower = ?, uncertain = ?, settled = 0 WHERE id = ?');
+    set.run(3, 6, 6, 0.19, 1, split); // 3 of 6: interval spans 0.5
+    set.run(4, 4, 4, 0.51, 0, clear); // 4 of 4: excludes 0.5 but fewer than 5 votes, so not settled
+    const rater = await newRater(h.app);
+    expect(((await ask(h, rater.auth)).body as TaskBody).solutionId).toBe(split);
+  });
+});

@@ -1,0 +1,93 @@
+import { createHmac, randomBytes } from 'node:crypto';
+import { aggregate } from '../domain/aggregate.js';
+import type { Repositories } from '../repositories/index.js';
+
+export type ExportFormat = 'csv' | 'json';
+export type ExportRecord = Record<string, string | number | boolean | null | Record<string, number>>;
+
+/** Rows read per synchronous burst; the stream waits for 'drain' between bursts. */
+const CHUNK = 500;
+
+export const SOLUTION_COLUMNS = [
+  'id',
+  'skeleton',
+  'network',
+  'fitness',
+  'average',
+  'votes',
+  'good',
+  'score',
+  'source',
+  'generation',
+  'parentId',
+  'createdAt',
+  'terms',
+] as const;
+export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt'] as const;
+
+/**
+ * Everything for research, streamed in id order: solutions with their
+ * aggregates, and votes with a pseudonymous rater (an HMAC of the rater id
+ * under a per-database secret, so a rater's votes can be grouped but not
+ * linked to the rater id the API hands out).
+ */
+export class ExportService {
+  private readonly pseudonymKey: Buffer;
+
+  constructor(private readonly repos: Repositories) {
+    this.pseudonymKey = Buffer.from(repos.meta.getOrInsert('export_pseudonym_key', randomBytes(32).toString('hex')), 'hex');
+  }
+
+  pseudonym(raterId: string): string {
+    return createHmac('sha256', this.pseudonymKey).update(raterId).digest('hex').slice(0, 16);
+  }
+
+  /** Solutions after `afterId`, at most one chunk, as export records; empty at the end. */
+  solutionChunk(afterId: number): { records: ExportRecord[]; lastId: number } {
+    const records: ExportRecord[] = [];
+    let lastId = afterId;
+    for (const row of this.repos.solutions.iterateForExport(afterId, CHUNK)) {
+      lastId = row.id;
+      records.push({
+        id: row.id,
+        skeleton: row.skeleton,
+        network: row.network,
+        fitness: row.fitness,
+        ...aggregate(row.vote_sum, row.vote_count),
+        score: row.wilson_lower,
+        source: row.source,
+        generation: row.generation,
+        parentId: row.parent_id,
+        createdAt: new Date(row.created_at).toISOString(),
+        terms: JSON.parse(row.terms) as Record<string, number>,
+      });
+    }
+    return { records, lastId };
+  }
+
+  voteChunk(afterId: number): { records: ExportRecord[]; lastId: number } {
+    const records: ExportRecord[] = [];
+    let lastId = afterId;
+    for (const row of this.repos.ratings.iterateForExport(afterId, CHUNK)) {
+      lastId = row.id;
+      records.push({
+        id: row.id,
+        rater: this.pseudonym(row.rater_id),
+        solutionId: row.solution_id,
+        value: row.value,
+        createdAt: new Date(row.created_at).toISOString(),
+      });
+    }
+    return { records, lastId };
+  }
+}
+
+function csvField(value: ExportRecord[string] | undefined): string {
+  if (value === null || value === undefined) return '';
+  const text = typeof value === 'object' ? JSON.stringify(value) : String(value);
+  return /[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}"` : text;
+}
+
+export function csvLine(columns: readonly string[], record: ExportRecord | undefined): string {
+  return `${columns.map((c) => (record ? csvField(record[c]) : c)).join(',')}\r\n`;
+}

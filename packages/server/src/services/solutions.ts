@@ -1,0 +1,228 @@
+import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
+import { aggregate, type Aggregate } from '../domain/aggregate.js';
+import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
+import type { Repositories } from '../repositories/index.js';
+import type { SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
+import { ResimBusyError, ResimRejectedError, ResimTimeoutError } from '../resim/errors.js';
+import type { ResimJob, ResimResult } from '../resim/pool.js';
+import { checkConfig } from './config-check.js';
+import { decodeCursor, encodeCursor } from './cursor.js';
+import { checkGenome } from './genome-check.js';
+import { drawShuffle } from './tasks.js';
+
+/** Sources a client may name; `demo` is the committed demo set's. */
+export const UPLOAD_SOURCES = ['browser', 'batch', 'api'] as const;
+export type SolutionSource = (typeof UPLOAD_SOURCES)[number] | 'demo';
+
+export interface UploadInput {
+  config: unknown;
+  /** Base64 of the little-endian float32 genome. */
+  genome: string;
+  /** The fitness the uploader computed; must equal the server's own exactly. */
+  fitness: number;
+  parentId?: number | undefined;
+  generation?: number | undefined;
+  source?: SolutionSource | undefined;
+}
+
+/** An upload that passed every check, with the server's own episode result. */
+export interface VerifiedSolution {
+  skeleton: string;
+  network: string;
+  config: ExperimentConfig;
+  genome: Uint8Array;
+  parentId: number | null;
+  generation: number | null;
+  source: SolutionSource;
+  own: ResimResult;
+}
+
+export interface UploadResult {
+  id: number;
+  fitness: number;
+  terms: Record<string, number>;
+}
+
+/** Anything that re-simulates (the worker pool; tests may pass another). */
+export interface Resimulator {
+  run(job: ResimJob): Promise<ResimResult>;
+}
+
+export interface SolutionSummary extends Aggregate {
+  id: number;
+  skeleton: string;
+  network: string;
+  fitness: number;
+  /** 95% Wilson lower bound of the average: the rating sort's key. */
+  score: number;
+  createdAt: string;
+}
+
+export interface SolutionDetail extends SolutionSummary {
+  config: unknown;
+  terms: Record<string, number>;
+  source: string;
+  generation: number | null;
+  parentId: number | null;
+  children: number[];
+}
+
+export interface ListQuery {
+  skeleton?: string | undefined;
+  sort: SolutionSort;
+  limit: number;
+  cursor?: string | undefined;
+}
+
+const iso = (ms: number) => new Date(ms).toISOString();
+
+function summary(row: SolutionListRow): SolutionSummary {
+  return {
+    id: row.id,
+    skeleton: row.skeleton,
+    network: row.network,
+    fitness: row.fitness,
+    ...aggregate(row.vote_sum, row.vote_count),
+    score: row.wilson_lower,
+    createdAt: iso(row.created_at),
+  };
+}
+
+function sortKey(sort: SolutionSort, row: SolutionListRow): SortKey {
+  if (sort === 'rating') return { sort, wilson: row.wilson_lower, votes: row.vote_count, id: row.id };
+  if (sort === 'fitness') return { sort, fitness: row.fitness, id: row.id };
+  return { sort, id: row.id };
+}
+
+export class SolutionService {
+  constructor(
+    private readonly repos: Repositories,
+    private readonly resim: Resimulator,
+    private readonly now: () => number,
+  ) {}
+
+  /**
+   * Validates, re-simulates off the event loop and stores an upload. The
+   * stored fitness, terms and clip are the server's own; the claim must
+   * equal the fitness exactly (core is deterministic across engines).
+   */
+  async upload(contributorId: string | null, input: UploadInput): Promise<UploadResult> {
+    const verified = await this.verify(input);
+    return this.store(contributorId, verified);
+  }
+
+  /** Validation and re-simulation: everything but storing. Throws an ApiError for a rejected upload. */
+  async verify(input: UploadInput): Promise<VerifiedSolution> {
+    const { config, experiment, skeletonId } = checkConfig(input.config);
+    const genome = checkGenome(input.genome, experiment.layout);
+    const parentId = input.parentId ?? null;
+    this.checkParent(parentId);
+    const own = await this.resimulate({ config, genome });
+    if (own.fitness !== input.fitness) {
+      throw unprocessable(
+        'fitness_mismatch',
+        `the claimed fitness ${input.fitness} is not the re-simulated fitness ${own.fitness} (uploads must carry core's exact value)`,
+      );
+    }
+    return {
+      skeleton: skeletonId,
+      network: experiment.layout.sizes.join(':'),
+      config,
+      genome,
+      parentId,
+      generation: input.generation ?? null,
+      source: input.source ?? 'api',
+      own,
+    };
+  }
+
+  /** Stores a verified solution; the stored fitness, terms and clip are the server's own. */
+  store(contributorId: string | null, verified: VerifiedSolution): UploadResult {
+    this.checkParent(verified.parentId);
+    const { own } = verified;
+    const id = this.repos.solutions.insert({
+      skeleton: verified.skeleton,
+      network: verified.network,
+      fitness: own.fitness,
+      source: verified.source,
+      parentId: verified.parentId,
+      generation: verified.generation,
+      contributorId,
+      createdAt: this.now(),
+      shuffle: drawShuffle(),
+      terms: JSON.stringify(own.terms),
+      config: JSON.stringify(verified.config),
+      genome: verified.genome,
+      clip: own.clip,
+    });
+    return { id, fitness: own.fitness, terms: own.terms };
+  }
+
+  private checkParent(parentId: number | null): void {
+    if (parentId !== null && !this.repos.solutions.exists(parentId)) {
+      throw unprocessable('unknown_parent', `parentId: there is no solution ${parentId}`);
+    }
+  }
+
+  private async resimulate(job: ResimJob): Promise<ResimResult> {
+    try {
+      return await this.resim.run(job);
+    } catch (error) {
+      if (error instanceof ResimTimeoutError) throw unavailable('resimulation_timeout', `${error.message}; try again later`);
+      if (error instanceof ResimBusyError) throw unavailable('server_busy', error.message);
+      if (error instanceof ResimRejectedError) throw unprocessable('invalid_config', error.message);
+      if (error instanceof ApiError) throw error;
+      throw unavailable('resimulation_unavailable', 'the re-simulation workers are not available; try again later');
+    }
+  }
+
+  get(id: number): SolutionDetail {
+    const row = this.repos.solutions.get(id);
+    if (!row) throw notFound(`no solution ${id}`);
+    return {
+      id: row.id,
+      skeleton: row.skeleton,
+      network: row.network,
+      config: JSON.parse(row.config) as unknown,
+      fitness: row.fitness,
+      terms: JSON.parse(row.terms) as Record<string, number>,
+      ...aggregate(row.vote_sum, row.vote_count),
+      score: row.wilson_lower,
+      source: row.source,
+      generation: row.generation,
+      parentId: row.parent_id,
+      children: this.repos.solutions.children(row.id),
+      createdAt: iso(row.created_at),
+    };
+  }
+
+  clip(id: number): Buffer {
+    const clip = this.repos.solutions.clip(id);
+    if (!clip) throw notFound(`no solution ${id}`);
+    return clip;
+  }
+
+  genome(id: number): Buffer {
+    const genome = this.repos.solutions.genome(id);
+    if (!genome) throw notFound(`no solution ${id}`);
+    return genome;
+  }
+
+  /** One page in the sort's order; nextCursor is null on the last page. */
+  list(query: ListQuery): { items: SolutionSummary[]; nextCursor: string | null } {
+    let after: SortKey | undefined;
+    if (query.cursor !== undefined) {
+      after = decodeCursor(query.cursor);
+      if (!after) throw badRequest('cursor: not a cursor this server issued');
+      if (after.sort !== query.sort) throw badRequest(`cursor: it belongs to sort=${after.sort}, not sort=${query.sort}`);
+    }
+    const skeleton = query.skeleton === undefined ? undefined : (resolveSkeletonId(query.skeleton) ?? query.skeleton);
+    const rows = this.repos.solutions.list(query.sort, skeleton, after, query.limit + 1);
+    const page = rows.slice(0, query.limit);
+    const last = page[page.length - 1];
+    return {
+      items: page.map(summary),
+      nextCursor: rows.length > query.limit && last ? encodeCursor(sortKey(query.sort, last)) : null,
+    };
+  }
+}
