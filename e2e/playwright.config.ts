@@ -41,7 +41,9 @@ export default defineConfig({
       CROWDANIM_DB: database,
       // Two votes complete a solution, so the "nothing left" state is quick to reach.
       CROWDANIM_TARGET_VOTES: '2',
-      NODE_ENV: 'production',
+      // The tests create many raters from one address.
+      CROWDANIM_RATE_RATER_CREATION: '0',
+      CROWDANIM_LOG_LEVEL: 'warn',
     },
   },
 });

@@ -5,7 +5,7 @@ import { existsSync, readFileSync } from 'node:fs';
 
 const reports = [
   { file: 'test-results/vitest.json', read: (r) => ({ passed: r.numPassedTests, failed: r.numFailedTests + (r.numFailedTestSuites ?? 0), skipped: r.numPendingTests + r.numTodoTests }) },
-  { file: 'test-results/e2e.json', optional: true, read: (r) => ({ passed: r.stats.expected, failed: r.stats.unexpected + r.stats.flaky, skipped: r.stats.skipped }) },
+  { file: 'test-results/e2e.json', read: (r) => ({ passed: r.stats.expected, failed: r.stats.unexpected + r.stats.flaky, skipped: r.stats.skipped }) },
 ];
 
 let passed = 0;

@@ -11,6 +11,14 @@ if ! pnpm typecheck; then
 fi
 pnpm test:unit
 unit=$?
+# End to end: the real server serving the freshly built client, in Chromium.
+if pnpm build; then
+  pnpm e2e
+  e2e=$?
+else
+  echo "build failed: the e2e tests cannot run"
+  e2e=1
+fi
 node scripts/test-summary.mjs
 summary=$?
-exit $((unit != 0 || summary != 0))
+exit $((unit != 0 || e2e != 0 || summary != 0))

@@ -63,6 +63,20 @@ describe('evaluation pool (worker_threads)', () => {
     await expect(runOnPool(pool)).rejects.toThrow(/failed 3 times \(last: worker exited with code 3\); stopping/);
   });
 
+  it('evaluates a queued generation with its own config even after configure() moved on', async () => {
+    const pool = track(createNodePool({ workers: 1 }));
+    const walker = ExperimentRun.create(config);
+    const genomes = walker.ask().slice(0, 2);
+    pool.configure(walker.config);
+    pool.pause();
+    const queued = pool.evaluate(genomes);
+    pool.configure(ExperimentRun.create({ ...config, episodeSeconds: 3 }).config);
+    pool.resume();
+    const reference = track(createNodePool({ workers: 1 }));
+    reference.configure(walker.config);
+    expect((await queued).map((r) => r.fitness)).toEqual((await reference.evaluate(genomes)).map((r) => r.fitness));
+  });
+
   it('pauses (no shard is handed out), resumes, and cancels', async () => {
     const pool = track(createNodePool({ workers: 2 }));
     const run = ExperimentRun.create(config);

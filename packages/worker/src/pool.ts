@@ -52,6 +52,7 @@ interface PendingEvaluation {
   remaining: number;
   recordClip: boolean;
   configId: number;
+  config: ExperimentConfig;
   resolve(results: WorkerEvaluation[]): void;
   reject(error: Error): void;
   settled: boolean;
@@ -122,7 +123,8 @@ export class EvaluationPool {
 
   evaluate(genomes: readonly Genome[], options: EvaluateOptions = {}): Promise<WorkerEvaluation[]> {
     if (this.closed) return Promise.reject(new PoolFailure('the pool is closed'));
-    if (!this.config) return Promise.reject(new PoolFailure('configure() the pool before evaluate()'));
+    const config = this.config;
+    if (!config) return Promise.reject(new PoolFailure('configure() the pool before evaluate()'));
     if (genomes.length === 0) return Promise.resolve([]);
     const signal = options.signal;
     if (signal?.aborted) return Promise.reject(abortError());
@@ -133,6 +135,7 @@ export class EvaluationPool {
         remaining: genomes.length,
         recordClip: options.recordClip ?? false,
         configId: this.configId,
+        config,
         resolve,
         reject,
         settled: false,
@@ -183,7 +186,8 @@ export class EvaluationPool {
     const packed = new Float32Array(count * length);
     for (let i = 0; i < count; i++) packed.set(evaluation.genomes[shard.start + i]!, i * length);
     if (slot.configuredId !== evaluation.configId) {
-      slot.handle.post({ type: 'configure', config: this.config, configId: evaluation.configId });
+      // The evaluation's own config: configure() may have moved on while it waited in the queue.
+      slot.handle.post({ type: 'configure', config: evaluation.config, configId: evaluation.configId });
       slot.configuredId = evaluation.configId;
     }
     const jobId = this.nextJobId++;

@@ -1,0 +1,93 @@
+#!/usr/bin/env node
+// Prints the JavaScript each route loads, gzipped, from the build in dist/
+// (run `vite build` first; `pnpm bench` does both). The figures follow the
+// manifest Vite writes (dist/.vite/manifest.json):
+//   rater  = the entry chunk and its static imports (the /rate route is part of the entry)
+//   studio = that, plus the lazy studio chunk with its static and dynamic
+//            imports, plus the Web Worker chunks it starts
+// Ends with the DESIGN.md keys: rater_js_gzip_kb, studio_js_gzip_kb.
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+const dist = join(dirname(fileURLToPath(import.meta.url)), '..', 'dist');
+const manifestFile = join(dist, '.vite', 'manifest.json');
+if (!existsSync(manifestFile)) {
+  console.error(`no ${manifestFile}: run vite build first`);
+  process.exit(1);
+}
+const manifest = JSON.parse(readFileSync(manifestFile, 'utf8'));
+const byFile = new Map(Object.values(manifest).map((chunk) => [chunk.file, chunk]));
+
+const entryKey = Object.keys(manifest).find((k) => manifest[k].isEntry);
+const studioKey = Object.keys(manifest).find((k) => /studio\/StudioPage\.tsx$/.test(k));
+if (!entryKey || !studioKey) {
+  console.error('the manifest has no entry or no studio chunk');
+  process.exit(1);
+}
+
+/** Files of a chunk and of its static imports (and, with `dynamic`, its dynamic imports and the worker chunks it references). */
+function closure(keys, { dynamic = false } = {}, seen = new Set()) {
+  for (const key of keys) {
+    const chunk = manifest[key];
+    if (!chunk || seen.has(chunk.file)) continue;
+    seen.add(chunk.file);
+    closure(chunk.imports ?? [], { dynamic }, seen);
+    if (dynamic) {
+      closure(chunk.dynamicImports ?? [], { dynamic }, seen);
+      // Worker chunks appear as the chunk's assets; follow them (and anything they import).
+      for (const asset of chunk.assets ?? []) {
+        if (!asset.endsWith('.js')) continue;
+        const worker = byFile.get(asset);
+        const workerKey = worker ? Object.keys(manifest).find((k) => manifest[k] === worker) : undefined;
+        if (workerKey) closure([workerKey], { dynamic }, seen);
+        else seen.add(asset);
+      }
+    }
+  }
+  return seen;
+}
+
+const cache = new Map();
+function sizes(file) {
+  if (!cache.has(file)) {
+    const bytes = readFileSync(join(dist, file));
+    cache.set(file, { raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length, text: bytes.toString('utf8') });
+  }
+  return cache.get(file);
+}
+
+const rater = [...closure([entryKey])].filter((f) => f.endsWith('.js'));
+// The entry is already loaded when the studio chunk arrives: its own dynamic imports (the on-click tfjs export) are not the studio's.
+const studio = [...closure([studioKey], { dynamic: true }, new Set(rater))].filter((f) => f.endsWith('.js'));
+const kb = (n) => (n / 1024).toFixed(1);
+const total = (files) => files.reduce((n, f) => n + sizes(f).gzip, 0);
+
+function table(title, files) {
+  console.log(`${title}:`);
+  for (const f of files) console.log(`  ${f.padEnd(48)} ${kb(sizes(f).raw).padStart(8)} kB  gzip ${kb(sizes(f).gzip).padStart(7)} kB`);
+  console.log(`  ${'total'.padEnd(48)} ${kb(files.reduce((n, f) => n + sizes(f).raw, 0)).padStart(8)} kB  gzip ${kb(total(files)).padStart(7)} kB`);
+}
+
+table('/rate (and /, /solutions/:id)', rater);
+table('/studio', studio);
+
+// The rating pages must not carry tfjs or planck: string literals of both survive minification.
+const markers = { tfjs: 'tfjsflags', planck: 'deterministic trigonometry not installed' };
+let clean = true;
+for (const f of rater) {
+  for (const [name, marker] of Object.entries(markers)) {
+    if (sizes(f).text.includes(marker)) {
+      console.log(`  !! ${f} contains ${name} code`);
+      clean = false;
+    }
+  }
+}
+console.log(clean ? 'rater bundle: no tfjs, no planck' : 'rater bundle: CONTAINS tfjs or planck');
+const raterKb = total(rater) / 1024;
+if (raterKb > 300) console.log(`rater bundle over budget: ${raterKb.toFixed(1)} kB > 300 kB`);
+
+console.log(`rater_js_gzip_kb: ${raterKb.toFixed(1)}`);
+console.log(`studio_js_gzip_kb: ${(total(studio) / 1024).toFixed(1)}`);
+if (!clean) process.exit(1);

@@ -1,0 +1,157 @@
+import { useCallback, useEffect, useId, useRef, useState } from 'react';
+import { drawScene, fitCanvas, observeSize } from './render';
+import { distanceAt, type Scene } from './scene';
+import { Playback, SPEEDS } from './playback';
+import { onAnimationFrame } from './ticker';
+
+export interface ClipPlayerProps {
+  scene: Scene | null;
+  /** The canvas's accessible name. */
+  label: string;
+  /** Play/Pause, Position and Speed controls. */
+  controls?: boolean;
+  /** The "t = … s" and "distance … m" read-outs. */
+  info?: boolean;
+  autoplay?: boolean;
+  size?: 'large' | 'small';
+  /** Shown instead of the canvas content when there is no scene yet. */
+  placeholder?: string;
+}
+
+const LONGEST_STEP_S = 0.1;
+
+/**
+ * Replays a clip at real speed (clip.fps frames per second of wall time,
+ * times the speed), looping, on a canvas that follows the pelvis.
+ */
+export function ClipPlayer({ scene, label, controls = false, info = false, autoplay = true, size = 'large', placeholder }: ClipPlayerProps) {
+  const canvasRef = useRef<HTMLCanvasElement>(null);
+  const clockRef = useRef<Playback | null>(null);
+  const drawnRef = useRef(-1);
+  const sizeRef = useRef(size === 'small' ? { width: 240, height: 135 } : { width: 640, height: 320 });
+  const [frame, setFrame] = useState(0);
+  const [playing, setPlaying] = useState(autoplay);
+  const [speed, setSpeed] = useState(1);
+  const tracksFrame = controls || info;
+  const id = useId();
+  const playingRef = useRef(playing);
+  const speedRef = useRef(speed);
+  playingRef.current = playing;
+  speedRef.current = speed;
+
+  const draw = useCallback(
+    (f: number) => {
+      const canvas = canvasRef.current;
+      if (!canvas || !scene) return;
+      const { width, height } = sizeRef.current;
+      const ctx = fitCanvas(canvas, width, height);
+      if (ctx) drawScene(ctx, width, height, scene, f);
+      canvas.dataset.frame = String(f);
+      drawnRef.current = f;
+    },
+    [scene],
+  );
+
+  // A new scene starts a new clock (keeping the play state and speed).
+  useEffect(() => {
+    if (!scene) {
+      clockRef.current = null;
+      return;
+    }
+    const clock = new Playback(scene.clip.frames.length, scene.clip.fps, playingRef.current);
+    clock.speed = speedRef.current;
+    clockRef.current = clock;
+    draw(0);
+    if (tracksFrame) setFrame(0);
+  }, [scene, draw, tracksFrame]);
+
+  useEffect(() => {
+    const clock = clockRef.current;
+    if (clock) clock.playing = playing && clock.frameCount > 1;
+    if (!playing || !scene) return;
+    let last: number | undefined;
+    return onAnimationFrame((now) => {
+      const c = clockRef.current;
+      if (!c) return;
+      if (last !== undefined) c.advance(Math.min(LONGEST_STEP_S, (now - last) / 1000));
+      last = now;
+      const f = c.frame;
+      if (f !== drawnRef.current) {
+        draw(f);
+        if (tracksFrame) setFrame(f);
+      }
+    });
+  }, [playing, scene, draw, tracksFrame]);
+
+  useEffect(() => {
+    if (clockRef.current) clockRef.current.speed = speed;
+  }, [speed]);
+
+  // Track the canvas's size (layout, rotation of a phone) without measuring it every frame.
+  useEffect(() => {
+    const canvas = canvasRef.current;
+    if (!canvas) return;
+    return observeSize(canvas, sizeRef.current, (next) => {
+      const old = sizeRef.current;
+      if (old.width === next.width && old.height === next.height) return;
+      sizeRef.current = next;
+      draw(Math.max(0, drawnRef.current));
+    });
+  }, [draw]);
+
+  const frameCount = scene?.clip.frames.length ?? 0;
+  const fps = scene?.clip.fps ?? 30;
+  const seconds = frame / fps;
+  const distance = scene ? distanceAt(scene, frame) : 0;
+
+  const seek = (f: number) => {
+    clockRef.current?.seek(f);
+    const shown = clockRef.current?.frame ?? 0;
+    draw(shown);
+    setFrame(shown);
+  };
+
+  return (
+    <div className={`player player-${size}`}>
+      <div className="player-stage">
+        <canvas ref={canvasRef} className="player-canvas" role="img" aria-label={label} data-frame="0" />
+        {!scene && placeholder ? <p className="player-placeholder">{placeholder}</p> : null}
+      </div>
+      {info ? (
+        <p className="player-info" aria-live="off">
+          <span>t = {seconds.toFixed(1)} s</span>
+          <span>distance {distance.toFixed(2)} m</span>
+        </p>
+      ) : null}
+      {controls ? (
+        <div className="player-controls">
+          <button type="button" onClick={() => setPlaying((p) => !p)} disabled={!scene}>
+            {playing ? 'Pause' : 'Play'}
+          </button>
+          <label className="player-position" htmlFor={`${id}-pos`}>
+            Position
+          </label>
+          <input
+            id={`${id}-pos`}
+            type="range"
+            min={0}
+            max={Math.max(0, frameCount - 1)}
+            step={1}
+            value={frame}
+            aria-valuetext={`t = ${seconds.toFixed(1)} s`}
+            onChange={(e) => seek(Number(e.currentTarget.value))}
+            disabled={!scene}
+          />
+          <label htmlFor={`${id}-speed`}>Speed</label>
+          <select id={`${id}-speed`} value={String(speed)} onChange={(e) => setSpeed(Number(e.currentTarget.value))}>
+            {SPEEDS.map((s) => (
+              <option key={s} value={String(s)}>
+                {s}
+              </option>
+            ))}
+          </select>
+        </div>
+      ) : null}
+    </div>
+  );
+}

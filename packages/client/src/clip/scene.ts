@@ -1,0 +1,93 @@
+import type { DecodedClip } from '@crowdanim/core/clip';
+import { builtInSkeletons, parseSkeletonSpec, resolveSkeletonId, type SkeletonSpec } from '@crowdanim/core/schema';
+
+/** How one clip body is drawn. */
+export interface BodyView {
+  name: string;
+  shape: 'box' | 'capsule';
+  /** Box: width × height; capsule: 2·radius × (length + 2·radius). Metres. */
+  width: number;
+  height: number;
+  radius: number;
+  /** The spawn orientation: clip angles are relative to it. */
+  spawnAngle: number;
+  side: 'left' | 'right' | 'centre';
+}
+
+/** A clip ready to draw: its frames, how each body looks, which body the camera follows. */
+export interface Scene {
+  clip: DecodedClip;
+  bodies: BodyView[];
+  /** Index (in clip.bodyNames) of the pelvis body; the camera follows it. */
+  pelvis: number;
+  /** Metres above the ground the view must show (the character's standing height plus room). */
+  viewHeight: number;
+  /** The order bodies are painted in: the far (left) side first. */
+  paintOrder: number[];
+}
+
+/**
+ * The SkeletonSpec a clip was recorded with: a custom spec from the config,
+ * else the built-in skeleton of the config or of the clip's id (when its
+ * body names match the clip's).
+ */
+export function skeletonForClip(clip: DecodedClip, config?: unknown): SkeletonSpec | null {
+  const candidates: SkeletonSpec[] = [];
+  const fromConfig = (config as { skeleton?: unknown } | undefined)?.skeleton;
+  if (fromConfig !== null && typeof fromConfig === 'object') {
+    try {
+      candidates.push(parseSkeletonSpec(fromConfig));
+    } catch {
+      // Fall through to the built-ins.
+    }
+  } else if (typeof fromConfig === 'string') {
+    const id = resolveSkeletonId(fromConfig);
+    if (id) candidates.push(builtInSkeletons[id]!);
+  }
+  const id = resolveSkeletonId(clip.skeleton);
+  if (id) candidates.push(builtInSkeletons[id]!);
+  const names = clip.bodyNames.join('\n');
+  return candidates.find((spec) => spec.bodies.map((b) => b.name).join('\n') === names) ?? candidates[0] ?? null;
+}
+
+function sideOf(name: string): BodyView['side'] {
+  if (/(^|_)(left|l)($|_)/.test(name)) return 'left';
+  if (/(^|_)(right|r)($|_)/.test(name)) return 'right';
+  return 'centre';
+}
+
+export function makeScene(clip: DecodedClip, spec: SkeletonSpec | null): Scene {
+  const byName = new Map(spec?.bodies.map((b) => [b.name, b]) ?? []);
+  const bodies: BodyView[] = clip.bodyNames.map((name) => {
+    const body = byName.get(name);
+    if (!body) return { name, shape: 'box', width: 0.12, height: 0.12, radius: 0, spawnAngle: 0, side: sideOf(name) };
+    return body.shape === 'box'
+      ? { name, shape: 'box', width: body.width, height: body.height, radius: 0, spawnAngle: body.angle, side: sideOf(name) }
+      : { name, shape: 'capsule', width: 2 * body.radius, height: body.length + 2 * body.radius, radius: body.radius, spawnAngle: body.angle, side: sideOf(name) };
+  });
+  const pelvisName = spec?.pelvis;
+  const pelvis = Math.max(0, pelvisName ? clip.bodyNames.indexOf(pelvisName) : 0);
+  let top = 1;
+  const first = clip.frames[0];
+  if (first) {
+    first.forEach(([, y], b) => {
+      const body = bodies[b]!;
+      top = Math.max(top, y + Math.max(body.width, body.height) / 2);
+    });
+  }
+  const rank = { left: 0, centre: 1, right: 2 } as const;
+  const paintOrder = bodies.map((_, i) => i).sort((a, b) => rank[bodies[a]!.side] - rank[bodies[b]!.side] || a - b);
+  return { clip, bodies, pelvis, viewHeight: top * 1.35, paintOrder };
+}
+
+/** Metres the pelvis travelled forward from the first frame to `frame`. */
+export function distanceAt(scene: Scene, frame: number): number {
+  const first = scene.clip.frames[0]?.[scene.pelvis];
+  const now = scene.clip.frames[Math.min(frame, scene.clip.frames.length - 1)]?.[scene.pelvis];
+  return first && now ? now[0] - first[0] : 0;
+}
+
+/** Whether a spec has exactly the clip's bodies, in order. */
+export function specMatchesClip(spec: SkeletonSpec | null, clip: DecodedClip): boolean {
+  return spec !== null && spec.bodies.map((b) => b.name).join('\n') === clip.bodyNames.join('\n');
+}

@@ -1,0 +1,234 @@
+import { bytesToGenome, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, type FitnessTermId } from '@crowdanim/core/schema';
+import { useEffect, useMemo, useState } from 'react';
+import { ApiError, genomeUrl, getGenomeBytes, getSolution } from '../api/client';
+import type { SolutionDetail } from '../api/types';
+import { ClipPlayer } from '../clip/ClipPlayer';
+import { loadSolutionScene } from '../clip/load';
+import type { Scene } from '../clip/scene';
+import { downloadBlob } from '../download';
+import { Link, navigate } from '../router';
+import { Badge, formatAverage, formatFitness, formatVotes } from './format';
+
+function describe(error: unknown): string {
+  if (error instanceof ApiError) return error.summary;
+  return error instanceof Error ? error.message : String(error);
+}
+
+interface ConfigSummary {
+  rows: [string, string][];
+  weights: Partial<Record<FitnessTermId, number>>;
+}
+
+function summarise(config: unknown): ConfigSummary | null {
+  try {
+    const parsed = parseExperimentConfig(config);
+    const resolved = resolveExperiment(parsed);
+    return {
+      weights: resolved.weights,
+      rows: [
+        ['Skeleton', resolved.skeleton.id],
+        ['Observation', parsed.observation],
+        ['Network', resolved.layout.sizes.join(':')],
+        ['Fitness preset', parsed.fitness.preset],
+        ['Optimizer', `${parsed.optimizer.id} ${JSON.stringify(parsed.optimizer.params)}`],
+        ['Noise', parsed.noise],
+        ['Seed', String(parsed.seed)],
+        ['Population', String(parsed.population)],
+        ['Generations', String(parsed.generations)],
+        ['Episode', `${parsed.episodeSeconds} s`],
+      ],
+    };
+  } catch {
+    return null;
+  }
+}
+
+/** One solution: its player, figures, lineage, downloads and "continue evolving". */
+export function SolutionPage({ id }: { id: string }) {
+  const [detail, setDetail] = useState<SolutionDetail | null>(null);
+  const [scene, setScene] = useState<Scene | null>(null);
+  const [error, setError] = useState<string | null>(null);
+  const [exportState, setExportState] = useState<string | null>(null);
+
+  useEffect(() => {
+    const controller = new AbortController();
+    setDetail(null);
+    setScene(null);
+    setError(null);
+    setExportState(null);
+    (async () => {
+      const found = await getSolution(id, controller.signal);
+      setDetail(found);
+      setScene(await loadSolutionScene(found.id, found.config, controller.signal));
+    })().catch((e: unknown) => {
+      if ((e as Error).name !== 'AbortError') setError(describe(e));
+    });
+    return () => controller.abort();
+  }, [id]);
+
+  // A data: URL (configs are small), so the link is a real link from the first render.
+  const configUrl = useMemo(
+    () => (detail ? `data:application/json;charset=utf-8,${encodeURIComponent(`${JSON.stringify(detail.config, null, 2)}\n`)}` : undefined),
+    [detail],
+  );
+
+  const summary = useMemo(() => (detail ? summarise(detail.config) : null), [detail]);
+
+  const exportController = async () => {
+    if (!detail) return;
+    setExportState('Building the tfjs model…');
+    try {
+      // tfjs is large: it loads only now, in its own chunk.
+      const [{ exportController: build }, bytes] = await Promise.all([import('@crowdanim/core'), getGenomeBytes(detail.id)]);
+      const layout = resolveExperiment(parseExperimentConfig(detail.config)).layout;
+      const weightsFile = `solution-${detail.id}-weights.bin`;
+      const exported = await build(layout, bytesToGenome(bytes), weightsFile);
+      downloadBlob(`solution-${detail.id}-model.json`, new Blob([JSON.stringify(exported.modelJson)], { type: 'application/json' }));
+      downloadBlob(weightsFile, new Blob([exported.weights as Uint8Array<ArrayBuffer>], { type: 'application/octet-stream' }));
+      setExportState(`Saved solution-${detail.id}-model.json and ${weightsFile} (load with tf.loadLayersModel).`);
+    } catch (e) {
+      setExportState(`Export failed: ${describe(e)}`);
+    }
+  };
+
+  if (error) {
+    return (
+      <section className="page">
+        <h1>Solution {id}</h1>
+        <p className="error" role="alert">
+          {error}
+        </p>
+        <p>
+          Back to the <Link to="/">gallery</Link>.
+        </p>
+      </section>
+    );
+  }
+
+  return (
+    <section className="page solution-page" aria-labelledby="solution-title">
+      <h1 id="solution-title">Solution {id}</h1>
+      {!detail ? <p role="status">Loading…</p> : null}
+      <div className="solution-layout">
+        <div className="solution-player">
+          <ClipPlayer scene={scene} label={`Animation of solution ${id}`} controls info placeholder="Loading the animation…" />
+        </div>
+        {detail ? (
+          <div className="solution-facts">
+            <p className="rating-line">
+              <span>{detail.average === null ? 'Average – (no votes yet)' : `Average ${formatAverage(detail.average)}`}</span>
+              <span>{formatVotes(detail.votes)}</span>
+              <Badge good={detail.good} />
+            </p>
+            <dl className="facts">
+              <dt>Fitness</dt>
+              <dd>{formatFitness(detail.fitness)}</dd>
+              <dt>Skeleton</dt>
+              <dd>{detail.skeleton}</dd>
+              <dt>Source</dt>
+              <dd>
+                {detail.source}
+                {detail.generation !== null ? `, generation ${detail.generation}` : ''}
+              </dd>
+              <dt>Published</dt>
+              <dd>{new Date(detail.createdAt).toLocaleString()}</dd>
+              <dt>Lineage</dt>
+              <dd>
+                {detail.parentId !== null ? (
+                  <>
+                    <Link to={`/solutions/${detail.parentId}`}>Parent</Link> (solution {detail.parentId})
+                  </>
+                ) : (
+                  'no parent'
+                )}
+              </dd>
+              <dt>Children</dt>
+              <dd>
+                {detail.children.length === 0 ? (
+                  'none yet'
+                ) : (
+                  <ul className="inline-list" aria-label="Children">
+                    {detail.children.map((child) => (
+                      <li key={child}>
+                        <Link to={`/solutions/${child}`}>Solution {child}</Link>
+                      </li>
+                    ))}
+                  </ul>
+                )}
+              </dd>
+            </dl>
+            <div className="actions">
+              <button type="button" className="primary" onClick={() => navigate(`/studio?from=${detail.id}`)}>
+                Continue evolving from this
+              </button>
+            </div>
+            <div className="downloads" role="group" aria-label="Downloads">
+              <a className="button" href={configUrl} download={`solution-${detail.id}-config.json`}>
+                Download config
+              </a>
+              <a className="button" href={genomeUrl(detail.id)} download={`solution-${detail.id}-genome.bin`}>
+                Download genome
+              </a>
+              <button type="button" onClick={() => void exportController()}>
+                Download controller (tfjs model)
+              </button>
+            </div>
+            {exportState ? (
+              <p role="status" aria-label="Export result">
+                {exportState}
+              </p>
+            ) : null}
+          </div>
+        ) : null}
+      </div>
+      {detail ? (
+        <div className="solution-details">
+          <div className="table-scroll">
+          <table className="terms">
+            <caption>Fitness terms</caption>
+            <thead>
+              <tr>
+                <th scope="col">Term</th>
+                <th scope="col">Value</th>
+                <th scope="col">Weight</th>
+                <th scope="col">Contribution</th>
+              </tr>
+            </thead>
+            <tbody>
+              {FITNESS_TERM_IDS.filter((t) => t in detail.terms).map((term) => {
+                const value = detail.terms[term]!;
+                const weight = summary?.weights[term] ?? 0;
+                return (
+                  <tr key={term}>
+                    <th scope="row">{term}</th>
+                    <td>{formatFitness(value)}</td>
+                    <td>{weight}</td>
+                    <td>{weight === 0 ? '–' : formatFitness(weight * value)}</td>
+                  </tr>
+                );
+              })}
+            </tbody>
+          </table>
+          </div>
+          <section aria-labelledby="config-title">
+            <h2 id="config-title">Configuration</h2>
+            {summary ? (
+              <dl className="facts">
+                {summary.rows.map(([k, v]) => (
+                  <div key={k} className="fact">
+                    <dt>{k}</dt>
+                    <dd>{v}</dd>
+                  </div>
+                ))}
+              </dl>
+            ) : null}
+            <details>
+              <summary>Full configuration (JSON)</summary>
+              <pre className="json">{JSON.stringify(detail.config, null, 2)}</pre>
+            </details>
+          </section>
+        </div>
+      ) : null}
+    </section>
+  );
+}

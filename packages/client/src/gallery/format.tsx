@@ -1,0 +1,11 @@
+/** Shared wording of ratings (the e2e tests read these texts). */
+export const formatAverage = (average: number | null): string => (average === null ? 'no votes' : average.toFixed(2));
+export const formatVotes = (votes: number): string => `${votes} votes`;
+export const badgeOf = (good: boolean | null): 'good' | 'poor' | 'unrated' => (good === null ? 'unrated' : good ? 'good' : 'poor');
+export const formatFitness = (fitness: number): string =>
+  Math.abs(fitness) >= 1000 || (fitness !== 0 && Math.abs(fitness) < 0.001) ? fitness.toExponential(3) : fitness.toFixed(3);
+
+export function Badge({ good }: { good: boolean | null }) {
+  const badge = badgeOf(good);
+  return <span className={`badge badge-${badge}`}>{badge}</span>;
+}

@@ -1,0 +1,261 @@
+import { useId, type ChangeEvent, type ReactNode } from 'react';
+import {
+  BUILT_IN_SKELETONS,
+  CUSTOM,
+  NOISES,
+  OBSERVATIONS,
+  OPTIMIZER_IDS,
+  OPTIMIZER_PARAMS,
+  PRESETS,
+  presetWeight,
+  skeletonTemplate,
+  TERMS,
+  withOptimizer,
+  type FieldErrors,
+  type FieldKey,
+  type FormDraft,
+} from './form-model';
+
+export interface ConfigFormProps {
+  draft: FormDraft;
+  errors: FieldErrors;
+  onChange(draft: FormDraft): void;
+  /** Disables editing (e.g. while a file is read). */
+  disabled?: boolean;
+}
+
+interface FieldProps {
+  label: string;
+  field: FieldKey;
+  errors: FieldErrors;
+  hint?: ReactNode;
+  className?: string;
+  children(props: { id: string; 'aria-invalid'?: true; 'aria-describedby'?: string }): ReactNode;
+}
+
+/** A labelled control with its hint and, when invalid, its error (role="alert", linked by aria-describedby). */
+function Field({ label, field, errors, hint, className, children }: FieldProps) {
+  const id = useId();
+  const messages = errors[field];
+  const errorId = `${id}-error`;
+  const hintId = `${id}-hint`;
+  const describedBy = [messages ? errorId : '', hint ? hintId : ''].filter(Boolean).join(' ');
+  return (
+    <div className={`field${messages ? ' invalid' : ''}${className ? ` ${className}` : ''}`}>
+      <label htmlFor={id}>{label}</label>
+      {children({ id, ...(messages ? { 'aria-invalid': true as const } : {}), ...(describedBy ? { 'aria-describedby': describedBy } : {}) })}
+      {hint ? (
+        <span className="hint" id={hintId}>
+          {hint}
+        </span>
+      ) : null}
+      {messages ? (
+        <p className="field-error" id={errorId} role="alert">
+          {messages.map((m, i) => (
+            <span key={i}>{m}</span>
+          ))}
+        </p>
+      ) : null}
+    </div>
+  );
+}
+
+/** The ExperimentConfig form: every field of the config, validated as the user types. */
+export function ConfigForm({ draft, errors, onChange, disabled = false }: ConfigFormProps) {
+  const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
+  const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
+    set(key, e.currentTarget.value);
+  const uploadId = useId();
+
+  const chooseSkeleton = (choice: string) => {
+    if (choice === CUSTOM && draft.customSkeleton.trim() === '') {
+      onChange({ ...draft, skeleton: CUSTOM, customSkeleton: skeletonTemplate(draft.skeleton) });
+    } else set('skeleton', choice);
+  };
+
+  const upload = async (e: ChangeEvent<HTMLInputElement>) => {
+    const input = e.currentTarget;
+    const file = input.files?.[0];
+    if (!file) return;
+    const content = await file.text();
+    input.value = '';
+    let pretty = content;
+    try {
+      pretty = JSON.stringify(JSON.parse(content), null, 2);
+    } catch {
+      // Keep the text as it is: the field shows the JSON error.
+    }
+    onChange({ ...draft, skeleton: CUSTOM, customSkeleton: pretty });
+  };
+
+  const params = OPTIMIZER_PARAMS[draft.optimizer] ?? [];
+
+  return (
+    <form className="config-form" aria-label="Experiment configuration" onSubmit={(e) => e.preventDefault()} noValidate>
+      <fieldset disabled={disabled}>
+        <legend>Character</legend>
+        <Field label="Skeleton" field="skeleton" errors={errors}>
+          {(p) => (
+            <select {...p} value={draft.skeleton} onChange={(e) => chooseSkeleton(e.currentTarget.value)}>
+              {BUILT_IN_SKELETONS.map((id) => (
+                <option key={id} value={id}>
+                  {id}
+                </option>
+              ))}
+              <option value={CUSTOM}>Custom…</option>
+            </select>
+          )}
+        </Field>
+        {draft.skeleton === CUSTOM ? (
+          <>
+            <Field label="Custom skeleton JSON" field="customSkeleton" errors={errors} className="wide" hint="A SkeletonSpec: bodies, joints, pelvis, feet, pelvisMinHeight.">
+              {(p) => <textarea {...p} rows={10} spellCheck={false} value={draft.customSkeleton} onChange={value('customSkeleton')} />}
+            </Field>
+            <div className="field file-field">
+              <label htmlFor={uploadId} className="button">
+                Upload skeleton JSON
+              </label>
+              <input id={uploadId} type="file" accept="application/json,.json" className="file-input" onChange={(e) => void upload(e)} />
+            </div>
+          </>
+        ) : null}
+        <Field label="Observation" field="observation" errors={errors} hint="paper: 4 per body + time; extended adds angles and contacts">
+          {(p) => (
+            <select {...p} value={draft.observation} onChange={(e) => set('observation', e.currentTarget.value)}>
+              {OBSERVATIONS.map((o) => (
+                <option key={o} value={o}>
+                  {o}
+                </option>
+              ))}
+            </select>
+          )}
+        </Field>
+        <Field label="Hidden layers" field="hidden" errors={errors} hint="units per hidden layer, e.g. 30,30,30">
+          {(p) => <input {...p} type="text" inputMode="numeric" autoComplete="off" value={draft.hidden} onChange={value('hidden')} />}
+        </Field>
+      </fieldset>
+
+      <fieldset disabled={disabled}>
+        <legend>Fitness</legend>
+        <Field label="Fitness preset" field="fitnessPreset" errors={errors}>
+          {(p) => (
+            <select {...p} value={draft.fitnessPreset} onChange={(e) => set('fitnessPreset', e.currentTarget.value)}>
+              {PRESETS.map((preset) => (
+                <option key={preset} value={preset}>
+                  {preset}
+                </option>
+              ))}
+            </select>
+          )}
+        </Field>
+        <Field label="Terminate on fall" field="terminate" errors={errors}>
+          {(p) => (
+            <select {...p} value={draft.terminate} onChange={(e) => set('terminate', e.currentTarget.value as FormDraft['terminate'])}>
+              <option value="">preset default</option>
+              <option value="yes">yes</option>
+              <option value="no">no</option>
+            </select>
+          )}
+        </Field>
+        <div className="weights">
+          {TERMS.map((term) => (
+            <Field key={term} label={`Weight ${term}`} field={`weight.${term}`} errors={errors} hint={`blank: preset (${presetWeight(draft.fitnessPreset, term)})`}>
+              {(p) => (
+                <input
+                  {...p}
+                  type="number"
+                  step="any"
+                  placeholder={String(presetWeight(draft.fitnessPreset, term))}
+                  value={draft.weights[term]}
+                  onChange={(e) => set('weights', { ...draft.weights, [term]: e.currentTarget.value })}
+                />
+              )}
+            </Field>
+          ))}
+        </div>
+        <p className="hint">
+          Naturalness critic:{' '}
+          {draft.critic === undefined ? 'none (a non-zero naturalness weight needs a config that carries a trained critic)' : 'carried by the loaded configuration'}
+        </p>
+      </fieldset>
+
+      <fieldset disabled={disabled}>
+        <legend>Evolution</legend>
+        <Field label="Optimizer" field="optimizer" errors={errors} hint="ga: genetic algorithm; de: differential evolution">
+          {(p) => (
+            <select {...p} value={draft.optimizer} onChange={(e) => onChange(withOptimizer(draft, e.currentTarget.value))}>
+              {OPTIMIZER_IDS.map((id) => (
+                <option key={id} value={id}>
+                  {id}
+                </option>
+              ))}
+              {!(OPTIMIZER_IDS as readonly string[]).includes(draft.optimizer) ? <option value={draft.optimizer}>{draft.optimizer}</option> : null}
+            </select>
+          )}
+        </Field>
+        {params.map((param) => (
+          <Field key={param.name} label={param.label} field={`param.${param.name}`} errors={errors}>
+            {(p) => (
+              <input
+                {...p}
+                type="number"
+                step={param.step}
+                value={draft.params[param.name] ?? ''}
+                onChange={(e) => set('params', { ...draft.params, [param.name]: e.currentTarget.value })}
+              />
+            )}
+          </Field>
+        ))}
+      </fieldset>
+
+      <fieldset disabled={disabled}>
+        <legend>Run</legend>
+        <Field label="Noise" field="noise" errors={errors} hint="the optimiser's random numbers: builtin is Math.random (not reproducible)">
+          {(p) => (
+            <select {...p} value={draft.noise} onChange={(e) => set('noise', e.currentTarget.value)}>
+              {NOISES.map((n) => (
+                <option key={n} value={n}>
+                  {n}
+                </option>
+              ))}
+            </select>
+          )}
+        </Field>
+        <Field label="Seed" field="seed" errors={errors}>
+          {(p) => <input {...p} type="number" step="1" min="0" value={draft.seed} onChange={value('seed')} />}
+        </Field>
+        <Field label="Population" field="population" errors={errors}>
+          {(p) => <input {...p} type="number" step="1" min="4" value={draft.population} onChange={value('population')} />}
+        </Field>
+        <Field label="Generations" field="generations" errors={errors}>
+          {(p) => <input {...p} type="number" step="1" min="1" value={draft.generations} onChange={value('generations')} />}
+        </Field>
+        <Field label="Episode seconds" field="episodeSeconds" errors={errors}>
+          {(p) => <input {...p} type="number" step="any" min="0" max="60" value={draft.episodeSeconds} onChange={value('episodeSeconds')} />}
+        </Field>
+        <div className={`field initial-population${errors.initialPopulation ? ' invalid' : ''}`}>
+          <p>
+            Initial population: {draft.initialPopulation.length === 0 ? 'random' : `${draft.initialPopulation.length} seeded genome${draft.initialPopulation.length === 1 ? '' : 's'}, then random`}
+          </p>
+          {draft.initialPopulation.length > 0 ? (
+            <button type="button" onClick={() => set('initialPopulation', [])}>
+              Clear initial population
+            </button>
+          ) : null}
+          {errors.initialPopulation ? (
+            <p className="field-error" role="alert">
+              {errors.initialPopulation.map((m, i) => (
+                <span key={i}>{m}</span>
+              ))}
+            </p>
+          ) : null}
+        </div>
+      </fieldset>
+      {errors.form ? (
+        <p className="field-error" role="alert">
+          {errors.form.join('; ')}
+        </p>
+      ) : null}
+    </form>
+  );
+}

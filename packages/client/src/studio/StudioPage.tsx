@@ -1,0 +1,295 @@
+import { decodeClip } from '@crowdanim/core/clip';
+import { parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
+import { memo, useCallback, useEffect, useMemo, useState, useSyncExternalStore, type ChangeEvent } from 'react';
+import { ApiError, publishSolution } from '../api/client';
+import { ClipPlayer } from '../clip/ClipPlayer';
+import { makeScene, type Scene } from '../clip/scene';
+import { downloadJson } from '../download';
+import { Link, useLocation } from '../router';
+import { readJson, STORAGE_KEYS, writeJson } from '../storage';
+import { RunCharts as PlainRunCharts } from './Charts';
+import { ConfigForm as PlainConfigForm } from './ConfigForm';
+import { fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
+import { defaultDraft, draftFromConfig, evaluateDraft, type FormDraft } from './form-model';
+import { StudioRunner, type RunSnapshot } from './runner';
+
+/** One runner per page load: a run goes on while the user visits the gallery, and is restored after a reload. */
+const runner = new StudioRunner();
+runner.restore();
+if (typeof window !== 'undefined') window.addEventListener('pagehide', () => runner.flush());
+
+const CROWD_SEEDS = 8;
+
+// Per-generation updates re-render only what changed: the form and the charts are memoised.
+const ConfigForm = memo(PlainConfigForm);
+const RunCharts = memo(PlainRunCharts);
+
+function describe(error: unknown): string {
+  if (error instanceof ApiError) return error.summary;
+  return error instanceof Error ? error.message : String(error);
+}
+
+function initialDraft(): FormDraft {
+  const stored = readJson<unknown>(STORAGE_KEYS.studioConfig);
+  return stored ? draftFromConfig(stored) : defaultDraft();
+}
+
+type PublishState = { kind: 'none' } | { kind: 'pending' } | { kind: 'ok'; id: number } | { kind: 'rejected'; text: string } | { kind: 'failed'; text: string };
+
+function statusText(s: RunSnapshot, fallbackGenerations: number | undefined): string {
+  const total = s.status === 'idle' ? (fallbackGenerations ?? 0) : s.generations;
+  return `Generation ${s.generation} of ${total} — ${s.status}`;
+}
+
+function useBestScene(s: RunSnapshot): Scene | null {
+  return useMemo(() => {
+    if (!s.bestClip || !s.config) return null;
+    try {
+      return makeScene(decodeClip(s.bestClip), resolveExperiment(s.config).skeleton);
+    } catch {
+      return null;
+    }
+  }, [s.bestClip, s.config]);
+}
+
+/** The optimisation studio (a lazily loaded chunk: core/sim, the worker pool, uPlot). */
+export default function StudioPage() {
+  const snapshot = useSyncExternalStore(runner.subscribe, runner.getSnapshot);
+  const { search } = useLocation();
+  const from = search.get('from');
+  const [draft, setDraft] = useState<FormDraft>(initialDraft);
+  const [parentId, setParentId] = useState<number | null>(null);
+  const [notice, setNotice] = useState<string | null>(null);
+  const [problem, setProblem] = useState<string | null>(null);
+  // Loading ?from=<id> disables the form, so nothing typed meanwhile is overwritten.
+  const [busy, setBusy] = useState(() => Boolean(from));
+  const [publish, setPublish] = useState<PublishState>({ kind: 'none' });
+  const evaluated = useMemo(() => evaluateDraft(draft), [draft]);
+  const scene = useBestScene(snapshot);
+
+  // Workers load while the user edits the form, so Start answers at once.
+  useEffect(() => {
+    const id = setTimeout(() => runner.warm(), 0);
+    return () => clearTimeout(id);
+  }, []);
+
+  // The last valid configuration survives a reload.
+  useEffect(() => {
+    if (evaluated.config) writeJson(STORAGE_KEYS.studioConfig, evaluated.config);
+  }, [evaluated]);
+
+  // /studio?from=<id>: that solution's config, with its genome in the initial population.
+  useEffect(() => {
+    if (!from) return;
+    let cancelled = false;
+    setBusy(true);
+    setNotice(`Loading solution ${from}…`);
+    fetchSolutionSeed(from).then(
+      (seed) => {
+        if (cancelled) return;
+        setDraft(draftFromConfig(seed.config));
+        setParentId(seed.id);
+        setNotice(`Continuing from solution ${seed.id}: its genome is in the initial population. Press Start to evolve it further.`);
+        setBusy(false);
+      },
+      (e: unknown) => {
+        if (cancelled) return;
+        setProblem(`Could not load solution ${from}: ${describe(e)}`);
+        setNotice(null);
+        setBusy(false);
+      },
+    );
+    return () => {
+      cancelled = true;
+    };
+  }, [from]);
+
+  const changeDraft = useCallback((next: FormDraft) => {
+    if (next.initialPopulation.length === 0) setParentId(null);
+    setDraft(next);
+  }, []);
+
+  const running = snapshot.status === 'running';
+  const paused = snapshot.status === 'paused';
+  const active = running || paused;
+  const canStart = Boolean(evaluated.config) && !snapshot.live && !busy;
+
+  const start = () => {
+    if (!evaluated.config || snapshot.live) return;
+    setProblem(null);
+    setPublish({ kind: 'none' });
+    try {
+      runner.start(evaluated.config, { parentId });
+    } catch (e) {
+      setProblem(describe(e));
+    }
+  };
+
+  const seedFromCrowd = async () => {
+    const config = evaluated.config;
+    if (!config || snapshot.live) return;
+    setBusy(true);
+    setProblem(null);
+    setPublish({ kind: 'none' });
+    setNotice('Asking the server for the top-rated solutions of this skeleton and network…');
+    try {
+      const seeds = await fetchCrowdSeeds(config, Math.min(CROWD_SEEDS, config.population));
+      const merged = [...new Set([...config.initialPopulation, ...seeds.genomes])].slice(0, config.population);
+      const seeded = parseExperimentConfig({ ...config, initialPopulation: merged });
+      setDraft((d) => ({ ...d, initialPopulation: merged }));
+      const added = merged.length - config.initialPopulation.length;
+      const note =
+        seeds.ids.length > 0
+          ? `Seeded from the crowd: ${added} distinct genome${added === 1 ? '' : 's'} from the top-rated solutions ${seeds.ids.join(', ')}.`
+          : 'No compatible solutions on the server yet: the run starts from random genomes.';
+      setNotice(note);
+      runner.start(seeded, { parentId, note });
+    } catch (e) {
+      setNotice(null);
+      setProblem(`Seed from crowd failed: ${describe(e)}`);
+    } finally {
+      setBusy(false);
+    }
+  };
+
+  const publishBest = async () => {
+    const best = snapshot.best;
+    const config = snapshot.config;
+    if (!best || !config) return;
+    setPublish({ kind: 'pending' });
+    try {
+      const result = await publishSolution({
+        config: { ...config, initialPopulation: [] },
+        genome: best.genome,
+        fitness: best.fitness,
+        generation: best.generation,
+        source: 'browser',
+        ...(snapshot.parentId !== null ? { parentId: snapshot.parentId } : {}),
+      });
+      setPublish({ kind: 'ok', id: result.id });
+    } catch (e) {
+      if (e instanceof ApiError && e.status >= 400 && e.status < 500) setPublish({ kind: 'rejected', text: `Rejected: ${e.code}: ${e.message}` });
+      else setPublish({ kind: 'failed', text: `Publishing failed: ${describe(e)}` });
+    }
+  };
+
+  const saveConfiguration = () => downloadJson('crowdanim-config.json', evaluated.config ?? evaluated.input);
+
+  const loadConfiguration = async (e: ChangeEvent<HTMLInputElement>) => {
+    const input = e.currentTarget;
+    const file = input.files?.[0];
+    if (!file) return;
+    const content = await file.text();
+    input.value = '';
+    let value: unknown;
+    try {
+      value = JSON.parse(content);
+    } catch (error) {
+      setProblem(`Load configuration: ${file.name} is not JSON (${(error as Error).message}).`);
+      return;
+    }
+    // A batch result or checkpoint file holds its config under "config".
+    const candidate = value as { config?: unknown; skeleton?: unknown };
+    const config = candidate && typeof candidate === 'object' && candidate.config && candidate.skeleton === undefined ? candidate.config : value;
+    setProblem(null);
+    setParentId(null);
+    setDraft(draftFromConfig(config));
+    setNotice(`Loaded ${file.name}.`);
+  };
+
+  const last = snapshot.history[snapshot.history.length - 1];
+  const invalidCount = Object.values(evaluated.errors).reduce((n, list) => n + (list?.length ?? 0), 0);
+
+  return (
+    <section className="page studio-page" aria-labelledby="studio-title">
+      <h1 id="studio-title">Studio</h1>
+      <div className="toolbar" role="group" aria-label="Run controls">
+        <button type="button" className="primary" onClick={start} disabled={!canStart}>
+          Start
+        </button>
+        <button type="button" onClick={() => runner.pause()} disabled={!running}>
+          Pause
+        </button>
+        <button type="button" onClick={() => runner.resume()} disabled={!paused || !snapshot.resumable}>
+          Resume
+        </button>
+        <button type="button" onClick={() => runner.stop()} disabled={!active}>
+          Stop
+        </button>
+        <button type="button" onClick={() => void seedFromCrowd()} disabled={!canStart}>
+          Seed from crowd
+        </button>
+        <button type="button" onClick={() => void publishBest()} disabled={!snapshot.best || publish.kind === 'pending'}>
+          Publish best
+        </button>
+      </div>
+      <p className="run-status" role="status" aria-label="Run status">
+        {statusText(snapshot, evaluated.config?.generations)}
+      </p>
+      {!evaluated.config ? (
+        <p className="hint">
+          {invalidCount} field{invalidCount === 1 ? '' : 's'} to fix before a run can start.
+        </p>
+      ) : null}
+      {notice || snapshot.note ? (
+        <p className="notice" role="status" aria-label="Studio message">
+          {notice ?? snapshot.note}
+        </p>
+      ) : null}
+      {problem || snapshot.error ? (
+        <p className="error" role="alert">
+          {problem ?? `The run failed: ${snapshot.error}`}
+        </p>
+      ) : null}
+
+      <div className="studio-grid">
+        <div className="studio-results">
+          <ClipPlayer scene={scene} label="Best animation" info placeholder="The best animation appears after the first generation." />
+          <dl className="facts run-facts">
+            <div className="fact">
+              <dt>Best fitness</dt>
+              <dd>{snapshot.best ? snapshot.best.fitness.toFixed(3) : '–'}</dd>
+            </div>
+            <div className="fact">
+              <dt>Mean (last generation)</dt>
+              <dd>{last ? last.mean.toFixed(3) : '–'}</dd>
+            </div>
+            <div className="fact">
+              <dt>Evaluations</dt>
+              <dd>{last ? last.evaluations : 0}</dd>
+            </div>
+            <div className="fact">
+              <dt>Workers</dt>
+              <dd>{snapshot.workers}</dd>
+            </div>
+          </dl>
+          <p className="publish-result" role="status" aria-label="Publish result">
+            {publish.kind === 'pending' ? 'Publishing: the server re-simulates the best…' : null}
+            {publish.kind === 'ok' ? (
+              <>
+                Published as <Link to={`/solutions/${publish.id}`}>solution {publish.id}</Link>
+              </>
+            ) : null}
+            {publish.kind === 'rejected' || publish.kind === 'failed' ? publish.text : null}
+          </p>
+          <RunCharts history={snapshot.history} population={snapshot.population} rates={snapshot.rates} />
+        </div>
+
+        <div className="studio-config">
+          <h2>Configuration</h2>
+          <div className="file-actions">
+            <button type="button" onClick={saveConfiguration}>
+              Save configuration
+            </button>
+            <label className="button" htmlFor="load-configuration">
+              Load configuration
+            </label>
+            <input id="load-configuration" type="file" accept="application/json,.json" className="file-input" onChange={(e) => void loadConfiguration(e)} />
+          </div>
+          {active ? <p className="hint">The run uses the configuration it started with; changes here apply to the next run.</p> : null}
+          <ConfigForm draft={draft} errors={evaluated.errors} onChange={changeDraft} disabled={busy} />
+        </div>
+      </div>
+    </section>
+  );
+}

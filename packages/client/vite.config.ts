@@ -1,0 +1,29 @@
+import react from '@vitejs/plugin-react';
+import { defineConfig } from 'vite';
+
+/**
+ * The workspace packages (@crowdanim/core, @crowdanim/worker) are linked with
+ * workspace:* and export TypeScript sources: Vite treats linked packages as
+ * source code, so it transforms and bundles them like the client's own files
+ * (and follows the worker's `new Worker(new URL(...), { type: 'module' })`).
+ *
+ * Chunks: the entry holds the gallery, rating and solution pages (core's
+ * schema and clip entry points only); the studio is a React.lazy chunk with
+ * core/sim, the worker pool and uPlot; the tfjs export is a dynamic import on
+ * click. `pnpm bench` checks what each route loads.
+ */
+const api = { '/api': { target: 'http://127.0.0.1:3000', changeOrigin: false } };
+
+export default defineConfig({
+  plugins: [react()],
+  worker: { format: 'es' },
+  server: { proxy: api },
+  preview: { proxy: api },
+  build: {
+    target: 'es2022',
+    manifest: true,
+    sourcemap: false,
+    // tfjs (on-click chunk) is large on purpose; the rating pages are checked by `bench`.
+    chunkSizeWarningLimit: 2500,
+  },
+});
