@@ -4,7 +4,15 @@
 import { existsSync, readFileSync } from 'node:fs';
 
 const reports = [
-  { file: 'test-results/vitest.json', read: (r) => ({ passed: r.numPassedTests, failed: r.numFailedTests + (r.numFailedTestSuites ?? 0), skipped: r.numPendingTests + r.numTodoTests }) },
+  {
+    file: 'test-results/vitest.json',
+    // A run that failed outside any test (a config error, an unhandled error) counts as one failure.
+    read: (r) => ({
+      passed: r.numPassedTests,
+      failed: r.numFailedTests + (r.numFailedTestSuites ?? 0) + (r.success === false && r.numFailedTests === 0 && (r.numFailedTestSuites ?? 0) === 0 ? 1 : 0),
+      skipped: r.numPendingTests + r.numTodoTests,
+    }),
+  },
   { file: 'test-results/e2e.json', read: (r) => ({ passed: r.stats.expected, failed: r.stats.unexpected + r.stats.flaky, skipped: r.stats.skipped }) },
 ];
 

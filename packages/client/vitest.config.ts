@@ -9,5 +9,7 @@ export default defineConfig({
     include: ['src/**/*.test.{ts,tsx}', 'test/**/*.test.{ts,tsx}'],
     setupFiles: ['./test/setup.ts'],
     testTimeout: 20_000,
+    // Every project in the root run must agree on this (vitest groups projects by it).
+    maxWorkers: 2,
   },
 });
