@@ -9,23 +9,35 @@ const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789
 const DECODE = new Int16Array(128).fill(-1);
 for (let i = 0; i < ALPHABET.length; i++) DECODE[ALPHABET.charCodeAt(i)] = i;
 
-/** Standard base64 (RFC 4648, with padding) of bytes; no DOM or Node APIs. */
+const ALPHABET_CODES = Uint8Array.from(ALPHABET, (c) => c.charCodeAt(0));
+const PAD = 61; // '='
+const ascii = new TextDecoder('utf-8');
+
+/**
+ * Standard base64 (RFC 4648, with padding) of bytes; no DOM or Node APIs.
+ * Writes character codes into a byte buffer and decodes it once: building
+ * the string piece by piece was most of an optimiser generation's cost.
+ */
 export function bytesToBase64(bytes: Uint8Array): string {
-  let out = '';
+  const out = new Uint8Array(Math.ceil(bytes.length / 3) * 4);
+  let o = 0;
   let i = 0;
   for (; i + 2 < bytes.length; i += 3) {
     const n = (bytes[i]! << 16) | (bytes[i + 1]! << 8) | bytes[i + 2]!;
-    out += ALPHABET[n >>> 18]! + ALPHABET[(n >>> 12) & 63]! + ALPHABET[(n >>> 6) & 63]! + ALPHABET[n & 63]!;
+    out[o++] = ALPHABET_CODES[n >>> 18]!;
+    out[o++] = ALPHABET_CODES[(n >>> 12) & 63]!;
+    out[o++] = ALPHABET_CODES[(n >>> 6) & 63]!;
+    out[o++] = ALPHABET_CODES[n & 63]!;
   }
   const rest = bytes.length - i;
-  if (rest === 1) {
-    const n = bytes[i]! << 16;
-    out += ALPHABET[n >>> 18]! + ALPHABET[(n >>> 12) & 63]! + '==';
-  } else if (rest === 2) {
-    const n = (bytes[i]! << 16) | (bytes[i + 1]! << 8);
-    out += ALPHABET[n >>> 18]! + ALPHABET[(n >>> 12) & 63]! + ALPHABET[(n >>> 6) & 63]! + '=';
+  if (rest > 0) {
+    const n = (bytes[i]! << 16) | (rest === 2 ? bytes[i + 1]! << 8 : 0);
+    out[o++] = ALPHABET_CODES[n >>> 18]!;
+    out[o++] = ALPHABET_CODES[(n >>> 12) & 63]!;
+    out[o++] = rest === 2 ? ALPHABET_CODES[(n >>> 6) & 63]! : PAD;
+    out[o++] = PAD;
   }
-  return out;
+  return ascii.decode(out);
 }
 
 export function base64ToBytes(text: string): Uint8Array {
