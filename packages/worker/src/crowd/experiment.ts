@@ -1,0 +1,216 @@
+/**
+ * `pnpm experiment:crowd-loop`: does the crowd make motions more natural?
+ *
+ * Starts its own server on a temporary database (the only place simulated
+ * raters exist), then for each seed runs, with equal evaluation budgets,
+ *   A  fitness only: the walker, `walk` preset, one run;
+ *   B  rounds of optimise -> publish the best -> the simulated crowd rates
+ *      -> the critic retrains on every rating so far (pnpm critic:train) ->
+ *      optimise again with the naturalness term, seeded from the last
+ *      round's best.
+ * The hidden naturalness of a final best is the judge's probability of a
+ * "yes" (noise-free); the critic never sees the judge, only votes.
+ *
+ * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
+ * --workers N, --generations N (per arm), --population N, --rounds N.
+ * Ends with the DESIGN.md lines naturalness_ratio, naturalness_gain,
+ * distance_ratio, ratings_used, critic_auc.
+ *
+ * Status (issue 7, in progress): this driver is written but has not been
+ * run, and it is not yet wired to a package script. It needs from the
+ * server: the simulation mode (CROWDANIM_SIMULATION=1: POST /api/raters
+ * with { simulated: true } marks the rater and its votes as simulated, and
+ * /api/stats counts them as `simulatedRatings`), `pnpm critic:train --db
+ * FILE --seed N` (reads rated solutions and their clips, trains core's
+ * critic, stores a versioned model) and GET /api/critic ({ model, metrics,
+ * ratings }). The active-versus-fewest vote savings are not measured yet.
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { createServer, type AddressInfo } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { parseArgs } from 'node:util';
+import { fileURLToPath } from 'node:url';
+import {
+  decodeClip,
+  decodeGenome,
+  ExperimentRun,
+  getBuiltInSkeleton,
+  parseExperimentConfig,
+  runEpisode,
+  type BestSolution,
+  type CriticModel,
+  type ExperimentConfig,
+} from '@crowdanim/core/sim';
+import { createNodePool } from '../node/node-pool.js';
+import { driveRun } from '../run-driver.js';
+import { publishSolutions } from '../cli/server-api.js';
+import { judge as defaultJudge } from './default-judge.js';
+import { loadJudge, simulateCrowd, type Judge } from './simulate.js';
+
+const ROOT = fileURLToPath(new URL('../../../../', import.meta.url));
+
+function freePort(): Promise<number> {
+  return new Promise((resolve) => {
+    const server = createServer();
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address() as AddressInfo;
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+async function startServer(db: string, port: number, votes: number, assignment: string): Promise<ChildProcess> {
+  const child = spawn(process.execPath, ['--import', 'tsx', 'src/main.ts'], {
+    cwd: join(ROOT, 'packages/server'),
+    env: {
+      ...process.env,
+      PORT: String(port),
+      HOST: '127.0.0.1',
+      CROWDANIM_DB: db,
+      CROWDANIM_TARGET_VOTES: String(votes),
+      CROWDANIM_ASSIGNMENT: assignment,
+      CROWDANIM_SIMULATION: '1',
+      CROWDANIM_DEMO: '0',
+      CROWDANIM_RATE_RATERS_PER_MIN: '100000',
+      CROWDANIM_RATE_IP_PER_MIN: '1000000',
+      CROWDANIM_RATE_RATER_PER_MIN: '1000000',
+      LOG_LEVEL: 'warn',
+    },
+    stdio: ['ignore', 'ignore', 'inherit'],
+  });
+  for (let attempt = 0; attempt < 600; attempt++) {
+    try {
+      if ((await fetch(`http://127.0.0.1:${port}/api/health`)).ok) return child;
+    } catch {
+      // not listening yet
+    }
+    if (child.exitCode !== null) throw new Error(`the server exited with code ${child.exitCode}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error('the server did not answer /api/health within 60 s');
+}
+
+function trainCritic(db: string, seed: number): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const child = spawn('pnpm', ['--silent', 'critic:train', '--db', db, '--seed', String(seed)], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+    child.on('close', (code) => (code === 0 ? resolve() : reject(new Error(`critic:train exited with ${code}`))));
+  });
+}
+
+interface CriticInfo {
+  model: CriticModel;
+  metrics: { auc: number; accuracy: number };
+  ratings: number;
+}
+
+async function currentCritic(base: string): Promise<CriticInfo> {
+  const response = await fetch(`${base}/api/critic`);
+  if (!response.ok) throw new Error(`GET /api/critic: HTTP ${response.status}`);
+  return (await response.json()) as CriticInfo;
+}
+
+function hiddenNaturalness(judge: Judge, config: ExperimentConfig, best: BestSolution): { naturalness: number; distance: number } {
+  const episode = runEpisode(config, decodeGenome(best.genome));
+  const clip = decodeClip(episode.clip);
+  const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+  return { naturalness: judge(clip, spec), distance: episode.terms.distance };
+}
+
+const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
+
+async function main(argv: string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      judge: { type: 'string' },
+      noise: { type: 'string', default: '0.2' },
+      votes: { type: 'string', default: '10' },
+      seeds: { type: 'string', default: '3' },
+      workers: { type: 'string', default: '2' },
+      generations: { type: 'string', default: '48' },
+      population: { type: 'string', default: '32' },
+      rounds: { type: 'string', default: '4' },
+      publish: { type: 'string', default: '8' },
+      weight: { type: 'string', default: '2' },
+    },
+    strict: true,
+  });
+  const judge = values.judge ? await loadJudge(values.judge) : defaultJudge;
+  const noise = Number(values.noise);
+  const votes = Number(values.votes);
+  const seeds = Number(values.seeds);
+  const generations = Number(values.generations);
+  const population = Number(values.population);
+  const rounds = Number(values.rounds);
+  const perRound = Math.floor(generations / rounds);
+  const publishCount = Number(values.publish);
+  const weight = Number(values.weight);
+  const base = { skeleton: 'walker-v1', observation: 'extended', network: { hidden: [16] }, population, episodeSeconds: 6, optimizer: { id: 'ga', params: { mutationRate: 0.1, mutationSigma: 0.3 } } };
+
+  const dir = mkdtempSync(join(tmpdir(), 'crowdanim-loop-'));
+  const db = join(dir, 'loop.db');
+  const port = await freePort();
+  const server = await startServer(db, port, votes, 'fewest');
+  const url = `http://127.0.0.1:${port}`;
+  const pool = createNodePool({ workers: Number(values.workers) });
+  const started = performance.now();
+  const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
+  let lastAuc = NaN;
+  try {
+    console.log(`budget: ${population * perRound * rounds} evaluations per arm and seed (population ${population} x ${perRound * rounds} generations); B in ${rounds} rounds of ${perRound}`);
+    for (let seed = 1; seed <= seeds; seed++) {
+      const a = ExperimentRun.create({ ...base, generations: perRound * rounds, seed });
+      await driveRun(a, pool);
+      rows.push({ seed, arm: 'A', ...hiddenNaturalness(judge, a.config, a.best!) });
+
+      let seedsForNext: string[] = [];
+      let last: ExperimentRun | undefined;
+      for (let round = 0; round < rounds; round++) {
+        const critic = round === 0 ? undefined : await currentCritic(url).catch(() => undefined);
+        const fitness = critic ? { preset: 'walk', weights: { naturalness: weight }, critic: critic.model } : { preset: 'walk' };
+        const run = ExperimentRun.create({ ...base, fitness, generations: perRound, seed: seed * 100 + round, initialPopulation: seedsForNext });
+        await driveRun(run, pool);
+        const distinct = run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i).slice(0, publishCount);
+        await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })));
+        await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
+        await trainCritic(db, seed * 10 + round);
+        lastAuc = (await currentCritic(url)).metrics.auc;
+        seedsForNext = run.hallOfFame.slice(0, Math.floor(population / 2)).map((s) => s.genome);
+        last = run;
+        console.log(`seed ${seed} round ${round}: best ${run.best!.fitness.toFixed(3)}, critic AUC ${lastAuc.toFixed(3)}, ${((performance.now() - started) / 1000).toFixed(0)} s`);
+      }
+      rows.push({ seed, arm: 'B', ...hiddenNaturalness(judge, parseExperimentConfig(last!.config), last!.best!) });
+    }
+    const stats = (await (await fetch(`${url}/api/stats`)).json()) as Record<string, number>;
+    const ratings = stats.simulatedRatings ?? stats.ratings ?? NaN;
+    const arm = (which: 'A' | 'B') => rows.filter((r) => r.arm === which);
+    console.log('\n| seed | arm | hidden naturalness | distance (m) |');
+    console.log('| ---: | --- | ---: | ---: |');
+    for (const r of rows) console.log(`| ${r.seed} | ${r.arm} | ${r.naturalness.toFixed(3)} | ${r.distance.toFixed(3)} |`);
+    const nA = mean(arm('A').map((r) => r.naturalness));
+    const nB = mean(arm('B').map((r) => r.naturalness));
+    const dA = mean(arm('A').map((r) => r.distance));
+    const dB = mean(arm('B').map((r) => r.distance));
+    console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
+    console.log(`naturalness_ratio: ${(nB / nA).toFixed(3)}`);
+    console.log(`naturalness_gain: ${(nB - nA).toFixed(3)}`);
+    console.log(`distance_ratio: ${(dB / dA).toFixed(3)}`);
+    console.log(`ratings_used: ${ratings}`);
+    console.log(`critic_auc: ${lastAuc.toFixed(3)}`);
+    return 0;
+  } finally {
+    await pool.close();
+    server.kill('SIGTERM');
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+main(process.argv.slice(2)).then(
+  (code) => process.exit(code),
+  (error: unknown) => {
+    console.error(`experiment: ${(error as Error).message}`);
+    process.exit(1);
+  },
+);

@@ -1,0 +1,103 @@
+/**
+ * The simulated crowd (tests and experiments only): synthetic raters whose
+ * votes follow a hidden naturalness function of the motion (a judge), with
+ * label noise, voting through the real HTTP API like people would. The
+ * server marks their raters, and so their votes, as simulated (it accepts
+ * them only when started with CROWDANIM_SIMULATION=1), and never mixes them
+ * into what the gallery shows.
+ */
+import { pathToFileURL } from 'node:url';
+import { resolve } from 'node:path';
+import { createRng, decodeClip, getBuiltInSkeleton, parseExperimentConfig, type Rng, type SkeletonSpec } from '@crowdanim/core/sim';
+import { z } from 'zod';
+import { ServerError } from '../cli/server-api.js';
+import { judge as defaultJudge, type JudgeClip, type JudgeSkeleton } from './default-judge.js';
+
+export type Judge = (clip: JudgeClip, skeleton: JudgeSkeleton) => number;
+
+export interface CrowdOptions {
+  server: string;
+  raters: number;
+  /** Probability that a vote is flipped (label noise), 0..0.5. */
+  noise: number;
+  judge?: Judge;
+  seed: number;
+  /** Stop after this many votes in all (default: until nothing is left to rate). */
+  maxVotes?: number;
+}
+
+export interface CrowdReport {
+  votes: number;
+  yes: number;
+  raters: number;
+}
+
+/** Loads `judge` from an ES module file (a .ts file works under tsx). */
+export async function loadJudge(file: string): Promise<Judge> {
+  const module = (await import(pathToFileURL(resolve(file)).href)) as { judge?: unknown; default?: { judge?: unknown } };
+  const judge = module.judge ?? module.default?.judge;
+  if (typeof judge !== 'function') throw new Error(`${file} does not export a function judge(clip, skeleton)`);
+  return judge as Judge;
+}
+
+const raterSchema = z.object({ token: z.string() }).loose();
+const taskSchema = z.object({ taskId: z.union([z.string(), z.number()]), solutionId: z.union([z.string(), z.number()]) }).loose();
+const detailSchema = z.object({ config: z.unknown() }).loose();
+
+async function call(server: string, path: string, init?: RequestInit): Promise<Response> {
+  try {
+    return await fetch(`${server}${path}`, init);
+  } catch (error) {
+    throw new ServerError(`could not reach the server at ${server}: ${(error as Error).message}`);
+  }
+}
+
+async function expectJson<T>(response: Response, schema: z.ZodType<T>, what: string): Promise<T> {
+  if (!response.ok) throw new ServerError(`${what} failed: HTTP ${response.status} ${await response.text()}`);
+  return schema.parse(await response.json());
+}
+
+export async function simulateCrowd(options: CrowdOptions): Promise<CrowdReport> {
+  const judge = options.judge ?? defaultJudge;
+  const rng: Rng = createRng('seeded', options.seed);
+  const headers = (token: string) => ({ authorization: `Bearer ${token}`, 'content-type': 'application/json' });
+  const tokens: string[] = [];
+  for (let i = 0; i < options.raters; i++) {
+    const response = await call(options.server, '/api/raters', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) });
+    tokens.push((await expectJson(response, raterSchema, 'creating a simulated rater')).token);
+  }
+  const skeletons = new Map<string, { spec: SkeletonSpec; clip: JudgeClip }>();
+  const report: CrowdReport = { votes: 0, yes: 0, raters: tokens.length };
+  let active = [...tokens];
+  while (active.length > 0 && (options.maxVotes === undefined || report.votes < options.maxVotes)) {
+    const stillActive: string[] = [];
+    for (const token of active) {
+      if (options.maxVotes !== undefined && report.votes >= options.maxVotes) break;
+      const response = await call(options.server, '/api/tasks', { method: 'POST', headers: headers(token) });
+      if (response.status === 204) continue;
+      const task = await expectJson(response, taskSchema, 'asking for a task');
+      const key = String(task.solutionId);
+      let seen = skeletons.get(key);
+      if (!seen) {
+        const detail = await expectJson(await call(options.server, `/api/solutions/${key}`), detailSchema, 'reading a solution');
+        const config = parseExperimentConfig(detail.config);
+        const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+        const clipResponse = await call(options.server, `/api/solutions/${key}/clip`);
+        if (!clipResponse.ok) throw new ServerError(`reading clip ${key} failed: HTTP ${clipResponse.status}`);
+        const clip = decodeClip(new Uint8Array(await clipResponse.arrayBuffer()));
+        seen = { spec, clip };
+        skeletons.set(key, seen);
+      }
+      const probability = judge(seen.clip, seen.spec);
+      let yes = rng.next() < probability;
+      if (rng.next() < options.noise) yes = !yes;
+      const vote = await call(options.server, `/api/tasks/${task.taskId}/rating`, { method: 'POST', headers: headers(token), body: JSON.stringify({ value: yes ? 1 : 0 }) });
+      await expectJson(vote, z.unknown(), 'voting');
+      report.votes++;
+      if (yes) report.yes++;
+      stillActive.push(token);
+    }
+    active = stillActive;
+  }
+  return report;
+}
