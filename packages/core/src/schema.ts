@@ -11,3 +11,4 @@ export * from './controller/genome.js';
 export * from './physics/constants.js';
 export * from './critic/features.js';
 export * from './critic/model.js';
+export type * from './api/contract.js';

@@ -49,6 +49,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
       corsOrigins: settings.corsOrigins,
       trustProxy: settings.trustProxy,
       clientDir: settings.clientDir,
+      simulation: settings.simulation,
       logger,
     });
     await pool.ready();

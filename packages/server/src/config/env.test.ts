@@ -18,6 +18,7 @@ describe('loadSettings', () => {
       corsOrigins: [],
       trustProxy: false,
       loadDemo: true,
+      simulation: false,
       logLevel: 'info',
     });
     expect(DEFAULT_DB_FILE).toMatch(/data[\\/]crowdanim\.db$/);
@@ -44,6 +45,7 @@ describe('loadSettings', () => {
       CROWDANIM_TRUST_PROXY: '1',
       CROWDANIM_CLIENT_DIR: '/srv/client',
       CROWDANIM_DEMO: '0',
+      CROWDANIM_SIMULATION: '1',
       CROWDANIM_LOG_LEVEL: 'warn',
       CROWDANIM_SHUTDOWN_TIMEOUT_MS: '1000',
     });
@@ -61,6 +63,7 @@ describe('loadSettings', () => {
       trustProxy: 1,
       clientDir: '/srv/client',
       loadDemo: false,
+      simulation: true,
       logLevel: 'warn',
       shutdownTimeoutMs: 1000,
     });

@@ -48,6 +48,7 @@ const envSchema = z.object({
   CROWDANIM_TRUST_PROXY: z.string().trim().default(''),
   CROWDANIM_CLIENT_DIR: z.string().trim().min(1, 'must not be empty').optional(),
   CROWDANIM_DEMO: flag.default(true),
+  CROWDANIM_SIMULATION: flag.default(false),
   CROWDANIM_LOG_LEVEL: z.enum(LOG_LEVELS, `must be one of ${LOG_LEVELS.join(', ')}`).optional(),
   CROWDANIM_SHUTDOWN_TIMEOUT_MS: int(0, 600_000).default(10_000),
 });
@@ -83,6 +84,8 @@ export interface Settings {
   trustProxy: boolean | number | string;
   clientDir: string;
   loadDemo: boolean;
+  /** A simulated-crowd server (CROWDANIM_SIMULATION): only simulated raters, for tests and experiments. */
+  simulation: boolean;
   logLevel: LogLevel;
   shutdownTimeoutMs: number;
 }
@@ -172,6 +175,7 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     trustProxy: parseTrustProxy(e.CROWDANIM_TRUST_PROXY),
     clientDir: e.CROWDANIM_CLIENT_DIR !== undefined ? userPath(e.CROWDANIM_CLIENT_DIR, env) : DEFAULT_CLIENT_DIR,
     loadDemo: e.CROWDANIM_DEMO,
+    simulation: e.CROWDANIM_SIMULATION,
     logLevel: e.CROWDANIM_LOG_LEVEL ?? (env.NODE_ENV === 'test' ? 'silent' : 'info'),
     shutdownTimeoutMs: e.CROWDANIM_SHUTDOWN_TIMEOUT_MS,
   };

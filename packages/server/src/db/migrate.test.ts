@@ -16,7 +16,10 @@ describe('migrations', () => {
     const db = openDatabase(':memory:');
     expect(migrate(db, undefined, () => 42)).toEqual(loadMigrations().map((m) => m.version));
     expect(migrate(db)).toEqual([]);
-    expect(db.prepare('SELECT version, name, applied_at FROM schema_migrations').all()).toEqual([{ version: 1, name: 'init', applied_at: 42 }]);
+    expect(db.prepare('SELECT version, name, applied_at FROM schema_migrations').all()).toEqual([
+      { version: 1, name: 'init', applied_at: 42 },
+      { version: 2, name: 'simulated_crowd', applied_at: 42 },
+    ]);
     const tables = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name").pluck().all();
     expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks']));
   });
@@ -33,7 +36,7 @@ describe('migrations', () => {
     const broken = [...loadMigrations(), { version: loadMigrations().length + 1, name: 'broken', sql: 'CREATE TABLE x (a); INSERT INTO nowhere VALUES (1);' }];
     expect(() => migrate(db, broken)).toThrow();
     expect(db.prepare("SELECT count(*) FROM sqlite_schema WHERE name = 'x'").pluck().get()).toBe(0);
-    expect(db.prepare('SELECT max(version) FROM schema_migrations').pluck().get()).toBe(1);
+    expect(db.prepare('SELECT max(version) FROM schema_migrations').pluck().get()).toBe(loadMigrations().length);
   });
 });
 
@@ -51,7 +54,7 @@ describe('openDatabase', () => {
     const db = openDatabase(':memory:');
     migrate(db);
     expect(() => db.prepare("INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at) VALUES ('nobody', 1, 0, 1)").run()).toThrow(/FOREIGN KEY/);
-    db.prepare("INSERT INTO raters VALUES ('r', x'00', 0)").run();
+    db.prepare("INSERT INTO raters (id, token_hash, created_at) VALUES ('r', x'00', 0)").run();
     db.prepare(
       "INSERT INTO solutions (skeleton, network, fitness, source, created_at, shuffle, terms) VALUES ('w', 'n', 1, 'api', 0, 0, '{}')",
     ).run();

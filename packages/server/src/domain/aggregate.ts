@@ -1,11 +1,7 @@
-/** The crowd's verdict on a solution, as the API reports it. */
-export interface Aggregate {
-  /** Mean vote in [0, 1]; null before the first vote. */
-  average: number | null;
-  votes: number;
-  /** average >= 0.5; null before the first vote (no class yet). */
-  good: boolean | null;
-}
+import type { Aggregate } from '@crowdanim/core/schema';
+
+/** The crowd's verdict on a solution, as the API reports it (shared with the clients through core). */
+export type { Aggregate };
 
 export const GOOD_THRESHOLD = 0.5;
 

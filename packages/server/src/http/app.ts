@@ -39,6 +39,8 @@ export interface AppOptions {
   clientDir?: string;
   /** Default: silent when NODE_ENV is test, else info on stdout. */
   logger?: Logger;
+  /** A simulated-crowd server: POST /api/raters creates only simulated raters (default false). */
+  simulation?: boolean;
   /** The clock (ms since the epoch); tests move it to expire leases. */
   now?: () => number;
 }
@@ -70,6 +72,7 @@ export function createApp(options: AppOptions): CrowdApp {
       targetVotes: options.targetVotes ?? 10,
       leaseSeconds: options.leaseSeconds ?? 600,
       assignment: options.assignment ?? 'fewest',
+      simulation: options.simulation ?? false,
     },
     now,
   );

@@ -47,6 +47,9 @@ export const listQuerySchema = z.object({
   cursor: z.string().min(1).max(400).optional(),
 });
 
+/** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
+export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).strict().optional();
+
 export const voteBodySchema = z.object({
   value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1'),
 });

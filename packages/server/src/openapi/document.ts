@@ -102,6 +102,8 @@ export function openApiDocument(): Json {
             complete: { type: 'integer', description: 'solutions with at least targetVotes votes' },
             openTasks: { type: 'integer' },
             targetVotes: { type: 'integer' },
+            simulation: { type: 'boolean', description: 'a simulated-crowd server (CROWDANIM_SIMULATION): every rater and rating is simulated' },
+            simulatedRatings: { type: 'integer' },
           },
         },
       },
@@ -121,11 +123,17 @@ export function openApiDocument(): Json {
       '/api/raters': {
         post: {
           summary: 'create an anonymous rater',
+          requestBody: {
+            required: false,
+            description: 'none for a person; { "simulated": true } on a simulated-crowd server (the only raters it admits)',
+            content: json({ type: 'object', properties: { simulated: { type: 'boolean' } }, additionalProperties: false }),
+          },
           responses: {
             201: {
               description: 'the rater and its bearer token (shown once)',
               content: json({ type: 'object', properties: { raterId: { type: 'string' }, token: { type: 'string' } } }),
             },
+            403: errorResponse('a simulated rater on a normal server, or a person on a simulated-crowd server', ['simulation_disabled', 'simulation_server']),
             429: rateLimited,
           },
         },

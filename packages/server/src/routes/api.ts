@@ -10,7 +10,7 @@ import { rateTask, requestTask } from '../handlers/tasks.js';
 import { raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
-import { exportQuerySchema, listQuerySchema, solutionIdParams, taskIdParams, uploadBodySchema, voteBodySchema } from '../http/schemas.js';
+import { exportQuerySchema, listQuerySchema, raterBodySchema, solutionIdParams, taskIdParams, uploadBodySchema, voteBodySchema } from '../http/schemas.js';
 import { validate } from '../http/validate.js';
 import type { Services } from '../services/index.js';
 
@@ -48,7 +48,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp }: 
   api.get('/openapi.json', validate({}, getOpenApi()));
   api.get('/stats', validate({}, getStats(services)));
 
-  api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), validate({}, createRater(services)));
+  api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
 
   api.post(
     '/solutions',

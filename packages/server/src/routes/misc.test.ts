@@ -18,9 +18,9 @@ describe('GET /api/stats', () => {
     const a = await newRater(h.app);
     await newRater(h.app);
     const task = (await request(h.app).post('/api/tasks').set('Authorization', a.auth)).body as { taskId: number };
-    expect((await request(h.app).get('/api/stats')).body).toEqual({ solutions: 2, raters: 2, ratings: 0, complete: 0, openTasks: 1, targetVotes: 1 });
+    expect((await request(h.app).get('/api/stats')).body).toEqual({ solutions: 2, raters: 2, ratings: 0, complete: 0, openTasks: 1, targetVotes: 1, simulation: false, simulatedRatings: 0 });
     await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', a.auth).send({ value: 1 }).expect(201);
-    expect((await request(h.app).get('/api/stats')).body).toEqual({ solutions: 2, raters: 2, ratings: 1, complete: 1, openTasks: 0, targetVotes: 1 });
+    expect((await request(h.app).get('/api/stats')).body).toEqual({ solutions: 2, raters: 2, ratings: 1, complete: 1, openTasks: 0, targetVotes: 1, simulation: false, simulatedRatings: 0 });
   });
 });
 
@@ -98,14 +98,14 @@ describe('GET /api/export/*', () => {
     const again = (await request(h.app).get('/api/export/votes')).body as { rater: string }[];
     expect(again.map((r) => r.rater)).toEqual(rows.map((r) => r.rater));
     const csv = await request(h.app).get('/api/export/votes?format=csv').expect(200);
-    expect(csv.text.split('\r\n')[0]).toBe('id,rater,solutionId,value,createdAt');
+    expect(csv.text.split('\r\n')[0]).toBe('id,rater,solutionId,value,createdAt,simulated');
     expect(JSON.stringify(rows) + csv.text).not.toContain(raters[0]!.raterId);
   });
 
   it('streams more rows than one chunk, and an empty export is an empty array', async () => {
     const h = makeApp();
     expect((await request(h.app).get('/api/export/solutions')).body).toEqual([]);
-    expect((await request(h.app).get('/api/export/votes?format=csv')).text).toBe('id,rater,solutionId,value,createdAt\r\n');
+    expect((await request(h.app).get('/api/export/votes?format=csv')).text).toBe('id,rater,solutionId,value,createdAt,simulated\r\n');
     h.db.transaction(() => {
       for (let i = 0; i < 1234; i++) insertSolution(h.app);
     })();

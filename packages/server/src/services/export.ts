@@ -23,7 +23,7 @@ export const SOLUTION_COLUMNS = [
   'createdAt',
   'terms',
 ] as const;
-export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt'] as const;
+export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated'] as const;
 
 /**
  * Everything for research, streamed in id order: solutions with their
@@ -76,6 +76,7 @@ export class ExportService {
         solutionId: row.solution_id,
         value: row.value,
         createdAt: new Date(row.created_at).toISOString(),
+        simulated: row.simulated === 1,
       });
     }
     return { records, lastId };

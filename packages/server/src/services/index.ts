@@ -11,6 +11,8 @@ export interface ServiceSettings {
   targetVotes: number;
   leaseSeconds: number;
   assignment: AssignmentPolicyId;
+  /** Only simulated raters (and so votes) on this server. */
+  simulation: boolean;
 }
 
 export interface Services {
@@ -24,11 +26,11 @@ export interface Services {
 
 export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number): Services {
   return {
-    raters: new RaterService(repos, now),
+    raters: new RaterService(repos, now, settings.simulation),
     solutions: new SolutionService(repos, resim, now),
     tasks: new TaskService(repos, { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment }, now),
-    ratings: new RatingService(repos, now),
-    stats: new StatsService(repos, settings.targetVotes, now),
+    ratings: new RatingService(repos, now, settings.simulation),
+    stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
   };
 }

@@ -1,11 +1,11 @@
 import { randomUUID } from 'node:crypto';
 import type { Repositories } from '../repositories/index.js';
+import { ApiError } from '../errors.js';
 import { hashToken, looksLikeToken, newToken } from './tokens.js';
 
-export interface NewRater {
-  raterId: string;
-  token: string;
-}
+import type { NewRater } from '@crowdanim/core/schema';
+
+export type { NewRater };
 
 /** Tokens remembered after a successful lookup (they never change or expire). */
 const CACHE_SIZE = 10_000;
@@ -16,12 +16,21 @@ export class RaterService {
   constructor(
     private readonly repos: Repositories,
     private readonly now: () => number,
+    /** A simulated-crowd server admits simulated raters only; any other admits none. */
+    private readonly simulation = false,
   ) {}
 
-  create(): NewRater {
+  create(options: { simulated?: boolean } = {}): NewRater {
+    const simulated = options.simulated ?? false;
+    if (simulated && !this.simulation) {
+      throw new ApiError(403, 'simulation_disabled', 'simulated raters exist only on a server started with CROWDANIM_SIMULATION=1');
+    }
+    if (!simulated && this.simulation) {
+      throw new ApiError(403, 'simulation_server', 'this server hosts a simulated crowd only; create raters with { "simulated": true }');
+    }
     const raterId = randomUUID();
     const token = newToken();
-    this.repos.raters.insert(raterId, hashToken(token), this.now());
+    this.repos.raters.insert(raterId, hashToken(token), this.now(), simulated);
     return { raterId, token };
   }
 

@@ -4,9 +4,9 @@ import { voteStanding } from '../domain/wilson.js';
 import { conflict, forbidden, notFound } from '../errors.js';
 import type { Repositories } from '../repositories/index.js';
 
-export interface VoteResult extends Aggregate {
-  solutionId: number;
-}
+import type { VoteResult } from '@crowdanim/core/schema';
+
+export type { VoteResult };
 
 export class RatingService {
   private readonly voteTx;
@@ -14,6 +14,8 @@ export class RatingService {
   constructor(
     private readonly repos: Repositories,
     private readonly now: () => number,
+    /** On a simulated-crowd server every vote is a simulated one. */
+    simulation = false,
   ) {
     const { tasks, ratings, solutions } = repos;
     this.voteTx = repos.db.transaction((raterId: string, taskId: number, value: 0 | 1, now: number): VoteResult => {
@@ -25,7 +27,7 @@ export class RatingService {
         throw conflict('task_expired', `the lease of task ${taskId} expired at ${new Date(task.expires_at).toISOString()}; ask for a new task`);
       }
       try {
-        ratings.insert(raterId, task.solution_id, taskId, value, now);
+        ratings.insert(raterId, task.solution_id, taskId, value, now, simulation);
       } catch (error) {
         if (error instanceof SqliteError && error.code === 'SQLITE_CONSTRAINT_UNIQUE') {
           throw conflict('already_rated', `this rater has already rated solution ${task.solution_id}`);

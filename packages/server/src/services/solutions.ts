@@ -1,3 +1,4 @@
+import type { SolutionDetail, SolutionSummary, UploadResult } from '@crowdanim/core/schema';
 import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
@@ -37,35 +38,13 @@ export interface VerifiedSolution {
   own: ResimResult;
 }
 
-export interface UploadResult {
-  id: number;
-  fitness: number;
-  terms: Record<string, number>;
-}
+export type { SolutionDetail, SolutionSummary, UploadResult };
 
 /** Anything that re-simulates (the worker pool; tests may pass another). */
 export interface Resimulator {
   run(job: ResimJob): Promise<ResimResult>;
 }
 
-export interface SolutionSummary extends Aggregate {
-  id: number;
-  skeleton: string;
-  network: string;
-  fitness: number;
-  /** 95% Wilson lower bound of the average: the rating sort's key. */
-  score: number;
-  createdAt: string;
-}
-
-export interface SolutionDetail extends SolutionSummary {
-  config: unknown;
-  terms: Record<string, number>;
-  source: string;
-  generation: number | null;
-  parentId: number | null;
-  children: number[];
-}
 
 export interface ListQuery {
   skeleton?: string | undefined;

@@ -9,6 +9,10 @@ export interface Stats {
   /** Leases not yet used or expired. */
   openTasks: number;
   targetVotes: number;
+  /** True on a simulated-crowd server (CROWDANIM_SIMULATION): every rater and rating here is simulated. */
+  simulation: boolean;
+  /** Ratings marked simulated. */
+  simulatedRatings: number;
 }
 
 export class StatsService {
@@ -16,6 +20,7 @@ export class StatsService {
     private readonly repos: Repositories,
     private readonly targetVotes: number,
     private readonly now: () => number,
+    private readonly simulation = false,
   ) {}
 
   get(): Stats {
@@ -27,6 +32,8 @@ export class StatsService {
       complete: solutions.countComplete(this.targetVotes),
       openTasks: tasks.countOpen(this.now()),
       targetVotes: this.targetVotes,
+      simulation: this.simulation,
+      simulatedRatings: ratings.countSimulated(),
     };
   }
 }

@@ -17,13 +17,12 @@
  * distance_ratio, ratings_used, critic_auc.
  *
  * Status (issue 7, in progress): this driver is written but has not been
- * run, and it is not yet wired to a package script. It needs from the
- * server: the simulation mode (CROWDANIM_SIMULATION=1: POST /api/raters
- * with { simulated: true } marks the rater and its votes as simulated, and
- * /api/stats counts them as `simulatedRatings`), `pnpm critic:train --db
- * FILE --seed N` (reads rated solutions and their clips, trains core's
- * critic, stores a versioned model) and GET /api/critic ({ model, metrics,
- * ratings }). The active-versus-fewest vote savings are not measured yet.
+ * run, and it is not yet wired to a package script. The server's simulation
+ * mode it relies on exists (CROWDANIM_SIMULATION=1; /api/stats counts
+ * `simulatedRatings`); still missing are `pnpm critic:train --db FILE --seed
+ * N` (reads rated solutions and their clips, trains core's critic, stores a
+ * versioned model) and GET /api/critic ({ model, metrics, ratings }), and
+ * the measurement of votes saved by `active` against `fewest`.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
