@@ -226,6 +226,28 @@ export function openApiDocument(): Json {
           },
         },
       },
+      '/api/critic': {
+        get: {
+          summary: 'the newest naturalness critic (pnpm critic:train): model, held-out metrics, the ratings behind it',
+          responses: {
+            200: {
+              description: 'the critic; `model` is what an ExperimentConfig takes as fitness.critic',
+              content: json({
+                type: 'object',
+                properties: {
+                  id: { type: 'integer' },
+                  createdAt: { type: 'string', format: 'date-time' },
+                  ratings: { type: 'integer' },
+                  solutions: { type: 'integer' },
+                  metrics: { type: 'object', properties: { auc: { type: ['number', 'null'] }, accuracy: { type: 'number' }, trainSamples: { type: 'integer' }, heldOutSamples: { type: 'integer' } } },
+                  model: { type: 'object' },
+                },
+              }),
+            },
+            404: errorResponse('no critic trained yet', ['not_found']),
+          },
+        },
+      },
       '/api/stats': {
         get: { summary: 'counts', responses: { 200: { description: 'counts', content: json(ref('Stats')) } } },
       },

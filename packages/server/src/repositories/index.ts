@@ -1,4 +1,5 @@
 import type { Db } from '../db/open.js';
+import { CriticsRepository } from './critics.js';
 import { MetaRepository } from './meta.js';
 import { RatersRepository } from './raters.js';
 import { RatingsRepository } from './ratings.js';
@@ -12,6 +13,7 @@ export interface Repositories {
   solutions: SolutionsRepository;
   tasks: TasksRepository;
   ratings: RatingsRepository;
+  critics: CriticsRepository;
 }
 
 export function createRepositories(db: Db): Repositories {
@@ -22,5 +24,6 @@ export function createRepositories(db: Db): Repositories {
     solutions: new SolutionsRepository(db),
     tasks: new TasksRepository(db),
     ratings: new RatingsRepository(db),
+    critics: new CriticsRepository(db),
   };
 }

@@ -6,6 +6,7 @@ import { getOpenApi } from '../handlers/openapi.js';
 import { createRater } from '../handlers/raters.js';
 import { getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
+import { getCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
 import { raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
@@ -47,6 +48,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp }: 
   api.get('/health', validate({}, getHealth(db)));
   api.get('/openapi.json', validate({}, getOpenApi()));
   api.get('/stats', validate({}, getStats(services)));
+  api.get('/critic', validate({}, getCritic(services)));
 
   api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
 

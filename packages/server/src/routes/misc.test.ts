@@ -46,6 +46,7 @@ describe('GET /api/openapi.json', () => {
         'POST /api/tasks',
         'POST /api/tasks/{taskId}/rating',
         'GET /api/stats',
+        'GET /api/critic',
         'GET /api/openapi.json',
         'GET /api/export/solutions',
         'GET /api/export/votes',

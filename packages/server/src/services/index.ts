@@ -1,5 +1,6 @@
 import type { Repositories } from '../repositories/index.js';
 import type { AssignmentPolicyId } from './assignment.js';
+import { CriticService } from './critics.js';
 import { ExportService } from './export.js';
 import { RaterService } from './raters.js';
 import { RatingService } from './ratings.js';
@@ -22,6 +23,7 @@ export interface Services {
   ratings: RatingService;
   stats: StatsService;
   exports: ExportService;
+  critics: CriticService;
 }
 
 export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number): Services {
@@ -32,5 +34,6 @@ export function createServices(repos: Repositories, resim: Resimulator, settings
     ratings: new RatingService(repos, now, settings.simulation),
     stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
+    critics: new CriticService(repos),
   };
 }

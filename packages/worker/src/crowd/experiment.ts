@@ -17,11 +17,10 @@
  * distance_ratio, ratings_used, critic_auc.
  *
  * Status (issue 7, in progress): this driver is written but has not been
- * run, and it is not yet wired to a package script. The server's simulation
- * mode it relies on exists (CROWDANIM_SIMULATION=1; /api/stats counts
- * `simulatedRatings`); still missing are `pnpm critic:train --db FILE --seed
- * N` (reads rated solutions and their clips, trains core's critic, stores a
- * versioned model) and GET /api/critic ({ model, metrics, ratings }), and
+ * run, and it is not yet wired to a package script. What it relies on now
+ * exists: the server's simulation mode (CROWDANIM_SIMULATION=1, /api/stats
+ * `simulatedRatings`), `pnpm critic:train --db FILE --seed N` and GET
+ * /api/critic. Still missing: running and tuning it within 30 minutes, and
  * the measurement of votes saved by `active` against `fewest`.
  */
 import { spawn, type ChildProcess } from 'node:child_process';

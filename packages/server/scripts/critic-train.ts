@@ -1,0 +1,67 @@
+/**
+ * `pnpm critic:train [--db FILE] [--seed N] [--min-votes N] [--epochs N]`:
+ * trains the naturalness critic on the server database's rated solutions,
+ * prints its held-out AUC and accuracy, and stores it as the newest critic
+ * (served at GET /api/critic, also while the server runs). The database is
+ * CROWDANIM_DB's (or --db), as for the server. Exit codes: 0, 2 bad
+ * arguments, 1 failure (e.g. too few rated solutions).
+ */
+import { parseArgs } from 'node:util';
+import { trainCriticFromDatabase } from '../src/critic/train.js';
+import { loadSettings, SettingsError } from '../src/config/env.js';
+import { migrate } from '../src/db/migrate.js';
+import { openDatabase } from '../src/db/open.js';
+import { createRepositories } from '../src/repositories/index.js';
+
+async function main(argv: string[]): Promise<number> {
+  let values: { db?: string; seed: string; 'min-votes': string; epochs?: string };
+  try {
+    ({ values } = parseArgs({
+      args: argv,
+      options: { db: { type: 'string' }, seed: { type: 'string', default: '1' }, 'min-votes': { type: 'string', default: '1' }, epochs: { type: 'string' } },
+      strict: true,
+    }) as { values: typeof values });
+  } catch (error) {
+    console.error(`critic:train: ${(error as Error).message}`);
+    return 2;
+  }
+  const numbers = { seed: Number(values.seed), minVotes: Number(values['min-votes']), epochs: values.epochs === undefined ? undefined : Number(values.epochs) };
+  for (const [name, value] of Object.entries(numbers)) {
+    if (value !== undefined && (!Number.isInteger(value) || value < 0)) {
+      console.error(`critic:train: --${name === 'minVotes' ? 'min-votes' : name} must be a non-negative integer`);
+      return 2;
+    }
+  }
+  let dbFile: string;
+  try {
+    dbFile = loadSettings(process.env, values.db === undefined ? [] : ['--db', values.db]).dbFile;
+  } catch (error) {
+    if (error instanceof SettingsError) {
+      console.error(`critic:train: ${error.message}`);
+      return 2;
+    }
+    throw error;
+  }
+  const db = openDatabase(dbFile);
+  try {
+    migrate(db);
+    const trained = await trainCriticFromDatabase(createRepositories(db), {
+      seed: numbers.seed,
+      minVotes: numbers.minVotes,
+      ...(numbers.epochs !== undefined ? { epochs: numbers.epochs } : {}),
+      now: Date.now,
+    });
+    const { auc, accuracy, trainSamples, heldOutSamples } = trained.metrics;
+    console.log(`critic ${trained.id}: ${trained.solutions} rated solutions (${trained.ratings} ratings), ${trainSamples} train / ${heldOutSamples} held out`);
+    console.log(`critic_auc: ${auc.toFixed(3)}`);
+    console.log(`critic_accuracy: ${accuracy.toFixed(3)}`);
+    return 0;
+  } catch (error) {
+    console.error(`critic:train: ${(error as Error).message}`);
+    return 1;
+  } finally {
+    db.close();
+  }
+}
+
+main(process.argv.slice(2)).then((code) => process.exit(code));
