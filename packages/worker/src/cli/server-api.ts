@@ -93,8 +93,13 @@ export interface PublishOutcome {
 export async function publishSolutions(
   base: string,
   items: readonly { config: ExperimentConfig; solution: BestSolution }[],
+  /** On a simulated-crowd server (experiments) the publisher is a simulated rater too. */
+  options: { simulated?: boolean } = {},
 ): Promise<PublishOutcome[]> {
-  const rater = await json(await request(base, '/api/raters', { method: 'POST' }), raterSchema, 'creating a rater');
+  const raterRequest: RequestInit = options.simulated
+    ? { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) }
+    : { method: 'POST' };
+  const rater = await json(await request(base, '/api/raters', raterRequest), raterSchema, 'creating a rater');
   const outcomes: PublishOutcome[] = [];
   for (const { config, solution } of items) {
     // The genome alone is the solution: seed genomes are not part of what it means.

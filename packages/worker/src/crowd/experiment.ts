@@ -71,10 +71,13 @@ async function startServer(db: string, port: number, votes: number, assignment: 
       CROWDANIM_ASSIGNMENT: assignment,
       CROWDANIM_SIMULATION: '1',
       CROWDANIM_DEMO: '0',
-      CROWDANIM_RATE_RATERS_PER_MIN: '100000',
-      CROWDANIM_RATE_IP_PER_MIN: '1000000',
-      CROWDANIM_RATE_RATER_PER_MIN: '1000000',
-      LOG_LEVEL: 'warn',
+      // A script is the crowd here: no rate limits.
+      CROWDANIM_RATE_IP: '0',
+      CROWDANIM_RATE_RATER: '0',
+      CROWDANIM_RATE_RATER_CREATION: '0',
+      CROWDANIM_RATE_UPLOAD: '0',
+      CROWDANIM_RESIM_QUEUE: '1000',
+      CROWDANIM_LOG_LEVEL: 'warn',
     },
     stdio: ['ignore', 'ignore', 'inherit'],
   });
@@ -99,7 +102,7 @@ function trainCritic(db: string, seed: number): Promise<void> {
 
 interface CriticInfo {
   model: CriticModel;
-  metrics: { auc: number; accuracy: number };
+  metrics: { auc: number | null; accuracy: number };
   ratings: number;
 }
 
@@ -171,10 +174,14 @@ async function main(argv: string[]): Promise<number> {
         const run = ExperimentRun.create({ ...base, fitness, generations: perRound, seed: seed * 100 + round, initialPopulation: seedsForNext });
         await driveRun(run, pool);
         const distinct = run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i).slice(0, publishCount);
-        await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })));
+        await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })), { simulated: true });
         await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
-        await trainCritic(db, seed * 10 + round);
-        lastAuc = (await currentCritic(url)).metrics.auc;
+        const rated = ((await (await fetch(`${url}/api/stats`)).json()) as { solutions: number }).solutions;
+        // The critic needs a few rated solutions before it can learn anything.
+        if (rated >= 8) {
+          await trainCritic(db, seed * 10 + round);
+          lastAuc = (await currentCritic(url)).metrics.auc ?? NaN;
+        }
         seedsForNext = run.hallOfFame.slice(0, Math.floor(population / 2)).map((s) => s.genome);
         last = run;
         console.log(`seed ${seed} round ${round}: best ${run.best!.fitness.toFixed(3)}, critic AUC ${lastAuc.toFixed(3)}, ${((performance.now() - started) / 1000).toFixed(0)} s`);
