@@ -49,7 +49,7 @@ import { loadJudge, simulateCrowd, type Judge } from './simulate.js';
 
 const ROOT = fileURLToPath(new URL('../../../../', import.meta.url));
 
-function freePort(): Promise<number> {
+export function freePort(): Promise<number> {
   return new Promise((resolve) => {
     const server = createServer();
     server.listen(0, '127.0.0.1', () => {
@@ -59,7 +59,7 @@ function freePort(): Promise<number> {
   });
 }
 
-async function startServer(db: string, port: number, votes: number, assignment: string): Promise<ChildProcess> {
+export async function startServer(db: string, port: number, votes: number, assignment: string): Promise<ChildProcess> {
   const child = spawn(process.execPath, ['--import', 'tsx', 'src/main.ts'], {
     cwd: join(ROOT, 'packages/server'),
     env: {
@@ -120,6 +120,56 @@ function hiddenNaturalness(judge: Judge, config: ExperimentConfig, best: BestSol
 }
 
 const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
+
+interface PolicyOutcome {
+  policy: string;
+  votes: number;
+  accuracy: number;
+}
+
+/**
+ * The same solutions rated by the same simulated crowd on two fresh servers,
+ * one per assignment policy: the votes each spends until nothing is left,
+ * and how often its class (average >= 0.5) matches the judge's truth.
+ */
+async function comparePolicies(source: string, judge: Judge, noise: number, votes: number, dir: string): Promise<PolicyOutcome[]> {
+  const list = (await (await fetch(`${source}/api/solutions?sort=recent&limit=100`)).json()) as { items: { id: number }[] };
+  const solutions: { config: ExperimentConfig; genome: string; fitness: number; truth: boolean }[] = [];
+  for (const item of list.items) {
+    const detail = (await (await fetch(`${source}/api/solutions/${item.id}`)).json()) as { config: unknown; fitness: number };
+    const config = parseExperimentConfig(detail.config);
+    const genome = Buffer.from(await (await fetch(`${source}/api/solutions/${item.id}/genome`)).arrayBuffer()).toString('base64');
+    const clip = decodeClip(new Uint8Array(await (await fetch(`${source}/api/solutions/${item.id}/clip`)).arrayBuffer()));
+    const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+    solutions.push({ config, genome, fitness: detail.fitness, truth: judge(clip, spec) >= 0.5 });
+  }
+  const outcomes: PolicyOutcome[] = [];
+  for (const policy of ['fewest', 'active']) {
+    const port = await freePort();
+    const server = await startServer(join(dir, `${policy}.db`), port, votes, policy);
+    const url = `http://127.0.0.1:${port}`;
+    try {
+      const published = await publishSolutions(
+        url,
+        solutions.map((s) => ({ config: s.config, solution: { genome: s.genome, fitness: s.fitness, terms: {} as BestSolution['terms'], generation: 0 } })),
+        { simulated: true },
+      );
+      const report = await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: 4242 });
+      let correct = 0;
+      let counted = 0;
+      for (const [i, outcome] of published.entries()) {
+        if (!outcome.accepted) continue;
+        const detail = (await (await fetch(`${url}/api/solutions/${outcome.id}`)).json()) as { good: boolean | null };
+        counted++;
+        if ((detail.good ?? false) === solutions[i]!.truth) correct++;
+      }
+      outcomes.push({ policy, votes: report.votes, accuracy: correct / Math.max(1, counted) });
+    } finally {
+      server.kill('SIGTERM');
+    }
+  }
+  return outcomes;
+}
 
 async function main(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -199,11 +249,19 @@ async function main(argv: string[]): Promise<number> {
     const dA = mean(arm('A').map((r) => r.distance));
     const dB = mean(arm('B').map((r) => r.distance));
     console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
+    const policies = await comparePolicies(url, judge, noise, votes, dir);
+    console.log('\n| policy | votes until done | class accuracy vs the judge |');
+    console.log('| --- | ---: | ---: |');
+    for (const p of policies) console.log(`| ${p.policy} | ${p.votes} | ${p.accuracy.toFixed(3)} |`);
+    const [fewest, active] = policies;
+    console.log(`active_votes_saved: ${fewest!.votes - active!.votes}`);
+    console.log(`active_accuracy_minus_fewest: ${(active!.accuracy - fewest!.accuracy).toFixed(3)}`);
     console.log(`naturalness_ratio: ${(nB / nA).toFixed(3)}`);
     console.log(`naturalness_gain: ${(nB - nA).toFixed(3)}`);
     console.log(`distance_ratio: ${(dB / dA).toFixed(3)}`);
     console.log(`ratings_used: ${ratings}`);
     console.log(`critic_auc: ${lastAuc.toFixed(3)}`);
+
     return 0;
   } finally {
     await pool.close();
@@ -212,7 +270,7 @@ async function main(argv: string[]): Promise<number> {
   }
 }
 
-main(process.argv.slice(2)).then(
+if (import.meta.url === `file://${process.argv[1]}`) main(process.argv.slice(2)).then(
   (code) => process.exit(code),
   (error: unknown) => {
     console.error(`experiment: ${(error as Error).message}`);
