@@ -78,20 +78,11 @@ const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wils
 const DETAIL_COLUMNS =
   's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms';
 
-export interface ExportSolutionRow {
-  id: number;
-  skeleton: string;
-  network: string;
-  fitness: number;
-  source: string;
-  parent_id: number | null;
-  generation: number | null;
-  created_at: number;
-  vote_sum: number;
-  vote_count: number;
-  wilson_lower: number;
-  terms: string;
-}
+/** What the solutions export reads: a solution row without contributor, leases or config. */
+export type ExportSolutionRow = Pick<
+  SolutionRow,
+  'id' | 'skeleton' | 'network' | 'fitness' | 'source' | 'parent_id' | 'generation' | 'created_at' | 'vote_sum' | 'vote_count' | 'wilson_lower' | 'terms'
+>;
 
 export class SolutionsRepository {
   private readonly insertStmt;
