@@ -50,6 +50,11 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
       trustProxy: settings.trustProxy,
       clientDir: settings.clientDir,
       simulation: settings.simulation,
+      goldRate: settings.goldRate,
+      glitchThreshold: settings.glitchThreshold,
+      reliabilityThreshold: settings.reliabilityThreshold,
+      refitSeconds: settings.refitSeconds,
+      ...(settings.adminToken !== undefined ? { adminToken: settings.adminToken } : {}),
       logger,
     });
     await pool.ready();
@@ -88,6 +93,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
           });
           listening.closeIdleConnections();
         });
+        app.locals.services.reliability.stop();
         await pool.close();
         await checkpointer?.stop();
         db.close();

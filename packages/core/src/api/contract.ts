@@ -28,6 +28,16 @@ export interface SolutionSummary extends Aggregate {
   fitness: number;
   /** 95% Wilson lower bound of the average: the rating sort's key. */
   score: number;
+  /**
+   * Reliability-weighted probability that the solution is good (a
+   * Dawid–Skene fit over every vote, refreshed in the background); null
+   * before the first fit that saw a vote on it.
+   */
+  weighted: number | null;
+  /** Raters who flagged the motion as a physics glitch. */
+  glitchFlags: number;
+  /** Flagged by at least the server's threshold of raters: out of the gallery's default views. */
+  flagged: boolean;
   createdAt: string;
 }
 
@@ -45,6 +55,76 @@ export interface SolutionDetail extends SolutionSummary {
   generation: number | null;
   parentId: number | null;
   children: number[];
+  /** Hidden by an admin (out of the gallery and the rating queue). */
+  hidden: boolean;
+  /** A gold check's known class, or null. */
+  gold: GoldLabel | null;
+}
+
+/** A gold check's known class. */
+export type GoldLabel = 'good' | 'poor';
+
+/** POST /api/tasks/:taskId/rating body. */
+export interface VoteBody {
+  value: 0 | 1;
+  /** Flags the motion as exploiting the physics (flying, jittering through the ground). */
+  glitch?: boolean;
+}
+
+/** GET /api/raters/me: a rater's own page. */
+export interface RaterProfile {
+  raterId: string;
+  displayName: string | null;
+  createdAt: string;
+  simulated: boolean;
+  banned: boolean;
+  /** Votes that count in averages (gold checks not included). */
+  votes: number;
+  goldVotes: number;
+  /** Share of gold checks answered with the known class; null before the first. */
+  goldAccuracy: number | null;
+  /** Balanced accuracy from the last reliability fit; null before one. */
+  reliability: number | null;
+  /** The last fit down-weighted this rater's votes (low gold accuracy or reliability, or banned). */
+  downWeighted: boolean;
+  glitchFlags: number;
+  /** Consecutive UTC days with a vote: the run ending today or yesterday, and the longest. */
+  streak: { current: number; best: number };
+  /** Counted votes on solutions with at least 2 other votes, and how many side with those others' class. */
+  agreement: { compared: number; agreed: number; rate: number | null };
+  /** Solutions this rater published. */
+  published: number;
+}
+
+/** PATCH /api/raters/me body. */
+export interface RaterUpdate {
+  /** 2-32 letters, digits, spaces, . _ -; null removes it (and the rater from named leaderboard rows). */
+  displayName: string | null;
+}
+
+export interface LeaderboardName {
+  rank: number;
+  /** The display name, or "anonymous <tag>". */
+  name: string;
+  anonymous: boolean;
+  /** The row of the rater who asked (with a token). */
+  you: boolean;
+}
+
+/** GET /api/leaderboards. */
+export interface Leaderboards {
+  contributors: (LeaderboardName & { solutions: number; rated: number; good: number; bestScore: number })[];
+  raters: (LeaderboardName & { usefulVotes: number; votes: number })[];
+}
+
+/** An admin action, as GET /api/admin/log lists them. */
+export interface AdminLogEntry {
+  id: number;
+  at: string;
+  via: 'api' | 'cli';
+  action: string;
+  target: string;
+  detail: Record<string, unknown>;
 }
 
 /** POST /api/solutions body. */

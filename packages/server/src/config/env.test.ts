@@ -48,6 +48,11 @@ describe('loadSettings', () => {
       CROWDANIM_SIMULATION: '1',
       CROWDANIM_LOG_LEVEL: 'warn',
       CROWDANIM_SHUTDOWN_TIMEOUT_MS: '1000',
+      CROWDANIM_GOLD_RATE: '0.25',
+      CROWDANIM_GLITCH_FLAGS: '2',
+      CROWDANIM_RELIABILITY_THRESHOLD: '.7',
+      CROWDANIM_REFIT_S: '0',
+      CROWDANIM_ADMIN_TOKEN: 'an-admin-token-of-some-length',
     });
     expect(s).toEqual({
       port: 0,
@@ -66,6 +71,11 @@ describe('loadSettings', () => {
       simulation: true,
       logLevel: 'warn',
       shutdownTimeoutMs: 1000,
+      goldRate: 0.25,
+      glitchThreshold: 2,
+      reliabilityThreshold: 0.7,
+      refitSeconds: 0,
+      adminToken: 'an-admin-token-of-some-length',
     });
   });
 
@@ -89,6 +99,10 @@ describe('loadSettings', () => {
     bad({ CROWDANIM_DEMO: 'maybe' }, 'CROWDANIM_DEMO');
     bad({ CROWDANIM_CORS_ORIGINS: 'not an origin' }, 'CROWDANIM_CORS_ORIGINS');
     bad({ CROWDANIM_LOG_LEVEL: 'loud' }, 'CROWDANIM_LOG_LEVEL');
+    bad({ CROWDANIM_GOLD_RATE: '1.5' }, 'CROWDANIM_GOLD_RATE');
+    bad({ CROWDANIM_GOLD_RATE: '10%' }, 'must be a number from 0 to 1');
+    bad({ CROWDANIM_RELIABILITY_THRESHOLD: '-0.1' }, 'CROWDANIM_RELIABILITY_THRESHOLD');
+    bad({ CROWDANIM_ADMIN_TOKEN: 'short' }, 'CROWDANIM_ADMIN_TOKEN');
   });
 
   it('rejects unknown arguments and --db without a file', () => {

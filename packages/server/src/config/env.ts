@@ -26,6 +26,12 @@ const flag = z
   .pipe(z.enum(['1', '0', 'true', 'false', 'yes', 'no', 'on', 'off'], 'must be 1 or 0 (or true/false)'))
   .transform((v) => ['1', 'true', 'yes', 'on'].includes(v));
 
+const fraction = z
+  .string()
+  .trim()
+  .regex(/^(0(\.\d+)?|1(\.0+)?|\.\d+)$/, 'must be a number from 0 to 1, e.g. 0.1')
+  .transform(Number);
+
 const LOG_LEVELS = ['fatal', 'error', 'warn', 'info', 'debug', 'trace', 'silent'] as const;
 
 const envSchema = z.object({
@@ -51,6 +57,11 @@ const envSchema = z.object({
   CROWDANIM_SIMULATION: flag.default(false),
   CROWDANIM_LOG_LEVEL: z.enum(LOG_LEVELS, `must be one of ${LOG_LEVELS.join(', ')}`).optional(),
   CROWDANIM_SHUTDOWN_TIMEOUT_MS: int(0, 600_000).default(10_000),
+  CROWDANIM_GOLD_RATE: fraction.default(0.1),
+  CROWDANIM_GLITCH_FLAGS: int(1, 1000).default(3),
+  CROWDANIM_RELIABILITY_THRESHOLD: fraction.default(0.6),
+  CROWDANIM_REFIT_S: int(0, 86_400).default(30),
+  CROWDANIM_ADMIN_TOKEN: z.string().trim().min(16, 'must have at least 16 characters (use a long random string)').regex(/^\S+$/, 'must not contain spaces').optional(),
 });
 
 export type LogLevel = (typeof LOG_LEVELS)[number];
@@ -88,6 +99,16 @@ export interface Settings {
   simulation: boolean;
   logLevel: LogLevel;
   shutdownTimeoutMs: number;
+  /** Share of tasks that are gold checks. */
+  goldRate: number;
+  /** Glitch flags that take a solution out of the gallery's default views. */
+  glitchThreshold: number;
+  /** Gold accuracy or reliability below which a rater's votes are down-weighted. */
+  reliabilityThreshold: number;
+  /** Background refit period of the reliability-weighted estimates (0: only on demand). */
+  refitSeconds: number;
+  /** Enables the admin routes; undefined keeps them off. */
+  adminToken: string | undefined;
 }
 
 export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE]
@@ -178,5 +199,10 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     simulation: e.CROWDANIM_SIMULATION,
     logLevel: e.CROWDANIM_LOG_LEVEL ?? (env.NODE_ENV === 'test' ? 'silent' : 'info'),
     shutdownTimeoutMs: e.CROWDANIM_SHUTDOWN_TIMEOUT_MS,
+    goldRate: e.CROWDANIM_GOLD_RATE,
+    glitchThreshold: e.CROWDANIM_GLITCH_FLAGS,
+    reliabilityThreshold: e.CROWDANIM_RELIABILITY_THRESHOLD,
+    refitSeconds: e.CROWDANIM_REFIT_S,
+    adminToken: e.CROWDANIM_ADMIN_TOKEN,
   };
 }

@@ -14,7 +14,7 @@ export const uploadSolution = (services: Services) => async (input: UploadInput,
 };
 
 export const listSolutions = (services: Services) => (input: ListInput, _req: Request, res: Response) => {
-  res.json(services.solutions.list(input.query));
+  res.json(services.solutions.list({ ...input.query, flagged: input.query.flagged === 'include' }));
 };
 
 export const getSolution = (services: Services) => (input: IdInput, _req: Request, res: Response) => {

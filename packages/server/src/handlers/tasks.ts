@@ -17,5 +17,5 @@ export const requestTask = (services: Services) => (_input: unknown, _req: Reque
 };
 
 export const rateTask = (services: Services) => (input: VoteInput, _req: Request, res: Response) => {
-  res.status(201).json(services.ratings.vote(raterOf(res), input.params.taskId, input.body.value));
+  res.status(201).json(services.ratings.vote(raterOf(res), input.params.taskId, input.body.value, input.body.glitch ?? false));
 };

@@ -43,6 +43,16 @@ export interface AppOptions {
   simulation?: boolean;
   /** The clock (ms since the epoch); tests move it to expire leases. */
   now?: () => number;
+  /** Share of tasks that are gold checks, 0..1 (default 0.1). */
+  goldRate?: number;
+  /** Glitch flags that take a solution out of the gallery's default views (default 3). */
+  glitchThreshold?: number;
+  /** Gold accuracy or reliability below which a rater's votes are down-weighted (default 0.6). */
+  reliabilityThreshold?: number;
+  /** Background refit period of the weighted estimates in seconds; 0 (the default here) refits only on demand. */
+  refitSeconds?: number;
+  /** Enables the /api/admin routes. */
+  adminToken?: string;
 }
 
 export const DEFAULT_RATE_LIMITS: RateLimitSettings = { windowMs: 60_000, perIp: 1200, perRater: 600, raterCreation: 30, upload: 60 };
@@ -73,9 +83,15 @@ export function createApp(options: AppOptions): CrowdApp {
       leaseSeconds: options.leaseSeconds ?? 600,
       assignment: options.assignment ?? 'fewest',
       simulation: options.simulation ?? false,
+      goldRate: options.goldRate ?? 0.1,
+      glitchThreshold: options.glitchThreshold ?? 3,
+      reliabilityThreshold: options.reliabilityThreshold ?? 0.6,
+      refitSeconds: options.refitSeconds ?? 0,
     },
     now,
+    logger,
   );
+  services.reliability.start();
   const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
   const limiters: ApiLimiters = {
     perIp: new RateLimiter(rates.perIp, rates.windowMs, now),
@@ -103,6 +119,7 @@ export function createApp(options: AppOptions): CrowdApp {
       limiters,
       bodyLimitBytes: options.bodyLimitBytes ?? DEFAULT_BODY_LIMIT_BYTES,
       clientIp: clientIpResolver(options.trustProxy ?? false),
+      adminToken: options.adminToken,
     }),
   );
   app.use(clientRouter(options.clientDir ?? DEFAULT_CLIENT_DIR));

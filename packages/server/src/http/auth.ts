@@ -4,8 +4,12 @@ import type { RaterService } from '../services/raters.js';
 
 const BEARER = /^Bearer[ ]+(\S+)\s*$/i;
 
-/** Requires `Authorization: Bearer <token>` of a known rater; 401 `unauthorized` otherwise. */
-export function requireRater(raters: RaterService): RequestHandler {
+/**
+ * Requires `Authorization: Bearer <token>` of a known rater; 401
+ * `unauthorized` otherwise. With `active`, a banned rater is 403 `banned`.
+ */
+export function requireRater(raters: RaterService, options: { active?: boolean } = {}): RequestHandler {
+  const active = options.active ?? false;
   return (req, res, next) => {
     const header = req.headers.authorization;
     if (header === undefined) throw unauthorized();
@@ -13,9 +17,26 @@ export function requireRater(raters: RaterService): RequestHandler {
     if (!match) throw unauthorized('the Authorization header must be "Bearer <token>"');
     const raterId = raters.authenticate(match[1]!);
     if (raterId === undefined) throw unauthorized('unknown or invalid token');
+    if (active) raters.assertActive(raterId);
     res.locals.raterId = raterId;
     next();
   };
+}
+
+/** The rater of a valid bearer token when there is one (for pages that mark "you"); never rejects. */
+export function optionalRater(raters: RaterService): RequestHandler {
+  return (req, res, next) => {
+    const match = BEARER.exec(req.headers.authorization ?? '');
+    const raterId = match ? raters.authenticate(match[1]!) : undefined;
+    if (raterId !== undefined) res.locals.raterId = raterId;
+    next();
+  };
+}
+
+/** The rater optionalRater found, if any. */
+export function viewerOf(res: Response): string | undefined {
+  const id: unknown = res.locals.raterId;
+  return typeof id === 'string' ? id : undefined;
 }
 
 /** The rater requireRater authenticated. */

@@ -45,6 +45,8 @@ export const listQuerySchema = z.object({
     .pipe(z.int().min(1).max(100))
     .default(20),
   cursor: z.string().min(1).max(400).optional(),
+  /** `include` keeps solutions flagged as glitches (left out by default). */
+  flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude'),
 });
 
 /** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
@@ -52,7 +54,41 @@ export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).s
 
 export const voteBodySchema = z.object({
   value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1'),
+  /** The motion exploits the physics (flying, jittering through the ground). */
+  glitch: z.boolean('expected true or false').optional(),
 });
+
+/** 2-32 characters: letters, digits, spaces and . _ - (no markup, no control characters), starting with a letter or digit. */
+export const DISPLAY_NAME = /^[\p{L}\p{N}](?:[\p{L}\p{N} ._-]*[\p{L}\p{N}._-])?$/u;
+
+export const raterUpdateSchema = z
+  .object({
+    displayName: z
+      .string('expected a string or null')
+      .trim()
+      .min(2, 'a display name has 2 to 32 characters')
+      .max(32, 'a display name has 2 to 32 characters')
+      .regex(DISPLAY_NAME, 'a display name may hold letters, digits, spaces and . _ - only, starting with a letter or digit')
+      .nullable(),
+  })
+  .strict();
+
+const limitQuery = (fallback: number) =>
+  z
+    .string()
+    .regex(/^[0-9]{1,3}$/, 'expected a whole number')
+    .transform(Number)
+    .pipe(z.int().min(1).max(100))
+    .default(fallback);
+
+export const leaderboardQuerySchema = z.object({ limit: limitQuery(10) });
+
+export const raterIdParams = z.object({ raterId: z.uuid() });
+
+export const goldBodySchema = z.object({ label: z.enum(['good', 'poor'], 'expected "good", "poor" or null').nullable() }).strict();
+export const hiddenBodySchema = z.object({ hidden: z.boolean('expected true or false') }).strict();
+export const banBodySchema = z.object({ banned: z.boolean('expected true or false') }).strict();
+export const adminLogQuerySchema = z.object({ limit: limitQuery(50) });
 
 export const exportQuerySchema = z.object({
   format: z.enum(['csv', 'json']).default('json'),

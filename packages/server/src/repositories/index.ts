@@ -1,4 +1,5 @@
 import type { Db } from '../db/open.js';
+import { AdminLogRepository } from './admin-log.js';
 import { CriticsRepository } from './critics.js';
 import { MetaRepository } from './meta.js';
 import { RatersRepository } from './raters.js';
@@ -14,6 +15,7 @@ export interface Repositories {
   tasks: TasksRepository;
   ratings: RatingsRepository;
   critics: CriticsRepository;
+  adminLog: AdminLogRepository;
 }
 
 export function createRepositories(db: Db): Repositories {
@@ -25,5 +27,6 @@ export function createRepositories(db: Db): Repositories {
     tasks: new TasksRepository(db),
     ratings: new RatingsRepository(db),
     critics: new CriticsRepository(db),
+    adminLog: new AdminLogRepository(db),
   };
 }

@@ -35,6 +35,12 @@ export interface SolutionRow {
   wilson_lower: number;
   terms: string;
   config: string;
+  gold: number | null;
+  gold_sum: number;
+  gold_count: number;
+  hidden: number;
+  glitch_flags: number;
+  weighted: number | null;
 }
 
 export interface SolutionListRow {
@@ -46,6 +52,25 @@ export interface SolutionListRow {
   vote_count: number;
   wilson_lower: number;
   created_at: number;
+  weighted: number | null;
+  glitch_flags: number;
+}
+
+/** What the gallery's lists leave out unless asked: flagged solutions (hidden and gold ones always). */
+export interface ListFilter {
+  skeleton?: string | undefined;
+  /** Leave out solutions with at least this many glitch flags; undefined keeps them. */
+  maxGlitchFlags?: number | undefined;
+}
+
+/** The counts a vote changes, for the general (rare) form of recordVote. */
+export interface VoteChange {
+  /** 1 when the vote counts in the average (the solution is not gold), else 0. */
+  counted: 0 | 1;
+  value: 0 | 1;
+  /** 1 when the task held a lease count on the solution (not a gold check). */
+  lease: 0 | 1;
+  glitch: 0 | 1;
 }
 
 interface QueueRow {
@@ -74,14 +99,31 @@ const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: 
   recent: { order: 'id DESC', after: 'id < ?', params: (k) => [k.id] },
 };
 
-const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at';
+const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags';
 const DETAIL_COLUMNS =
-  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms';
+  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted';
 
 /** What the solutions export reads: a solution row without contributor, leases or config. */
 export type ExportSolutionRow = Pick<
   SolutionRow,
-  'id' | 'skeleton' | 'network' | 'fitness' | 'source' | 'parent_id' | 'generation' | 'created_at' | 'vote_sum' | 'vote_count' | 'wilson_lower' | 'terms'
+  | 'id'
+  | 'skeleton'
+  | 'network'
+  | 'fitness'
+  | 'source'
+  | 'parent_id'
+  | 'generation'
+  | 'created_at'
+  | 'vote_sum'
+  | 'vote_count'
+  | 'wilson_lower'
+  | 'terms'
+  | 'weighted'
+  | 'glitch_flags'
+  | 'gold'
+  | 'gold_sum'
+  | 'gold_count'
+  | 'hidden'
 >;
 
 export class SolutionsRepository {
@@ -95,6 +137,14 @@ export class SolutionsRepository {
   private readonly insertTx;
   private readonly recordVoteStmt;
   private readonly recordVoteFlagsStmt;
+  private readonly recordVoteGeneralStmt;
+  private readonly pickGoldStmt;
+  private readonly setGoldStmt;
+  private readonly setHiddenStmt;
+  private readonly setAggregatesStmt;
+  private readonly setWeightedStmt;
+  private readonly clearWeightedStmt;
+  private readonly goldLabelsStmt;
   private readonly leaseStmt;
   private readonly releaseStmt;
   private readonly firstFewestStmt;
@@ -128,13 +178,34 @@ export class SolutionsRepository {
     this.childrenStmt = db.prepare<[number], number>('SELECT id FROM solutions WHERE parent_id = ? ORDER BY id').pluck();
     // Two forms: the flags of the active-policy queue change rarely, and an
     // UPDATE that does not SET them leaves that index alone.
-    this.recordVoteStmt = db.prepare<[number, number, number, number]>(
-      'UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ? WHERE id = ?',
+    this.recordVoteStmt = db.prepare<[number, number, number, number, number]>(
+      'UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ?, glitch_flags = glitch_flags + ? WHERE id = ?',
     );
-    this.recordVoteFlagsStmt = db.prepare<[number, number, number, number, number, number]>(
-      `UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ?, uncertain = ?, settled = ?
+    this.recordVoteFlagsStmt = db.prepare<[number, number, number, number, number, number, number]>(
+      `UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ?, uncertain = ?, settled = ?,
+         glitch_flags = glitch_flags + ?
        WHERE id = ?`,
     );
+    // A vote on a gold solution, or on a gold check's task of a solution that
+    // is no longer gold: these move the load, which the common forms leave alone.
+    this.recordVoteGeneralStmt = db.prepare<[VoteChange & { id: number; wilson: number; uncertain: number; settled: number }]>(
+      `UPDATE solutions SET
+         vote_sum = vote_sum + @counted * @value, vote_count = vote_count + @counted,
+         gold_sum = gold_sum + (1 - @counted) * @value, gold_count = gold_count + (1 - @counted),
+         open_leases = open_leases - @lease, load = load + @counted - @lease,
+         wilson_lower = @wilson, uncertain = @uncertain, settled = @settled, glitch_flags = glitch_flags + @glitch
+       WHERE id = @id`,
+    );
+    this.setGoldStmt = db.prepare<[number | null, number]>('UPDATE solutions SET gold = ? WHERE id = ?');
+    this.setHiddenStmt = db.prepare<[number, number]>('UPDATE solutions SET hidden = ? WHERE id = ?');
+    this.setAggregatesStmt = db.prepare<[{ id: number; sum: number; count: number; goldSum: number; goldCount: number; wilson: number; uncertain: number; settled: number }]>(
+      `UPDATE solutions SET vote_sum = @sum, vote_count = @count, gold_sum = @goldSum, gold_count = @goldCount,
+         load = @count + open_leases, wilson_lower = @wilson, uncertain = @uncertain, settled = @settled
+       WHERE id = @id`,
+    );
+    this.setWeightedStmt = db.prepare<[number | null, number, number | null]>('UPDATE solutions SET weighted = ? WHERE id = ? AND weighted IS NOT ?');
+    this.clearWeightedStmt = db.prepare<[]>('UPDATE solutions SET weighted = NULL WHERE weighted IS NOT NULL');
+    this.goldLabelsStmt = db.prepare<[], [number, number]>('SELECT id, gold FROM solutions INDEXED BY solutions_gold WHERE gold IS NOT NULL').raw();
     this.leaseStmt = db.prepare<[number, number]>(
       'UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = ? WHERE id = ?',
     );
@@ -142,36 +213,43 @@ export class SolutionsRepository {
     // The queue: lowest load (votes + open leases) first; never the rater's
     // own, never one the rater already rated. Among equal loads the pick
     // starts at a random point of the shuffle order and wraps around.
-    const eligible = `(contributor_id IS NULL OR contributor_id <> @rater)
+    const eligible = `(contributor_id IS NULL OR contributor_id <> @rater) AND hidden = 0
       AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = @rater AND r.solution_id = solutions.id)`;
     this.firstFewestStmt = db.prepare<[{ rater: string; target: number }], QueueRow>(
       `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_queue
-       WHERE load < @target AND ${eligible}
+       WHERE load < @target AND gold IS NULL AND ${eligible}
        ORDER BY load, shuffle LIMIT 1`,
     );
     this.fromFewestStmt = db
       .prepare<[{ rater: string; load: number; from: number }], number>(
         `SELECT id FROM solutions INDEXED BY solutions_queue
-         WHERE load = @load AND shuffle >= @from AND ${eligible}
+         WHERE load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
          ORDER BY shuffle LIMIT 1`,
       )
       .pluck();
     this.firstActiveStmt = db.prepare<[{ rater: string; target: number; uncertain: number }], QueueRow>(
       `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_active_queue
-       WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND ${eligible}
+       WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
        ORDER BY load, shuffle LIMIT 1`,
     );
     this.fromActiveStmt = db
       .prepare<[{ rater: string; uncertain: number; load: number; from: number }], number>(
         `SELECT id FROM solutions INDEXED BY solutions_active_queue
-         WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND shuffle >= @from AND ${eligible}
+         WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
          ORDER BY shuffle LIMIT 1`,
+      )
+      .pluck();
+    // Gold sets are small: a random pick among the rater's unrated ones.
+    this.pickGoldStmt = db
+      .prepare<[{ rater: string }], number>(
+        `SELECT id FROM solutions INDEXED BY solutions_gold WHERE gold IS NOT NULL AND ${eligible} ORDER BY random() LIMIT 1`,
       )
       .pluck();
     this.countStmt = db.prepare<[], number>('SELECT count(*) FROM solutions').pluck();
     this.completeStmt = db.prepare<[number], number>('SELECT count(*) FROM solutions WHERE vote_count >= ?').pluck();
     this.exportStmt = db.prepare<[number, number], ExportSolutionRow>(
-      `SELECT id, skeleton, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms
+      `SELECT id, skeleton, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms,
+         weighted, glitch_flags, gold, gold_sum, gold_count, hidden
        FROM solutions WHERE id > ? ORDER BY id LIMIT ?`,
     );
   }
@@ -206,11 +284,65 @@ export class SolutionsRepository {
    * the new standing; `flagsChanged` when uncertain or settled differ from
    * what the vote read.
    */
-  recordVote(id: number, voteSum: number, voteCount: number, standing: VoteStanding, flagsChanged: boolean): void {
+  recordVote(id: number, voteSum: number, voteCount: number, standing: VoteStanding, flagsChanged: boolean, glitch: 0 | 1): void {
     const changes = flagsChanged
-      ? this.recordVoteFlagsStmt.run(voteSum, voteCount, standing.wilsonLower, standing.uncertain ? 1 : 0, standing.settled ? 1 : 0, id).changes
-      : this.recordVoteStmt.run(voteSum, voteCount, standing.wilsonLower, id).changes;
+      ? this.recordVoteFlagsStmt.run(voteSum, voteCount, standing.wilsonLower, standing.uncertain ? 1 : 0, standing.settled ? 1 : 0, glitch, id).changes
+      : this.recordVoteStmt.run(voteSum, voteCount, standing.wilsonLower, glitch, id).changes;
     if (changes !== 1) throw new Error(`solution ${id} vanished while voting`);
+  }
+
+  /** Any vote (gold or counted, with or without a lease); `standing` is that of the counted votes after it. */
+  recordVoteGeneral(id: number, change: VoteChange, standing: VoteStanding): void {
+    const changes = this.recordVoteGeneralStmt.run({
+      id,
+      ...change,
+      wilson: standing.wilsonLower,
+      uncertain: standing.uncertain ? 1 : 0,
+      settled: standing.settled ? 1 : 0,
+    }).changes;
+    if (changes !== 1) throw new Error(`solution ${id} vanished while voting`);
+  }
+
+  /** A random gold solution this rater may rate (not theirs, not rated, not hidden). */
+  pickGold(rater: string): number | undefined {
+    return this.pickGoldStmt.get({ rater });
+  }
+
+  /** Known class: 1 good, 0 poor, null not gold. */
+  setGold(id: number, gold: 0 | 1 | null): void {
+    this.setGoldStmt.run(gold, id);
+  }
+
+  setHidden(id: number, hidden: boolean): void {
+    this.setHiddenStmt.run(hidden ? 1 : 0, id);
+  }
+
+  /** Stores recounted aggregates (after a change of gold status). */
+  setAggregates(id: number, counted: { sum: number; count: number }, gold: { sum: number; count: number }, standing: VoteStanding): void {
+    this.setAggregatesStmt.run({
+      id,
+      sum: counted.sum,
+      count: counted.count,
+      goldSum: gold.sum,
+      goldCount: gold.count,
+      wilson: standing.wilsonLower,
+      uncertain: standing.uncertain ? 1 : 0,
+      settled: standing.settled ? 1 : 0,
+    });
+  }
+
+  /** The weighted estimate from a fit (only rows whose value changes are written). */
+  setWeighted(id: number, weighted: number | null): void {
+    this.setWeightedStmt.run(weighted, id, weighted);
+  }
+
+  clearWeighted(): void {
+    this.clearWeightedStmt.run();
+  }
+
+  /** Every gold solution's class. */
+  goldLabels(): Map<number, 0 | 1> {
+    return new Map(this.goldLabelsStmt.all().map(([id, gold]) => [id, gold === 1 ? 1 : 0]));
   }
 
   /** One more open lease; its tie-break key is redrawn. */
@@ -240,10 +372,13 @@ export class SolutionsRepository {
     return this.fromActiveStmt.get({ rater, uncertain: flag, load: first.load, from }) ?? first.id;
   }
 
-  list(sort: SolutionSort, skeleton: string | undefined, after: SortKey | undefined, limit: number): SolutionListRow[] {
-    const statement = this.listStatement(sort, skeleton !== undefined, after !== undefined);
+  /** A page of the gallery: never hidden or gold solutions; flagged ones only when the filter keeps them. */
+  list(sort: SolutionSort, filter: ListFilter, after: SortKey | undefined, limit: number): SolutionListRow[] {
+    const { skeleton, maxGlitchFlags } = filter;
+    const statement = this.listStatement(sort, skeleton !== undefined, maxGlitchFlags !== undefined, after !== undefined);
     const params: (string | number)[] = [];
     if (skeleton !== undefined) params.push(skeleton);
+    if (maxGlitchFlags !== undefined) params.push(maxGlitchFlags);
     if (after !== undefined) params.push(...ORDER[sort].params(after));
     params.push(limit);
     return statement.all(...params);
@@ -263,13 +398,13 @@ export class SolutionsRepository {
     return this.exportStmt.iterate(afterId, limit);
   }
 
-  private listStatement(sort: SolutionSort, bySkeleton: boolean, paged: boolean): Statement<unknown[], SolutionListRow> {
-    const key = `${sort}:${bySkeleton}:${paged}`;
+  private listStatement(sort: SolutionSort, bySkeleton: boolean, unflagged: boolean, paged: boolean): Statement<unknown[], SolutionListRow> {
+    const key = `${sort}:${bySkeleton}:${unflagged}:${paged}`;
     let statement = this.listStmts.get(key);
     if (!statement) {
-      const where = [bySkeleton ? 'skeleton = ?' : '', paged ? ORDER[sort].after : ''].filter(Boolean);
+      const where = ['hidden = 0 AND gold IS NULL', bySkeleton ? 'skeleton = ?' : '', unflagged ? 'glitch_flags < ?' : '', paged ? ORDER[sort].after : ''].filter(Boolean);
       statement = this.db.prepare<unknown[], SolutionListRow>(
-        `SELECT ${LIST_COLUMNS} FROM solutions ${where.length > 0 ? `WHERE ${where.join(' AND ')}` : ''} ORDER BY ${ORDER[sort].order} LIMIT ?`,
+        `SELECT ${LIST_COLUMNS} FROM solutions WHERE ${where.join(' AND ')} ORDER BY ${ORDER[sort].order} LIMIT ?`,
       );
       this.listStmts.set(key, statement);
     }

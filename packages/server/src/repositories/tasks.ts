@@ -8,6 +8,8 @@ export interface TaskRow {
   expires_at: number;
   used: number;
   released: number;
+  /** 1 for a gold check: it holds no lease count on its solution. */
+  gold: number;
 }
 
 /** A task with its solution's current vote counts and flags (what a vote needs). */
@@ -16,6 +18,10 @@ export interface TaskForVote extends TaskRow {
   vote_count: number;
   uncertain: number;
   settled: number;
+  /** The solution's gold class now (NULL: not gold): decides whether the vote counts. */
+  solution_gold: number | null;
+  gold_sum: number;
+  gold_count: number;
 }
 
 export class TasksRepository {
@@ -29,19 +35,19 @@ export class TasksRepository {
 
   constructor(db: Db) {
     this.releaseExpiredStmt = db
-      .prepare<[number], number>(
-        'UPDATE tasks INDEXED BY tasks_open_by_rater SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= ? RETURNING solution_id',
+      .prepare<[number], [number, number]>(
+        'UPDATE tasks INDEXED BY tasks_open_by_rater SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= ? RETURNING solution_id, gold',
       )
-      .pluck();
+      .raw();
     this.openForRaterStmt = db.prepare<[string, number], TaskRow>(
       `SELECT * FROM tasks INDEXED BY tasks_open_by_rater
        WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1`,
     );
-    this.insertStmt = db.prepare<[string, number, number, number]>(
-      'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at) VALUES (?, ?, ?, ?)',
+    this.insertStmt = db.prepare<[string, number, number, number, number]>(
+      'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at, gold) VALUES (?, ?, ?, ?, ?)',
     );
     this.forVoteStmt = db.prepare<[number], TaskForVote>(
-      `SELECT t.*, s.vote_sum, s.vote_count, s.uncertain, s.settled
+      `SELECT t.*, s.vote_sum, s.vote_count, s.uncertain, s.settled, s.gold AS solution_gold, s.gold_sum, s.gold_count
        FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ?`,
     );
     this.markUsedStmt = db.prepare<[number]>('UPDATE tasks SET used = 1 WHERE id = ? AND used = 0 AND released = 0');
@@ -53,17 +59,24 @@ export class TasksRepository {
       .pluck();
   }
 
-  /** Marks every lease that expired by `now` as released; returns their solutions (one entry per lease). */
+  /**
+   * Marks every lease that expired by `now` as released; returns the
+   * solutions whose lease count they held (one entry per lease; gold checks
+   * hold none).
+   */
   releaseExpired(now: number): number[] {
-    return this.releaseExpiredStmt.all(now);
+    return this.releaseExpiredStmt
+      .all(now)
+      .filter(([, gold]) => gold === 0)
+      .map(([solutionId]) => solutionId);
   }
 
   openForRater(raterId: string, now: number): TaskRow | undefined {
     return this.openForRaterStmt.get(raterId, now);
   }
 
-  insert(raterId: string, solutionId: number, issuedAt: number, expiresAt: number): number {
-    return Number(this.insertStmt.run(raterId, solutionId, issuedAt, expiresAt).lastInsertRowid);
+  insert(raterId: string, solutionId: number, issuedAt: number, expiresAt: number, gold = false): number {
+    return Number(this.insertStmt.run(raterId, solutionId, issuedAt, expiresAt, gold ? 1 : 0).lastInsertRowid);
   }
 
   forVote(id: number): TaskForVote | undefined {

@@ -3,15 +3,32 @@ import type { Db } from '../db/open.js';
 import { exportSolutions, exportVotes } from '../handlers/export.js';
 import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
-import { createRater } from '../handlers/raters.js';
+import { adminLog, banRater, markGold, refitReliability, setHidden } from '../handlers/admin.js';
+import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
 import { getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
 import { getCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
-import { raterOf, requireRater } from '../http/auth.js';
+import { requireAdmin } from '../http/admin-auth.js';
+import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
-import { exportQuerySchema, listQuerySchema, raterBodySchema, solutionIdParams, taskIdParams, uploadBodySchema, voteBodySchema } from '../http/schemas.js';
+import {
+  adminLogQuerySchema,
+  banBodySchema,
+  exportQuerySchema,
+  goldBodySchema,
+  hiddenBodySchema,
+  leaderboardQuerySchema,
+  listQuerySchema,
+  raterBodySchema,
+  raterIdParams,
+  raterUpdateSchema,
+  solutionIdParams,
+  taskIdParams,
+  uploadBodySchema,
+  voteBodySchema,
+} from '../http/schemas.js';
 import { validate } from '../http/validate.js';
 import type { Services } from '../services/index.js';
 
@@ -28,16 +45,19 @@ export interface ApiRouterOptions {
   limiters: ApiLimiters;
   bodyLimitBytes: number;
   clientIp: ClientIp;
+  /** CROWDANIM_ADMIN_TOKEN; without it the admin routes answer 403 admin_disabled. */
+  adminToken?: string | undefined;
 }
 
 /** Every /api route: path -> rate limits, authentication -> validation -> handler. */
-export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp }: ApiRouterOptions): Router {
+export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
   const api = express.Router();
   const json = express.json({ limit: bodyLimitBytes, strict: true });
-  const rater = [
-    requireRater(services.raters),
-    rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res)),
-  ];
+  const perRater = rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
+  // Rating and publishing need a rater who is not banned; their own page only a rater.
+  const rater = [requireRater(services.raters, { active: true }), perRater];
+  const anyRater = [requireRater(services.raters), perRater];
+  const admin = requireAdmin(adminToken, services.raters);
 
   api.use(rateLimit(limiters.perIp, 'per IP address', (req) => clientIp(req)));
 
@@ -51,6 +71,9 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp }: 
   api.get('/critic', validate({}, getCritic(services)));
 
   api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
+  api.get('/raters/me', ...anyRater, validate({}, getOwnProfile(services)));
+  api.patch('/raters/me', ...anyRater, json, validate({ body: raterUpdateSchema }, updateOwnProfile(services)));
+  api.get('/leaderboards', optionalRater(services.raters), validate({ query: leaderboardQuerySchema }, getLeaderboards(services)));
 
   api.post(
     '/solutions',
@@ -64,9 +87,14 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp }: 
   api.get('/solutions/:id/clip', validate({ params: solutionIdParams }, getClip(services)));
   api.get('/solutions/:id/genome', validate({ params: solutionIdParams }, getGenome(services)));
 
-
   api.get('/export/solutions', validate({ query: exportQuerySchema }, exportSolutions(services)));
   api.get('/export/votes', validate({ query: exportQuerySchema }, exportVotes(services)));
+
+  api.post('/admin/solutions/:id/gold', admin, json, validate({ params: solutionIdParams, body: goldBodySchema }, markGold(services)));
+  api.post('/admin/solutions/:id/hidden', admin, json, validate({ params: solutionIdParams, body: hiddenBodySchema }, setHidden(services)));
+  api.post('/admin/raters/:raterId/ban', admin, json, validate({ params: raterIdParams, body: banBodySchema }, banRater(services)));
+  api.post('/admin/reliability/refit', admin, validate({}, refitReliability(services)));
+  api.get('/admin/log', admin, validate({ query: adminLogQuerySchema }, adminLog(services)));
 
   api.use(apiNotFound);
   return api;

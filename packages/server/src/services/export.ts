@@ -17,17 +17,24 @@ export const SOLUTION_COLUMNS = [
   'votes',
   'good',
   'score',
+  'weighted',
+  'glitchFlags',
+  'gold',
+  'goldVotes',
+  'goldAverage',
+  'hidden',
   'source',
   'generation',
   'parentId',
   'createdAt',
   'terms',
 ] as const;
-export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated'] as const;
+export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated', 'gold', 'glitch'] as const;
 
 /**
  * Everything for research, streamed in id order: solutions with their
- * aggregates, and votes with a pseudonymous rater (an HMAC of the rater id
+ * aggregates (plain and reliability-weighted, glitch flags, gold status),
+ * and votes (gold checks and glitch flags marked) with a pseudonymous rater (an HMAC of the rater id
  * under a per-database secret, so a rater's votes can be grouped but not
  * linked to the rater id the API hands out).
  */
@@ -55,6 +62,12 @@ export class ExportService {
         fitness: row.fitness,
         ...aggregate(row.vote_sum, row.vote_count),
         score: row.wilson_lower,
+        weighted: row.weighted,
+        glitchFlags: row.glitch_flags,
+        gold: row.gold === null ? null : row.gold === 1 ? 'good' : 'poor',
+        goldVotes: row.gold_count,
+        goldAverage: row.gold_count > 0 ? row.gold_sum / row.gold_count : null,
+        hidden: row.hidden === 1,
         source: row.source,
         generation: row.generation,
         parentId: row.parent_id,
@@ -77,6 +90,8 @@ export class ExportService {
         value: row.value,
         createdAt: new Date(row.created_at).toISOString(),
         simulated: row.simulated === 1,
+        gold: row.gold === 1,
+        glitch: row.glitch === 1,
       });
     }
     return { records, lastId };

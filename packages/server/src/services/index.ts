@@ -1,5 +1,9 @@
+import type { Logger } from 'pino';
 import type { Repositories } from '../repositories/index.js';
+import { AdminService } from './admin.js';
 import type { AssignmentPolicyId } from './assignment.js';
+import { LeaderboardService } from './leaderboards.js';
+import { ReliabilityService } from './reliability.js';
 import { CriticService } from './critics.js';
 import { ExportService } from './export.js';
 import { RaterService } from './raters.js';
@@ -14,6 +18,14 @@ export interface ServiceSettings {
   assignment: AssignmentPolicyId;
   /** Only simulated raters (and so votes) on this server. */
   simulation: boolean;
+  /** Share of tasks that are gold checks (0..1). */
+  goldRate: number;
+  /** Glitch flags that take a solution out of the gallery's default views. */
+  glitchThreshold: number;
+  /** Gold accuracy or reliability below which a rater is down-weighted. */
+  reliabilityThreshold: number;
+  /** Background refit period of the weighted estimates, in seconds (0: on demand only). */
+  refitSeconds: number;
 }
 
 export interface Services {
@@ -24,16 +36,27 @@ export interface Services {
   stats: StatsService;
   exports: ExportService;
   critics: CriticService;
+  reliability: ReliabilityService;
+  admin: AdminService;
+  leaderboards: LeaderboardService;
 }
 
-export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number): Services {
+export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number, logger?: Logger): Services {
+  const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   return {
     raters: new RaterService(repos, now, settings.simulation),
-    solutions: new SolutionService(repos, resim, now),
-    tasks: new TaskService(repos, { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment }, now),
-    ratings: new RatingService(repos, now, settings.simulation),
+    solutions: new SolutionService(repos, resim, now, settings.glitchThreshold),
+    tasks: new TaskService(
+      repos,
+      { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
+      now,
+    ),
+    ratings: new RatingService(repos, now, settings.simulation, () => reliability.markStale()),
     stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
     critics: new CriticService(repos),
+    reliability,
+    admin: new AdminService(repos, reliability, now, logger),
+    leaderboards: new LeaderboardService(repos),
   };
 }

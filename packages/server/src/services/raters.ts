@@ -3,9 +3,25 @@ import type { Repositories } from '../repositories/index.js';
 import { ApiError } from '../errors.js';
 import { hashToken, looksLikeToken, newToken } from './tokens.js';
 
-import type { NewRater } from '@crowdanim/core/schema';
+import type { NewRater, RaterProfile } from '@crowdanim/core/schema';
+import { forbidden, notFound } from '../errors.js';
 
-export type { NewRater };
+export type { NewRater, RaterProfile };
+
+const DAY_MS = 86_400_000;
+
+/** The current run of consecutive UTC days with a vote (ending today or yesterday), and the longest. */
+export function streaks(days: readonly number[], today: number): { current: number; best: number } {
+  let best = 0;
+  let run = 0;
+  for (let i = 0; i < days.length; i++) {
+    run = i > 0 && days[i] === days[i - 1]! + 1 ? run + 1 : 1;
+    best = Math.max(best, run);
+  }
+  const last = days[days.length - 1];
+  const current = last !== undefined && today - last <= 1 ? run : 0;
+  return { current, best };
+}
 
 /** Tokens remembered after a successful lookup (they never change or expire). */
 const CACHE_SIZE = 10_000;
@@ -32,6 +48,44 @@ export class RaterService {
     const token = newToken();
     this.repos.raters.insert(raterId, hashToken(token), this.now(), simulated);
     return { raterId, token };
+  }
+
+  /** 403 `banned` for a banned rater (they may still read their own page). */
+  assertActive(raterId: string): void {
+    if (this.repos.raters.isBanned(raterId)) {
+      throw new ApiError(403, 'banned', 'this rater has been banned by an admin: it can no longer rate or publish');
+    }
+  }
+
+  /** The rater's own page: votes, gold accuracy, reliability, streak and agreement with the crowd. */
+  profile(raterId: string): RaterProfile {
+    const { raters, ratings } = this.repos;
+    const row = raters.get(raterId);
+    if (!row) throw notFound(`no rater ${raterId}`);
+    const counts = ratings.countsForRater(raterId);
+    const today = Math.floor(this.now() / DAY_MS);
+    return {
+      raterId,
+      displayName: row.display_name,
+      createdAt: new Date(row.created_at).toISOString(),
+      simulated: row.simulated === 1,
+      banned: row.banned === 1,
+      votes: counts.votes,
+      goldVotes: counts.goldVotes,
+      goldAccuracy: counts.goldVotes > 0 ? counts.goldCorrect / counts.goldVotes : null,
+      reliability: row.reliability,
+      downWeighted: row.down_weighted === 1,
+      glitchFlags: counts.glitchFlags,
+      streak: streaks(ratings.daysForRater(raterId), today),
+      agreement: { compared: counts.compared, agreed: counts.agreed, rate: counts.compared > 0 ? counts.agreed / counts.compared : null },
+      published: raters.published(raterId),
+    };
+  }
+
+  setDisplayName(raterId: string, name: string | null): RaterProfile {
+    if (this.simulation && name !== null) throw forbidden('simulated raters have no display names');
+    this.repos.raters.setDisplayName(raterId, name);
+    return this.profile(raterId);
   }
 
   /** The rater a token belongs to, or undefined for an unknown or malformed token. */

@@ -16,9 +16,11 @@ export class RatingService {
     private readonly now: () => number,
     /** On a simulated-crowd server every vote is a simulated one. */
     simulation = false,
+    /** Called inside each vote's transaction (the reliability fit marks itself stale). */
+    private readonly onVote: () => void = () => {},
   ) {
     const { tasks, ratings, solutions } = repos;
-    this.voteTx = repos.db.transaction((raterId: string, taskId: number, value: 0 | 1, now: number): VoteResult => {
+    this.voteTx = repos.db.transaction((raterId: string, taskId: number, value: 0 | 1, glitch: boolean, now: number): VoteResult => {
       const task = tasks.forVote(taskId);
       if (!task) throw notFound(`no task ${taskId}`);
       if (task.rater_id !== raterId) throw forbidden(`task ${taskId} was issued to another rater`);
@@ -26,8 +28,12 @@ export class RatingService {
       if (task.released === 1 || task.expires_at <= now) {
         throw conflict('task_expired', `the lease of task ${taskId} expired at ${new Date(task.expires_at).toISOString()}; ask for a new task`);
       }
+      // Whether the vote counts follows the solution's gold status now; the
+      // lease count follows the task (a gold check never held one).
+      const goldVote = task.solution_gold !== null;
+      const leaseHeld = task.gold === 0;
       try {
-        ratings.insert(raterId, task.solution_id, taskId, value, now, simulation);
+        ratings.insert({ raterId, solutionId: task.solution_id, taskId, value, createdAt: now, simulated: simulation, gold: goldVote, glitch });
       } catch (error) {
         if (error instanceof SqliteError && error.code === 'SQLITE_CONSTRAINT_UNIQUE') {
           throw conflict('already_rated', `this rater has already rated solution ${task.solution_id}`);
@@ -35,21 +41,31 @@ export class RatingService {
         throw error;
       }
       if (!tasks.markUsed(taskId)) throw new Error(`task ${taskId} changed state during the vote`);
-      const voteSum = task.vote_sum + value;
-      const voteCount = task.vote_count + 1;
+      const glitchFlag = glitch ? 1 : 0;
+      const voteSum = task.vote_sum + (goldVote ? 0 : value);
+      const voteCount = task.vote_count + (goldVote ? 0 : 1);
       const standing = voteStanding(voteSum, voteCount);
-      const flagsChanged = standing.uncertain !== (task.uncertain === 1) || standing.settled !== (task.settled === 1);
-      solutions.recordVote(task.solution_id, voteSum, voteCount, standing, flagsChanged);
-      return { solutionId: task.solution_id, ...aggregate(voteSum, voteCount) };
+      if (!goldVote && leaseHeld) {
+        const flagsChanged = standing.uncertain !== (task.uncertain === 1) || standing.settled !== (task.settled === 1);
+        solutions.recordVote(task.solution_id, voteSum, voteCount, standing, flagsChanged, glitchFlag);
+      } else {
+        solutions.recordVoteGeneral(task.solution_id, { counted: goldVote ? 0 : 1, value, lease: leaseHeld ? 1 : 0, glitch: glitchFlag }, standing);
+      }
+      this.onVote();
+      // A gold check answers like any task: with the tally of the votes on that solution.
+      const shown: Aggregate = goldVote ? aggregate(task.gold_sum + value, task.gold_count + 1) : aggregate(voteSum, voteCount);
+      return { solutionId: task.solution_id, ...shown };
     });
   }
 
   /**
    * Records a vote against a task: only by the rater it was issued to, only
-   * once, only before its lease expires. The rating, the task's state and the
+   * once, only before its lease expires. `glitch` flags the motion as a
+   * physics exploit. A vote on a gold solution scores the rater and stays
+   * out of the average. The rating, the task's state and the
    * solution's aggregates change in one transaction, or not at all.
    */
-  vote(raterId: string, taskId: number, value: 0 | 1): VoteResult {
-    return this.voteTx.immediate(raterId, taskId, value, this.now());
+  vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): VoteResult {
+    return this.voteTx.immediate(raterId, taskId, value, glitch, this.now());
   }
 }

@@ -48,6 +48,8 @@ export interface Resimulator {
 
 export interface ListQuery {
   skeleton?: string | undefined;
+  /** Keep solutions flagged as glitches (the default views leave them out). */
+  flagged?: boolean | undefined;
   sort: SolutionSort;
   limit: number;
   cursor?: string | undefined;
@@ -55,7 +57,7 @@ export interface ListQuery {
 
 const iso = (ms: number) => new Date(ms).toISOString();
 
-function summary(row: SolutionListRow): SolutionSummary {
+function summary(row: SolutionListRow, glitchThreshold: number): SolutionSummary {
   return {
     id: row.id,
     skeleton: row.skeleton,
@@ -63,6 +65,9 @@ function summary(row: SolutionListRow): SolutionSummary {
     fitness: row.fitness,
     ...aggregate(row.vote_sum, row.vote_count),
     score: row.wilson_lower,
+    weighted: row.weighted,
+    glitchFlags: row.glitch_flags,
+    flagged: row.glitch_flags >= glitchThreshold,
     createdAt: iso(row.created_at),
   };
 }
@@ -78,6 +83,8 @@ export class SolutionService {
     private readonly repos: Repositories,
     private readonly resim: Resimulator,
     private readonly now: () => number,
+    /** Glitch flags that make a solution "flagged". */
+    private readonly glitchThreshold = 3,
   ) {}
 
   /**
@@ -167,6 +174,11 @@ export class SolutionService {
       terms: JSON.parse(row.terms) as Record<string, number>,
       ...aggregate(row.vote_sum, row.vote_count),
       score: row.wilson_lower,
+      weighted: row.weighted,
+      glitchFlags: row.glitch_flags,
+      flagged: row.glitch_flags >= this.glitchThreshold,
+      hidden: row.hidden === 1,
+      gold: row.gold === null ? null : row.gold === 1 ? 'good' : 'poor',
       source: row.source,
       generation: row.generation,
       parentId: row.parent_id,
@@ -196,11 +208,12 @@ export class SolutionService {
       if (after.sort !== query.sort) throw badRequest(`cursor: it belongs to sort=${after.sort}, not sort=${query.sort}`);
     }
     const skeleton = query.skeleton === undefined ? undefined : (resolveSkeletonId(query.skeleton) ?? query.skeleton);
-    const rows = this.repos.solutions.list(query.sort, skeleton, after, query.limit + 1);
+    const filter = { skeleton, maxGlitchFlags: query.flagged ? undefined : this.glitchThreshold };
+    const rows = this.repos.solutions.list(query.sort, filter, after, query.limit + 1);
     const page = rows.slice(0, query.limit);
     const last = page[page.length - 1];
     return {
-      items: page.map(summary),
+      items: page.map((row) => summary(row, this.glitchThreshold)),
       nextCursor: rows.length > query.limit && last ? encodeCursor(sortKey(query.sort, last)) : null,
     };
   }

@@ -13,7 +13,12 @@ export interface TaskSettings {
   targetVotes: number;
   leaseMs: number;
   assignment: AssignmentPolicyId;
+  /** Share of tasks that are gold checks, in [0, 1] (only while the rater has real work left). */
+  goldRate: number;
 }
+
+/** Uniform in [0, 1) from the system's CSPRNG: raters must not predict gold checks. */
+const uniform = (): number => randomInt(0, 2 ** 47) / 2 ** 47;
 
 /** A fresh random tie-break key (31 bits). */
 export const drawShuffle = (): number => randomInt(0, 2 ** 31 - 1);
@@ -46,6 +51,14 @@ export class TaskService {
       const solutionId = policy(solutions, raterId, settings.targetVotes);
       if (solutionId === undefined) return undefined;
       const expiresAt = now + settings.leaseMs;
+      if (settings.goldRate > 0 && uniform() < settings.goldRate) {
+        const goldId = solutions.pickGold(raterId);
+        if (goldId !== undefined) {
+          const taskId = tasks.insert(raterId, goldId, now, expiresAt, true);
+          if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
+          return { taskId, solutionId: goldId, expiresAt };
+        }
+      }
       const taskId = tasks.insert(raterId, solutionId, now, expiresAt);
       solutions.lease(solutionId, drawShuffle());
       if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
@@ -55,7 +68,9 @@ export class TaskService {
 
   /**
    * The rater's open task, or a new lease on the next solution the policy
-   * picks; undefined when nothing is left for this rater. Expired leases are
+   * picks; undefined when nothing is left for this rater. While there is,
+   * a share `goldRate` of new tasks are gold checks instead (a random gold
+   * solution the rater has not rated), indistinguishable in the answer. Expired leases are
    * handed back first, in the same transaction.
    */
   assign(raterId: string): Task | undefined {

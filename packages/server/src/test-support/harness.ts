@@ -60,7 +60,7 @@ export function insertSolution(
   });
 }
 
-const TABLES = ['raters', 'solutions', 'solution_payloads', 'tasks', 'ratings', 'meta', 'schema_migrations'] as const;
+const TABLES = ['raters', 'solutions', 'solution_payloads', 'tasks', 'ratings', 'meta', 'schema_migrations', 'admin_log'] as const;
 
 /** Every row of every table, for before/after comparisons. */
 export function snapshot(db: Db): Record<string, unknown[]> {
@@ -73,7 +73,7 @@ export function recount(db: Db): { id: number; stored: [number, number]; counted
     db
       .prepare(
         `SELECT s.id, s.vote_sum, s.vote_count, coalesce(sum(r.value), 0) AS sum, count(r.id) AS count
-         FROM solutions s LEFT JOIN ratings r ON r.solution_id = s.id GROUP BY s.id ORDER BY s.id`,
+         FROM solutions s LEFT JOIN ratings r ON r.solution_id = s.id AND r.gold = 0 GROUP BY s.id ORDER BY s.id`,
       )
       .all() as { id: number; vote_sum: number; vote_count: number; sum: number; count: number }[]
   ).map((r) => ({ id: r.id, stored: [r.vote_sum, r.vote_count], counted: [r.sum, r.count] }));
