@@ -1,6 +1,6 @@
 import { experimentConfigJsonSchema } from '@crowdanim/core/schema';
 import { z } from 'zod';
-import { uploadBodySchema, voteBodySchema } from '../http/schemas.js';
+import { banBodySchema, goldBodySchema, hiddenBodySchema, raterUpdateSchema, uploadBodySchema, voteBodySchema } from '../http/schemas.js';
 import { SERVER_VERSION } from '../version.js';
 
 type Json = Record<string, unknown>;
@@ -35,8 +35,24 @@ const summaryProps = {
   fitness: { type: 'number' },
   ...aggregateProps,
   score: { type: 'number', description: '95% Wilson lower bound of the average (the rating sort key); 0 without votes' },
+  weighted: { ...nullableNumber, minimum: 0, maximum: 1, description: 'reliability-weighted P(good) from the last Dawid–Skene fit; null before one' },
+  glitchFlags: { type: 'integer', minimum: 0, description: 'raters who flagged the motion as a physics glitch' },
+  flagged: { type: 'boolean', description: 'glitchFlags reached CROWDANIM_GLITCH_FLAGS: out of the default gallery views' },
   createdAt: { type: 'string', format: 'date-time' },
 };
+
+/** A zod body schema as a JSON schema without its $schema key. */
+function bodySchema(schema: z.ZodType): Json {
+  const { $schema: _ignored, ...rest } = z.toJSONSchema(schema, { io: 'input' }) as Json;
+  return rest;
+}
+
+const admin = [{ admin: [] }];
+const adminRefused = {
+  401: errorResponse('no or unknown token', ['unauthorized']),
+  403: errorResponse('a rater token, or admin actions are off (no CROWDANIM_ADMIN_TOKEN)', ['forbidden', 'admin_disabled']),
+};
+const limitParameter = (fallback: number) => ({ name: 'limit', in: 'query', schema: { type: 'integer', minimum: 1, maximum: 100, default: fallback } });
 
 const bearer = [{ bearer: [] }];
 const rateLimited = errorResponse('rate limit reached; see Retry-After', ['rate_limited']);
@@ -47,7 +63,7 @@ export function openApiDocument(): Json {
   const uploadSchema = z.toJSONSchema(uploadBodySchema, { io: 'input', unrepresentable: 'any' }) as Json;
   const { $schema: _ignored, ...upload } = uploadSchema;
   const { $schema: _ignoredConfig, ...config } = experimentConfigJsonSchema() as Json;
-  const { $schema: _ignoredVote, ...vote } = z.toJSONSchema(voteBodySchema, { io: 'input' }) as Json;
+  const vote = bodySchema(voteBodySchema);
   return {
     openapi: '3.1.0',
     info: {
@@ -58,7 +74,10 @@ export function openApiDocument(): Json {
     },
     servers: [{ url: '/' }],
     components: {
-      securitySchemes: { bearer: { type: 'http', scheme: 'bearer', description: 'the token from POST /api/raters' } },
+      securitySchemes: {
+        bearer: { type: 'http', scheme: 'bearer', description: 'the token from POST /api/raters' },
+        admin: { type: 'http', scheme: 'bearer', description: 'the server\'s CROWDANIM_ADMIN_TOKEN' },
+      },
       schemas: {
         Error: {
           type: 'object',
@@ -85,6 +104,78 @@ export function openApiDocument(): Json {
             generation: { type: ['integer', 'null'] },
             parentId: { type: ['integer', 'null'] },
             children: { type: 'array', items: { type: 'integer' }, description: 'ids of the solutions that name this one as parent' },
+            hidden: { type: 'boolean', description: 'hidden by an admin' },
+            gold: { type: ['string', 'null'], enum: ['good', 'poor', null], description: 'a gold check\'s known class' },
+          },
+        },
+        RaterProfile: {
+          type: 'object',
+          properties: {
+            raterId: { type: 'string' },
+            displayName: { type: ['string', 'null'] },
+            createdAt: { type: 'string', format: 'date-time' },
+            simulated: { type: 'boolean' },
+            banned: { type: 'boolean' },
+            votes: { type: 'integer', description: 'votes that count in averages' },
+            goldVotes: { type: 'integer' },
+            goldAccuracy: { ...nullableNumber, description: 'share of gold checks answered with the known class' },
+            reliability: { ...nullableNumber, description: 'balanced accuracy from the last reliability fit' },
+            downWeighted: { type: 'boolean' },
+            glitchFlags: { type: 'integer' },
+            streak: { type: 'object', properties: { current: { type: 'integer' }, best: { type: 'integer' } }, description: 'consecutive UTC days with a vote' },
+            agreement: {
+              type: 'object',
+              properties: { compared: { type: 'integer' }, agreed: { type: 'integer' }, rate: nullableNumber },
+              description: 'votes on solutions with at least 2 other votes that side with those others\' class',
+            },
+            published: { type: 'integer' },
+          },
+        },
+        RaterUpdate: bodySchema(raterUpdateSchema),
+        Leaderboards: {
+          type: 'object',
+          properties: {
+            contributors: {
+              type: 'array',
+              items: {
+                type: 'object',
+                properties: {
+                  rank: { type: 'integer' },
+                  name: { type: 'string' },
+                  anonymous: { type: 'boolean' },
+                  you: { type: 'boolean' },
+                  solutions: { type: 'integer' },
+                  rated: { type: 'integer' },
+                  good: { type: 'integer' },
+                  bestScore: { type: 'number', description: 'best Wilson lower bound among their solutions' },
+                },
+              },
+            },
+            raters: {
+              type: 'array',
+              items: {
+                type: 'object',
+                properties: {
+                  rank: { type: 'integer' },
+                  name: { type: 'string' },
+                  anonymous: { type: 'boolean' },
+                  you: { type: 'boolean' },
+                  usefulVotes: { type: 'integer', description: 'counted votes that side with the weighted class' },
+                  votes: { type: 'integer' },
+                },
+              },
+            },
+          },
+        },
+        AdminLogEntry: {
+          type: 'object',
+          properties: {
+            id: { type: 'integer' },
+            at: { type: 'string', format: 'date-time' },
+            via: { type: 'string', enum: ['api', 'cli'] },
+            action: { type: 'string' },
+            target: { type: 'string' },
+            detail: { type: 'object' },
           },
         },
         Task: {
@@ -138,6 +229,91 @@ export function openApiDocument(): Json {
           },
         },
       },
+      '/api/raters/me': {
+        get: {
+          summary: 'the rater\'s own page: votes, gold accuracy, reliability, streak, agreement with the crowd',
+          security: bearer,
+          responses: { 200: { description: 'the profile', content: json(ref('RaterProfile')) }, 401: unauthorized, 429: rateLimited },
+        },
+        patch: {
+          summary: 'set or remove the opt-in display name shown on leaderboards',
+          security: bearer,
+          requestBody: { required: true, content: json(ref('RaterUpdate')) },
+          responses: {
+            200: { description: 'the updated profile', content: json(ref('RaterProfile')) },
+            400: errorResponse('malformed or an invalid name', ['invalid_json', 'invalid_request']),
+            401: unauthorized,
+            403: errorResponse('simulated raters have no names', ['forbidden']),
+            429: rateLimited,
+          },
+        },
+      },
+      '/api/leaderboards': {
+        get: {
+          summary: 'top contributors (fair ranking of their solutions) and top raters (useful votes); rows of the caller are marked `you`',
+          parameters: [limitParameter(10)],
+          responses: { 200: { description: 'both boards', content: json(ref('Leaderboards')) }, 400: errorResponse('bad query', ['invalid_request']) },
+        },
+      },
+      '/api/admin/solutions/{id}/gold': {
+        post: {
+          summary: 'mark a solution as a gold check (known good or poor), or unmark it with null',
+          security: admin,
+          parameters: [idParameter('id', 'solution')],
+          requestBody: { required: true, content: json(bodySchema(goldBodySchema)) },
+          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
+      '/api/admin/solutions/{id}/hidden': {
+        post: {
+          summary: 'hide a solution from the gallery and the rating queue, or show it again',
+          security: admin,
+          parameters: [idParameter('id', 'solution')],
+          requestBody: { required: true, content: json(bodySchema(hiddenBodySchema)) },
+          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
+      '/api/admin/raters/{raterId}/ban': {
+        post: {
+          summary: 'ban a rater (no more tasks, votes or uploads; votes kept, weight 0 in the weighted estimate), or lift the ban',
+          security: admin,
+          parameters: [{ name: 'raterId', in: 'path', required: true, schema: { type: 'string', format: 'uuid' } }],
+          requestBody: { required: true, content: json(bodySchema(banBodySchema)) },
+          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such rater', ['not_found']) },
+        },
+      },
+      '/api/admin/reliability/refit': {
+        post: {
+          summary: 'refit the reliability-weighted estimates now (they also refresh every CROWDANIM_REFIT_S)',
+          security: admin,
+          responses: {
+            200: {
+              description: 'what the fit saw',
+              content: json({
+                type: 'object',
+                properties: {
+                  votes: { type: 'integer' },
+                  raters: { type: 'integer' },
+                  solutions: { type: 'integer' },
+                  goldSolutions: { type: 'integer' },
+                  downWeighted: { type: 'integer' },
+                  iterations: { type: 'integer' },
+                  ms: { type: 'number' },
+                },
+              }),
+            },
+            ...adminRefused,
+          },
+        },
+      },
+      '/api/admin/log': {
+        get: {
+          summary: 'the newest admin actions',
+          security: admin,
+          parameters: [limitParameter(50)],
+          responses: { 200: { description: 'newest first', content: json({ type: 'object', properties: { items: { type: 'array', items: ref('AdminLogEntry') } } }) }, ...adminRefused },
+        },
+      },
       '/api/solutions': {
         post: {
           summary: 'upload a solution; the server re-simulates it and requires the exact fitness',
@@ -150,6 +326,7 @@ export function openApiDocument(): Json {
             },
             400: errorResponse('malformed', ['invalid_json', 'invalid_request']),
             401: unauthorized,
+            403: errorResponse('the rater is banned', ['banned']),
             413: errorResponse('body too large', ['payload_too_large']),
             422: errorResponse('well-formed but invalid', ['invalid_config', 'unknown_skeleton', 'invalid_genome', 'unknown_parent', 'fitness_mismatch']),
             429: rateLimited,
@@ -163,6 +340,12 @@ export function openApiDocument(): Json {
             { name: 'sort', in: 'query', schema: { type: 'string', enum: ['rating', 'fitness', 'recent'], default: 'rating' } },
             { name: 'limit', in: 'query', schema: { type: 'integer', minimum: 1, maximum: 100, default: 20 } },
             { name: 'cursor', in: 'query', schema: { type: 'string' }, description: 'nextCursor of the previous page' },
+            {
+              name: 'flagged',
+              in: 'query',
+              schema: { type: 'string', enum: ['exclude', 'include'], default: 'exclude' },
+              description: 'include solutions flagged as glitches (hidden and gold ones are never listed)',
+            },
           ],
           responses: {
             200: {
@@ -202,9 +385,10 @@ export function openApiDocument(): Json {
           summary: 'the rater\'s open task, or a new one',
           security: bearer,
           responses: {
-            201: { description: 'the task (the same one until it is rated or expires)', content: json(ref('Task')) },
+            201: { description: 'the task (the same one until it is rated or expires); a share CROWDANIM_GOLD_RATE are gold checks', content: json(ref('Task')) },
             204: { description: 'nothing is left for this rater' },
             401: unauthorized,
+            403: errorResponse('the rater is banned', ['banned']),
             429: rateLimited,
           },
         },
@@ -219,7 +403,7 @@ export function openApiDocument(): Json {
             201: { description: 'recorded; the solution\'s new aggregate', content: json(ref('VoteResult')) },
             400: errorResponse('malformed', ['invalid_json', 'invalid_request']),
             401: unauthorized,
-            403: errorResponse('the task was issued to another rater', ['forbidden']),
+            403: errorResponse('the task was issued to another rater, or the rater is banned', ['forbidden', 'banned']),
             404: errorResponse('no such task', ['not_found']),
             409: errorResponse('already rated, or the lease expired', ['task_used', 'task_expired']),
             429: rateLimited,

@@ -1,3 +1,4 @@
+import type { CrowdApp } from '../http/app.js';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { errorCode, insertSolution, makeApp, newRater } from '../test-support/harness.js';
@@ -24,34 +25,50 @@ describe('GET /api/stats', () => {
   });
 });
 
+interface RouterLayer {
+  rawPath?: string;
+  route?: { path: string; methods: Record<string, boolean> };
+  handle: { stack?: RouterLayer[] };
+}
+
+/** Every route Express actually serves, as "METHOD /path/{param}", read from the app's router. */
+function expressRoutes(app: CrowdApp): string[] {
+  const routes: string[] = [];
+  const walk = (stack: RouterLayer[], prefix: string) => {
+    for (const layer of stack) {
+      if (layer.route) {
+        const path = `${prefix}${layer.route.path}`.replace(/:(\w+)/g, '{$1}');
+        for (const method of Object.keys(layer.route.methods)) routes.push(`${method.toUpperCase()} ${path}`);
+      } else if (layer.handle.stack) {
+        walk(layer.handle.stack, `${prefix}${layer.rawPath && layer.rawPath !== '/' ? layer.rawPath : ''}`);
+      }
+    }
+  };
+  walk((app as unknown as { router: { stack: RouterLayer[] } }).router.stack, '');
+  return routes.filter((r) => r.split(' ')[1]!.startsWith('/api/'));
+}
+
 describe('GET /api/openapi.json', () => {
-  it('describes every route as OpenAPI 3', async () => {
+  it('describes exactly the routes Express serves, as OpenAPI 3', async () => {
     const { app } = makeApp();
     const doc = (await request(app).get('/api/openapi.json').expect(200).expect('Content-Type', /json/)).body as {
       openapi: string;
-      paths: Record<string, Record<string, unknown>>;
+      paths: Record<string, Record<string, { responses?: Record<string, unknown> }>>;
       components: { schemas: Record<string, unknown> };
     };
     expect(doc.openapi).toMatch(/^3\./);
-    const routes = Object.entries(doc.paths).flatMap(([path, methods]) => Object.keys(methods).map((m) => `${m.toUpperCase()} ${path}`));
-    expect(routes.sort()).toEqual(
-      [
-        'GET /api/health',
-        'POST /api/raters',
-        'POST /api/solutions',
-        'GET /api/solutions',
-        'GET /api/solutions/{id}',
-        'GET /api/solutions/{id}/clip',
-        'GET /api/solutions/{id}/genome',
-        'POST /api/tasks',
-        'POST /api/tasks/{taskId}/rating',
-        'GET /api/stats',
-        'GET /api/critic',
-        'GET /api/openapi.json',
-        'GET /api/export/solutions',
-        'GET /api/export/votes',
-      ].sort(),
-    );
+    const documented = Object.entries(doc.paths).flatMap(([path, methods]) => Object.keys(methods).map((m) => `${m.toUpperCase()} ${path}`));
+    const served = expressRoutes(app);
+    expect(served.length).toBeGreaterThan(20);
+    expect([...new Set(served)].sort()).toEqual([...new Set(documented)].sort());
+    expect(served).toContain('POST /api/admin/solutions/{id}/gold');
+    for (const [path, methods] of Object.entries(doc.paths)) {
+      for (const [method, operation] of Object.entries(methods)) {
+        expect(Object.keys(operation.responses ?? {}), `${method} ${path} documents its responses`).not.toHaveLength(0);
+      }
+    }
+    // Every $ref points at a defined schema.
+    for (const [, name] of JSON.stringify(doc).matchAll(/"#\/components\/schemas\/(\w+)"/g)) expect(doc.components.schemas).toHaveProperty(name!);
     expect(doc.components.schemas.ExperimentConfig).toMatchObject({ type: 'object' });
     expect(JSON.stringify(doc)).not.toContain('"$schema"');
   });

@@ -1,0 +1,120 @@
+import { mkdtempSync, readFileSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { PassThrough } from 'node:stream';
+import request from 'supertest';
+import { describe, expect, it } from 'vitest';
+import { openDatabase } from '../db/open.js';
+import { insertSolution, makeApp, newRater, snapshot } from '../test-support/harness.js';
+import { runAdmin } from './admin.js';
+import { runExport } from './export.js';
+
+/** A database file with two solutions and one vote, made through the app. */
+async function fixture() {
+  const dir = mkdtempSync(join(tmpdir(), 'crowdanim-cli-'));
+  const file = join(dir, 'crowd.db');
+  const h = makeApp({ db: openDatabase(file), goldRate: 0 });
+  const first = insertSolution(h.app);
+  const rater = await newRater(h.app);
+  const task = (await request(h.app).post('/api/tasks').set('Authorization', rater.auth)).body as { taskId: number };
+  await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', rater.auth).send({ value: 1, glitch: true }).expect(201);
+  insertSolution(h.app, { fitness: 2 });
+  h.db.close();
+  return { dir, file, first, raterId: rater.raterId };
+}
+
+function capture() {
+  const lines: string[] = [];
+  return { lines, push: (line: string) => void lines.push(line) };
+}
+
+describe('pnpm crowd:admin', () => {
+  it('marks gold, hides, bans and lists the log (via cli), on the database directly', async () => {
+    const { file, first, raterId } = await fixture();
+    const out = capture();
+    expect(runAdmin(['gold', String(first), 'good', '--db', file], out.push)).toBe(0);
+    expect(runAdmin(['hide', '2', '--db', file], out.push)).toBe(0);
+    expect(runAdmin(['ban', raterId, '--db', file], out.push)).toBe(0);
+    expect(runAdmin(['refit', '--db', file], out.push)).toBe(0);
+    expect(runAdmin(['log', '--db', file], out.push)).toBe(0);
+    expect(out.lines[0]).toMatch(new RegExp(`^gold solution:${first} \\{"label":"good"\\} \\(admin log 1\\)$`));
+    expect(out.lines.join('\n')).toContain('refit: 1 votes');
+    const db = openDatabase(file);
+    expect(db.prepare('SELECT gold, hidden, vote_count, gold_count FROM solutions ORDER BY id').all()).toEqual([
+      { gold: 1, hidden: 0, vote_count: 0, gold_count: 1 },
+      { gold: null, hidden: 1, vote_count: 0, gold_count: 0 },
+    ]);
+    expect(db.prepare('SELECT banned FROM raters').pluck().get()).toBe(1);
+    expect(db.prepare('SELECT via, action FROM admin_log ORDER BY id').all()).toEqual([
+      { via: 'cli', action: 'gold' },
+      { via: 'cli', action: 'hide' },
+      { via: 'cli', action: 'ban' },
+    ]);
+    db.close();
+  });
+
+  it('exits 2 on bad arguments and 1 on an unknown target, changing nothing', async () => {
+    const { file, first } = await fixture();
+    const before = (() => {
+      const db = openDatabase(file);
+      const s = snapshot(db);
+      db.close();
+      return s;
+    })();
+    const bad: [string[], number, string][] = [
+      [[], 2, 'a command is missing'],
+      [['promote', '1'], 2, 'unknown command "promote"'],
+      [['gold', String(first), 'great'], 2, 'the class is good, poor or none'],
+      [['gold', 'x', 'good'], 2, 'a solution id is a positive integer'],
+      [['gold', String(first)], 2, 'the class is missing'],
+      [['ban', 'not-a-uuid'], 2, 'a rater id is a UUID'],
+      [['hide', '1', '2'], 2, 'too many arguments'],
+      [['hide', '1', '--force'], 2, "Unknown option '--force'"],
+      [['hide', '999'], 1, 'no solution 999'],
+      [['ban', '00000000-0000-4000-8000-000000000000'], 1, 'no rater'],
+    ];
+    for (const [args, code, message] of bad) {
+      const err = capture();
+      expect([args.join(' '), runAdmin([...args, '--db', file], () => {}, err.push)]).toEqual([args.join(' '), code]);
+      expect(err.lines.join('\n')).toContain(message);
+    }
+    const db = openDatabase(file);
+    expect(snapshot(db)).toEqual(before);
+    db.close();
+  });
+});
+
+describe('pnpm crowd:export', () => {
+  it('writes the same streams as the API, to stdout or atomically to a file', async () => {
+    const { dir, file } = await fixture();
+    const stdout = new PassThrough();
+    const chunks: Buffer[] = [];
+    stdout.on('data', (chunk: Buffer) => chunks.push(chunk));
+    expect(await runExport(['votes', '--db', file], stdout)).toBe(0);
+    const votes = JSON.parse(Buffer.concat(chunks).toString('utf8')) as { value: number; glitch: boolean; rater: string }[];
+    expect(votes).toEqual([expect.objectContaining({ value: 1, glitch: true, gold: false })]);
+    expect(votes[0]!.rater).toMatch(/^[0-9a-f]{16}$/);
+
+    const err = capture();
+    expect(await runExport(['solutions', '--format', 'csv', '--out', join(dir, 'solutions.csv'), '--db', file], undefined, err.push)).toBe(0);
+    const csv = readFileSync(join(dir, 'solutions.csv'), 'utf8').trim().split('\r\n');
+    expect(csv[0]!.split(',')).toEqual(expect.arrayContaining(['average', 'votes', 'weighted', 'glitchFlags', 'gold']));
+    expect(csv).toHaveLength(3);
+    expect(readdirSync(dir).filter((f) => f.includes('.partial-'))).toEqual([]);
+  });
+
+  it('exits 2 naming the mistake', async () => {
+    const { file } = await fixture();
+    for (const [args, message] of [
+      [[], 'solutions or votes'],
+      [['ratings'], 'solutions or votes'],
+      [['votes', '--format', 'xml'], '--format must be json or csv'],
+      [['votes', '--gzip'], "Unknown option '--gzip'"],
+      [['votes', '--db', '/nonexistent/crowd.db'], 'there is no database at /nonexistent/crowd.db'],
+    ] as [string[], string][]) {
+      const err = capture();
+      expect(await runExport(args.includes('--db') ? args : [...args, '--db', file], new PassThrough(), err.push)).toBe(2);
+      expect(err.lines.join('\n')).toContain(message);
+    }
+  });
+});

@@ -1,0 +1,32 @@
+import { existsSync } from 'node:fs';
+import { isAbsolute, resolve } from 'node:path';
+import { loadSettings, SettingsError } from '../config/env.js';
+import { migrate } from '../db/migrate.js';
+import { openDatabase, type Db } from '../db/open.js';
+
+/** A command-line mistake: the message goes to stderr and the exit code is 2. */
+export class UsageError extends Error {
+  override readonly name = 'UsageError';
+}
+
+/** The server's existing database (--db, else CROWDANIM_DB, else the default), migrated. */
+export function openCommandDatabase(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Db {
+  let file: string;
+  try {
+    file = loadSettings(env, dbArgument === undefined ? [] : ['--db', dbArgument]).dbFile;
+  } catch (error) {
+    if (error instanceof SettingsError) throw new UsageError(error.message);
+    throw error;
+  }
+  if (file !== ':memory:' && !existsSync(file)) {
+    throw new UsageError(`there is no database at ${file}: pass --db FILE (or set CROWDANIM_DB) to the server's database`);
+  }
+  const db = openDatabase(file);
+  migrate(db);
+  return db;
+}
+
+/** A path the user typed, taken from where the command was started (pnpm changes into the package). */
+export function userFile(path: string, env: NodeJS.ProcessEnv = process.env): string {
+  return isAbsolute(path) ? path : resolve(env.INIT_CWD ?? process.cwd(), path);
+}

@@ -1,0 +1,77 @@
+import { createWriteStream } from 'node:fs';
+import { rename, rm } from 'node:fs/promises';
+import { finished } from 'node:stream/promises';
+import type { Writable } from 'node:stream';
+import { parseArgs } from 'node:util';
+import { createRepositories } from '../repositories/index.js';
+import { ExportService, SOLUTION_COLUMNS, VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
+import { writeExport } from '../services/export-stream.js';
+import { openCommandDatabase, UsageError, userFile } from './database.js';
+
+export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes [--format json|csv] [--out FILE] [--db FILE]
+  solutions   every solution with its aggregates (plain, weighted, glitch flags, gold)
+  votes       every vote (pseudonymous rater, solution, value, time, simulated, gold, glitch)
+  --format    json (default) or csv, as GET /api/export/*
+  --out FILE  write there (atomically: a temporary file renamed at the end); default stdout
+  --db FILE   the database (else CROWDANIM_DB, else the server's default)`;
+
+/** `pnpm crowd:export`: the same streams as GET /api/export/*, from the database. Exit code 0, 2 bad arguments, 1 failure. */
+export async function runExport(
+  argv: readonly string[],
+  stdout: Writable = process.stdout,
+  err: (line: string) => void = console.error,
+  env = process.env,
+): Promise<number> {
+  let db;
+  try {
+    let parsed;
+    try {
+      parsed = parseArgs({
+        args: [...argv],
+        options: { format: { type: 'string', default: 'json' }, out: { type: 'string' }, db: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
+        allowPositionals: true,
+        strict: true,
+      });
+    } catch (error) {
+      throw new UsageError((error as Error).message);
+    }
+    const { values, positionals } = parsed;
+    if (values.help) {
+      stdout.write(`${EXPORT_USAGE}\n`);
+      return 0;
+    }
+    const [what, ...rest] = positionals;
+    if (what !== 'solutions' && what !== 'votes') throw new UsageError(`say what to export: solutions or votes\n${EXPORT_USAGE}`);
+    if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}"\n${EXPORT_USAGE}`);
+    if (values.format !== 'json' && values.format !== 'csv') throw new UsageError(`--format must be json or csv, not "${values.format}"`);
+    const format: ExportFormat = values.format;
+    db = openCommandDatabase(values.db, env);
+    const exports = new ExportService(createRepositories(db));
+    const columns = what === 'solutions' ? SOLUTION_COLUMNS : VOTE_COLUMNS;
+    const chunk = (after: number) => (what === 'solutions' ? exports.solutionChunk(after) : exports.voteChunk(after));
+    if (values.out === undefined) {
+      await writeExport(stdout, format, columns, chunk);
+      return 0;
+    }
+    const target = userFile(values.out, env);
+    const partial = `${target}.partial-${process.pid}`;
+    const file = createWriteStream(partial);
+    try {
+      await writeExport(file, format, columns, chunk);
+      file.end();
+      await finished(file);
+      await rename(partial, target);
+    } catch (error) {
+      file.destroy();
+      await rm(partial, { force: true });
+      throw error;
+    }
+    err(`${what} exported to ${target}`);
+    return 0;
+  } catch (error) {
+    err(`crowd:export: ${(error as Error).message}`);
+    return error instanceof UsageError ? 2 : 1;
+  } finally {
+    db?.close();
+  }
+}

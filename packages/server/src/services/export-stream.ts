@@ -1,0 +1,37 @@
+import { once } from 'node:events';
+import type { Writable } from 'node:stream';
+import { csvLine, type ExportFormat, type ExportRecord } from './export.js';
+
+export type ExportChunk = (afterId: number) => { records: ExportRecord[]; lastId: number };
+
+/**
+ * Writes every record as CSV (with a header row) or a JSON array: a chunk
+ * of rows is read from the prepared statement's iterator synchronously (so
+ * the database is never held across ticks), written, and the next chunk
+ * waits for the sink to drain. Returns false when the sink closed early.
+ * The caller ends the sink.
+ */
+export async function writeExport(out: Writable, format: ExportFormat, columns: readonly string[], chunk: ExportChunk): Promise<boolean> {
+  out.write(format === 'csv' ? csvLine(columns, undefined) : '[');
+  let afterId = 0;
+  let first = true;
+  for (;;) {
+    const { records, lastId } = chunk(afterId);
+    if (records.length === 0) break;
+    afterId = lastId;
+    let text = '';
+    for (const record of records) {
+      if (format === 'csv') text += csvLine(columns, record);
+      else {
+        text += `${first ? '\n' : ',\n'}${JSON.stringify(record)}`;
+        first = false;
+      }
+    }
+    if (!out.write(text)) {
+      await Promise.race([once(out, 'drain'), once(out, 'close')]);
+      if (out.destroyed) return false;
+    }
+  }
+  out.write(format === 'csv' ? '' : first ? ']\n' : '\n]\n');
+  return true;
+}
