@@ -14,6 +14,9 @@ describe('the committed demo set', () => {
       expect(set.solutions.filter((s) => s.skeleton === id).length, id).toBeGreaterThanOrEqual(3);
     }
     expect(set.command).toBe('pnpm seed:demo');
+    // Gold checks of both classes ship with it.
+    expect(set.solutions.filter((s) => s.gold === 'good').length).toBeGreaterThanOrEqual(1);
+    expect(set.solutions.filter((s) => s.gold === 'poor').length).toBeGreaterThanOrEqual(1);
   });
 
   it.each(set.solutions.map((s) => [s.name, s] as const))('%s re-simulates to its stored fitness', (_name, demo) => {
@@ -42,8 +45,11 @@ describe('loadDemoSet', () => {
     expect(first.skipped).toEqual([{ name: set.solutions[0]!.name, reason: expect.stringContaining('re-simulated fitness') as unknown }]);
     const again = await loadDemoSet(h.app.locals.repos, h.app.locals.services.solutions, logger, set);
     expect(again).toEqual({ ran: false, loaded: 0, skipped: [] });
+    // Gold checks are marked and stay out of the gallery.
+    const gold = set.solutions.slice(1).filter((s) => s.gold !== undefined);
+    expect(h.db.prepare('SELECT count(*) FROM solutions WHERE gold IS NOT NULL').pluck().get()).toBe(gold.length);
     const page = (await request(h.app).get('/api/solutions?limit=100').expect(200)).body as { items: { id: number; fitness: number }[] };
-    expect(page.items).toHaveLength(set.solutions.length - 1);
+    expect(page.items).toHaveLength(set.solutions.length - 1 - gold.length);
     const detail = (await request(h.app).get(`/api/solutions/${page.items[0]!.id}`)).body as { source: string };
     expect(detail.source).toBe('demo');
   });

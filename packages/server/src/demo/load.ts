@@ -22,7 +22,8 @@ export interface DemoLoadResult {
  * Puts the demo set into a database that never had it: each solution goes
  * through the same checks and re-simulation as an upload, one that does not
  * re-simulate to its stored fitness is skipped (and logged), and the rest
- * are stored together with the marker in one transaction, so a crash
+ * are stored together with the marker in one transaction (gold checks
+ * marked with their known class), so a crash
  * half-way leaves nothing to duplicate on the next start.
  */
 export async function loadDemoSet(
@@ -34,7 +35,7 @@ export async function loadDemoSet(
 ): Promise<DemoLoadResult> {
   if (repos.meta.get(DEMO_META_KEY) !== undefined) return { ran: false, loaded: 0, skipped: [] };
   const skipped: DemoLoadResult['skipped'] = [];
-  const verified: VerifiedSolution[] = [];
+  const verified: { solution: VerifiedSolution; gold: 'good' | 'poor' | undefined }[] = [];
   const results = await Promise.allSettled(
     set.solutions.map((demo) =>
       solutions.verify({ config: demo.config, genome: demo.genome, fitness: demo.fitness, generation: demo.generation, source: 'demo' }),
@@ -42,7 +43,7 @@ export async function loadDemoSet(
   );
   results.forEach((result, i) => {
     const demo = set.solutions[i]!;
-    if (result.status === 'fulfilled') verified.push(result.value);
+    if (result.status === 'fulfilled') verified.push({ solution: result.value, gold: demo.gold });
     else {
       const reason = result.reason instanceof Error ? result.reason.message : String(result.reason);
       skipped.push({ name: demo.name, reason });
@@ -51,7 +52,10 @@ export async function loadDemoSet(
   });
   const stored = repos.db.transaction(() => {
     if (repos.meta.get(DEMO_META_KEY) !== undefined) return 0;
-    for (const solution of verified) solutions.store(null, solution);
+    for (const { solution, gold } of verified) {
+      const { id } = solutions.store(null, solution);
+      if (gold !== undefined) repos.solutions.setGold(id, gold === 'good' ? 1 : 0);
+    }
     repos.meta.set(DEMO_META_KEY, JSON.stringify({ loadedAt: new Date(now()).toISOString(), loaded: verified.length, skipped: skipped.length }));
     return verified.length;
   }).immediate();

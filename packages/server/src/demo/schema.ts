@@ -14,6 +14,8 @@ export const demoSolutionSchema = z
     genome: z.string().min(1),
     fitness: z.number(),
     generation: z.int().nonnegative(),
+    /** A gold check's known class: the server marks it when it loads the set. */
+    gold: z.enum(['good', 'poor']).optional(),
   })
   .strict();
 

@@ -14,7 +14,18 @@
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { ExperimentRun, skeletonIdOf } from '@crowdanim/core/sim';
+import {
+  createRng,
+  encodeGenome,
+  ExperimentRun,
+  parseExperimentConfig,
+  randomGenome,
+  resolveExperiment,
+  runEpisode,
+  skeletonIdOf,
+  type Genome,
+  type NetworkLayout,
+} from '@crowdanim/core/sim';
 import { createNodePool } from '../node/node-pool.js';
 import { driveRun } from '../run-driver.js';
 import { writeJsonAtomic } from './files.js';
@@ -26,17 +37,40 @@ export const DEMO_SET_VERSION = 1;
 const DEFAULT_OUT = new URL('../../../server/demo/solutions.json', import.meta.url).pathname;
 const BUDGET = { population: 16, generations: 10, episodeSeconds: 8 } as const;
 
-export const DEMO_RUNS: { name: string; config: Record<string, unknown> }[] = [
+/** A gold check's known class (packages/server/src/demo/schema.ts); the server marks these on load. */
+type GoldLabel = 'good' | 'poor';
+
+export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: GoldLabel }[] = [
   { name: 'walker, walk, DE seed 1', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
   { name: 'walker, walk, GA seed 2', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 2 } },
-  { name: 'walker, stand, DE seed 3', config: { skeleton: 'walker', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 3 } },
+  { name: 'walker, stand, DE seed 3', config: { skeleton: 'walker', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 3 }, gold: 'good' },
   { name: 'walker, jump, DE seed 4', config: { skeleton: 'walker', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 4 } },
   { name: 'hopper, walk, DE seed 1', config: { skeleton: 'hopper', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
   { name: 'hopper, jump, DE seed 2', config: { skeleton: 'hopper', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 2 } },
   { name: 'hopper, stand, GA seed 3', config: { skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
   { name: 'dinosaur, walk, DE seed 1', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
-  { name: 'dinosaur, stand, DE seed 2', config: { skeleton: 'dinosaur', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 2 } },
+  { name: 'dinosaur, stand, DE seed 2', config: { skeleton: 'dinosaur', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 2 }, gold: 'good' },
   { name: 'dinosaur, walk, GA seed 3', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 3 } },
+];
+
+/**
+ * Obviously poor motions, made without optimisation, for gold checks: a
+ * walker without a controller (it collapses in a heap) and a hopper whose
+ * random controller is scaled up until it flails.
+ */
+export const DEMO_FIXED: { name: string; config: Record<string, unknown>; gold: GoldLabel; genome: (layout: NetworkLayout) => Genome }[] = [
+  {
+    name: 'walker, no controller (collapses)',
+    config: { skeleton: 'walker', fitness: { preset: 'walk' }, episodeSeconds: BUDGET.episodeSeconds, seed: 1 },
+    gold: 'poor',
+    genome: (layout) => new Float32Array(layout.genomeLength),
+  },
+  {
+    name: 'hopper, random controller x8 (flails)',
+    config: { skeleton: 'hopper', fitness: { preset: 'walk', terminate: false }, episodeSeconds: BUDGET.episodeSeconds, seed: 1 },
+    gold: 'poor',
+    genome: (layout) => randomGenome(layout, createRng('seeded', 8)).map((w) => w * 8),
+  },
 ];
 
 async function main(argv: string[]): Promise<number> {
@@ -63,7 +97,16 @@ async function main(argv: string[]): Promise<number> {
       await driveRun(run, pool);
       const best = run.best!;
       runs.push(run);
-      solutions.push({ name, skeleton: skeletonIdOf(run.config), config: run.config, genome: best.genome, fitness: best.fitness, generation: best.generation });
+      const gold = DEMO_RUNS.find((r) => r.name === name)?.gold;
+      solutions.push({
+        name,
+        skeleton: skeletonIdOf(run.config),
+        config: run.config,
+        genome: best.genome,
+        fitness: best.fitness,
+        generation: best.generation,
+        ...(gold ? { gold } : {}),
+      });
       console.log(`${name.padEnd(28)} fitness ${best.fitness.toFixed(4).padStart(9)}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s`);
     }
   } finally {
@@ -73,6 +116,13 @@ async function main(argv: string[]): Promise<number> {
     const outcomes = await publishSolutions(values.publish, runs.map((run) => ({ config: run.config, solution: run.best! })));
     outcomes.forEach((o, i) => console.log(`${DEMO_RUNS[i]!.name}: ${o.accepted ? `published as solution ${o.id}` : `rejected: ${o.error}`}`));
     return outcomes.every((o) => o.accepted) ? 0 : 1;
+  }
+  for (const fixed of DEMO_FIXED) {
+    const config = parseExperimentConfig(fixed.config);
+    const genome = fixed.genome(resolveExperiment(config).layout);
+    const { fitness } = runEpisode(config, genome);
+    solutions.push({ name: fixed.name, skeleton: skeletonIdOf(config), config, genome: encodeGenome(genome), fitness, generation: 0, gold: fixed.gold });
+    console.log(`${fixed.name.padEnd(28)} fitness ${fitness.toFixed(4).padStart(9)}  gold: ${fixed.gold}`);
   }
   writeJsonAtomic(out, { version: DEMO_SET_VERSION, command: SEED_COMMAND, solutions });
   console.log(`${solutions.length} demo solutions written to ${out}`);
