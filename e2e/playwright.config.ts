@@ -43,6 +43,8 @@ export default defineConfig({
       CROWDANIM_TARGET_VOTES: '2',
       // The tests create many raters from one address.
       CROWDANIM_RATE_RATER_CREATION: '0',
+      // Gold checks are random; the tests count votes (server tests cover gold checks).
+      CROWDANIM_GOLD_RATE: '0',
       CROWDANIM_LOG_LEVEL: 'warn',
     },
   },

@@ -1,5 +1,7 @@
 import { lazy, Suspense, useEffect, useRef } from 'react';
 import { BrowsePage } from './gallery/BrowsePage';
+import { LeaderboardsPage } from './gallery/LeaderboardsPage';
+import { RaterPage } from './gallery/RaterPage';
 import { RatePage } from './gallery/RatePage';
 import { SolutionPage } from './gallery/SolutionPage';
 import { Link, matchPath, useLocation } from './router';
@@ -11,11 +13,15 @@ const NAV = [
   { to: '/', label: 'Gallery', active: (p: string) => p === '/' || p.startsWith('/solutions/') },
   { to: '/rate', label: 'Rate', active: (p: string) => p === '/rate' },
   { to: '/studio', label: 'Studio', active: (p: string) => p === '/studio' },
+  { to: '/leaderboards', label: 'Leaderboards', active: (p: string) => p === '/leaderboards' },
+  { to: '/me', label: 'You', active: (p: string) => p === '/me' },
 ];
 
 function Route({ pathname }: { pathname: string }) {
   if (pathname === '/' || pathname === '') return <BrowsePage />;
   if (pathname === '/rate') return <RatePage />;
+  if (pathname === '/me') return <RaterPage />;
+  if (pathname === '/leaderboards') return <LeaderboardsPage />;
   if (pathname === '/studio') {
     return (
       <Suspense fallback={<p className="loading" role="status">Loading the studio…</p>}>

@@ -1,5 +1,5 @@
 import { readJson, removeKey, STORAGE_KEYS, writeJson } from '../storage';
-import type { PublishBody, PublishResult, Rater, SolutionDetail, SolutionList, SolutionSort, Task, VoteResult } from './types';
+import type { Leaderboards, PublishBody, PublishResult, Rater, RaterProfile, SolutionDetail, SolutionList, SolutionSort, Task, VoteResult } from './types';
 
 /** Same origin; Vite's dev and preview servers proxy /api to the crowd server. */
 export const API_BASE = '/api';
@@ -120,6 +120,8 @@ export interface ListParams {
   skeleton?: string | undefined;
   limit?: number;
   cursor?: string | undefined;
+  /** Include solutions flagged as glitches. */
+  flagged?: boolean;
 }
 
 export function listSolutions(params: ListParams = {}, signal?: AbortSignal): Promise<SolutionList> {
@@ -128,6 +130,7 @@ export function listSolutions(params: ListParams = {}, signal?: AbortSignal): Pr
   if (params.sort) query.set('sort', params.sort);
   if (params.limit) query.set('limit', String(params.limit));
   if (params.cursor) query.set('cursor', params.cursor);
+  if (params.flagged) query.set('flagged', 'include');
   const text = query.toString();
   return json<SolutionList>(`/solutions${text ? `?${text}` : ''}`, signal ? { signal } : {});
 }
@@ -150,8 +153,21 @@ export async function requestTask(): Promise<Task | null> {
   return (await response.json()) as Task;
 }
 
-export const vote = (taskId: number, value: 0 | 1): Promise<VoteResult> =>
-  json<VoteResult>(`/tasks/${taskId}/rating`, { method: 'POST', auth: true, body: { value } });
+export const vote = (taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> =>
+  json<VoteResult>(`/tasks/${taskId}/rating`, { method: 'POST', auth: true, body: glitch ? { value, glitch } : { value } });
+
+export const getOwnProfile = (): Promise<RaterProfile> => json<RaterProfile>('/raters/me', { auth: true });
+
+export const setDisplayName = (displayName: string | null): Promise<RaterProfile> =>
+  json<RaterProfile>('/raters/me', { method: 'PATCH', auth: true, body: { displayName } });
+
+/** The leaderboards; with this browser's rater (when it has one) so its rows are marked. */
+export async function getLeaderboards(signal?: AbortSignal): Promise<Leaderboards> {
+  const rater = storedRater();
+  const response = await send('/leaderboards', signal ? { signal } : {}, rater?.token);
+  if (!response.ok) throw await errorOf(response);
+  return (await response.json()) as Leaderboards;
+}
 
 export const publishSolution = (body: PublishBody): Promise<PublishResult> =>
   json<PublishResult>('/solutions', { method: 'POST', auth: true, body });

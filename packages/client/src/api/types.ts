@@ -1,7 +1,18 @@
-import type { NewRater, SolutionDetail, SolutionList, SolutionSummary, TaskAssignment, UploadBody, UploadResult, VoteResult } from '@crowdanim/core/schema';
+import type {
+  Leaderboards,
+  NewRater,
+  RaterProfile,
+  SolutionDetail,
+  SolutionList,
+  SolutionSummary,
+  TaskAssignment,
+  UploadBody,
+  UploadResult,
+  VoteResult,
+} from '@crowdanim/core/schema';
 
 /** Response shapes of the HTTP API: the contract's types, shared with the server through core. */
-export type { SolutionDetail, SolutionList, SolutionSummary, VoteResult };
+export type { Leaderboards, RaterProfile, SolutionDetail, SolutionList, SolutionSummary, VoteResult };
 export type Rater = NewRater;
 export type Task = TaskAssignment;
 export type PublishBody = UploadBody;

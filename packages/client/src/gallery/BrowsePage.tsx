@@ -3,7 +3,7 @@ import { useEffect, useId, useMemo, useState } from 'react';
 import { ApiError, listSolutions } from '../api/client';
 import { SOLUTION_SORTS, type SolutionSort, type SolutionSummary } from '../api/types';
 import { Link, navigate, useLocation } from '../router';
-import { Badge, formatAverage, formatFitness, formatVotes } from './format';
+import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
 import { Preview } from './Preview';
 
 const PAGE_SIZE = 24;
@@ -16,6 +16,8 @@ export function BrowsePage() {
   const sortParam = search.get('sort');
   const sort: SolutionSort = SOLUTION_SORTS.includes(sortParam as SolutionSort) ? (sortParam as SolutionSort) : 'rating';
   const skeleton = search.get('skeleton') ?? '';
+  // Solutions flagged as glitches by several raters are left out unless asked for.
+  const flagged = search.get('flagged') === 'include';
   const [items, setItems] = useState<SolutionSummary[]>([]);
   const [cursor, setCursor] = useState<string | null>(null);
   const [loading, setLoading] = useState(true);
@@ -23,6 +25,7 @@ export function BrowsePage() {
   const [seenSkeletons, setSeenSkeletons] = useState<string[]>([]);
   const sortId = useId();
   const skeletonId = useId();
+  const flaggedId = useId();
 
   useEffect(() => {
     const controller = new AbortController();
@@ -30,7 +33,7 @@ export function BrowsePage() {
     setError(null);
     setItems([]);
     setCursor(null);
-    listSolutions({ sort, skeleton: skeleton || undefined, limit: PAGE_SIZE }, controller.signal).then(
+    listSolutions({ sort, skeleton: skeleton || undefined, limit: PAGE_SIZE, flagged }, controller.signal).then(
       (page) => {
         setItems(page.items);
         setCursor(page.nextCursor);
@@ -44,13 +47,13 @@ export function BrowsePage() {
       },
     );
     return () => controller.abort();
-  }, [sort, skeleton]);
+  }, [sort, skeleton, flagged]);
 
   const loadMore = async () => {
     if (!cursor) return;
     setLoading(true);
     try {
-      const page = await listSolutions({ sort, skeleton: skeleton || undefined, limit: PAGE_SIZE, cursor });
+      const page = await listSolutions({ sort, skeleton: skeleton || undefined, limit: PAGE_SIZE, cursor, flagged });
       setItems((old) => [...old, ...page.items.filter((i) => !old.some((o) => o.id === i.id))]);
       setCursor(page.nextCursor);
     } catch (e) {
@@ -66,7 +69,7 @@ export function BrowsePage() {
     return [...ids].sort();
   }, [seenSkeletons, skeleton]);
 
-  const setParam = (name: 'sort' | 'skeleton', value: string) => {
+  const setParam = (name: 'sort' | 'skeleton' | 'flagged', value: string) => {
     const next = new URLSearchParams(search);
     if (value && !(name === 'sort' && value === 'rating')) next.set(name, value);
     else next.delete(name);
@@ -99,6 +102,8 @@ export function BrowsePage() {
             </option>
           ))}
         </select>
+        <input id={flaggedId} type="checkbox" checked={flagged} onChange={(e) => setParam('flagged', e.currentTarget.checked ? 'include' : '')} />
+        <label htmlFor={flaggedId}>Show glitches</label>
       </div>
       {error ? (
         <p className="error" role="alert">
@@ -116,8 +121,12 @@ export function BrowsePage() {
                 <span className="average">{item.average === null ? 'no votes' : `Average ${formatAverage(item.average)}`}</span>
                 <span className="votes">{formatVotes(item.votes)}</span>
                 <Badge good={item.good} />
+                <GlitchBadge flags={item.glitchFlags} flagged={item.flagged} />
               </span>
-              <span className="card-meta">fitness {formatFitness(item.fitness)}</span>
+              <span className="card-meta">
+                fitness {formatFitness(item.fitness)}
+                {item.weighted !== null ? ` · weighted ${formatWeighted(item.weighted)}` : ''}
+              </span>
             </Link>
           </li>
         ))}

@@ -3,6 +3,8 @@ import { fireEvent, render, screen, waitFor, within } from '@testing-library/rea
 import { describe, expect, it, vi } from 'vitest';
 import { fakeFetch, walkerClip } from '../../test/fixtures';
 import { BrowsePage } from './BrowsePage';
+import { LeaderboardsPage } from './LeaderboardsPage';
+import { RaterPage } from './RaterPage';
 import { SolutionPage } from './SolutionPage';
 
 const config = parseExperimentConfig({ population: 8, generations: 3 });
@@ -14,6 +16,10 @@ const summary = (id: number, average: number | null, votes: number) => ({
   average,
   votes,
   good: average === null ? null : average >= 0.5,
+  score: 0,
+  weighted: average,
+  glitchFlags: id === 2 ? 3 : 0,
+  flagged: id === 2,
   createdAt: new Date(0).toISOString(),
 });
 
@@ -27,7 +33,10 @@ function serve() {
     }
     if (/^\/api\/solutions\/\d+\/clip$/.test(url.pathname)) return { status: 200, bytes: walkerClip(10) };
     if (url.pathname === '/api/solutions/2') {
-      return { status: 200, body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6] } };
+      return {
+        status: 200,
+        body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false, gold: null },
+      };
     }
     return undefined;
   });
@@ -59,6 +68,10 @@ describe('BrowsePage', () => {
     fireEvent.change(screen.getByRole('combobox', { name: 'Skeleton' }), { target: { value: 'hopper-v1' } });
     await waitFor(() => expect(server.requests.some((r) => r.path.includes('skeleton=hopper-v1'))).toBe(true));
     expect(window.location.search).toBe('?sort=fitness&skeleton=hopper-v1');
+    // Glitch-flagged solutions are marked, and the checkbox asks for them.
+    expect(within(screen.getByRole('link', { name: /Solution 2\b/ })).getByText('flagged as glitch')).toBeTruthy();
+    fireEvent.click(screen.getByRole('checkbox', { name: 'Show glitches' }));
+    await waitFor(() => expect(server.requests.some((r) => r.path.includes('flagged=include'))).toBe(true));
   });
 });
 
@@ -71,6 +84,8 @@ describe('SolutionPage', () => {
     await screen.findByText('Average 0.20');
     expect(screen.getByText('5 votes')).toBeTruthy();
     expect(screen.getByText('poor')).toBeTruthy();
+    expect(screen.getByText('20% good')).toBeTruthy();
+    expect(screen.getByRole('note').textContent).toContain('Flagged as a physics glitch by 3 raters');
     const table = screen.getByRole('table', { name: 'Fitness terms' });
     expect(within(table).getByRole('rowheader', { name: 'distance' })).toBeTruthy();
     expect(screen.getByRole('link', { name: 'Parent' }).getAttribute('href')).toBe('/solutions/1');
@@ -84,5 +99,74 @@ describe('SolutionPage', () => {
 
     fireEvent.click(screen.getByRole('button', { name: 'Continue evolving from this' }));
     expect(window.location.pathname + window.location.search).toBe('/studio?from=2');
+  });
+});
+
+const profile = (displayName: string | null) => ({
+  raterId: 'r1',
+  displayName,
+  createdAt: new Date(0).toISOString(),
+  simulated: false,
+  banned: false,
+  votes: 12,
+  goldVotes: 4,
+  goldAccuracy: 0.75,
+  reliability: 0.9,
+  downWeighted: false,
+  glitchFlags: 1,
+  streak: { current: 2, best: 5 },
+  agreement: { compared: 10, agreed: 8, rate: 0.8 },
+  published: 3,
+});
+
+describe('RaterPage', () => {
+  it("shows the rater's figures and saves a display name, showing the server's refusal at the field", async () => {
+    localStorage.setItem('crowdanim.rater', JSON.stringify({ raterId: 'r1', token: 'token-1' }));
+    const fake = fakeFetch(({ method, path, body }) => {
+      if (path !== '/api/raters/me') return undefined;
+      if (method === 'GET') return { status: 200, body: profile(null) };
+      const name = (body as { displayName: string | null }).displayName;
+      if (name === 'Bad<Name>') return { status: 400, body: { error: { code: 'invalid_request', message: 'displayName: a display name may hold letters, digits, spaces and . _ - only' } } };
+      return { status: 200, body: profile(name) };
+    });
+    vi.stubGlobal('fetch', vi.fn(fake.fetch));
+    render(<RaterPage />);
+    await screen.findByText('2 days (best 5)');
+    expect(screen.getByText('80% of 10 votes on solutions others rated too')).toBeTruthy();
+    expect(screen.getByText('75% of 4 checks')).toBeTruthy();
+    const input = screen.getByRole('textbox', { name: 'Display name' });
+    fireEvent.change(input, { target: { value: 'Bad<Name>' } });
+    fireEvent.click(screen.getByRole('button', { name: 'Save name' }));
+    expect((await screen.findByRole('alert')).textContent).toContain('invalid_request: displayName');
+    fireEvent.change(input, { target: { value: 'Ada' } });
+    fireEvent.click(screen.getByRole('button', { name: 'Save name' }));
+    expect((await screen.findByRole('status')).textContent).toBe('Saved: you appear as “Ada”.');
+    expect(fake.requests.filter((r) => r.method === 'PATCH').map((r) => r.body)).toEqual([{ displayName: 'Bad<Name>' }, { displayName: 'Ada' }]);
+  });
+});
+
+describe('LeaderboardsPage', () => {
+  it('lists both boards, marks your row and renders names as text only', async () => {
+    localStorage.setItem('crowdanim.rater', JSON.stringify({ raterId: 'r1', token: 'token-1' }));
+    const fake = fakeFetch(({ path }) =>
+      path === '/api/leaderboards'
+        ? {
+            status: 200,
+            body: {
+              contributors: [{ rank: 1, name: '<img src=x onerror=alert(1)>', anonymous: false, you: false, solutions: 3, rated: 2, good: 2, bestScore: 0.61 }],
+              raters: [{ rank: 1, name: 'anonymous 1a2b3c', anonymous: true, you: true, usefulVotes: 9, votes: 11 }],
+            },
+          }
+        : undefined,
+    );
+    vi.stubGlobal('fetch', vi.fn(fake.fetch));
+    const { container } = render(<LeaderboardsPage />);
+    const contributors = await screen.findByRole('table', { name: 'Top contributors' });
+    expect(within(contributors).getByText('<img src=x onerror=alert(1)>')).toBeTruthy();
+    expect(container.querySelector('img')).toBeNull();
+    expect(within(contributors).getByText('2 of 2')).toBeTruthy();
+    const raters = screen.getByRole('table', { name: 'Top raters' });
+    expect(within(raters).getByText('anonymous 1a2b3c (you)')).toBeTruthy();
+    expect(fake.requests[0]!.headers.Authorization).toBe('Bearer token-1');
   });
 });

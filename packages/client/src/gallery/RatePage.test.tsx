@@ -116,4 +116,19 @@ describe('RatePage', () => {
     expect(server.raterCount()).toBe(1);
     expect(JSON.parse(localStorage.getItem('crowdanim.rater')!).token).toBe('token-1');
   });
+
+  it('flags a physics glitch with the Glitch button or G: a No vote with glitch true', async () => {
+    const server = serve({ tasks: [task(1, 7), task(2, 8)], ratings: [rated(7, 1), rated(8, 1)] });
+    render(<RatePage />);
+    await whenVotable();
+    fireEvent.click(screen.getByRole('button', { name: 'Glitch: No, and flag a physics exploit' }));
+    await screen.findByText('Your votes: 1');
+    expect(server.requests.find((r) => r.path === '/api/tasks/1/rating')!.body).toEqual({ value: 0, glitch: true });
+    await whenVotable();
+    act(() => {
+      fireEvent.keyDown(window, { key: 'g' });
+    });
+    await screen.findByText('Nothing left to rate');
+    expect(server.requests.find((r) => r.path === '/api/tasks/2/rating')!.body).toEqual({ value: 0, glitch: true });
+  });
 });

@@ -21,7 +21,8 @@ const isTyping = (target: EventTarget | null) =>
 
 /**
  * One animation at a time: the server assigns a task (POST /api/tasks), the
- * rater answers Yes or No (buttons, or Y / N / → / ←), the next one follows.
+ * rater answers Yes or No (buttons, or Y / N / → / ←) or flags a physics
+ * glitch (a No with the flag; G), the next one follows.
  * Imports core's clip and schema entry points only.
  */
 export function RatePage() {
@@ -66,13 +67,13 @@ export function RatePage() {
 
   const busyRef = useRef(false);
   const cast = useCallback(
-    async (value: 0 | 1) => {
+    async (value: 0 | 1, glitch = false) => {
       if (!task || busyRef.current || phase !== 'task') return;
       busyRef.current = true;
       setBusy(true);
       setError(null);
       try {
-        await vote(task.taskId, value);
+        await vote(task.taskId, value, glitch);
         const count = readVoteCount() + 1;
         writeVoteCount(count);
         setVotes(count);
@@ -100,6 +101,9 @@ export function RatePage() {
       } else if (key === 'n' || key === 'N' || key === 'ArrowLeft') {
         event.preventDefault();
         void cast(0);
+      } else if (key === 'g' || key === 'G') {
+        event.preventDefault();
+        void cast(0, true);
       }
     };
     window.addEventListener('keydown', onKey);
@@ -139,9 +143,21 @@ export function RatePage() {
             <button type="button" className="vote vote-yes" onClick={() => void cast(1)} disabled={!canVote} aria-keyshortcuts="Y ArrowRight">
               Yes
             </button>
+            <button
+              type="button"
+              className="vote vote-glitch"
+              onClick={() => void cast(0, true)}
+              disabled={!canVote}
+              aria-keyshortcuts="G"
+              aria-label="Glitch: No, and flag a physics exploit"
+              title="The motion exploits the physics (flying, jittering through the ground): counts as No and flags it"
+            >
+              Glitch
+            </button>
           </div>
           <p className="hint">
-            Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No.
+            Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No, <kbd>G</kbd> for a physics glitch (flying, jittering
+            through the ground).
             {phase === 'loading' ? <span className="sr-only"> Loading the next animation.</span> : null}
           </p>
           {phase === 'failed' ? (

@@ -7,7 +7,7 @@ import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { downloadBlob } from '../download';
 import { Link, navigate } from '../router';
-import { Badge, formatAverage, formatFitness, formatVotes } from './format';
+import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
 
 function describe(error: unknown): string {
   if (error instanceof ApiError) return error.summary;
@@ -120,7 +120,31 @@ export function SolutionPage({ id }: { id: string }) {
               <span>{formatVotes(detail.votes)}</span>
               <Badge good={detail.good} />
             </p>
+            {detail.flagged ? (
+              <p className="notice notice-warning" role="note">
+                Flagged as a physics glitch by {detail.glitchFlags} raters: it is left out of the gallery&apos;s default views.
+              </p>
+            ) : null}
+            {detail.hidden ? (
+              <p className="notice notice-warning" role="note">
+                Hidden by an admin: it is not in the gallery and gets no rating tasks.
+              </p>
+            ) : null}
+            {detail.gold !== null ? (
+              <p className="notice" role="note">
+                A gold check (known {detail.gold}): its votes score the raters and are not counted in averages.
+              </p>
+            ) : null}
             <dl className="facts">
+              <dt>Weighted estimate</dt>
+              <dd>
+                {formatWeighted(detail.weighted)}
+                <span className="hint"> (votes weighted by each rater&apos;s fitted reliability)</span>
+              </dd>
+              <dt>Glitch flags</dt>
+              <dd>
+                {detail.glitchFlags} <GlitchBadge flags={detail.glitchFlags} flagged={detail.flagged} />
+              </dd>
               <dt>Fitness</dt>
               <dd>{formatFitness(detail.fitness)}</dd>
               <dt>Skeleton</dt>

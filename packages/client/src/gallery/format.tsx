@@ -9,3 +9,15 @@ export function Badge({ good }: { good: boolean | null }) {
   const badge = badgeOf(good);
   return <span className={`badge badge-${badge}`}>{badge}</span>;
 }
+
+/** The reliability-weighted estimate, as a percentage chance of "good". */
+export const formatWeighted = (weighted: number | null): string => (weighted === null ? 'not fitted yet' : `${Math.round(weighted * 100)}% good`);
+
+export function GlitchBadge({ flags, flagged }: { flags: number; flagged: boolean }) {
+  if (flags === 0) return null;
+  return (
+    <span className={`badge badge-glitch${flagged ? ' badge-flagged' : ''}`} title="raters who flagged this motion as a physics glitch">
+      {flagged ? 'flagged as glitch' : `${flags} glitch ${flags === 1 ? 'flag' : 'flags'}`}
+    </span>
+  );
+}
