@@ -1,7 +1,7 @@
-import type { IncomingMessage, ServerResponse } from 'node:http';
+import type { IncomingMessage } from 'node:http';
+import type { RequestHandler } from 'express';
 import { randomUUID } from 'node:crypto';
 import { pino, type Logger } from 'pino';
-import { pinoHttp } from 'pino-http';
 import type { LogLevel } from '../config/env.js';
 
 /**
@@ -18,27 +18,38 @@ export function createLogger(level: LogLevel, destination: number | string = 1):
 }
 
 /**
- * One log line per request (method, path, status, time), with a request id.
- * Headers are not logged, so tokens never reach the log.
+ * One log line per request (method, path, status, time), with a request id:
+ * `{"req":{"id","method","url"},"res":{"status"},"responseTime","msg":"request completed"}`
+ * at info, warn for 4xx, error ("request errored", with `err`) for 5xx or a
+ * failed response. Headers are not logged, so tokens never reach the log;
+ * the query string is dropped.
+ *
+ * A middleware of our own rather than pino-http: no child logger per
+ * request (whose bindings pino serialises up front), one 'close' listener
+ * (a response emits it after 'finish', or alone when the client went away)
+ * and one 'error' listener, the line built once from primitives.
  */
-export function requestLogger(logger: Logger) {
-  return pinoHttp({
-    logger,
-    genReqId: (req: IncomingMessage, res: ServerResponse) => {
-      const id = randomUUID();
-      res.setHeader('X-Request-Id', id);
-      return id;
-    },
-    // Plain serializers of our own (no header maps are built): the request
-    // line without its query, and the status.
-    wrapSerializers: false,
-    serializers: {
-      req: (req: IncomingMessage & { id?: unknown }) => ({ id: req.id, method: req.method, url: (req.url ?? '').split('?')[0] }),
-      res: (res: ServerResponse) => ({ status: res.statusCode }),
-      err: pino.stdSerializers.err,
-    },
-    customLogLevel: (_req, res, error) => (error || res.statusCode >= 500 ? 'error' : res.statusCode >= 400 ? 'warn' : 'info'),
-    // One child logger per request (the request id rides in `req`).
-    quietReqLogger: false,
-  });
+export function requestLogger(logger: Logger): RequestHandler {
+  return (req, res, next) => {
+    const start = Date.now();
+    const id = randomUUID();
+    res.setHeader('X-Request-Id', id);
+    (req as IncomingMessage & { id?: string }).id = id;
+    const { method, url = '' } = req;
+    let logged = false;
+    const log = (error?: unknown) => {
+      if (logged) return;
+      logged = true;
+      const status = res.statusCode;
+      const q = url.indexOf('?');
+      const line = { req: { id, method, url: q === -1 ? url : url.slice(0, q) }, res: { status }, responseTime: Date.now() - start };
+      if (error !== undefined || status >= 500) {
+        logger.error({ ...line, err: error ?? new Error(`failed with status code ${status}`) }, 'request errored');
+      } else if (status >= 400) logger.warn(line, 'request completed');
+      else logger.info(line, 'request completed');
+    };
+    res.on('close', () => log());
+    res.on('error', log);
+    next();
+  };
 }
