@@ -30,6 +30,7 @@ import {
   voteBodySchema,
 } from '../http/schemas.js';
 import { validate } from '../http/validate.js';
+import { jsonBody } from '../http/json-body.js';
 import type { Services } from '../services/index.js';
 
 export interface ApiLimiters {
@@ -52,7 +53,7 @@ export interface ApiRouterOptions {
 /** Every /api route: path -> rate limits, authentication -> validation -> handler. */
 export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
   const api = express.Router();
-  const json = express.json({ limit: bodyLimitBytes, strict: true });
+  const json = jsonBody(bodyLimitBytes);
   const perRater = rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
   // Rating and publishing need a rater who is not banned; their own page only a rater.
   const rater = [requireRater(services.raters, { active: true }), perRater];

@@ -1,0 +1,113 @@
+import express, { type RequestHandler } from 'express';
+
+/** Content-Type values the fast path reads itself (compared lower-cased); anything else goes to express.json. */
+const PLAIN_JSON = new Set(['application/json', 'application/json; charset=utf-8', 'application/json;charset=utf-8']);
+const DIGITS = /^[0-9]{1,9}$/;
+// eslint-disable-next-line no-control-regex
+const FIRST_NON_WHITESPACE = /^[\x20\x09\x0a\x0d]*([^\x20\x09\x0a\x0d]?)/;
+
+/** An error shaped like body-parser's (errors.ts answers by `type`). */
+function bodyError(status: number, message: string, type: string, extra: Record<string, unknown> = {}): Error {
+  return Object.assign(status === 400 && type === 'entity.parse.failed' ? new SyntaxError(message) : new Error(message), {
+    status,
+    statusCode: status,
+    expose: true,
+    type,
+    ...extra,
+  });
+}
+
+/**
+ * express.json({ limit, strict: true }) with a fast path for the small,
+ * plain JSON bodies of the rating loop (a vote is `{"value":1}`): an
+ * uncompressed UTF-8 application/json body with a Content-Length of at most
+ * `fastMaxBytes` is read and parsed here, with body-parser's semantics (a
+ * UTF-8 BOM is dropped, strict: the body must be an object or an array,
+ * 400 `entity.parse.failed` otherwise, 400 `request.aborted` when the
+ * client goes away). Everything else (no or another content type or
+ * charset, a content encoding, chunked or larger bodies, an empty body) is
+ * express.json's, unchanged.
+ */
+export function jsonBody(limitBytes: number, fastMaxBytes = 4096): RequestHandler {
+  const slow = express.json({ limit: limitBytes, strict: true });
+  const fastMax = Math.min(fastMaxBytes, limitBytes);
+  return (req, res, next) => {
+    const headers = req.headers;
+    const type = headers['content-type'];
+    const lengthHeader = headers['content-length'];
+    if (
+      type === undefined ||
+      lengthHeader === undefined ||
+      headers['content-encoding'] !== undefined ||
+      headers['transfer-encoding'] !== undefined ||
+      req.complete ||
+      !DIGITS.test(lengthHeader) ||
+      !(type === 'application/json' || PLAIN_JSON.has(type.toLowerCase()))
+    ) {
+      slow(req, res, next);
+      return;
+    }
+    const length = Number(lengthHeader);
+    if (length === 0 || length > fastMax) {
+      slow(req, res, next);
+      return;
+    }
+    if (!Object.hasOwn(req, 'body')) req.body = undefined;
+    let first: Buffer | undefined;
+    let more: Buffer[] | undefined;
+    let received = 0;
+    let settled = false;
+    const cleanup = () => {
+      req.off('data', onData);
+      req.off('end', onEnd);
+      req.off('aborted', onAborted);
+      req.off('close', onClose);
+      req.off('error', onError);
+    };
+    const fail = (error: Error) => {
+      if (settled) return;
+      settled = true;
+      cleanup();
+      req.resume();
+      next(error);
+    };
+    const onData = (chunk: Buffer) => {
+      received += chunk.length;
+      if (first === undefined) first = chunk;
+      else (more ??= [first]).push(chunk);
+    };
+    const onEnd = () => {
+      if (settled) return;
+      settled = true;
+      cleanup();
+      if (received !== length) {
+        next(bodyError(400, 'request size did not match content length', 'request.size.invalid', { expected: length, length, received }));
+        return;
+      }
+      let text = more ? Buffer.concat(more).toString('utf8') : first!.toString('utf8');
+      if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+      let parsed: unknown;
+      try {
+        if (text.length === 0) parsed = {};
+        else {
+          const start = text[0] === '{' || text[0] === '[' ? text[0] : FIRST_NON_WHITESPACE.exec(text)![1];
+          if (start !== '{' && start !== '[') throw new SyntaxError(start ? `Unexpected token '${start}', the body is not a JSON object or array` : 'Unexpected end of JSON input');
+          parsed = JSON.parse(text);
+        }
+      } catch (error) {
+        next(bodyError(400, (error as Error).message, 'entity.parse.failed', { body: text }));
+        return;
+      }
+      req.body = parsed;
+      next();
+    };
+    const onAborted = () => fail(bodyError(400, 'request aborted', 'request.aborted', { code: 'ECONNABORTED', expected: length, length, received }));
+    const onClose = () => fail(bodyError(400, 'request aborted', 'request.aborted', { code: 'ECONNABORTED', expected: length, length, received }));
+    const onError = (error: Error) => fail(bodyError(400, error.message, 'request.aborted'));
+    req.on('data', onData);
+    req.on('end', onEnd);
+    req.on('aborted', onAborted);
+    req.on('close', onClose);
+    req.on('error', onError);
+  };
+}
