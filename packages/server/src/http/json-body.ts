@@ -1,4 +1,4 @@
-import express, { type RequestHandler } from 'express';
+import express, { type NextFunction, type Request, type RequestHandler } from 'express';
 
 /** Content-Type values the fast path reads itself (compared lower-cased); anything else goes to express.json. */
 const PLAIN_JSON = new Set(['application/json', 'application/json; charset=utf-8', 'application/json;charset=utf-8']);
@@ -53,61 +53,96 @@ export function jsonBody(limitBytes: number, fastMaxBytes = 4096): RequestHandle
       return;
     }
     if (!Object.hasOwn(req, 'body')) req.body = undefined;
-    let first: Buffer | undefined;
-    let more: Buffer[] | undefined;
-    let received = 0;
-    let settled = false;
-    const cleanup = () => {
-      req.off('data', onData);
-      req.off('end', onEnd);
-      req.off('aborted', onAborted);
-      req.off('close', onClose);
-      req.off('error', onError);
-    };
-    const fail = (error: Error) => {
-      if (settled) return;
-      settled = true;
-      cleanup();
-      req.resume();
-      next(error);
-    };
-    const onData = (chunk: Buffer) => {
-      received += chunk.length;
-      if (first === undefined) first = chunk;
-      else (more ??= [first]).push(chunk);
-    };
-    const onEnd = () => {
-      if (settled) return;
-      settled = true;
-      cleanup();
-      if (received !== length) {
-        next(bodyError(400, 'request size did not match content length', 'request.size.invalid', { expected: length, length, received }));
-        return;
-      }
-      let text = more ? Buffer.concat(more).toString('utf8') : first!.toString('utf8');
-      if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
-      let parsed: unknown;
-      try {
-        if (text.length === 0) parsed = {};
-        else {
-          const start = text[0] === '{' || text[0] === '[' ? text[0] : FIRST_NON_WHITESPACE.exec(text)![1];
-          if (start !== '{' && start !== '[') throw new SyntaxError(start ? `Unexpected token '${start}', the body is not a JSON object or array` : 'Unexpected end of JSON input');
-          parsed = JSON.parse(text);
-        }
-      } catch (error) {
-        next(bodyError(400, (error as Error).message, 'entity.parse.failed', { body: text }));
-        return;
-      }
-      req.body = parsed;
-      next();
-    };
-    const onAborted = () => fail(bodyError(400, 'request aborted', 'request.aborted', { code: 'ECONNABORTED', expected: length, length, received }));
-    const onClose = () => fail(bodyError(400, 'request aborted', 'request.aborted', { code: 'ECONNABORTED', expected: length, length, received }));
-    const onError = (error: Error) => fail(bodyError(400, error.message, 'request.aborted'));
+    (req as Reading['req'])[READING] = new Reading(req, next, length);
     req.on('data', onData);
     req.on('end', onEnd);
     req.on('aborted', onAborted);
-    req.on('close', onClose);
+    req.on('close', onAborted);
     req.on('error', onError);
   };
+}
+
+const READING = Symbol('crowdanim.jsonBody');
+type Readable = Request & { [READING]?: Reading };
+
+/** One body being read. The listeners are shared functions (no closures per request): they find it on the request. */
+class Reading {
+  private first: Buffer | undefined;
+  private more: Buffer[] | undefined;
+  private received = 0;
+  private settled = false;
+
+  constructor(
+    readonly req: Readable,
+    private readonly next: NextFunction,
+    private readonly length: number,
+  ) {}
+
+  data(chunk: Buffer): void {
+    this.received += chunk.length;
+    if (this.first === undefined) this.first = chunk;
+    else (this.more ??= [this.first]).push(chunk);
+  }
+
+  private settle(): boolean {
+    if (this.settled) return false;
+    this.settled = true;
+    const { req } = this;
+    req.off('data', onData);
+    req.off('end', onEnd);
+    req.off('aborted', onAborted);
+    req.off('close', onAborted);
+    req.off('error', onError);
+    req[READING] = undefined;
+    return true;
+  }
+
+  fail(error: Error): void {
+    if (!this.settle()) return;
+    this.req.resume();
+    this.next(error);
+  }
+
+  end(): void {
+    if (!this.settle()) return;
+    const { length, received } = this;
+    if (received !== length) {
+      this.next(bodyError(400, 'request size did not match content length', 'request.size.invalid', { expected: length, length, received }));
+      return;
+    }
+    let text = this.more ? Buffer.concat(this.more).toString('utf8') : (this.first?.toString('utf8') ?? '');
+    if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+    let parsed: unknown;
+    try {
+      if (text.length === 0) parsed = {};
+      else {
+        const start = text[0] === '{' || text[0] === '[' ? text[0] : FIRST_NON_WHITESPACE.exec(text)![1];
+        if (start !== '{' && start !== '[') throw new SyntaxError(start ? `Unexpected token '${start}', the body is not a JSON object or array` : 'Unexpected end of JSON input');
+        parsed = JSON.parse(text);
+      }
+    } catch (error) {
+      this.next(bodyError(400, (error as Error).message, 'entity.parse.failed', { body: text }));
+      return;
+    }
+    this.req.body = parsed;
+    this.next();
+  }
+
+  aborted(): void {
+    const { length, received } = this;
+    this.fail(bodyError(400, 'request aborted', 'request.aborted', { code: 'ECONNABORTED', expected: length, length, received }));
+  }
+}
+
+function onData(this: Readable, chunk: Buffer): void {
+  this[READING]?.data(chunk);
+}
+function onEnd(this: Readable): void {
+  this[READING]?.end();
+}
+function onAborted(this: Readable): void {
+  this[READING]?.aborted();
+}
+function onError(this: Readable, error: Error): void {
+  this[READING]?.fail(bodyError(400, error.message, 'request.aborted'));
 }

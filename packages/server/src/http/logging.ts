@@ -1,4 +1,4 @@
-import type { IncomingMessage } from 'node:http';
+import type { IncomingMessage, ServerResponse } from 'node:http';
 import type { RequestHandler } from 'express';
 import { randomUUID } from 'node:crypto';
 import { pino, type Logger } from 'pino';
@@ -27,29 +27,55 @@ export function createLogger(level: LogLevel, destination: number | string = 1):
  * A middleware of our own rather than pino-http: no child logger per
  * request (whose bindings pino serialises up front), one 'close' listener
  * (a response emits it after 'finish', or alone when the client went away)
- * and one 'error' listener, the line built once from primitives.
+ * and one 'error' listener, both shared functions rather than closures made
+ * per request, the line built once from primitives.
  */
 export function requestLogger(logger: Logger): RequestHandler {
   return (req, res, next) => {
-    const start = Date.now();
     const id = randomUUID();
     res.setHeader('X-Request-Id', id);
     (req as IncomingMessage & { id?: string }).id = id;
-    const { method, url = '' } = req;
-    let logged = false;
-    const log = (error?: unknown) => {
-      if (logged) return;
-      logged = true;
-      const status = res.statusCode;
-      const q = url.indexOf('?');
-      const line = { req: { id, method, url: q === -1 ? url : url.slice(0, q) }, res: { status }, responseTime: Date.now() - start };
-      if (error !== undefined || status >= 500) {
-        logger.error({ ...line, err: error ?? new Error(`failed with status code ${status}`) }, 'request errored');
-      } else if (status >= 400) logger.warn(line, 'request completed');
-      else logger.info(line, 'request completed');
-    };
-    res.on('close', () => log());
-    res.on('error', log);
+    (res as ServerResponse & { [PENDING]?: PendingLine })[PENDING] = new PendingLine(logger, id, req.method, req.url);
+    res.on('close', onClose);
+    res.on('error', onError);
     next();
   };
+}
+
+const PENDING = Symbol('crowdanim.requestLog');
+
+/**
+ * What the line needs, taken when the request arrives. The listeners are
+ * shared functions (no closures per request): they find it on the response.
+ */
+class PendingLine {
+  private readonly start = Date.now();
+  private logged = false;
+
+  constructor(
+    private readonly logger: Logger,
+    private readonly id: string,
+    private readonly method: string | undefined,
+    private readonly url = '',
+  ) {}
+
+  write(status: number, error: unknown): void {
+    if (this.logged) return;
+    this.logged = true;
+    const { url } = this;
+    const q = url.indexOf('?');
+    const line = { req: { id: this.id, method: this.method, url: q === -1 ? url : url.slice(0, q) }, res: { status }, responseTime: Date.now() - this.start };
+    if (error !== undefined || status >= 500) {
+      this.logger.error({ ...line, err: error ?? new Error(`failed with status code ${status}`) }, 'request errored');
+    } else if (status >= 400) this.logger.warn(line, 'request completed');
+    else this.logger.info(line, 'request completed');
+  }
+}
+
+function onClose(this: ServerResponse & { [PENDING]?: PendingLine }): void {
+  this[PENDING]?.write(this.statusCode, undefined);
+}
+
+function onError(this: ServerResponse & { [PENDING]?: PendingLine }, error: unknown): void {
+  this[PENDING]?.write(this.statusCode, error);
 }
