@@ -6,12 +6,13 @@ import type { LogLevel } from '../config/env.js';
 
 /**
  * The server's logger: JSON lines on stdout, written asynchronously in
- * batches of at least 4 KB (flushed every second, on errors and at exit),
- * so a request costs no write of its own.
+ * batches of almost 16 KB (sonic-boom writes at most 16 KiB at once),
+ * flushed every second, on errors and at exit, so a request costs no write
+ * of its own (about one write per 35 rating round trips).
  */
 export function createLogger(level: LogLevel, destination: number | string = 1): Logger {
   if (level === 'silent') return pino({ level: 'silent' });
-  const stream = pino.destination({ dest: destination, sync: false, minLength: 4096 });
+  const stream = pino.destination({ dest: destination, sync: false, minLength: 16000 });
   const logger = pino({ level, base: { service: 'crowdanim-server' } }, stream);
   setInterval(() => logger.flush(), 1000).unref();
   return logger;
