@@ -78,7 +78,7 @@ export class RatingsRepository {
     this.sumsStmt = db.prepare<[number], { sum: number; count: number; goldSum: number; goldCount: number }>(
       `SELECT coalesce(sum(CASE WHEN gold = 0 THEN value END), 0) AS sum, coalesce(sum(gold = 0), 0) AS count,
               coalesce(sum(CASE WHEN gold = 1 THEN value END), 0) AS goldSum, coalesce(sum(gold = 1), 0) AS goldCount
-       FROM ratings INDEXED BY ratings_by_solution WHERE solution_id = ?`,
+       FROM ratings WHERE solution_id = ?`,
     );
     this.setGoldStmt = db.prepare<[number, number]>('UPDATE ratings SET gold = ? WHERE solution_id = ?');
   }
@@ -122,7 +122,11 @@ export class RatingsRepository {
     return this.daysStmt.all(raterId);
   }
 
-  /** A solution's votes, counted ones and gold ones, recounted from this table. */
+  /**
+   * A solution's votes, counted ones and gold ones, recounted from this
+   * table. A scan: only admin actions need it, and an index on solution_id
+   * would cost every vote a page write.
+   */
   sumsForSolution(solutionId: number): { counted: { sum: number; count: number }; gold: { sum: number; count: number } } {
     const row = this.sumsStmt.get(solutionId)!;
     return { counted: { sum: row.sum, count: row.count }, gold: { sum: row.goldSum, count: row.goldCount } };

@@ -149,8 +149,8 @@ export class SolutionsRepository {
   private readonly releaseStmt;
   private readonly firstFewestStmt;
   private readonly fromFewestStmt;
-  private readonly firstActiveStmt;
-  private readonly fromActiveStmt;
+  private activeQueue: { first: Statement<[{ rater: string; target: number; uncertain: number }], QueueRow>; from: Statement<[{ rater: string; uncertain: number; load: number; from: number }], number> } | undefined;
+  private readonly eligible: string;
   private readonly countStmt;
   private readonly completeStmt;
   private readonly exportStmt;
@@ -215,6 +215,7 @@ export class SolutionsRepository {
     // starts at a random point of the shuffle order and wraps around.
     const eligible = `(contributor_id IS NULL OR contributor_id <> @rater) AND hidden = 0
       AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = @rater AND r.solution_id = solutions.id)`;
+    this.eligible = eligible;
     this.firstFewestStmt = db.prepare<[{ rater: string; target: number }], QueueRow>(
       `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_queue
        WHERE load < @target AND gold IS NULL AND ${eligible}
@@ -224,18 +225,6 @@ export class SolutionsRepository {
       .prepare<[{ rater: string; load: number; from: number }], number>(
         `SELECT id FROM solutions INDEXED BY solutions_queue
          WHERE load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
-         ORDER BY shuffle LIMIT 1`,
-      )
-      .pluck();
-    this.firstActiveStmt = db.prepare<[{ rater: string; target: number; uncertain: number }], QueueRow>(
-      `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_active_queue
-       WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
-       ORDER BY load, shuffle LIMIT 1`,
-    );
-    this.fromActiveStmt = db
-      .prepare<[{ rater: string; uncertain: number; load: number; from: number }], number>(
-        `SELECT id FROM solutions INDEXED BY solutions_active_queue
-         WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
          ORDER BY shuffle LIMIT 1`,
       )
       .pluck();
@@ -364,12 +353,42 @@ export class SolutionsRepository {
     return this.fromFewestStmt.get({ rater, load: first.load, from }) ?? first.id;
   }
 
-  /** As pickFewest, among unsettled solutions that are (or are not) uncertain. */
+  /**
+   * Creates (true) or drops (false) the active policy's queue index
+   * (migration 005): it costs every lease an index write, so it exists only
+   * while the active policy runs.
+   */
+  useActiveQueue(enabled: boolean): void {
+    if (!enabled) {
+      this.activeQueue = undefined;
+      this.db.exec('DROP INDEX IF EXISTS solutions_active_queue');
+      return;
+    }
+    this.db.exec('CREATE INDEX IF NOT EXISTS solutions_active_queue ON solutions (settled, uncertain, load, shuffle)');
+    const eligible = this.eligible;
+    this.activeQueue = {
+      first: this.db.prepare<[{ rater: string; target: number; uncertain: number }], QueueRow>(
+        `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_active_queue
+         WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
+         ORDER BY load, shuffle LIMIT 1`,
+      ),
+      from: this.db
+        .prepare<[{ rater: string; uncertain: number; load: number; from: number }], number>(
+          `SELECT id FROM solutions INDEXED BY solutions_active_queue
+           WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
+           ORDER BY shuffle LIMIT 1`,
+        )
+        .pluck(),
+    };
+  }
+
+  /** As pickFewest, among unsettled solutions that are (or are not) uncertain (after useActiveQueue(true)). */
   pickActive(rater: string, target: number, uncertain: boolean, from: number): number | undefined {
+    if (!this.activeQueue) throw new Error('pickActive() before useActiveQueue(true)');
     const flag = uncertain ? 1 : 0;
-    const first = this.firstActiveStmt.get({ rater, target, uncertain: flag });
+    const first = this.activeQueue.first.get({ rater, target, uncertain: flag });
     if (!first || first.shuffle >= from) return first?.id;
-    return this.fromActiveStmt.get({ rater, uncertain: flag, load: first.load, from }) ?? first.id;
+    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, from }) ?? first.id;
   }
 
   /** A page of the gallery: never hidden or gold solutions; flagged ones only when the filter keeps them. */

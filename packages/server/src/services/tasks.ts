@@ -39,6 +39,7 @@ export class TaskService {
   ) {
     const policy = assignmentPolicies[settings.assignment];
     const { tasks, solutions } = repos;
+    solutions.useActiveQueue(settings.assignment === 'active');
     const sweep = (now: number) => {
       if (now < this.sweepAfter) return;
       for (const solutionId of tasks.releaseExpired(now)) solutions.releaseLease(solutionId);

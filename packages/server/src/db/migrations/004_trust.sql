@@ -29,7 +29,6 @@ ALTER TABLE ratings ADD COLUMN gold INTEGER NOT NULL DEFAULT 0 CHECK (gold IN (0
 ALTER TABLE ratings ADD COLUMN glitch INTEGER NOT NULL DEFAULT 0 CHECK (glitch IN (0, 1));
 
 CREATE INDEX solutions_gold ON solutions (id) WHERE gold IS NOT NULL;
-CREATE INDEX ratings_by_solution ON ratings (solution_id);
 
 -- Every admin action, by the API (via 'api') or the command (via 'cli').
 CREATE TABLE admin_log (
