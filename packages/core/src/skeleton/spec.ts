@@ -19,7 +19,19 @@ export const ANCHOR_TOLERANCE = 0.02;
 const finite = () => z.number().finite();
 const positive = (what: string) => z.number().finite().positive({ message: `${what} must be greater than 0` });
 
-export const vec2Schema = z.object({ x: finite(), y: finite() }).strict();
+/**
+ * The shape is filled in key by key, not written as an object literal. V8
+ * gives every `{ x, y }` literal in the process the same hidden class, and a
+ * literal whose x and y hold objects (here the zod schemas) turns that class's
+ * fields from in-place doubles into tagged values, after which every number
+ * written to such an object allocates a heap number. planck makes its vectors
+ * with `{ x, y }` literals: this one literal made every physics step about
+ * three times slower (walker-v1: 89 -> 32 µs per step). Results are the same.
+ */
+const vec2Shape: Record<'x' | 'y', ReturnType<typeof finite>> = Object.create(null);
+vec2Shape.x = finite();
+vec2Shape.y = finite();
+export const vec2Schema = z.object(vec2Shape).strict();
 export type Vec2Spec = z.infer<typeof vec2Schema>;
 
 const bodyBase = {
