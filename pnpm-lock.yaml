@@ -9,7 +9,7 @@ overrides:
 
 patchedDependencies:
   planck@1.5.0:
-    hash: cd65acaaaaf040d29b3c97bc7c8d0d9057884191674de1ef05cacf5edab4e2df
+    hash: bad81f84b3d05e86704c4eca46078f842275f91e9f5eb0147e070d97a3efc9c8
     path: patches/planck@1.5.0.patch
 
 importers:
@@ -91,7 +91,7 @@ importers:
         version: 4.22.0(seedrandom@3.0.5)
       planck:
         specifier: 1.5.0
-        version: 1.5.0(patch_hash=cd65acaaaaf040d29b3c97bc7c8d0d9057884191674de1ef05cacf5edab4e2df)(stage-js@1.0.2)
+        version: 1.5.0(patch_hash=bad81f84b3d05e86704c4eca46078f842275f91e9f5eb0147e070d97a3efc9c8)(stage-js@1.0.2)
       zod:
         specifier: ^4.1.0
         version: 4.6.7
@@ -2742,7 +2742,7 @@ snapshots:
       sonic-boom: 4.2.1
       thread-stream: 4.2.1
 
-  planck@1.5.0(patch_hash=cd65acaaaaf040d29b3c97bc7c8d0d9057884191674de1ef05cacf5edab4e2df)(stage-js@1.0.2):
+  planck@1.5.0(patch_hash=bad81f84b3d05e86704c4eca46078f842275f91e9f5eb0147e070d97a3efc9c8)(stage-js@1.0.2):
     dependencies:
       stage-js: 1.0.2
 
