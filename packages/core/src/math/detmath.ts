@@ -994,39 +994,50 @@ const Q3 = -7.93650757867487942473e-5; // 0xBF14CE19 0x9EAADBB7
 const Q4 = 4.00821782732936239552e-6; // 0x3ED0CFCA 0x86E65239
 const Q5 = -2.01099218183624371326e-7; // 0xBE8AFDB7 0x6E09C32D
 
-/** expm1(x) = e^x - 1: fdlibm s_expm1 (reduction with correction term + rational approximation); < 1 ulp. */
+/* expm1's tests on the high word hx of |x| (see the thresholds at the top): */
+const TH_EXPM1_BIG = fromWords(0x4043687a, 0); // hx >= 0x4043687a (|x| >= 56 ln2)
+const TH_EXPM1_HUGE = fromWords(0x40862e42, 0); // hx >= 0x40862e42 (|x| >= 709.78)
+const TH_EXPM1_HALF = fromWords(0x3fd62e43, 0); // hx > 0x3fd62e42 (|x| > 0.5 ln2)
+const TH_EXPM1_3HALF = fromWords(0x3ff0a2b2, 0); // hx < 0x3ff0a2b2 (|x| < 1.5 ln2)
+const TWOM54 = fromWords(0x3c900000, 0); // hx < 0x3c900000 (|x| < 2^-54)
+/** POW2[k + POW2_BIAS] = 2^k, exactly, for -64 <= k <= 1023 (fdlibm builds these from words). */
+const POW2_BIAS = 64;
+const POW2 = Float64Array.from({ length: 1024 + POW2_BIAS }, (_, i) => scalbn(1, i - POW2_BIAS));
+
+/**
+ * expm1(x) = e^x - 1: fdlibm s_expm1 (reduction with correction term + rational approximation); < 1 ulp.
+ * fdlibm's tests on the high word are comparisons of |x| with the equivalent
+ * thresholds, and its powers of two 2^k come from a table: the same operations
+ * on the same values without bit access, which is slow in JavaScript (tanh
+ * calls expm1 for every unit of the controller network).
+ */
 export function expm1(x: number): number {
-  F64[0] = x;
-  let hx = U32[HI]! | 0;
-  const lx = U32[LO]!;
-  const xsb = hx >>> 31; // sign bit of x
-  hx &= 0x7fffffff; // high word of |x|
+  const ax = Math.abs(x);
+  const neg = x < 0; // fdlibm's sign bit xsb, where it is used (x is not +-0 or NaN there)
 
   // filter out huge and non-finite argument
-  if (hx >= 0x4043687a) {
-    // |x| >= 56*ln2
-    if (hx >= 0x40862e42) {
-      // |x| >= 709.78...
-      if (hx >= 0x7ff00000) {
-        if (((hx & 0xfffff) | lx) !== 0) return x + x; // NaN
-        return xsb === 0 ? x : -1.0; // expm1(+-inf) = {inf, -1}
-      }
+  if (!(ax < TH_EXPM1_BIG)) {
+    // |x| >= 56*ln2, or NaN
+    if (!(ax < TH_EXPM1_HUGE)) {
+      // |x| >= 709.78..., or NaN
+      if (ax !== ax) return x + x; // NaN
+      if (ax === Infinity) return neg ? -1.0 : x; // expm1(+-inf) = {inf, -1}
       if (x > O_THRESHOLD) return Infinity; // overflow
     }
-    if (xsb !== 0) return -1.0; // x < -56*ln2
+    if (neg) return -1.0; // x < -56*ln2
   }
 
   // argument reduction
   let k = 0;
   let c = 0;
   let t = 0;
-  if (hx > 0x3fd62e42) {
+  if (ax >= TH_EXPM1_HALF) {
     // |x| > 0.5 ln2
     let hi: number;
     let lo: number;
-    if (hx < 0x3ff0a2b2) {
+    if (ax < TH_EXPM1_3HALF) {
       // and |x| < 1.5 ln2
-      if (xsb === 0) {
+      if (!neg) {
         hi = x - LN2_HI;
         lo = LN2_LO;
         k = 1;
@@ -1036,14 +1047,14 @@ export function expm1(x: number): number {
         k = -1;
       }
     } else {
-      k = (INVLN2 * x + (xsb === 0 ? 0.5 : -0.5)) | 0;
+      k = (INVLN2 * x + (neg ? -0.5 : 0.5)) | 0;
       t = k;
       hi = x - t * LN2_HI; // t*ln2_hi is exact here
       lo = t * LN2_LO;
     }
     x = hi - lo;
     c = hi - x - lo;
-  } else if (hx < 0x3c900000) {
+  } else if (ax < TWOM54) {
     // |x| < 2^-54, return x
     return x;
   }
@@ -1067,16 +1078,16 @@ export function expm1(x: number): number {
     // suffice to return exp(x)-1
     y = 1 - (e - x);
     if (k === 1024) y = y * 2.0 * TWO1023;
-    else y = y * fromWords(0x3ff00000 + (k << 20), 0);
+    else y = y * POW2[k + POW2_BIAS]!;
     return y - 1;
   }
-  const twopk = fromWords(0x3ff00000 + (k << 20), 0);
+  const twopk = POW2[k + POW2_BIAS]!;
   if (k < 20) {
-    t = fromWords(0x3ff00000 - (0x200000 >> k), 0); // t = 1 - 2^-k
+    t = 1 - POW2[POW2_BIAS - k]!; // t = 1 - 2^-k, exact
     y = t - (e - x);
     y = y * twopk;
   } else {
-    t = fromWords((0x3ff - k) << 20, 0); // 2^-k
+    t = POW2[POW2_BIAS - k]!; // 2^-k
     y = x - (e + t);
     y += 1;
     y = y * twopk;
@@ -1474,29 +1485,25 @@ export function pow(x: number, y: number): number {
 
 /** tanh(x): fdlibm s_tanh (-t/(t+2) or 1-2/(t+2) with t = expm1(-+2|x|), +-1 for |x| >= 22); ~2 ulp (measured 2.01). */
 export function tanh(x: number): number {
-  const jx = hiWord(x);
-  const ix = jx & 0x7fffffff;
+  // (fdlibm tests the high word of x; these thresholds are powers of two or 22, so
+  // comparing |x| is equivalent. x is not NaN or +-0 where its sign is tested.)
+  const ax = Math.abs(x);
   let z: number;
-  // x is INF or NaN
-  if (ix >= 0x7ff00000) {
-    if (jx >= 0) return 1 / x + 1; // tanh(+inf) = 1, tanh(NaN) = NaN
-    return 1 / x - 1; // tanh(-inf) = -1, tanh(NaN) = NaN
-  }
-  if (ix < 0x40360000) {
-    // |x| < 22
-    if (ix < 0x3e300000) return x; // |x| < 2^-28: tanh(tiny) = tiny
-    if (ix >= 0x3ff00000) {
+  if (!(ax < 22)) {
+    if (ax !== ax) return x + x; // tanh(NaN) = NaN
+    z = 1; // |x| >= 22 (or infinite), return +-1
+  } else {
+    if (ax < TWOM28) return x; // |x| < 2^-28: tanh(tiny) = tiny
+    if (ax >= 1) {
       // |x| >= 1
-      const t = expm1(2 * Math.abs(x));
+      const t = expm1(2 * ax);
       z = 1 - 2 / (t + 2);
     } else {
-      const t = expm1(-2 * Math.abs(x));
+      const t = expm1(-2 * ax);
       z = -t / (t + 2);
     }
-  } else {
-    z = 1; // |x| >= 22, return +-1
   }
-  return jx >= 0 ? z : -z;
+  return x > 0 ? z : -z;
 }
 
 /* ------------------------------------------------------------------------ */
