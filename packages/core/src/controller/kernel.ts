@@ -1,4 +1,4 @@
-import { tanh } from '../math/detmath.js';
+import { tanhFloat32 } from '../math/tanh32.js';
 import type { Genome } from './genome.js';
 import type { NetworkLayout } from './layout.js';
 
@@ -22,12 +22,33 @@ export const TFJS_CPU_BLOCK_SIZE = 48;
 export class ControllerKernel {
   readonly layout: NetworkLayout;
   private readonly activations: Float32Array[];
-  private readonly sums: Float64Array;
+  /** Each layer's kernel, unit-major (unit u's weights contiguous), as doubles; rebuilt when the genome changes. */
+  private readonly transposed: Float64Array[];
+  private transposedFrom: Genome | undefined;
 
   constructor(layout: NetworkLayout) {
     this.layout = layout;
     this.activations = layout.sizes.map((size) => new Float32Array(size));
-    this.sums = new Float64Array(Math.max(...layout.sizes));
+    this.transposed = layout.layers.map((layer) => new Float64Array(layer.inputs * layer.units));
+  }
+
+  /**
+   * Lays the genome's weights out unit-major, so each unit's sum runs over
+   * contiguous memory in a register. An episode calls this once (a genome
+   * array may be refilled in place between episodes); forward does it when
+   * handed another array.
+   */
+  load(genome: Genome): void {
+    const layers = this.layout.layers;
+    for (let l = 0; l < layers.length; l++) {
+      const { inputs, units, kernelOffset } = layers[l]!;
+      const t = this.transposed[l]!;
+      for (let k = 0; k < inputs; k++) {
+        const row = kernelOffset + k * units;
+        for (let u = 0; u < units; u++) t[u * inputs + k] = genome[row + u]!;
+      }
+    }
+    this.transposedFrom = genome;
   }
 
   /** The input buffer to fill before `forward` (values are rounded to float32 on write). */
@@ -37,27 +58,52 @@ export class ControllerKernel {
 
   /** Runs the network on `input`; returns the output buffer (reused by the next call). */
   forward(genome: Genome): Float32Array {
-    const sums = this.sums;
+    if (this.transposedFrom !== genome) this.load(genome);
     const layers = this.layout.layers;
     for (let l = 0; l < layers.length; l++) {
-      const { inputs, units, kernelOffset, biasOffset } = layers[l]!;
+      const { inputs, units, biasOffset } = layers[l]!;
       const x = this.activations[l]!;
       const y = this.activations[l + 1]!;
+      const t = this.transposed[l]!;
       y.fill(0);
+      // tfjs's order: per block of the shared dimension, a double sum from 0
+      // with k ascending, added into the float32 result (each store rounds).
+      // Four units run side by side: four independent addition chains, each
+      // in exactly that order, so the result is the same and twice as fast.
       for (let k0 = 0; k0 < inputs; k0 += TFJS_CPU_BLOCK_SIZE) {
-        const kEnd = Math.min(k0 + TFJS_CPU_BLOCK_SIZE, inputs);
-        sums.fill(0, 0, units);
-        for (let k = k0; k < kEnd; k++) {
-          const xk = x[k]!;
-          const row = kernelOffset + k * units;
-          for (let u = 0; u < units; u++) sums[u] = sums[u]! + xk * genome[row + u]!;
+        const kEnd = k0 + TFJS_CPU_BLOCK_SIZE < inputs ? k0 + TFJS_CPU_BLOCK_SIZE : inputs;
+        let u = 0;
+        for (; u + 3 < units; u += 4) {
+          const w0 = u * inputs;
+          const w1 = w0 + inputs;
+          const w2 = w1 + inputs;
+          const w3 = w2 + inputs;
+          let s0 = 0;
+          let s1 = 0;
+          let s2 = 0;
+          let s3 = 0;
+          for (let k = k0; k < kEnd; k++) {
+            const xk = x[k]!;
+            s0 += xk * t[w0 + k]!;
+            s1 += xk * t[w1 + k]!;
+            s2 += xk * t[w2 + k]!;
+            s3 += xk * t[w3 + k]!;
+          }
+          y[u] = y[u]! + s0;
+          y[u + 1] = y[u + 1]! + s1;
+          y[u + 2] = y[u + 2]! + s2;
+          y[u + 3] = y[u + 3]! + s3;
         }
-        for (let u = 0; u < units; u++) y[u] = y[u]! + sums[u]!;
+        for (; u < units; u++) {
+          const w = u * inputs;
+          let sum = 0;
+          for (let k = k0; k < kEnd; k++) sum += x[k]! * t[w + k]!;
+          y[u] = y[u]! + sum;
+        }
       }
       for (let u = 0; u < units; u++) {
-        // y is a Float32Array: each store rounds, as tfjs's add and tanh kernels do.
         y[u] = y[u]! + genome[biasOffset + u]!;
-        y[u] = tanh(y[u]!);
+        y[u] = tanhFloat32(y[u]!);
       }
     }
     return this.activations[layers.length]!;

@@ -59,6 +59,7 @@ export class EpisodeRunner {
   run(genome: Genome, options: EpisodeOptions = {}): EpisodeResult {
     const { skeleton, config, steps, layout } = this.experiment;
     checkGenome(genome, layout);
+    this.kernel.load(genome);
     const recordClip = options.recordClip ?? true;
     // The critic judges the recorded motion, so its frames are kept even when no clip is wanted.
     const recordFrames = recordClip || this.critic !== undefined;
