@@ -94,6 +94,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
           listening.closeIdleConnections();
         });
         app.locals.services.reliability.stop();
+        app.locals.services.raters.stop();
         await pool.close();
         await checkpointer?.stop();
         db.close();

@@ -13,7 +13,8 @@ export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE]
   refit                              refit the reliability-weighted estimates now
   log [--limit N]                    the newest admin actions
 The database is --db FILE, else CROWDANIM_DB, else the server's default. Every
-action is recorded in the admin log (via "cli"); a running server sees it at once.`;
+action is recorded in the admin log (via "cli"); a running server sees gold and
+hidden at once and a ban within 5 seconds.`;
 
 const solutionId = z
   .string()

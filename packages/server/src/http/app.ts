@@ -92,6 +92,7 @@ export function createApp(options: AppOptions): CrowdApp {
     logger,
   );
   services.reliability.start();
+  services.raters.start();
   const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
   const limiters: ApiLimiters = {
     perIp: new RateLimiter(rates.perIp, rates.windowMs, now),

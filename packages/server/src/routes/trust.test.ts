@@ -268,6 +268,13 @@ describe('admin actions', () => {
     expect((await request(h.app).get('/api/raters/me').set('Authorization', a.auth).expect(200)).body).toMatchObject({ banned: true, votes: 1 });
     expect((await request(h.app).get(`/api/solutions/${shown}`)).body).toMatchObject({ votes: 1 });
 
+    // A ban made on the database by another process (pnpm crowd:admin) reaches the server at its next refresh of the ban list.
+    const b = await newRater(h.app);
+    h.db.prepare('UPDATE raters SET banned = 1 WHERE id = ?').run(b.raterId);
+    expect((await request(h.app).post('/api/tasks').set('Authorization', b.auth)).status).not.toBe(403);
+    h.app.locals.services.raters.refreshBans();
+    expect(errorCode(await request(h.app).post('/api/tasks').set('Authorization', b.auth))).toBe('banned');
+
     const log = (await request(h.app).get('/api/admin/log').set('Authorization', adminAuth).expect(200)).body as { items: { action: string; target: string; via: string }[] };
     expect(log.items.map((e) => [e.action, e.target, e.via])).toEqual([
       ['ban', `rater:${a.raterId}`, 'api'],

@@ -20,6 +20,8 @@ export class AdminService {
     private readonly reliability: ReliabilityService,
     private readonly now: () => number,
     private readonly logger?: Logger,
+    /** Called after a ban changes (the rater service's in-memory ban list). */
+    private readonly onBanChange: () => void = () => {},
   ) {}
 
   /**
@@ -48,10 +50,12 @@ export class AdminService {
 
   /** A banned rater can no longer rate or publish; their votes stay, with no weight in the weighted estimate. */
   setBanned(raterId: string, banned: boolean, via: AdminVia): AdminLogEntry {
-    return this.act(via, banned ? 'ban' : 'unban', `rater:${raterId}`, {}, () => {
+    const entry = this.act(via, banned ? 'ban' : 'unban', `rater:${raterId}`, {}, () => {
       if (this.repos.raters.isBanned(raterId) === undefined) throw notFound(`no rater ${raterId}`);
       this.repos.raters.setBanned(raterId, banned);
     });
+    this.onBanChange();
+    return entry;
   }
 
   log(limit: number): AdminLogEntry[] {

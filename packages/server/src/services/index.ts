@@ -42,9 +42,10 @@ export interface Services {
 }
 
 export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number, logger?: Logger): Services {
+  const raters = new RaterService(repos, now, settings.simulation);
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   return {
-    raters: new RaterService(repos, now, settings.simulation),
+    raters,
     solutions: new SolutionService(repos, resim, now, settings.glitchThreshold),
     tasks: new TaskService(
       repos,
@@ -56,7 +57,7 @@ export function createServices(repos: Repositories, resim: Resimulator, settings
     exports: new ExportService(repos),
     critics: new CriticService(repos),
     reliability,
-    admin: new AdminService(repos, reliability, now, logger),
+    admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
     leaderboards: new LeaderboardService(repos),
   };
 }

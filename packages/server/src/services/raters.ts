@@ -26,15 +26,39 @@ export function streaks(days: readonly number[], today: number): { current: numb
 /** Tokens remembered after a successful lookup (they never change or expire). */
 const CACHE_SIZE = 10_000;
 
+/** How often a server re-reads the banned raters (bans made by `pnpm crowd:admin` on the database). */
+export const BAN_REFRESH_MS = 5000;
+
 export class RaterService {
   private readonly known = new Map<string, string>();
+  /** Banned rater ids, re-read every BAN_REFRESH_MS and at once after an admin action here: no query per request. */
+  private banned: Set<string>;
+  private banTimer: NodeJS.Timeout | undefined;
 
   constructor(
     private readonly repos: Repositories,
     private readonly now: () => number,
     /** A simulated-crowd server admits simulated raters only; any other admits none. */
     private readonly simulation = false,
-  ) {}
+  ) {
+    this.banned = repos.raters.bannedIds();
+  }
+
+  refreshBans(): void {
+    if (this.repos.db.open) this.banned = this.repos.raters.bannedIds();
+  }
+
+  /** Re-reads the bans in the background (bans made on the database by the admin command). */
+  start(): void {
+    if (this.banTimer) return;
+    this.banTimer = setInterval(() => this.refreshBans(), BAN_REFRESH_MS);
+    this.banTimer.unref();
+  }
+
+  stop(): void {
+    clearInterval(this.banTimer);
+    this.banTimer = undefined;
+  }
 
   create(options: { simulated?: boolean } = {}): NewRater {
     const simulated = options.simulated ?? false;
@@ -52,7 +76,7 @@ export class RaterService {
 
   /** 403 `banned` for a banned rater (they may still read their own page). */
   assertActive(raterId: string): void {
-    if (this.repos.raters.isBanned(raterId)) {
+    if (this.banned.has(raterId)) {
       throw new ApiError(403, 'banned', 'this rater has been banned by an admin: it can no longer rate or publish');
     }
   }
