@@ -1,6 +1,11 @@
 import {
   createRng,
+  CriticScorer,
+  criticLayout,
   decodeClip,
+  decodeGenome,
+  exportController,
+  FEATURE_NAMES,
   framesOf,
   getBuiltInSkeleton,
   motionFeatures,
@@ -11,6 +16,11 @@ import {
   type CriticSample,
 } from '@crowdanim/core';
 import type { Repositories } from '../repositories/index.js';
+import { criticMargin } from './margin.js';
+
+/** What the tfjs artefacts say about using them (model.json's userDefinedMetadata). */
+export const CRITIC_TFJS_USAGE =
+  'input: the motion features (featureNames, core/src/critic/features.ts) of a clip, each standardised as (x - mean) / scale; output y in [-1, 1]; score = (y + 1) / 2, the predicted share of "natural and life-like" votes';
 
 export interface TrainedCritic {
   id: number;
@@ -23,7 +33,9 @@ export interface TrainedCritic {
 /**
  * Trains the naturalness critic on every solution with at least `minVotes`
  * votes (features of its stored clip; target its average vote, weighted by
- * its votes) and stores it as the newest critic. Deterministic for a seed.
+ * its votes) and stores it as the newest critic, with its tfjs LayersModel
+ * artefacts, and rescores every solution's critic margin. Deterministic for
+ * a seed.
  */
 export async function trainCriticFromDatabase(
   repos: Repositories,
@@ -42,14 +54,30 @@ export async function trainCriticFromDatabase(
     ...(options.epochs !== undefined ? { epochs: options.epochs } : {}),
     id: `critic-${options.now()}`,
   });
-  const id = repos.critics.insert({
-    createdAt: options.now(),
-    ratings,
-    solutions: samples.length,
-    auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
-    accuracy: metrics.accuracy,
-    metrics: JSON.stringify(metrics),
-    model: JSON.stringify(model),
-  });
+  // The same network as a tfjs LayersModel (bit-identical to the plain kernel the server and fitness use).
+  const exported = await exportController(criticLayout(model), decodeGenome(model.weights), 'weights.bin');
+  const modelJson = {
+    ...exported.modelJson,
+    userDefinedMetadata: { critic: { id: model.id, featureVersion: model.featureVersion, featureNames: FEATURE_NAMES, mean: model.mean, scale: model.scale, usage: CRITIC_TFJS_USAGE } },
+  };
+  // Every solution's margin under the new critic (policy `active` asks about the least sure first).
+  const scorer = new CriticScorer(model);
+  const margins: [number, number][] = [];
+  for (const row of repos.critics.all()) margins.push([row.id, criticMargin(scorer, row.config, row.clip)]);
+  const id = repos.db.transaction(() => {
+    const stored = repos.critics.insert({
+      createdAt: options.now(),
+      ratings,
+      solutions: samples.length,
+      auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
+      accuracy: metrics.accuracy,
+      metrics: JSON.stringify(metrics),
+      model: JSON.stringify(model),
+      tfjsModel: JSON.stringify(modelJson),
+      tfjsWeights: exported.weights,
+    });
+    for (const [solutionId, margin] of margins) repos.critics.setMargin(solutionId, margin);
+    return stored;
+  }).immediate();
   return { id, model, metrics, ratings, solutions: samples.length };
 }

@@ -432,6 +432,21 @@ export function openApiDocument(): Json {
           },
         },
       },
+      '/api/critic/model.json': {
+        get: {
+          summary: 'the newest critic as a tfjs LayersModel: tf.loadLayersModel("/api/critic/model.json"); userDefinedMetadata.critic says how to feed it',
+          responses: {
+            200: { description: 'model.json; its weightsManifest names weights.bin', content: json({ type: 'object' }) },
+            404: errorResponse('no critic trained yet', ['not_found']),
+          },
+        },
+      },
+      '/api/critic/weights.bin': {
+        get: {
+          summary: 'the weights model.json names',
+          responses: { 200: { description: 'little-endian float32 weights', content: binary }, 404: errorResponse('no critic trained yet', ['not_found']) },
+        },
+      },
       '/api/stats': {
         get: { summary: 'counts', responses: { 200: { description: 'counts', content: json(ref('Stats')) } } },
       },

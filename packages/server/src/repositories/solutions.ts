@@ -16,6 +16,8 @@ export interface NewSolutionRow {
   config: string;
   genome: Uint8Array;
   clip: Uint8Array;
+  /** |score - 0.5| under the newest critic (0 without one). */
+  criticMargin?: number;
 }
 
 /** A solution without its BLOBs. */
@@ -77,6 +79,10 @@ interface QueueRow {
   id: number;
   load: number;
   shuffle: number;
+}
+
+interface ActiveQueueRow extends QueueRow {
+  critic_margin: number;
 }
 
 export type SolutionSort = 'rating' | 'fitness' | 'recent';
@@ -149,7 +155,12 @@ export class SolutionsRepository {
   private readonly releaseStmt;
   private readonly firstFewestStmt;
   private readonly fromFewestStmt;
-  private activeQueue: { first: Statement<[{ rater: string; target: number; uncertain: number }], QueueRow>; from: Statement<[{ rater: string; uncertain: number; load: number; from: number }], number> } | undefined;
+  private activeQueue:
+    | {
+        first: Statement<[{ rater: string; target: number; uncertain: number }], ActiveQueueRow>;
+        from: Statement<[{ rater: string; uncertain: number; load: number; margin: number; from: number }], number>;
+      }
+    | undefined;
   private readonly eligible: string;
   private readonly countStmt;
   private readonly completeStmt;
@@ -158,14 +169,14 @@ export class SolutionsRepository {
 
   constructor(private readonly db: Db) {
     this.insertStmt = db.prepare<[NewSolutionRow]>(
-      `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms)
-       VALUES (@skeleton, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms)`,
+      `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin)
+       VALUES (@skeleton, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms, @criticMargin)`,
     );
     this.insertPayloadStmt = db.prepare<[number, string, Uint8Array, Uint8Array]>(
       'INSERT INTO solution_payloads (solution_id, config, genome, clip) VALUES (?, ?, ?, ?)',
     );
     this.insertTx = db.transaction((row: NewSolutionRow): number => {
-      const id = Number(this.insertStmt.run(row).lastInsertRowid);
+      const id = Number(this.insertStmt.run({ ...row, criticMargin: row.criticMargin ?? 0 }).lastInsertRowid);
       this.insertPayloadStmt.run(id, row.config, row.genome, row.clip);
       return id;
     });
@@ -364,31 +375,38 @@ export class SolutionsRepository {
       this.db.exec('DROP INDEX IF EXISTS solutions_active_queue');
       return;
     }
-    this.db.exec('CREATE INDEX IF NOT EXISTS solutions_active_queue ON solutions (settled, uncertain, load, shuffle)');
+    // Migration 006 added critic_margin to the order; an index of the old shape is replaced.
+    const columns = this.db.prepare<[], string>("SELECT name FROM pragma_index_info('solutions_active_queue') ORDER BY seqno").pluck().all();
+    if (columns.length > 0 && columns.join(',') !== 'settled,uncertain,load,critic_margin,shuffle') this.db.exec('DROP INDEX solutions_active_queue');
+    this.db.exec('CREATE INDEX IF NOT EXISTS solutions_active_queue ON solutions (settled, uncertain, load, critic_margin, shuffle)');
     const eligible = this.eligible;
     this.activeQueue = {
-      first: this.db.prepare<[{ rater: string; target: number; uncertain: number }], QueueRow>(
-        `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_active_queue
+      first: this.db.prepare<[{ rater: string; target: number; uncertain: number }], ActiveQueueRow>(
+        `SELECT id, load, critic_margin, shuffle FROM solutions INDEXED BY solutions_active_queue
          WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
-         ORDER BY load, shuffle LIMIT 1`,
+         ORDER BY load, critic_margin, shuffle LIMIT 1`,
       ),
       from: this.db
-        .prepare<[{ rater: string; uncertain: number; load: number; from: number }], number>(
+        .prepare<[{ rater: string; uncertain: number; load: number; margin: number; from: number }], number>(
           `SELECT id FROM solutions INDEXED BY solutions_active_queue
-           WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
+           WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND critic_margin = @margin AND shuffle >= @from AND gold IS NULL AND ${eligible}
            ORDER BY shuffle LIMIT 1`,
         )
         .pluck(),
     };
   }
 
-  /** As pickFewest, among unsettled solutions that are (or are not) uncertain (after useActiveQueue(true)). */
+  /**
+   * As pickFewest, among unsettled solutions that are (or are not)
+   * uncertain, the critic's least sure first among equal loads (after
+   * useActiveQueue(true)).
+   */
   pickActive(rater: string, target: number, uncertain: boolean, from: number): number | undefined {
     if (!this.activeQueue) throw new Error('pickActive() before useActiveQueue(true)');
     const flag = uncertain ? 1 : 0;
     const first = this.activeQueue.first.get({ rater, target, uncertain: flag });
     if (!first || first.shuffle >= from) return first?.id;
-    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, from }) ?? first.id;
+    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, margin: first.critic_margin, from }) ?? first.id;
   }
 
   /** A page of the gallery: never hidden or gold solutions; flagged ones only when the filter keeps them. */

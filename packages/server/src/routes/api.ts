@@ -7,7 +7,7 @@ import { adminLog, banRater, markGold, refitReliability, setHidden } from '../ha
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
 import { getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
-import { getCritic } from '../handlers/critic.js';
+import { getCritic, getCriticModelJson, getCriticWeights } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
 import { requireAdmin } from '../http/admin-auth.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
@@ -70,6 +70,8 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.get('/openapi.json', validate({}, getOpenApi()));
   api.get('/stats', validate({}, getStats(services)));
   api.get('/critic', validate({}, getCritic(services)));
+  api.get('/critic/model.json', validate({}, getCriticModelJson(services)));
+  api.get('/critic/weights.bin', validate({}, getCriticWeights(services)));
 
   api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
   api.get('/raters/me', ...anyRater, validate({}, getOwnProfile(services)));

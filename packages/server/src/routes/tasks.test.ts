@@ -169,6 +169,20 @@ describe('POST /api/tasks', () => {
 });
 
 describe('policy active', () => {
+  it("asks first about the solution the critic is least sure of, among equally loaded uncertain ones", async () => {
+    const h = makeApp({ assignment: 'active', targetVotes: 10 });
+    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    // Margins |score - 0.5| as pnpm critic:train stores them.
+    const margins = [0.4, 0.05, 0.2];
+    ids.forEach((id, i) => h.db.prepare('UPDATE solutions SET critic_margin = ? WHERE id = ?').run(margins[i], id));
+    const order: number[] = [];
+    for (let i = 0; i < 3; i++) {
+      const rater = await newRater(h.app);
+      order.push(((await ask(h, rater.auth)).body as TaskBody).solutionId);
+    }
+    expect(order).toEqual([ids[1], ids[2], ids[0]]);
+  });
+
   it('prefers uncertain solutions and retires one once its interval excludes 0.5 after 5 votes', async () => {
     const h = makeApp({ assignment: 'active', targetVotes: 10 });
     const clear = insertSolution(h.app);

@@ -1,3 +1,4 @@
+import { notFound } from '../errors.js';
 import type { Repositories } from '../repositories/index.js';
 
 export interface CriticReport {
@@ -27,5 +28,13 @@ export class CriticService {
       metrics: JSON.parse(row.metrics) as unknown,
       model: JSON.parse(row.model) as unknown,
     };
+  }
+
+  /** The newest critic as a tfjs LayersModel: model.json (naming weights.bin) and the weights. */
+  tfjs(): { id: number; modelJson: string; weights: Buffer } {
+    const row = this.repos.critics.latestTfjs();
+    if (!row) throw notFound('no critic has been trained yet (pnpm critic:train)');
+    if (row.tfjs_model === null || row.tfjs_weights === null) throw notFound(`critic ${row.id} was stored without tfjs artefacts: run pnpm critic:train again`);
+    return { id: row.id, modelJson: row.tfjs_model, weights: row.tfjs_weights };
   }
 }

@@ -6,6 +6,7 @@ import type { Repositories } from '../repositories/index.js';
 import type { SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
 import { ResimBusyError, ResimRejectedError, ResimTimeoutError } from '../resim/errors.js';
 import type { ResimJob, ResimResult } from '../resim/pool.js';
+import { criticMargin, LatestCriticScorer } from '../critic/margin.js';
 import { checkConfig } from './config-check.js';
 import { decodeCursor, encodeCursor } from './cursor.js';
 import { checkGenome } from './genome-check.js';
@@ -79,6 +80,8 @@ function sortKey(sort: SolutionSort, row: SolutionListRow): SortKey {
 }
 
 export class SolutionService {
+  private readonly critic = new LatestCriticScorer();
+
   constructor(
     private readonly repos: Repositories,
     private readonly resim: Resimulator,
@@ -126,6 +129,8 @@ export class SolutionService {
   store(contributorId: string | null, verified: VerifiedSolution): UploadResult {
     this.checkParent(verified.parentId);
     const { own } = verified;
+    const config = JSON.stringify(verified.config);
+    const scorer = this.critic.get(this.repos.critics.latest());
     const id = this.repos.solutions.insert({
       skeleton: verified.skeleton,
       network: verified.network,
@@ -137,9 +142,10 @@ export class SolutionService {
       createdAt: this.now(),
       shuffle: drawShuffle(),
       terms: JSON.stringify(own.terms),
-      config: JSON.stringify(verified.config),
+      config,
       genome: verified.genome,
       clip: own.clip,
+      criticMargin: scorer ? criticMargin(scorer, config, own.clip) : 0,
     });
     return { id, fitness: own.fitness, terms: own.terms };
   }
