@@ -1,7 +1,21 @@
 import { useEffect, useState } from 'react';
 import { ApiError, getLeaderboards } from '../api/client';
+import type { LeaderboardName } from '@crowdanim/core/schema';
 import type { Leaderboards } from '../api/types';
 import { Link } from '../router';
+
+/** The rank and the name (text only), "(you)" on the caller's row. */
+function RankCells({ row }: { row: LeaderboardName }) {
+  return (
+    <>
+      <td>{row.rank}</td>
+      <td>
+        {row.name}
+        {row.you ? ' (you)' : ''}
+      </td>
+    </>
+  );
+}
 
 /** Top contributors (by the fair ranking of their solutions) and top raters (by useful votes). Names are text only. */
 export function LeaderboardsPage() {
@@ -49,11 +63,7 @@ export function LeaderboardsPage() {
               ) : (
                 boards.contributors.map((row) => (
                   <tr key={row.rank} className={row.you ? 'you' : undefined}>
-                    <td>{row.rank}</td>
-                    <td>
-                      {row.name}
-                      {row.you ? ' (you)' : ''}
-                    </td>
+                    <RankCells row={row} />
                     <td>{row.bestScore.toFixed(2)}</td>
                     <td>
                       {row.good} of {row.rated}
@@ -84,11 +94,7 @@ export function LeaderboardsPage() {
               ) : (
                 boards.raters.map((row) => (
                   <tr key={row.rank} className={row.you ? 'you' : undefined}>
-                    <td>{row.rank}</td>
-                    <td>
-                      {row.name}
-                      {row.you ? ' (you)' : ''}
-                    </td>
+                    <RankCells row={row} />
                     <td>{row.usefulVotes}</td>
                     <td>{row.votes}</td>
                   </tr>

@@ -43,8 +43,11 @@ export async function trainCritic(
   options: CriticTrainingOptions = {},
 ): Promise<{ model: CriticModel; metrics: CriticMetrics }> {
   const tf = await initTfjs();
-  const hidden = options.hidden ?? [16];
-  const epochs = options.epochs ?? 300;
+  // A linear critic (logistic regression on the features) by default: on the crowd loop's ~100 rated
+  // solutions it generalised better than hidden [16] or [8] (held-out AUC 0.97 vs 0.85 with the
+  // default judge, 0.77 vs 0.70 with the steady one, mean of 8 splits; README "Closing the loop").
+  const hidden = options.hidden ?? [];
+  const epochs = options.epochs ?? 1000;
   const batchSize = options.batchSize ?? 32;
   const holdout = options.holdout ?? 0.25;
   if (samples.length < 8) throw new Error(`a critic needs at least 8 rated solutions, got ${samples.length}`);

@@ -52,6 +52,22 @@ const adminRefused = {
   401: errorResponse('no or unknown token', ['unauthorized']),
   403: errorResponse('a rater token, or admin actions are off (no CROWDANIM_ADMIN_TOKEN)', ['forbidden', 'admin_disabled']),
 };
+/** An admin action on one target: a JSON body in, its admin log entry out. */
+const adminAction = (summary: string, parameter: Json, body: z.ZodType, target: string): Json => ({
+  post: {
+    summary,
+    security: admin,
+    parameters: [parameter],
+    requestBody: { required: true, content: json(bodySchema(body)) },
+    responses: {
+      200: { description: 'the log entry', content: json(ref('AdminLogEntry')) },
+      400: errorResponse('bad body', ['invalid_request']),
+      ...adminRefused,
+      404: errorResponse(`no such ${target}`, ['not_found']),
+    },
+  },
+});
+
 const limitParameter = (fallback: number) => ({ name: 'limit', in: 'query', schema: { type: 'integer', minimum: 1, maximum: 100, default: fallback } });
 
 const bearer = [{ bearer: [] }];
@@ -255,33 +271,24 @@ export function openApiDocument(): Json {
           responses: { 200: { description: 'both boards', content: json(ref('Leaderboards')) }, 400: errorResponse('bad query', ['invalid_request']) },
         },
       },
-      '/api/admin/solutions/{id}/gold': {
-        post: {
-          summary: 'mark a solution as a gold check (known good or poor), or unmark it with null',
-          security: admin,
-          parameters: [idParameter('id', 'solution')],
-          requestBody: { required: true, content: json(bodySchema(goldBodySchema)) },
-          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such solution', ['not_found']) },
-        },
-      },
-      '/api/admin/solutions/{id}/hidden': {
-        post: {
-          summary: 'hide a solution from the gallery and the rating queue, or show it again',
-          security: admin,
-          parameters: [idParameter('id', 'solution')],
-          requestBody: { required: true, content: json(bodySchema(hiddenBodySchema)) },
-          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such solution', ['not_found']) },
-        },
-      },
-      '/api/admin/raters/{raterId}/ban': {
-        post: {
-          summary: 'ban a rater (no more tasks, votes or uploads; votes kept, weight 0 in the weighted estimate), or lift the ban',
-          security: admin,
-          parameters: [{ name: 'raterId', in: 'path', required: true, schema: { type: 'string', format: 'uuid' } }],
-          requestBody: { required: true, content: json(bodySchema(banBodySchema)) },
-          responses: { 200: { description: 'the log entry', content: json(ref('AdminLogEntry')) }, 400: errorResponse('bad body', ['invalid_request']), ...adminRefused, 404: errorResponse('no such rater', ['not_found']) },
-        },
-      },
+      '/api/admin/solutions/{id}/gold': adminAction(
+        'mark a solution as a gold check (known good or poor), or unmark it with null',
+        idParameter('id', 'solution'),
+        goldBodySchema,
+        'solution',
+      ),
+      '/api/admin/solutions/{id}/hidden': adminAction(
+        'hide a solution from the gallery and the rating queue, or show it again',
+        idParameter('id', 'solution'),
+        hiddenBodySchema,
+        'solution',
+      ),
+      '/api/admin/raters/{raterId}/ban': adminAction(
+        'ban a rater (no more tasks, votes or uploads; votes kept, weight 0 in the weighted estimate), or lift the ban',
+        { name: 'raterId', in: 'path', required: true, schema: { type: 'string', format: 'uuid' } },
+        banBodySchema,
+        'rater',
+      ),
       '/api/admin/reliability/refit': {
         post: {
           summary: 'refit the reliability-weighted estimates now (they also refresh every CROWDANIM_REFIT_S)',

@@ -12,16 +12,13 @@
  * "yes" (noise-free); the critic never sees the judge, only votes.
  *
  * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
- * --workers N, --generations N (per arm), --population N, --rounds N.
+ * --workers N, --generations N (per arm), --population N, --rounds N,
+ * --keep (leave the temporary database, e.g. to study critics on it).
  * Ends with the DESIGN.md lines naturalness_ratio, naturalness_gain,
  * distance_ratio, ratings_used, critic_auc.
  *
- * Status (issue 7, in progress): this driver is written but has not been
- * run, and it is not yet wired to a package script. What it relies on now
- * exists: the server's simulation mode (CROWDANIM_SIMULATION=1, /api/stats
- * `simulatedRatings`), `pnpm critic:train --db FILE --seed N` and GET
- * /api/critic. Still missing: running and tuning it within 30 minutes, and
- * the measurement of votes saved by `active` against `fewest`.
+ * Its figures vary from run to run (the server breaks assignment ties at
+ * random, so who rates what differs); README "Closing the loop" has runs.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -184,7 +181,8 @@ async function main(argv: string[]): Promise<number> {
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
-      weight: { type: 'string', default: '2' },
+      weight: { type: 'string', default: '1' },
+      keep: { type: 'boolean', default: false },
     },
     strict: true,
   });
@@ -266,7 +264,8 @@ async function main(argv: string[]): Promise<number> {
   } finally {
     await pool.close();
     server.kill('SIGTERM');
-    rmSync(dir, { recursive: true, force: true });
+    if (values.keep) console.log(`kept the loop's database: ${db}`);
+    else rmSync(dir, { recursive: true, force: true });
   }
 }
 
