@@ -8,9 +8,10 @@
  * 2^(j/256) and a degree-4 Taylor polynomial on |r| <= ln2/512 (the classic
  * table-driven exp, P. T. P. Tang, "Table-driven implementation of the
  * exponential function in IEEE floating-point arithmetic", ACM TOMS 15(2),
- * 1989). Its error is below 1e-15; the result is accepted only when a margin
- * of 2^-40 (a thousand times that) around it contains no float32 rounding
- * boundary (so about one call in 30 000 falls back), so the float32 rounding of the fast value and of fdlibm's value
+ * 1989). Its error is below 1e-15; the result is accepted only when both
+ * ends of a margin of 2^-40 (a thousand times that) around it round to the
+ * same float32 (rounding is monotonic, so no boundary lies between; about one
+ * call in 20 000 falls back), so the float32 rounding of the fast value and of fdlibm's value
  * (itself within an ulp of tanh) are the same. Otherwise, and for tiny or
  * huge |x|, fdlibm decides. Every step is + - * / or Math.round / fround,
  * which IEEE 754 fixes exactly: the same bits in every engine.
@@ -31,36 +32,27 @@ const C3 = 1 / 6;
 const C4 = 1 / 24;
 const STEP_LO = STEP - STEP_HI;
 const MARGIN = 2 ** -40;
-/** Half the float32 spacing above a positive float32 of biased exponent b: 2^(b - 127 - 24). */
-const HALF_GAP = new Float64Array(256);
-for (let b = 151, v = 1; b < 256; b++, v *= 2) HALF_GAP[b] = v;
-for (let b = 150, v = 0.5; b >= 0; b--, v *= 0.5) HALF_GAP[b] = v;
-const F32 = new Float32Array(1);
-const BITS = new Uint32Array(F32.buffer);
 /** Below this |x|, and above LARGE, fdlibm's own path is used. */
 const SMALL = 2 ** -10;
 const LARGE = 20;
 
 export function tanhFloat32(x: number): number {
   const a = x < 0 ? -x : x;
-  if (!(a >= SMALL && a <= LARGE)) return Math.fround(tanh(x));
-  const y = 2 * a;
-  const k = Math.round(y * INV_STEP);
-  const r = y - k * STEP_HI - k * STEP_LO;
-  // Degree 4 on |r| <= ln2/512 (truncation below 4e-17), in Estrin's form: a short dependency chain.
-  const r2 = r * r;
-  const p = 1 + r + r2 * (0.5 + r * C3 + r2 * C4);
-  const j = k & (STEPS - 1);
-  const e = TABLE[j]! * p * POW2[(k - j) / STEPS]!;
-  const t = 1 - 2 / (e + 1);
-  F32[0] = t;
-  const f = F32[0]!;
-  const bits = BITS[0]!;
-  // The rounding boundaries are half a spacing above and below f; below a
-  // power of two the spacing halves.
-  const d = t - f;
-  const half = HALF_GAP[bits >>> 23]!;
-  const room = d >= 0 ? half - d : ((bits & 0x7fffff) === 0 ? half / 2 : half) + d;
-  if (!(room > MARGIN)) return Math.fround(tanh(x));
-  return x < 0 ? -f : f;
+  // One call site for fdlibm (two would make this too large to inline).
+  let f = NaN;
+  if (a >= SMALL && a <= LARGE) {
+    const y = 2 * a;
+    const k = Math.round(y * INV_STEP) | 0; // below 2^14 here
+    const r = y - k * STEP_HI - k * STEP_LO;
+    // Degree 4 on |r| <= ln2/512 (truncation below 4e-17), in Estrin's form: a short dependency chain.
+    const r2 = r * r;
+    const p = 1 + r + r2 * (0.5 + r * C3 + r2 * C4);
+    const e = TABLE[k & (STEPS - 1)]! * p * POW2[k >> 8]!;
+    const t = 1 - 2 / (e + 1);
+    // Rounding to float32 is monotonic: when both ends of [t - MARGIN,
+    // t + MARGIN] round alike, so does everything between, fdlibm's value too.
+    const rounded = Math.fround(t);
+    if (Math.fround(t - MARGIN) === rounded && Math.fround(t + MARGIN) === rounded) f = x < 0 ? -rounded : rounded;
+  }
+  return f === f ? f : Math.fround(tanh(x));
 }
