@@ -35,7 +35,7 @@ function serve() {
     if (url.pathname === '/api/solutions/2') {
       return {
         status: 200,
-        body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false, gold: null },
+        body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false },
       };
     }
     return undefined;

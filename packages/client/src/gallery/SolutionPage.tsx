@@ -130,11 +130,6 @@ export function SolutionPage({ id }: { id: string }) {
                 Hidden by an admin: it is not in the gallery and gets no rating tasks.
               </p>
             ) : null}
-            {detail.gold !== null ? (
-              <p className="notice" role="note">
-                A gold check (known {detail.gold}): its votes score the raters and are not counted in averages.
-              </p>
-            ) : null}
             <dl className="facts">
               <dt>Weighted estimate</dt>
               <dd>

@@ -57,8 +57,6 @@ export interface SolutionDetail extends SolutionSummary {
   children: number[];
   /** Hidden by an admin (out of the gallery and the rating queue). */
   hidden: boolean;
-  /** A gold check's known class, or null. */
-  gold: GoldLabel | null;
 }
 
 /** A gold check's known class. */

@@ -56,7 +56,11 @@ export class ControllerKernel {
     return this.activations[0]!;
   }
 
-  /** Runs the network on `input`; returns the output buffer (reused by the next call). */
+  /**
+   * Runs the network on `input`; returns the output buffer (reused by the
+   * next call). The weights laid out by load() are reused while `genome` is
+   * the same array: after changing an array in place, call load() again.
+   */
   forward(genome: Genome): Float32Array {
     if (this.transposedFrom !== genome) this.load(genome);
     const layers = this.layout.layers;

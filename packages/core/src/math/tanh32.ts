@@ -12,7 +12,7 @@
  * ends of a margin of 2^-40 (a thousand times that) around it round to the
  * same float32 (rounding is monotonic, so no boundary lies between; about one
  * call in 20 000 falls back), so the float32 rounding of the fast value and of fdlibm's value
- * (itself within an ulp of tanh) are the same. Otherwise, and for tiny or
+ * (itself within 2 ulps of tanh) are the same. Otherwise, and for tiny or
  * huge |x|, fdlibm decides. Every step is + - * / or Math.round / fround,
  * which IEEE 754 fixes exactly: the same bits in every engine.
  */

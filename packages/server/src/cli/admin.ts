@@ -4,7 +4,7 @@ import { ApiError } from '../errors.js';
 import { createRepositories } from '../repositories/index.js';
 import { AdminService } from '../services/admin.js';
 import { ReliabilityService } from '../services/reliability.js';
-import { openCommandDatabase, UsageError } from './database.js';
+import { commandSettings, openCommandDatabase, UsageError } from './database.js';
 
 export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE]
   gold <solutionId> good|poor|none   mark a gold check (known good or poor), or unmark it
@@ -80,7 +80,8 @@ export function runAdmin(argv: readonly string[], out: (line: string) => void = 
 
     db = openCommandDatabase(values.db, env);
     const repos = createRepositories(db);
-    const reliability = new ReliabilityService(repos, { threshold: 0.6, refitMs: 0 });
+    // The same threshold as the server's (CROWDANIM_RELIABILITY_THRESHOLD).
+    const reliability = new ReliabilityService(repos, { threshold: commandSettings(values.db, env).reliabilityThreshold, refitMs: 0 });
     const admin = new AdminService(repos, reliability, Date.now);
     if (action) {
       const entry = action(admin);

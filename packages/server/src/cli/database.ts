@@ -1,6 +1,6 @@
 import { existsSync } from 'node:fs';
 import { isAbsolute, resolve } from 'node:path';
-import { loadSettings, SettingsError } from '../config/env.js';
+import { loadSettings, SettingsError, type Settings } from '../config/env.js';
 import { migrate } from '../db/migrate.js';
 import { openDatabase, type Db } from '../db/open.js';
 
@@ -9,15 +9,19 @@ export class UsageError extends Error {
   override readonly name = 'UsageError';
 }
 
-/** The server's existing database (--db, else CROWDANIM_DB, else the default), migrated. */
-export function openCommandDatabase(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Db {
-  let file: string;
+/** The server's settings as a command sees them (its environment and --db). */
+export function commandSettings(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Settings {
   try {
-    file = loadSettings(env, dbArgument === undefined ? [] : ['--db', dbArgument]).dbFile;
+    return loadSettings(env, dbArgument === undefined ? [] : ['--db', dbArgument]);
   } catch (error) {
     if (error instanceof SettingsError) throw new UsageError(error.message);
     throw error;
   }
+}
+
+/** The server's existing database (--db, else CROWDANIM_DB, else the default), migrated. */
+export function openCommandDatabase(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Db {
+  const file = commandSettings(dbArgument, env).dbFile;
   if (file !== ':memory:' && !existsSync(file)) {
     throw new UsageError(`there is no database at ${file}: pass --db FILE (or set CROWDANIM_DB) to the server's database`);
   }

@@ -4,13 +4,13 @@ import { finished } from 'node:stream/promises';
 import type { Writable } from 'node:stream';
 import { parseArgs } from 'node:util';
 import { createRepositories } from '../repositories/index.js';
-import { ExportService, SOLUTION_COLUMNS, VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
+import { ExportService, GOLD_SOLUTION_COLUMNS, GOLD_VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
 import { writeExport } from '../services/export-stream.js';
 import { openCommandDatabase, UsageError, userFile } from './database.js';
 
 export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes [--format json|csv] [--out FILE] [--db FILE]
-  solutions   every solution with its aggregates (plain, weighted, glitch flags, gold)
-  votes       every vote (pseudonymous rater, solution, value, time, simulated, gold, glitch)
+  solutions   every solution with its aggregates (plain, weighted, glitch flags), gold checks marked
+  votes       every vote (pseudonymous rater, solution, value, time, simulated, glitch, gold)
   --format    json (default) or csv, as GET /api/export/*
   --out FILE  write there (atomically: a temporary file renamed at the end); default stdout
   --db FILE   the database (else CROWDANIM_DB, else the server's default)`;
@@ -47,8 +47,10 @@ export async function runExport(
     const format: ExportFormat = values.format;
     db = openCommandDatabase(values.db, env);
     const exports = new ExportService(createRepositories(db));
-    const columns = what === 'solutions' ? SOLUTION_COLUMNS : VOTE_COLUMNS;
-    const chunk = (after: number) => (what === 'solutions' ? exports.solutionChunk(after) : exports.voteChunk(after));
+    // The operator's export: gold checks included and marked (the API's leaves them out).
+    const columns = what === 'solutions' ? GOLD_SOLUTION_COLUMNS : GOLD_VOTE_COLUMNS;
+    const scope = { gold: true };
+    const chunk = (after: number) => (what === 'solutions' ? exports.solutionChunk(after, scope) : exports.voteChunk(after, scope));
     if (values.out === undefined) {
       await writeExport(stdout, format, columns, chunk);
       return 0;

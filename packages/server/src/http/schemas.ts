@@ -69,6 +69,7 @@ export const raterUpdateSchema = z
       .min(2, 'a display name has 2 to 32 characters')
       .max(32, 'a display name has 2 to 32 characters')
       .regex(DISPLAY_NAME, 'a display name may hold letters, digits, spaces and . _ - only, starting with a letter or digit')
+      .refine((name) => !/^anonymous\b/i.test(name), 'names starting with "anonymous" are reserved for raters without a name')
       .nullable(),
   })
   .strict();

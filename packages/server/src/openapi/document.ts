@@ -121,7 +121,6 @@ export function openApiDocument(): Json {
             parentId: { type: ['integer', 'null'] },
             children: { type: 'array', items: { type: 'integer' }, description: 'ids of the solutions that name this one as parent' },
             hidden: { type: 'boolean', description: 'hidden by an admin' },
-            gold: { type: ['string', 'null'], enum: ['good', 'poor', null], description: 'a gold check\'s known class' },
           },
         },
         RaterProfile: {

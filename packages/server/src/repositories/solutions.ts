@@ -380,15 +380,16 @@ export class SolutionsRepository {
     if (columns.length > 0 && columns.join(',') !== 'settled,uncertain,load,critic_margin,shuffle') this.db.exec('DROP INDEX solutions_active_queue');
     this.db.exec('CREATE INDEX IF NOT EXISTS solutions_active_queue ON solutions (settled, uncertain, load, critic_margin, shuffle)');
     const eligible = this.eligible;
+    // No INDEXED BY: should a `fewest` server on the same file drop the index, these still run (slower).
     this.activeQueue = {
       first: this.db.prepare<[{ rater: string; target: number; uncertain: number }], ActiveQueueRow>(
-        `SELECT id, load, critic_margin, shuffle FROM solutions INDEXED BY solutions_active_queue
+        `SELECT id, load, critic_margin, shuffle FROM solutions
          WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
          ORDER BY load, critic_margin, shuffle LIMIT 1`,
       ),
       from: this.db
         .prepare<[{ rater: string; uncertain: number; load: number; margin: number; from: number }], number>(
-          `SELECT id FROM solutions INDEXED BY solutions_active_queue
+          `SELECT id FROM solutions
            WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND critic_margin = @margin AND shuffle >= @from AND gold IS NULL AND ${eligible}
            ORDER BY shuffle LIMIT 1`,
         )

@@ -96,7 +96,7 @@ describe('GET /api/export/*', () => {
     expect(rows[0]).toMatchObject({ fitness: 1.5, terms: { distance: 1.5 } });
     const csv = await request(h.app).get('/api/export/solutions?format=csv').expect(200).expect('Content-Type', /text\/csv/);
     const lines = csv.text.trim().split('\r\n');
-    expect(lines[0]).toBe('id,skeleton,network,fitness,average,votes,good,score,weighted,glitchFlags,gold,goldVotes,goldAverage,hidden,source,generation,parentId,createdAt,terms');
+    expect(lines[0]).toBe('id,skeleton,network,fitness,average,votes,good,score,weighted,glitchFlags,hidden,source,generation,parentId,createdAt,terms');
     expect(lines).toHaveLength(3);
     expect(lines[1]).toContain('"{""distance"":1.5}"');
     expect(csv.headers['content-disposition']).toContain('crowdanim-solutions.csv');
@@ -116,14 +116,14 @@ describe('GET /api/export/*', () => {
     const again = (await request(h.app).get('/api/export/votes')).body as { rater: string }[];
     expect(again.map((r) => r.rater)).toEqual(rows.map((r) => r.rater));
     const csv = await request(h.app).get('/api/export/votes?format=csv').expect(200);
-    expect(csv.text.split('\r\n')[0]).toBe('id,rater,solutionId,value,createdAt,simulated,gold,glitch');
+    expect(csv.text.split('\r\n')[0]).toBe('id,rater,solutionId,value,createdAt,simulated,glitch');
     expect(JSON.stringify(rows) + csv.text).not.toContain(raters[0]!.raterId);
   });
 
   it('streams more rows than one chunk, and an empty export is an empty array', async () => {
     const h = makeApp();
     expect((await request(h.app).get('/api/export/solutions')).body).toEqual([]);
-    expect((await request(h.app).get('/api/export/votes?format=csv')).text).toBe('id,rater,solutionId,value,createdAt,simulated,gold,glitch\r\n');
+    expect((await request(h.app).get('/api/export/votes?format=csv')).text).toBe('id,rater,solutionId,value,createdAt,simulated,glitch\r\n');
     h.db.transaction(() => {
       for (let i = 0; i < 1234; i++) insertSolution(h.app);
     })();

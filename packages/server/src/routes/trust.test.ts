@@ -40,9 +40,15 @@ describe('gold checks', () => {
     const answer = await vote(h, a.auth, first.taskId, 1);
     expect(answer.body).toEqual({ solutionId: gold, average: 1, votes: 1, good: true });
 
-    // Not counted: the gold solution's average stays empty; the vote is stored as a gold vote.
-    expect((await request(h.app).get(`/api/solutions/${gold}`)).body).toMatchObject({ votes: 0, average: null, gold: 'poor' });
+    // Not counted: the vote is stored as a gold vote; the public page shows the gold tally and never says "gold".
+    const page = (await request(h.app).get(`/api/solutions/${gold}`)).body as Record<string, unknown>;
+    expect(page).toMatchObject({ votes: 1, average: 1, weighted: null });
+    expect(page).not.toHaveProperty('gold');
     expect(h.db.prepare('SELECT gold, value FROM ratings').all()).toEqual([{ gold: 1, value: 1 }]);
+    expect(h.db.prepare('SELECT vote_count, gold_count FROM solutions WHERE id = ?').get(gold)).toEqual({ vote_count: 0, gold_count: 1 });
+    // Nor do the public exports: no gold solution, no gold vote.
+    expect(((await request(h.app).get('/api/export/solutions')).body as { id: number }[]).map((r) => r.id)).toEqual([normal]);
+    expect((await request(h.app).get('/api/export/votes')).body).toEqual([]);
 
     // No gold left for this rater: the real solution; then nothing (gold checks never keep a rater busy).
     const second = (await task(h, a.auth))!;
@@ -83,12 +89,13 @@ describe('gold checks', () => {
       await vote(h, r.auth, (await task(h, r.auth))!.taskId, value);
     }
     await markGold(h, id, 'good').expect(200);
-    expect((await request(h.app).get(`/api/solutions/${id}`)).body).toMatchObject({ votes: 0, gold: 'good' });
+    expect(h.db.prepare('SELECT vote_sum, vote_count, gold_sum, gold_count FROM solutions').get()).toEqual({ vote_sum: 0, vote_count: 0, gold_sum: 2, gold_count: 3 });
     expect(h.db.prepare('SELECT count(*) FROM ratings WHERE gold = 1').pluck().get()).toBe(3);
     // Gold solutions leave the rating queue and the gallery.
     expect((await request(h.app).get('/api/solutions')).body.items).toEqual([]);
     await markGold(h, id, null).expect(200);
-    expect((await request(h.app).get(`/api/solutions/${id}`)).body).toMatchObject({ votes: 3, average: 2 / 3, gold: null });
+    expect((await request(h.app).get(`/api/solutions/${id}`)).body).toMatchObject({ votes: 3, average: 2 / 3 });
+    expect(h.db.prepare('SELECT vote_count, gold_count FROM solutions').get()).toEqual({ vote_count: 3, gold_count: 0 });
     expect(recount(h.db)).toEqual([{ id, stored: [2, 3], counted: [2, 3] }]);
   });
 
@@ -212,8 +219,7 @@ describe('the reliability-weighted aggregate through the API', () => {
       return xs.reduce((a, b) => a + b, 0) / xs.length;
     };
     expect(meanOf((k) => k === 'honest')).toBeGreaterThan(meanOf((k) => k !== 'honest') + 0.15);
-    // An always-yes rater carries no information (sensitivity 1, specificity 0); a random one may look lucky on ~40 votes.
-    expect(profiles.filter((p) => p.kind === 'always-yes').every((p) => p.downWeighted)).toBe(true);
+    // (That each kind is down-weighted is asserted by the seeded domain test: here assignment is random.)
     expect(profiles.filter((p) => p.kind === 'honest' && p.downWeighted).length).toBeLessThanOrEqual(1);
   });
 });
@@ -343,7 +349,7 @@ describe("a rater's page and the leaderboards", () => {
     await request(h.app).post('/api/admin/reliability/refit').set('Authorization', adminAuth).expect(200);
 
     const before = snapshot(h.db);
-    for (const displayName of ['<script>alert(1)</script>', 'x', 'a'.repeat(33), ' ', 'bad\u0000name', 42]) {
+    for (const displayName of ['<script>alert(1)</script>', 'x', 'a'.repeat(33), ' ', 'bad\u0000name', 42, 'Anonymous 1a2b3c']) {
       const res = await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName });
       expect([displayName, res.status, errorCode(res)]).toEqual([displayName, 400, 'invalid_request']);
     }

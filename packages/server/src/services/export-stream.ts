@@ -2,6 +2,7 @@ import { once } from 'node:events';
 import type { Writable } from 'node:stream';
 import { csvLine, type ExportFormat, type ExportRecord } from './export.js';
 
+/** Reads the rows after `afterId`: the records to write and the last id read (afterId itself at the end). */
 export type ExportChunk = (afterId: number) => { records: ExportRecord[]; lastId: number };
 
 /**
@@ -17,7 +18,8 @@ export async function writeExport(out: Writable, format: ExportFormat, columns: 
   let first = true;
   for (;;) {
     const { records, lastId } = chunk(afterId);
-    if (records.length === 0) break;
+    // A chunk may hold no records (rows it leaves out) and still not be the end: the end is no row read.
+    if (lastId === afterId) break;
     afterId = lastId;
     let text = '';
     for (const record of records) {

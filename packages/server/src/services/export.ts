@@ -8,6 +8,11 @@ export type ExportRecord = Record<string, string | number | boolean | null | Rec
 /** Rows read per synchronous burst; the stream waits for 'drain' between bursts. */
 const CHUNK = 500;
 
+/** What the public export (GET /api/export/*) leaves out: which solutions are gold checks, and their votes. */
+export interface ExportScope {
+  gold: boolean;
+}
+
 export const SOLUTION_COLUMNS = [
   'id',
   'skeleton',
@@ -19,9 +24,6 @@ export const SOLUTION_COLUMNS = [
   'score',
   'weighted',
   'glitchFlags',
-  'gold',
-  'goldVotes',
-  'goldAverage',
   'hidden',
   'source',
   'generation',
@@ -29,7 +31,10 @@ export const SOLUTION_COLUMNS = [
   'createdAt',
   'terms',
 ] as const;
-export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated', 'gold', 'glitch'] as const;
+export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated', 'glitch'] as const;
+/** The operator's export (pnpm crowd:export) adds the gold checks. */
+export const GOLD_SOLUTION_COLUMNS = [...SOLUTION_COLUMNS, 'gold', 'goldVotes', 'goldAverage'] as const;
+export const GOLD_VOTE_COLUMNS = [...VOTE_COLUMNS, 'gold'] as const;
 
 /**
  * Everything for research, streamed in id order: solutions with their
@@ -49,12 +54,17 @@ export class ExportService {
     return createHmac('sha256', this.pseudonymKey).update(raterId).digest('hex').slice(0, 16);
   }
 
-  /** Solutions after `afterId`, at most one chunk, as export records; empty at the end. */
-  solutionChunk(afterId: number): { records: ExportRecord[]; lastId: number } {
+  /**
+   * Solutions after `afterId`, at most one chunk, as export records; empty
+   * at the end. Without `scope.gold`, gold checks are left out (a rater
+   * must not be able to look them up).
+   */
+  solutionChunk(afterId: number, scope: ExportScope = { gold: false }): { records: ExportRecord[]; lastId: number } {
     const records: ExportRecord[] = [];
     let lastId = afterId;
     for (const row of this.repos.solutions.iterateForExport(afterId, CHUNK)) {
       lastId = row.id;
+      if (!scope.gold && row.gold !== null) continue;
       records.push({
         id: row.id,
         skeleton: row.skeleton,
@@ -64,10 +74,10 @@ export class ExportService {
         score: row.wilson_lower,
         weighted: row.weighted,
         glitchFlags: row.glitch_flags,
-        gold: row.gold === null ? null : row.gold === 1 ? 'good' : 'poor',
-        goldVotes: row.gold_count,
-        goldAverage: row.gold_count > 0 ? row.gold_sum / row.gold_count : null,
         hidden: row.hidden === 1,
+        ...(scope.gold
+          ? { gold: row.gold === null ? null : row.gold === 1 ? 'good' : 'poor', goldVotes: row.gold_count, goldAverage: row.gold_count > 0 ? row.gold_sum / row.gold_count : null }
+          : {}),
         source: row.source,
         generation: row.generation,
         parentId: row.parent_id,
@@ -78,11 +88,13 @@ export class ExportService {
     return { records, lastId };
   }
 
-  voteChunk(afterId: number): { records: ExportRecord[]; lastId: number } {
+  /** Votes after `afterId`; without `scope.gold`, votes on gold checks are left out. */
+  voteChunk(afterId: number, scope: ExportScope = { gold: false }): { records: ExportRecord[]; lastId: number } {
     const records: ExportRecord[] = [];
     let lastId = afterId;
     for (const row of this.repos.ratings.iterateForExport(afterId, CHUNK)) {
       lastId = row.id;
+      if (!scope.gold && row.gold === 1) continue;
       records.push({
         id: row.id,
         rater: this.pseudonym(row.rater_id),
@@ -90,8 +102,8 @@ export class ExportService {
         value: row.value,
         createdAt: new Date(row.created_at).toISOString(),
         simulated: row.simulated === 1,
-        gold: row.gold === 1,
         glitch: row.glitch === 1,
+        ...(scope.gold ? { gold: row.gold === 1 } : {}),
       });
     }
     return { records, lastId };

@@ -42,7 +42,8 @@ export interface Services {
 }
 
 export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number, logger?: Logger): Services {
-  const raters = new RaterService(repos, now, settings.simulation);
+  const leaderboards = new LeaderboardService(repos, now);
+  const raters = new RaterService(repos, now, settings.simulation, () => leaderboards.invalidate());
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   return {
     raters,
@@ -58,6 +59,6 @@ export function createServices(repos: Repositories, resim: Resimulator, settings
     critics: new CriticService(repos),
     reliability,
     admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
-    leaderboards: new LeaderboardService(repos),
+    leaderboards,
   };
 }

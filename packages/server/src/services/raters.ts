@@ -40,6 +40,8 @@ export class RaterService {
     private readonly now: () => number,
     /** A simulated-crowd server admits simulated raters only; any other admits none. */
     private readonly simulation = false,
+    /** Called after a display name changes (the leaderboards' cache). */
+    private readonly onNameChange: () => void = () => {},
   ) {
     this.banned = repos.raters.bannedIds();
   }
@@ -109,6 +111,7 @@ export class RaterService {
   setDisplayName(raterId: string, name: string | null): RaterProfile {
     if (this.simulation && name !== null) throw forbidden('simulated raters have no display names');
     this.repos.raters.setDisplayName(raterId, name);
+    this.onNameChange();
     return this.profile(raterId);
   }
 

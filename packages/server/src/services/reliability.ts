@@ -48,10 +48,18 @@ export class ReliabilityService {
   refit(): RefitSummary {
     const started = performance.now();
     const { ratings, solutions, raters, db } = this.repos;
-    this.stale = false;
-    const rows = ratings.allForFit();
-    const goldLabels = solutions.goldLabels();
-    const bannedIds = raters.bannedIds();
+    const stale = this.stale;
+    this.stale = false; // votes arriving during the fit mark it stale again
+    let rows: ReturnType<typeof ratings.allForFit>;
+    let goldLabels: Map<number, 0 | 1>;
+    let bannedIds: Set<string>;
+    try {
+      // One read transaction: one snapshot of votes, gold and bans (another process may write meanwhile).
+      [rows, goldLabels, bannedIds] = db.transaction(() => [ratings.allForFit(), solutions.goldLabels(), raters.bannedIds()] as const)();
+    } catch (error) {
+      this.stale = stale;
+      throw error;
+    }
     const raterIndex = new Map<string, number>();
     const itemIndex = new Map<number, number>();
     const raterIds: string[] = [];

@@ -17,7 +17,7 @@ ALTER TABLE solutions ADD COLUMN weighted REAL CHECK (weighted IS NULL OR (weigh
 -- Opt-in name for leaderboards (validated; shown as text only).
 ALTER TABLE raters ADD COLUMN display_name TEXT;
 ALTER TABLE raters ADD COLUMN banned INTEGER NOT NULL DEFAULT 0 CHECK (banned IN (0, 1));
--- The fitted one-coin accuracy (probability that a vote equals the true class); NULL before a fit.
+-- The fitted reliability: balanced accuracy (sensitivity + specificity) / 2 of the two-coin Dawid–Skene model; NULL before a fit.
 ALTER TABLE raters ADD COLUMN reliability REAL CHECK (reliability IS NULL OR (reliability >= 0 AND reliability <= 1));
 -- 1 when the last fit down-weighted this rater's votes (low gold accuracy or reliability, or banned).
 ALTER TABLE raters ADD COLUMN down_weighted INTEGER NOT NULL DEFAULT 0 CHECK (down_weighted IN (0, 1));
