@@ -1,15 +1,30 @@
-import { CriticScorer, decodeClip, framesOf, getBuiltInSkeleton, motionFeatures, parseExperimentConfig, type CriticModel } from '@crowdanim/core/sim';
+import {
+  CriticScorer,
+  decodeClip,
+  framesOf,
+  getBuiltInSkeleton,
+  motionFeatures,
+  parseExperimentConfig,
+  type CriticModel,
+  type ExperimentConfig,
+} from '@crowdanim/core/sim';
+
+/** A stored solution's config (JSON, as in solution_payloads), parsed. */
+export const storedConfig = (configJson: string): ExperimentConfig => parseExperimentConfig(JSON.parse(configJson));
+
+/** The critic's motion features of a solution's stored clip. */
+export function clipFeatures(config: ExperimentConfig, clip: Uint8Array): Float32Array {
+  const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+  return motionFeatures(framesOf(decodeClip(clip)), skeleton, config.episodeSeconds);
+}
 
 /**
  * How sure the critic is about a solution: |score - 0.5| in [0, 0.5], from
  * the motion features of its stored clip. Policy `active` asks first about
  * the solutions the critic is least sure of (among equally loaded ones).
  */
-export function criticMargin(scorer: CriticScorer, configJson: string, clip: Uint8Array): number {
-  const config = parseExperimentConfig(JSON.parse(configJson));
-  const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
-  const features = motionFeatures(framesOf(decodeClip(clip)), skeleton, config.episodeSeconds);
-  const margin = Math.abs(scorer.score(features) - 0.5);
+export function criticMargin(scorer: CriticScorer, config: ExperimentConfig, clip: Uint8Array): number {
+  const margin = Math.abs(scorer.score(clipFeatures(config, clip)) - 0.5);
   return Number.isFinite(margin) ? Math.min(0.5, margin) : 0;
 }
 

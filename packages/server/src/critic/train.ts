@@ -2,21 +2,16 @@ import {
   createRng,
   CriticScorer,
   criticLayout,
-  decodeClip,
   decodeGenome,
   exportController,
   FEATURE_NAMES,
-  framesOf,
-  getBuiltInSkeleton,
-  motionFeatures,
-  parseExperimentConfig,
   trainCritic,
   type CriticMetrics,
   type CriticModel,
   type CriticSample,
 } from '@crowdanim/core';
 import type { Repositories } from '../repositories/index.js';
-import { criticMargin } from './margin.js';
+import { clipFeatures, criticMargin, storedConfig } from './margin.js';
 
 /** What the tfjs artefacts say about using them (model.json's userDefinedMetadata). */
 export const CRITIC_TFJS_USAGE =
@@ -44,10 +39,7 @@ export async function trainCriticFromDatabase(
   const samples: CriticSample[] = [];
   let ratings = 0;
   for (const row of repos.critics.rated(options.minVotes)) {
-    const config = parseExperimentConfig(JSON.parse(row.config));
-    const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
-    const clip = decodeClip(new Uint8Array(row.clip.buffer, row.clip.byteOffset, row.clip.byteLength));
-    samples.push({ features: motionFeatures(framesOf(clip), skeleton, config.episodeSeconds), target: row.vote_sum / row.vote_count, votes: row.vote_count });
+    samples.push({ features: clipFeatures(storedConfig(row.config), row.clip), target: row.vote_sum / row.vote_count, votes: row.vote_count });
     ratings += row.vote_count;
   }
   const { model, metrics } = await trainCritic(samples, createRng('seeded', options.seed), {
@@ -63,7 +55,7 @@ export async function trainCriticFromDatabase(
   // Every solution's margin under the new critic (policy `active` asks about the least sure first).
   const scorer = new CriticScorer(model);
   const margins: [number, number][] = [];
-  for (const row of repos.critics.all()) margins.push([row.id, criticMargin(scorer, row.config, row.clip)]);
+  for (const row of repos.critics.all()) margins.push([row.id, criticMargin(scorer, storedConfig(row.config), row.clip)]);
   const id = repos.db.transaction(() => {
     const stored = repos.critics.insert({
       createdAt: options.now(),

@@ -48,6 +48,12 @@ function bodySchema(schema: z.ZodType): Json {
 }
 
 const admin = [{ admin: [] }];
+const leaderboardName = {
+  rank: { type: 'integer' },
+  name: { type: 'string', description: 'the display name, or "anonymous <tag>"' },
+  anonymous: { type: 'boolean' },
+  you: { type: 'boolean', description: 'the row of the rater whose token came with the request' },
+};
 const adminRefused = {
   401: errorResponse('no or unknown token', ['unauthorized']),
   403: errorResponse('a rater token, or admin actions are off (no CROWDANIM_ADMIN_TOKEN)', ['forbidden', 'admin_disabled']),
@@ -155,10 +161,7 @@ export function openApiDocument(): Json {
               items: {
                 type: 'object',
                 properties: {
-                  rank: { type: 'integer' },
-                  name: { type: 'string' },
-                  anonymous: { type: 'boolean' },
-                  you: { type: 'boolean' },
+                  ...leaderboardName,
                   solutions: { type: 'integer' },
                   rated: { type: 'integer' },
                   good: { type: 'integer' },
@@ -171,10 +174,7 @@ export function openApiDocument(): Json {
               items: {
                 type: 'object',
                 properties: {
-                  rank: { type: 'integer' },
-                  name: { type: 'string' },
-                  anonymous: { type: 'boolean' },
-                  you: { type: 'boolean' },
+                  ...leaderboardName,
                   usefulVotes: { type: 'integer', description: 'counted votes that side with the weighted class' },
                   votes: { type: 'integer' },
                 },

@@ -1,6 +1,7 @@
 import type { SolutionDetail, SolutionSummary, UploadResult } from '@crowdanim/core/schema';
 import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
+import { wilsonInterval } from '../domain/wilson.js';
 import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
 import type { Repositories } from '../repositories/index.js';
 import type { SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
@@ -145,7 +146,7 @@ export class SolutionService {
       config,
       genome: verified.genome,
       clip: own.clip,
-      criticMargin: scorer ? criticMargin(scorer, config, own.clip) : 0,
+      criticMargin: scorer ? criticMargin(scorer, verified.config, own.clip) : 0,
     });
     return { id, fitness: own.fitness, terms: own.terms };
   }
@@ -171,25 +172,18 @@ export class SolutionService {
   get(id: number): SolutionDetail {
     const row = this.repos.solutions.get(id);
     if (!row) throw notFound(`no solution ${id}`);
+    // A gold check shows the tally of its gold votes, as its vote answers do, so it looks like any other solution.
+    const gold = row.gold === null ? undefined : { ...aggregate(row.gold_sum, row.gold_count), score: wilsonInterval(row.gold_sum, row.gold_count).lower, weighted: null };
     return {
-      id: row.id,
-      skeleton: row.skeleton,
-      network: row.network,
+      ...summary(row, this.glitchThreshold),
+      ...gold,
       config: JSON.parse(row.config) as unknown,
-      fitness: row.fitness,
       terms: JSON.parse(row.terms) as Record<string, number>,
-      // A gold check shows the tally of its gold votes, as its vote answers do, so it looks like any other solution.
-      ...(row.gold === null ? aggregate(row.vote_sum, row.vote_count) : aggregate(row.gold_sum, row.gold_count)),
-      score: row.wilson_lower,
-      weighted: row.gold === null ? row.weighted : null,
-      glitchFlags: row.glitch_flags,
-      flagged: row.glitch_flags >= this.glitchThreshold,
       hidden: row.hidden === 1,
       source: row.source,
       generation: row.generation,
       parentId: row.parent_id,
       children: this.repos.solutions.children(row.id),
-      createdAt: iso(row.created_at),
     };
   }
 
