@@ -13,6 +13,9 @@
  * 3. Re-simulation: median round trip of uploading a paper walker (10 s,
  *    21:30:30:30:4, no early termination: all 600 steps) to the real server.
  *
+ * Also prints how many lease and vote writes shared a transaction (the
+ * server logs its group commit's totals when it shuts down).
+ *
  * Prints a table, then `key: value` lines: ratings_per_s, p99_ms (per
  * request, both kinds), bare_round_trips_per_s, ratio_vs_bare, resim_ms.
  */
@@ -257,6 +260,7 @@ try {
   const crowd = await load(server.url, tokens, server.child.pid);
   const resim = await resimulation(server.url, uploader);
   await stop(server.child);
+  const committed = /"groupCommit":\{"transactions":(\d+),"units":(\d+)\}/.exec(readFileSync(join(dir, 'server.log'), 'utf8'));
 
   const bare = await startChild([...(process.env.BENCH_PROFILE ? ['--cpu-prof', `--cpu-prof-dir=${process.env.BENCH_PROFILE}/bare`] : []), '--import', 'tsx', 'bench/bare-app.ts'], {}, join(dir, 'bare.log'));
   children.push(bare.child);
@@ -270,6 +274,7 @@ try {
   console.log(`${'target'.padEnd(22)} ${'trips/s'.padStart(10)} ${'req/s'.padStart(10)} ${'p50 ms'.padStart(8)} ${'p99 ms'.padStart(8)} ${'errors'.padStart(7)} ${'non2xx'.padStart(7)} ${'cpu ms/trip'.padStart(12)}`);
   console.log(row('crowd server', crowd));
   console.log(row('bare express+helmet', ceiling));
+  if (committed) console.log(`group commit: ${(Number(committed[2]) / Number(committed[1])).toFixed(2)} lease or vote writes per transaction (${committed[1]} transactions)`);
   console.log(`walker upload (600 steps, re-simulated): median ${resim.median.toFixed(1)} ms, fastest ${resim.min.toFixed(1)} ms over ${UPLOADS}`);
   console.log('');
   console.log(`ratings_per_s: ${crowd.roundTripsPerS.toFixed(1)}`);

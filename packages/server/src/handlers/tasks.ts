@@ -7,8 +7,8 @@ import type { Services } from '../services/index.js';
 type VoteInput = Input<{ params: typeof taskIdParams; body: typeof voteBodySchema }>;
 
 /** 201 with the rater's open task or a new one; 204 when nothing is left for this rater. */
-export const requestTask = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
-  const task = services.tasks.assign(raterOf(res));
+export const requestTask = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  const task = await services.tasks.assign(raterOf(res));
   if (!task) {
     res.status(204).end();
     return;
@@ -16,6 +16,6 @@ export const requestTask = (services: Services) => (_input: unknown, _req: Reque
   res.status(201).json({ taskId: task.taskId, solutionId: task.solutionId, expiresAt: new Date(task.expiresAt).toISOString() });
 };
 
-export const rateTask = (services: Services) => (input: VoteInput, _req: Request, res: Response) => {
-  res.status(201).json(services.ratings.vote(raterOf(res), input.params.taskId, input.body.value, input.body.glitch ?? false));
+export const rateTask = (services: Services) => async (input: VoteInput, _req: Request, res: Response) => {
+  res.status(201).json(await services.ratings.vote(raterOf(res), input.params.taskId, input.body.value, input.body.glitch ?? false));
 };

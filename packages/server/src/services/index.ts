@@ -1,4 +1,5 @@
 import type { Logger } from 'pino';
+import { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 import { AdminService } from './admin.js';
 import type { AssignmentPolicyId } from './assignment.js';
@@ -39,11 +40,15 @@ export interface Services {
   reliability: ReliabilityService;
   admin: AdminService;
   leaderboards: LeaderboardService;
+  /** The group commit the rating loop's writes share. */
+  writes: GroupCommit;
 }
 
 export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number, logger?: Logger): Services {
   const leaderboards = new LeaderboardService(repos, now);
   const raters = new RaterService(repos, now, settings.simulation, () => leaderboards.invalidate());
+  // The rating loop's writes (task leases and votes) share commits.
+  const writes = new GroupCommit(repos.db);
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   return {
     raters,
@@ -52,13 +57,15 @@ export function createServices(repos: Repositories, resim: Resimulator, settings
       repos,
       { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
       now,
+      writes,
     ),
-    ratings: new RatingService(repos, now, settings.simulation, () => reliability.markStale()),
+    ratings: new RatingService(repos, now, writes, settings.simulation, () => reliability.markStale()),
     stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
     critics: new CriticService(repos),
     reliability,
     admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
     leaderboards,
+    writes,
   };
 }

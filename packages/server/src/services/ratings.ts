@@ -2,6 +2,7 @@ import { SqliteError } from 'better-sqlite3';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { voteStanding } from '../domain/wilson.js';
 import { conflict, forbidden, notFound } from '../errors.js';
+import type { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 
 import type { VoteResult } from '@crowdanim/core/schema';
@@ -9,18 +10,19 @@ import type { VoteResult } from '@crowdanim/core/schema';
 export type { VoteResult };
 
 export class RatingService {
-  private readonly voteTx;
+  private readonly voteUnit;
 
   constructor(
     private readonly repos: Repositories,
     private readonly now: () => number,
+    private readonly writes: GroupCommit,
     /** On a simulated-crowd server every vote is a simulated one. */
     simulation = false,
     /** Called inside each vote's transaction (the reliability fit marks itself stale). */
     private readonly onVote: () => void = () => {},
   ) {
     const { tasks, ratings, solutions } = repos;
-    this.voteTx = repos.db.transaction((raterId: string, taskId: number, value: 0 | 1, glitch: boolean, now: number): VoteResult => {
+    this.voteUnit = (raterId: string, taskId: number, value: 0 | 1, glitch: boolean, now: number): VoteResult => {
       const task = tasks.forVote(taskId);
       if (!task) throw notFound(`no task ${taskId}`);
       if (task.rater_id !== raterId) throw forbidden(`task ${taskId} was issued to another rater`);
@@ -55,7 +57,7 @@ export class RatingService {
       // A gold check answers like any task: with the tally of the votes on that solution.
       const shown: Aggregate = goldVote ? aggregate(task.gold_sum + value, task.gold_count + 1) : aggregate(voteSum, voteCount);
       return { solutionId: task.solution_id, ...shown };
-    });
+    };
   }
 
   /**
@@ -63,9 +65,10 @@ export class RatingService {
    * once, only before its lease expires. `glitch` flags the motion as a
    * physics exploit. A vote on a gold solution scores the rater and stays
    * out of the average. The rating, the task's state and the
-   * solution's aggregates change in one transaction, or not at all.
+   * solution's aggregates change in one transaction (a group commit's: the
+   * promise settles once it is durable), or not at all.
    */
-  vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): VoteResult {
-    return this.voteTx.immediate(raterId, taskId, value, glitch, this.now());
+  vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> {
+    return this.writes.run(() => this.voteUnit(raterId, taskId, value, glitch, this.now()));
   }
 }

@@ -1,4 +1,5 @@
 import { randomInt } from 'node:crypto';
+import type { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 import { assignmentPolicies, type AssignmentPolicyId } from './assignment.js';
 
@@ -24,7 +25,7 @@ const uniform = (): number => randomInt(0, 2 ** 47) / 2 ** 47;
 export const drawShuffle = (): number => randomInt(0, 2 ** 31 - 1);
 
 export class TaskService {
-  private readonly assignTx;
+  private readonly assignUnit;
   /**
    * No open lease expires before this time (ms), so sweeping for expired
    * leases can wait until then. -Infinity: not known yet. It may be too
@@ -36,6 +37,7 @@ export class TaskService {
     private readonly repos: Repositories,
     private readonly settings: TaskSettings,
     private readonly now: () => number,
+    private readonly writes: GroupCommit,
   ) {
     const policy = assignmentPolicies[settings.assignment];
     const { tasks, solutions } = repos;
@@ -45,7 +47,7 @@ export class TaskService {
       for (const solutionId of tasks.releaseExpired(now)) solutions.releaseLease(solutionId);
       this.sweepAfter = tasks.nextExpiry() ?? Infinity;
     };
-    this.assignTx = repos.db.transaction((raterId: string, now: number): Task | undefined => {
+    this.assignUnit = (raterId: string, now: number): Task | undefined => {
       sweep(now);
       const open = tasks.openForRater(raterId, now);
       if (open) return { taskId: open.id, solutionId: open.solution_id, expiresAt: open.expires_at };
@@ -64,7 +66,7 @@ export class TaskService {
       solutions.lease(solutionId, drawShuffle());
       if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
       return { taskId, solutionId, expiresAt };
-    });
+    };
   }
 
   /**
@@ -72,11 +74,12 @@ export class TaskService {
    * picks; undefined when nothing is left for this rater. While there is,
    * a share `goldRate` of new tasks are gold checks instead (a random gold
    * solution the rater has not rated), indistinguishable in the answer. Expired leases are
-   * handed back first, in the same transaction.
+   * handed back first, in the same transaction (a group commit's: the
+   * promise settles once it is durable).
    */
-  assign(raterId: string): Task | undefined {
+  async assign(raterId: string): Promise<Task | undefined> {
     try {
-      return this.assignTx.immediate(raterId, this.now());
+      return await this.writes.run(() => this.assignUnit(raterId, this.now()));
     } catch (error) {
       this.sweepAfter = -Infinity; // the sweep may have been rolled back
       throw error;
