@@ -51,8 +51,10 @@ async function main(argv: string[]): Promise<number> {
       ...(numbers.epochs !== undefined ? { epochs: numbers.epochs } : {}),
       now: Date.now,
     });
-    const { auc, accuracy, trainSamples, heldOutSamples } = trained.metrics;
-    console.log(`critic ${trained.id}: ${trained.solutions} rated solutions (${trained.ratings} ratings), ${trainSamples} train / ${heldOutSamples} held out`);
+    const { auc, accuracy, folds } = trained.metrics;
+    console.log(
+      `critic ${trained.id}: ${trained.solutions} rated solutions (${trained.ratings} ratings); held-out metrics from ${folds}-fold cross-validation (each solution scored by a critic trained without it), the stored critic trained on all`,
+    );
     console.log(`critic_auc: ${auc.toFixed(3)}`);
     console.log(`critic_accuracy: ${accuracy.toFixed(3)}`);
     return 0;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { decodeClip } from '../clip/codec.js';
 import { parseExperimentConfig, resolveExperiment } from '../config/experiment.js';
-import { randomGenome } from '../controller/genome.js';
+import { decodeGenome, randomGenome } from '../controller/genome.js';
 import { buildTfjsModel, initTfjs, tfjsForward } from '../controller/tfjs-model.js';
 import { runEpisode } from '../episode/episode.js';
 import { sin } from '../math/detmath.js';
@@ -71,13 +71,37 @@ function crowd(count: number, seed: number): CriticSample[] {
 }
 
 describe('naturalness critic', () => {
-  it('learns a hidden rule from rated samples: held-out AUC above 0.85, same Rng same model', async () => {
+  it('learns a hidden rule from rated samples: out-of-fold AUC above 0.85, same Rng same model and metrics', async () => {
     const samples = crowd(160, 1);
-    const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 150 });
-    const b = await trainCritic(samples, createRng('seeded', 9), { epochs: 150 });
-    console.log(`critic: held-out AUC ${a.metrics.auc.toFixed(3)}, accuracy ${a.metrics.accuracy.toFixed(3)} (${a.metrics.trainSamples} train, ${a.metrics.heldOutSamples} held out)`);
+    const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 60 });
+    const b = await trainCritic(samples, createRng('seeded', 9), { epochs: 60 });
+    console.log(`critic: out-of-fold AUC ${a.metrics.auc.toFixed(3)}, accuracy ${a.metrics.accuracy.toFixed(3)} (${a.metrics.folds} folds over ${a.metrics.heldOutSamples} samples)`);
     expect(a.metrics.auc).toBeGreaterThan(0.85);
+    expect(a.metrics).toMatchObject({ folds: 5, trainSamples: 160, heldOutSamples: 160 });
     expect(b.model).toEqual(a.model);
+    expect(b.metrics).toEqual(a.metrics);
+  });
+
+  it('scores every sample out of fold: a critic told the labels of its own samples would do better', async () => {
+    // Labels that no feature explains: out of fold, nothing can be learnt (AUC near 0.5), while a
+    // critic scored on the samples it was trained on would look good.
+    const rng = createRng('seeded', 21);
+    const noise = crowd(60, 3).map((s) => ({ ...s, target: rng.next() < 0.5 ? 0.9 : 0.1 }));
+    const { model, metrics } = await trainCritic(noise, createRng('seeded', 4), { epochs: 200, l2: 0 });
+    const scorer = new CriticScorer(model);
+    const inSample = rocAuc(noise.map((s) => scorer.score(s.features)), noise.map((s) => s.target >= 0.5));
+    expect(metrics.auc).toBeLessThan(0.7);
+    expect(inSample).toBeGreaterThan(metrics.auc + 0.1);
+  });
+
+  it('shrinks its weights under the L2 penalty, and checks its fold count', async () => {
+    const samples = crowd(40, 2);
+    const norm = (weights: string) => Array.from(decodeGenome(weights)).reduce((s, w) => s + w * w, 0);
+    const free = await trainCritic(samples, createRng('seeded', 3), { epochs: 60, l2: 0 });
+    const penalised = await trainCritic(samples, createRng('seeded', 3), { epochs: 60, l2: 1 });
+    expect(norm(penalised.model.weights)).toBeLessThan(0.5 * norm(free.model.weights));
+    await expect(trainCritic(samples, createRng('seeded', 3), { folds: 1 })).rejects.toThrow('folds must be an integer from 2 to 10, got 1');
+    await expect(trainCritic(samples, createRng('seeded', 3), { folds: 11 })).rejects.toThrow('folds must be an integer from 2 to 10');
   });
 
   it('scores bit-identically to its tfjs model', async () => {
@@ -102,7 +126,7 @@ describe('naturalness critic', () => {
   });
 
   it('becomes the naturalness fitness term, carried in the config', async () => {
-    const { model } = await trainCritic(crowd(40, 2), createRng('seeded', 3), { epochs: 5 });
+    const { model } = await trainCritic(crowd(40, 2), createRng('seeded', 3), { epochs: 40 });
     expect(() => parseExperimentConfig({ fitness: { weights: { naturalness: 1 } } })).toThrow(/fitness\.critic: the naturalness term needs a critic model/);
     const config = parseExperimentConfig({ episodeSeconds: 3, fitness: { preset: 'walk', weights: { naturalness: 2 }, critic: model } });
     const genome = randomGenome(resolveExperiment(config).layout, createRng('seeded', 8));

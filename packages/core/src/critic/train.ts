@@ -18,24 +18,48 @@ export interface CriticTrainingOptions {
   epochs?: number;
   learningRate?: number;
   batchSize?: number;
-  /** Share of samples held out for evaluation (0..0.5). */
-  holdout?: number;
+  /** L2 penalty on the weights (not the biases), added to the mean loss (default CRITIC_DEFAULT_L2). */
+  l2?: number;
+  /**
+   * Cross-validation folds for the held-out metrics (2..10, default 5, at
+   * most one per sample): each sample is scored by a critic trained without
+   * its fold, and the metrics are computed over all of those out-of-fold
+   * scores. The critic returned is trained on every sample.
+   */
+  folds?: number;
   id?: string;
 }
 
 export interface CriticMetrics {
-  /** AUC of the score against "good" (average >= 0.5) on the held-out samples. */
+  /** AUC of the out-of-fold scores against "good" (average >= 0.5), over every sample. */
   auc: number;
-  /** Share of held-out samples whose class (score >= 0.5) matches. */
+  /** Share of samples whose out-of-fold class (score >= 0.5) matches theirs. */
   accuracy: number;
+  /** Samples the returned critic was trained on (all of them). */
   trainSamples: number;
+  /** Samples scored out of fold (all of them, each once). */
   heldOutSamples: number;
+  folds: number;
 }
+
+/**
+ * The default L2 penalty. Votes are noisy and a loop has ~100 rated
+ * solutions for 15 features: unpenalised, the logistic regression fits the
+ * noise. See README "Closing the loop" for the sweep that chose it.
+ */
+export const CRITIC_DEFAULT_L2 = 0.3;
+
+type Tf = Awaited<ReturnType<typeof initTfjs>>;
+type FitOptions = Required<Pick<CriticTrainingOptions, 'hidden' | 'epochs' | 'learningRate' | 'batchSize' | 'l2'>> & { id: string };
 
 /**
  * Trains a critic with tfjs (Adam, soft binary cross-entropy on the vote
  * share, each sample weighted by its votes), deterministic for a given Rng:
- * the initial weights and the batch order come from it, never from tfjs.
+ * the initial weights, the folds and the batch order come from it, never
+ * from tfjs. Its metrics come from k-fold cross-validation: on the ~100
+ * rated solutions of a crowd loop a single 25% split left ~25 solutions to
+ * judge it by, and its AUC swung between 0.64 and 1.0 from one retraining
+ * to the next.
  */
 export async function trainCritic(
   samples: readonly CriticSample[],
@@ -43,21 +67,42 @@ export async function trainCritic(
   options: CriticTrainingOptions = {},
 ): Promise<{ model: CriticModel; metrics: CriticMetrics }> {
   const tf = await initTfjs();
-  // A linear critic (logistic regression on the features) by default: on the crowd loop's ~100 rated
-  // solutions it generalised better than hidden [16] or [8] (held-out AUC 0.97 vs 0.85 with the
-  // default judge, 0.77 vs 0.70 with the steady one, mean of 8 splits; README "Closing the loop").
-  const hidden = options.hidden ?? [];
-  const epochs = options.epochs ?? 1000;
-  const batchSize = options.batchSize ?? 32;
-  const holdout = options.holdout ?? 0.25;
+  const fit: FitOptions = {
+    // A linear critic (logistic regression on the features) by default: on the crowd loop's ~100 rated
+    // solutions it generalised better than hidden [16] or [8] (held-out AUC 0.97 vs 0.85 with the
+    // default judge, 0.77 vs 0.70 with the steady one, mean of 8 splits; README "Closing the loop").
+    // With the L2 penalty 300 epochs do as well as 1000.
+    hidden: options.hidden ?? [],
+    epochs: options.epochs ?? 300,
+    learningRate: options.learningRate ?? 0.01,
+    batchSize: options.batchSize ?? 32,
+    l2: options.l2 ?? CRITIC_DEFAULT_L2,
+    id: options.id ?? 'critic',
+  };
   if (samples.length < 8) throw new Error(`a critic needs at least 8 rated solutions, got ${samples.length}`);
+  const folds = Math.min(samples.length, options.folds ?? 5);
+  if (!Number.isInteger(folds) || folds < 2 || folds > 10) throw new RangeError(`folds must be an integer from 2 to 10, got ${options.folds}`);
 
   const order = samples.map((_, i) => i);
   shuffle(order, rng);
-  const heldOutCount = Math.max(2, Math.round(samples.length * holdout));
-  const heldOut = order.slice(0, heldOutCount).map((i) => samples[i]!);
-  const train = order.slice(heldOutCount).map((i) => samples[i]!);
+  const scores = new Array<number>(samples.length);
+  for (let fold = 0; fold < folds; fold++) {
+    const train = order.filter((_, position) => position % folds !== fold).map((i) => samples[i]!);
+    const scorer = new CriticScorer(fitCritic(tf, train, rng, fit));
+    order.forEach((i, position) => {
+      if (position % folds === fold) scores[i] = scorer.score(samples[i]!.features);
+    });
+  }
+  const labels = samples.map((s) => s.target >= 0.5);
+  const correct = scores.filter((score, i) => score >= 0.5 === labels[i]).length;
+  return {
+    model: fitCritic(tf, samples, rng, fit),
+    metrics: { auc: rocAuc(scores, labels), accuracy: correct / samples.length, trainSamples: samples.length, heldOutSamples: samples.length, folds },
+  };
+}
 
+/** One critic fitted on `train`: standardisation from these samples only, then Adam. */
+function fitCritic(tf: Tf, train: readonly CriticSample[], rng: Rng, options: FitOptions): CriticModel {
   const mean = new Array<number>(FEATURE_COUNT).fill(0);
   const scale = new Array<number>(FEATURE_COUNT).fill(0);
   for (const s of train) for (let k = 0; k < FEATURE_COUNT; k++) mean[k]! += s.features[k]!;
@@ -70,23 +115,26 @@ export async function trainCritic(
   }
   for (let k = 0; k < FEATURE_COUNT; k++) scale[k] = Math.fround(Math.max(1e-3, sqrt(scale[k]! / train.length)));
 
-  const layout = criticLayout({ hidden });
+  const layout = criticLayout({ hidden: options.hidden });
   const model = buildTfjsModel(layout, randomGenome(layout, rng));
-  const optimizer = tf.train.adam(options.learningRate ?? 0.01);
+  const optimizer = tf.train.adam(options.learningRate);
+  const kernels = model.trainableWeights.filter((v) => v.name.includes('kernel'));
   const standardise = (s: CriticSample) => Array.from({ length: FEATURE_COUNT }, (_, k) => (s.features[k]! - mean[k]!) / scale[k]!);
 
-  for (let epoch = 0; epoch < epochs; epoch++) {
+  for (let epoch = 0; epoch < options.epochs; epoch++) {
     const batchOrder = train.map((_, i) => i);
     shuffle(batchOrder, rng);
-    for (let start = 0; start < batchOrder.length; start += batchSize) {
-      const batch = batchOrder.slice(start, start + batchSize).map((i) => train[i]!);
+    for (let start = 0; start < batchOrder.length; start += options.batchSize) {
+      const batch = batchOrder.slice(start, start + options.batchSize).map((i) => train[i]!);
       const x = tf.tensor2d(batch.map(standardise));
       const y = tf.tensor2d(batch.map((s) => [s.target]));
       const w = tf.tensor2d(batch.map((s) => [Math.max(1, s.votes)]));
       optimizer.minimize(() => {
         const p = tf.clipByValue(tf.div(tf.add(model.apply(x) as import('@tensorflow/tfjs').Tensor, 1), 2), 1e-6, 1 - 1e-6);
         const loss = tf.neg(tf.add(tf.mul(y, tf.log(p)), tf.mul(tf.sub(1, y), tf.log(tf.sub(1, p)))));
-        return tf.div(tf.sum(tf.mul(loss, w)), tf.sum(w)) as import('@tensorflow/tfjs').Scalar;
+        let total = tf.div(tf.sum(tf.mul(loss, w)), tf.sum(w));
+        if (options.l2 > 0) for (const kernel of kernels) total = tf.add(total, tf.mul(options.l2, tf.sum(tf.square(kernel.read()))));
+        return total as import('@tensorflow/tfjs').Scalar;
       });
       tf.dispose([x, y, w]);
     }
@@ -101,23 +149,14 @@ export async function trainCritic(
   }
   model.dispose();
   optimizer.dispose();
-
-  const critic: CriticModel = {
+  return {
     format: CRITIC_FORMAT_VERSION,
     featureVersion: FEATURE_VERSION,
-    id: options.id ?? 'critic',
-    hidden,
+    id: options.id,
+    hidden: options.hidden,
     mean,
     scale,
     weights: encodeGenome(weights),
-  };
-  const scorer = new CriticScorer(critic);
-  const scores = heldOut.map((s) => scorer.score(s.features));
-  const labels = heldOut.map((s) => s.target >= 0.5);
-  const correct = scores.filter((score, i) => score >= 0.5 === labels[i]).length;
-  return {
-    model: critic,
-    metrics: { auc: rocAuc(scores, labels), accuracy: correct / heldOut.length, trainSamples: train.length, heldOutSamples: heldOut.length },
   };
 }
 

@@ -429,7 +429,11 @@ export function openApiDocument(): Json {
                   createdAt: { type: 'string', format: 'date-time' },
                   ratings: { type: 'integer' },
                   solutions: { type: 'integer' },
-                  metrics: { type: 'object', properties: { auc: { type: ['number', 'null'] }, accuracy: { type: 'number' }, trainSamples: { type: 'integer' }, heldOutSamples: { type: 'integer' } } },
+                  metrics: {
+                    type: 'object',
+                    description: 'held-out metrics from k-fold cross-validation: every rated solution scored by a critic trained without its fold',
+                    properties: { auc: { type: ['number', 'null'] }, accuracy: { type: 'number' }, trainSamples: { type: 'integer' }, heldOutSamples: { type: 'integer' }, folds: { type: 'integer' } },
+                  },
                   model: { type: 'object' },
                 },
               }),

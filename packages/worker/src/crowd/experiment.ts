@@ -15,7 +15,12 @@
  * --workers N, --generations N (per arm), --population N, --rounds N,
  * --keep (leave the temporary database, e.g. to study critics on it).
  * Ends with the DESIGN.md lines naturalness_ratio, naturalness_gain,
- * distance_ratio, ratings_used, critic_auc.
+ * distance_ratio, ratings_used, critic_auc (the critic's 5-fold held-out
+ * AUC against the crowd's classes), after active_votes_saved,
+ * active_accuracy_minus_fewest, judge_auc_ceiling (the judge's own AUC
+ * against those classes: what label noise leaves) and
+ * critic_auc_unseen_vs_judge (the final critic on never-rated solutions
+ * against the judge's class).
  *
  * Its figures vary from run to run (the server breaks assignment ties at
  * random, so who rates what differs); README "Closing the loop" has runs.
@@ -28,11 +33,15 @@ import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { fileURLToPath } from 'node:url';
 import {
+  CriticScorer,
   decodeClip,
   decodeGenome,
   ExperimentRun,
+  framesOf,
   getBuiltInSkeleton,
+  motionFeatures,
   parseExperimentConfig,
+  rocAuc,
   runEpisode,
   type BestSolution,
   type CriticModel,
@@ -117,6 +126,59 @@ function hiddenNaturalness(judge: Judge, config: ExperimentConfig, best: BestSol
 }
 
 const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
+
+/** A solution the crowd never rated (a run's hall of fame minus what was published). */
+interface UnseenSolution {
+  config: ExperimentConfig;
+  genome: string;
+}
+
+/**
+ * What the judge and the critic say about solutions the crowd never rated:
+ * the AUC of the final critic's score against the judge's own class
+ * (probability >= 0.5). The experiment may read the judge; the critic never
+ * does: it was trained on votes only.
+ */
+function unseenAuc(judge: Judge, critic: CriticModel, solutions: readonly UnseenSolution[]): { auc: number; count: number; good: number } {
+  const scorer = new CriticScorer(critic);
+  const scores: number[] = [];
+  const truth: boolean[] = [];
+  for (const { config, genome } of solutions) {
+    const clip = decodeClip(runEpisode(config, decodeGenome(genome)).clip);
+    const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+    scores.push(scorer.score(motionFeatures(framesOf(clip), spec, config.episodeSeconds)));
+    truth.push(judge(clip, spec) >= 0.5);
+  }
+  return { auc: rocAuc(scores, truth), count: truth.length, good: truth.filter(Boolean).length };
+}
+
+/**
+ * The best AUC a critic can expect against the crowd's classes: the judge's
+ * own noise-free probability as the score, against the class of the
+ * average vote of every rated solution. Label noise and solutions whose
+ * probability sits near 0.5 keep it below 1.
+ */
+async function judgeCeiling(base: string, judge: Judge): Promise<number> {
+  const scores: number[] = [];
+  const labels: boolean[] = [];
+  let cursor: string | null = null;
+  do {
+    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
+      items: { id: number; good: boolean | null }[];
+      nextCursor: string | null;
+    };
+    for (const item of page.items) {
+      if (item.good === null) continue;
+      const detail = (await (await fetch(`${base}/api/solutions/${item.id}`)).json()) as { config: unknown };
+      const config = parseExperimentConfig(detail.config);
+      const clip = decodeClip(new Uint8Array(await (await fetch(`${base}/api/solutions/${item.id}/clip`)).arrayBuffer()));
+      scores.push(judge(clip, typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton));
+      labels.push(item.good);
+    }
+    cursor = page.nextCursor;
+  } while (cursor !== null);
+  return rocAuc(scores, labels);
+}
 
 interface PolicyOutcome {
   policy: string;
@@ -206,6 +268,8 @@ async function main(argv: string[]): Promise<number> {
   const pool = createNodePool({ workers: Number(values.workers) });
   const started = performance.now();
   const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
+  const unseen: UnseenSolution[] = [];
+  const distinctFame = (run: ExperimentRun) => run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i);
   let lastAuc = NaN;
   try {
     console.log(`budget: ${population * perRound * rounds} evaluations per arm and seed (population ${population} x ${perRound * rounds} generations); B in ${rounds} rounds of ${perRound}`);
@@ -213,6 +277,7 @@ async function main(argv: string[]): Promise<number> {
       const a = ExperimentRun.create({ ...base, generations: perRound * rounds, seed });
       await driveRun(a, pool);
       rows.push({ seed, arm: 'A', ...hiddenNaturalness(judge, a.config, a.best!) });
+      for (const solution of distinctFame(a)) unseen.push({ config: a.config, genome: solution.genome });
 
       let seedsForNext: string[] = [];
       let last: ExperimentRun | undefined;
@@ -221,7 +286,9 @@ async function main(argv: string[]): Promise<number> {
         const fitness = critic ? { preset: 'walk', weights: { naturalness: weight }, critic: critic.model } : { preset: 'walk' };
         const run = ExperimentRun.create({ ...base, fitness, generations: perRound, seed: seed * 100 + round, initialPopulation: seedsForNext });
         await driveRun(run, pool);
-        const distinct = run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i).slice(0, publishCount);
+        const fame = distinctFame(run);
+        const distinct = fame.slice(0, publishCount);
+        for (const solution of fame.slice(publishCount)) unseen.push({ config: run.config, genome: solution.genome });
         await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })), { simulated: true });
         await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
         const rated = ((await (await fetch(`${url}/api/stats`)).json()) as { solutions: number }).solutions;
@@ -247,6 +314,12 @@ async function main(argv: string[]): Promise<number> {
     const dA = mean(arm('A').map((r) => r.distance));
     const dB = mean(arm('B').map((r) => r.distance));
     console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
+    const ceiling = await judgeCeiling(url, judge);
+    const held = unseenAuc(judge, (await currentCritic(url)).model, unseen);
+    console.log(
+      `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${lastAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
+        `final critic on ${held.count} never-rated solutions (${held.good} good by the judge) against the judge's class ${held.auc.toFixed(3)}`,
+    );
     const policies = await comparePolicies(url, judge, noise, votes, dir);
     console.log('\n| policy | votes until done | class accuracy vs the judge |');
     console.log('| --- | ---: | ---: |');
@@ -254,6 +327,8 @@ async function main(argv: string[]): Promise<number> {
     const [fewest, active] = policies;
     console.log(`active_votes_saved: ${fewest!.votes - active!.votes}`);
     console.log(`active_accuracy_minus_fewest: ${(active!.accuracy - fewest!.accuracy).toFixed(3)}`);
+    console.log(`judge_auc_ceiling: ${ceiling.toFixed(3)}`);
+    console.log(`critic_auc_unseen_vs_judge: ${held.auc.toFixed(3)}`);
     console.log(`naturalness_ratio: ${(nB / nA).toFixed(3)}`);
     console.log(`naturalness_gain: ${(nB - nA).toFixed(3)}`);
     console.log(`distance_ratio: ${(dB / dA).toFixed(3)}`);
