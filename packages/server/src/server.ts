@@ -95,6 +95,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
         });
         app.locals.services.reliability.stop();
         app.locals.services.raters.stop();
+        await app.locals.services.writes.idle();
         const { transactions, units } = app.locals.services.writes.stats;
         logger.info({ groupCommit: { transactions, units } }, 'rating writes committed');
         await pool.close();

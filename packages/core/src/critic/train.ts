@@ -80,8 +80,9 @@ export async function trainCritic(
     id: options.id ?? 'critic',
   };
   if (samples.length < 8) throw new Error(`a critic needs at least 8 rated solutions, got ${samples.length}`);
-  const folds = Math.min(samples.length, options.folds ?? 5);
-  if (!Number.isInteger(folds) || folds < 2 || folds > 10) throw new RangeError(`folds must be an integer from 2 to 10, got ${options.folds}`);
+  const requestedFolds = options.folds ?? 5;
+  if (!Number.isInteger(requestedFolds) || requestedFolds < 2 || requestedFolds > 10) throw new RangeError(`folds must be an integer from 2 to 10, got ${requestedFolds}`);
+  const folds = Math.min(samples.length, requestedFolds);
 
   const order = samples.map((_, i) => i);
   shuffle(order, rng);

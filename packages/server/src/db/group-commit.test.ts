@@ -1,7 +1,8 @@
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { setTimeout as realDelay } from 'node:timers/promises';
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { GroupCommit } from './group-commit.js';
 import { openDatabase, type Db } from './open.js';
 
@@ -81,6 +82,60 @@ describe('GroupCommit', () => {
     await expect(breaker).rejects.toThrow();
     await expect(after).resolves.toBe(1);
     expect(stored()).toEqual([2]);
+  });
+
+  it('tells its rollback listeners at once, before the next unit runs', async () => {
+    const group = new GroupCommit(db);
+    const events: string[] = [];
+    group.onRollback(() => events.push('rollback'));
+    const units = [
+      group.run(() => events.push('ok')),
+      group.run(() => {
+        throw new Error('unit fails');
+      }),
+      group.run(() => events.push('after')),
+    ];
+    await Promise.allSettled(units);
+    expect(events).toEqual(['ok', 'rollback', 'after']);
+    // A failed commit undoes the whole transaction: the listeners hear of it too.
+    const orphan = group.run(() => db.prepare('INSERT INTO child (parent_id) VALUES (1)').run());
+    await expect(orphan).rejects.toMatchObject({ code: 'SQLITE_CONSTRAINT_FOREIGNKEY' });
+    expect(events).toEqual(['ok', 'rollback', 'after', 'rollback']);
+  });
+
+  it('rejects asynchronous work without leaving its rejection unhandled', async () => {
+    const group = new GroupCommit(db);
+    const unhandled = vi.fn();
+    process.on('unhandledRejection', unhandled);
+    try {
+      await expect(group.run(() => Promise.reject(new Error('late')))).rejects.toThrow('group commit work must be synchronous');
+      // The event fires after the microtasks of the turn the rejection was left in.
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      expect(unhandled).not.toHaveBeenCalled();
+    } finally {
+      process.off('unhandledRejection', unhandled);
+    }
+  });
+
+  it('resolves idle() once the queue is empty, and runs under fake global timers', async () => {
+    const group = new GroupCommit(db);
+    await group.idle();
+    const unit = group.run(insert(1));
+    const idle = group.idle();
+    expect(group.pending).toBe(1);
+    await idle;
+    expect(group.pending).toBe(0);
+    await expect(unit).resolves.toBe(1);
+    vi.useFakeTimers();
+    let outcome: unknown;
+    try {
+      // Raced against a real timer: a stalled write must fail the test, not hang the run.
+      outcome = await Promise.race([group.run(insert(2)), realDelay(2000).then(() => 'stalled')]);
+    } finally {
+      vi.useRealTimers();
+    }
+    expect(outcome).toBe(1);
+    expect(stored()).toEqual([1, 2]);
   });
 
   it('splits a long queue into transactions of maxUnits', async () => {

@@ -1,3 +1,4 @@
+import { setImmediate } from 'node:timers';
 import type { Db } from './open.js';
 
 export interface GroupCommitOptions {
@@ -34,9 +35,10 @@ export interface GroupCommitStats {
  * and no transaction stays open between turns, so other writes on the
  * connection run as before.
  *
- * The work must be synchronous and must not start a transaction of its own
- * other than through better-sqlite3's db.transaction (which nests as a
- * savepoint).
+ * The work must be synchronous and must not start or end a transaction of
+ * its own other than through better-sqlite3's db.transaction (which nests
+ * as a savepoint). setImmediate comes from node:timers, so tests that fake
+ * the global timers do not stall every write.
  */
 export class GroupCommit {
   private queue: Unit[] = [];
@@ -48,6 +50,8 @@ export class GroupCommit {
   private readonly savepoint;
   private readonly release;
   private readonly rollbackTo;
+  private readonly rollbackListeners: (() => void)[] = [];
+  private idleWaiters: (() => void)[] = [];
   readonly stats: GroupCommitStats = { transactions: 0, units: 0 };
 
   constructor(
@@ -75,9 +79,28 @@ export class GroupCommit {
     });
   }
 
+  /**
+   * Calls `listener` synchronously whenever work that ran is undone (a
+   * unit rolled back to its savepoint, or a whole transaction rolled back),
+   * before the next unit runs: for state kept in memory beside the database.
+   */
+  onRollback(listener: () => void): void {
+    this.rollbackListeners.push(listener);
+  }
+
   /** Units waiting for their transaction. */
   get pending(): number {
     return this.queue.length;
+  }
+
+  /** Resolves once no unit is waiting (before closing the database). */
+  idle(): Promise<void> {
+    if (!this.scheduled) return Promise.resolve();
+    return new Promise((resolve) => this.idleWaiters.push(resolve));
+  }
+
+  private rolledBack(): void {
+    for (const listener of this.rollbackListeners) listener();
   }
 
   private readonly flush = (): void => {
@@ -85,6 +108,18 @@ export class GroupCommit {
     this.queue = units === this.queue ? [] : this.queue.slice(this.maxUnits);
     this.scheduled = this.queue.length > 0;
     if (this.scheduled) setImmediate(this.flush);
+    try {
+      this.runTransaction(units);
+    } finally {
+      if (!this.scheduled) {
+        const waiters = this.idleWaiters;
+        this.idleWaiters = [];
+        for (const resolve of waiters) resolve();
+      }
+    }
+  };
+
+  private runTransaction(units: Unit[]): void {
     if (this.db.inTransaction) {
       // Someone left a transaction open: committing it here would make their changes ours.
       const error = new Error('group commit found a transaction already open on the connection');
@@ -93,47 +128,61 @@ export class GroupCommit {
     }
     let done: Array<[Unit, unknown]> = [];
     let open = false;
-    for (let i = 0; i < units.length; i++) {
-      const unit = units[i]!;
-      if (!open) {
-        try {
-          this.begin.run();
-          open = true;
-        } catch (error) {
-          // e.g. SQLITE_BUSY after the busy timeout: none of the rest ran.
-          for (const rest of units.slice(i)) rest.reject(error);
-          return;
-        }
-      }
-      this.savepoint.run();
-      try {
-        const value = unit.work();
-        if (value instanceof Promise) throw new TypeError('group commit work must be synchronous');
-        this.release.run();
-        done.push([unit, value]);
-      } catch (error) {
-        if (this.db.inTransaction) {
-          this.rollbackTo.run();
-          this.release.run();
-        } else {
-          // SQLite rolled the whole transaction back (e.g. SQLITE_FULL): the units before this one are gone too.
-          for (const [earlier] of done) earlier.reject(error);
-          done = [];
-          open = false;
-        }
-        unit.reject(error);
-      }
-    }
-    if (!open) return;
+    let next = 0;
     try {
+      for (; next < units.length; next++) {
+        const unit = units[next]!;
+        if (!open) {
+          this.begin.run(); // e.g. SQLITE_BUSY after the busy timeout: the catch below fails this unit and the rest
+          open = true;
+        }
+        this.savepoint.run();
+        let value: unknown;
+        try {
+          value = unit.work();
+          if (isThenable(value)) {
+            value.then(undefined, () => {}); // its own rejection is answered by ours
+            throw new TypeError('group commit work must be synchronous');
+          }
+          this.release.run();
+        } catch (error) {
+          if (this.db.inTransaction) {
+            this.rollbackTo.run();
+            this.release.run();
+          } else {
+            // SQLite rolled the whole transaction back (e.g. SQLITE_FULL): the units before this one are gone too.
+            for (const [earlier] of done) earlier.reject(error);
+            done = [];
+            open = false;
+          }
+          this.rolledBack();
+          unit.reject(error);
+          continue;
+        }
+        done.push([unit, value]);
+      }
+      if (!open) return;
       this.commit.run();
     } catch (error) {
-      if (this.db.inTransaction) this.rollback.run();
+      // BEGIN, a savepoint statement or COMMIT failed: nothing of this transaction stays.
+      if (this.db.open && this.db.inTransaction) {
+        try {
+          this.rollback.run();
+        } catch {
+          // the connection is beyond rolling back; SQLite discards the transaction when it closes
+        }
+      }
+      this.rolledBack();
       for (const [unit] of done) unit.reject(error);
+      for (const unit of units.slice(next)) unit.reject(error); // units[next] had not finished: it is never in `done`
       return;
     }
     this.stats.transactions++;
     this.stats.units += done.length;
     for (const [unit, value] of done) unit.resolve(value);
-  };
+  }
+}
+
+function isThenable(value: unknown): value is PromiseLike<unknown> {
+  return (typeof value === 'object' || typeof value === 'function') && value !== null && typeof (value as { then?: unknown }).then === 'function';
 }

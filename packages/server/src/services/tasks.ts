@@ -42,6 +42,8 @@ export class TaskService {
     const policy = assignmentPolicies[settings.assignment];
     const { tasks, solutions } = repos;
     solutions.useActiveQueue(settings.assignment === 'active');
+    // A sweep that was rolled back must run again, from the next unit on.
+    writes.onRollback(() => (this.sweepAfter = -Infinity));
     const sweep = (now: number) => {
       if (now < this.sweepAfter) return;
       for (const solutionId of tasks.releaseExpired(now)) solutions.releaseLease(solutionId);
@@ -77,12 +79,7 @@ export class TaskService {
    * handed back first, in the same transaction (a group commit's: the
    * promise settles once it is durable).
    */
-  async assign(raterId: string): Promise<Task | undefined> {
-    try {
-      return await this.writes.run(() => this.assignUnit(raterId, this.now()));
-    } catch (error) {
-      this.sweepAfter = -Infinity; // the sweep may have been rolled back
-      throw error;
-    }
+  assign(raterId: string): Promise<Task | undefined> {
+    return this.writes.run(() => this.assignUnit(raterId, this.now()));
   }
 }

@@ -163,7 +163,7 @@ async function judgeCeiling(base: string, judge: Judge): Promise<number> {
   const labels: boolean[] = [];
   let cursor: string | null = null;
   do {
-    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
+    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100&flagged=include${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
       items: { id: number; good: boolean | null }[];
       nextCursor: string | null;
     };
@@ -269,6 +269,8 @@ async function main(argv: string[]): Promise<number> {
   const started = performance.now();
   const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
   const unseen: UnseenSolution[] = [];
+  // Genomes the crowd saw: a round seeds the next with its best, published ones included, so they come back.
+  const published = new Set<string>();
   const distinctFame = (run: ExperimentRun) => run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i);
   let lastAuc = NaN;
   try {
@@ -289,6 +291,7 @@ async function main(argv: string[]): Promise<number> {
         const fame = distinctFame(run);
         const distinct = fame.slice(0, publishCount);
         for (const solution of fame.slice(publishCount)) unseen.push({ config: run.config, genome: solution.genome });
+        for (const solution of distinct) published.add(solution.genome);
         await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })), { simulated: true });
         await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
         const rated = ((await (await fetch(`${url}/api/stats`)).json()) as { solutions: number }).solutions;
@@ -315,7 +318,8 @@ async function main(argv: string[]): Promise<number> {
     const dB = mean(arm('B').map((r) => r.distance));
     console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
     const ceiling = await judgeCeiling(url, judge);
-    const held = unseenAuc(judge, (await currentCritic(url)).model, unseen);
+    const neverRated = unseen.filter((s, i) => !published.has(s.genome) && unseen.findIndex((o) => o.genome === s.genome) === i);
+    const held = unseenAuc(judge, (await currentCritic(url)).model, neverRated);
     console.log(
       `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${lastAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
         `final critic on ${held.count} never-rated solutions (${held.good} good by the judge) against the judge's class ${held.auc.toFixed(3)}`,
