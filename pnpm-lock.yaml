@@ -102,6 +102,9 @@ importers:
       playwright-core:
         specifier: 1.66.0
         version: 1.66.0
+      wabt:
+        specifier: 1.0.39
+        version: 1.0.39
 
   packages/server:
     dependencies:
@@ -1679,6 +1682,10 @@ packages:
       jsdom:
         optional: true
 
+  wabt@1.0.39:
+    resolution: {integrity: sha512-ba+dRL/75VQQY7RkU/CgriGbkoWAfS8TDyUlJfJhJ8KhtXgMl5dhNvoPNUcQ9IWRhW8u41glMSuZeTvsYq2rRg==}
+    hasBin: true
+
   webidl-conversions@3.0.1:
     resolution: {integrity: sha512-2JAn3z8AR6rjK8Sm8orRC0h/bcl/DqL7tRPdGZ4I1CjdF+EaMLmYxBHyXuKL849eucPFhvBoxMsflfOb8kxaeQ==}
 
@@ -3121,6 +3128,8 @@ snapshots:
       happy-dom: 21.0.4
     transitivePeerDependencies:
       - msw
+
+  wabt@1.0.39: {}
 
   webidl-conversions@3.0.1: {}
 

@@ -8,14 +8,19 @@ import { buildTfjsModel, exportController, initTfjs, setTfjsWeights, tfjsForward
 
 describe('plain kernel = tfjs model, bit for bit', () => {
   it.each([
-    ['paper walker', [21, 30, 30, 30, 4]],
-    ['wide layers cross tfjs\'s 48-entry matMul blocks', [33, 100, 256, 7]],
-    ['no hidden layer', [9, 3]],
-  ])('%s (%j)', async (_name, sizes) => {
+    ['paper walker', [21, 30, 30, 30, 4], true],
+    ['wide layers cross tfjs\'s 48-entry matMul blocks', [33, 100, 256, 7], true],
+    ['no hidden layer, odd unit counts', [9, 3], true],
+    ['paper walker', [21, 30, 30, 30, 4], false],
+    ['wide layers cross tfjs\'s 48-entry matMul blocks', [33, 100, 256, 7], false],
+    ['no hidden layer, odd unit counts', [9, 3], false],
+  ])('%s (%j), WebAssembly SIMD sums: %s', async (_name, sizes, simd) => {
     const tf = await initTfjs();
     const layout = networkLayout(sizes);
     const rng = createRng('seeded', 7);
-    const kernel = new ControllerKernel(layout);
+    const kernel = new ControllerKernel(layout, { simd });
+    // Node 20 runs WebAssembly SIMD: the fast path is the one under test here.
+    expect(kernel.usesSimd).toBe(simd);
     const model = buildTfjsModel(layout);
     let compared = 0;
     for (let g = 0; g < 8; g++) {

@@ -1,6 +1,7 @@
 import { tanhFloat32 } from '../math/tanh32.js';
 import type { Genome } from './genome.js';
 import type { NetworkLayout } from './layout.js';
+import { SimdDot } from './simd-dot.js';
 
 /**
  * tfjs's cpu BatchMatMul sums products in doubles over blocks of this many
@@ -16,20 +17,32 @@ export const TFJS_CPU_BLOCK_SIZE = 48;
  * float32 as the tfjs cpu backend does), and about twenty times faster for
  * these small networks because it has no per-call overhead.
  *
+ * The sums run in WebAssembly SIMD where it is available (simd-dot.ts,
+ * the same additions in the same order, lane by lane), else in JavaScript;
+ * both give the same bits, and the tests check both against tfjs.
+ *
  * One instance per layout; it owns its scratch buffers, so it allocates
  * nothing per call and is not re-entrant.
  */
 export class ControllerKernel {
   readonly layout: NetworkLayout;
   private readonly activations: Float32Array[];
-  /** Each layer's kernel, unit-major (unit u's weights contiguous), as doubles; rebuilt when the genome changes. */
+  /** Each layer's kernel, unit-major (unit u's weights contiguous), as doubles; rebuilt when the genome changes (JavaScript sums only). */
   private readonly transposed: Float64Array[];
+  private readonly simd: SimdDot | undefined;
   private transposedFrom: Genome | undefined;
 
-  constructor(layout: NetworkLayout) {
+  /** `simd: false` sums in JavaScript even where WebAssembly SIMD runs (default true: use it when it does). */
+  constructor(layout: NetworkLayout, options: { simd?: boolean } = {}) {
     this.layout = layout;
     this.activations = layout.sizes.map((size) => new Float32Array(size));
-    this.transposed = layout.layers.map((layer) => new Float64Array(layer.inputs * layer.units));
+    this.simd = options.simd === false ? undefined : SimdDot.create(layout);
+    this.transposed = this.simd ? [] : layout.layers.map((layer) => new Float64Array(layer.inputs * layer.units));
+  }
+
+  /** Whether the sums run in WebAssembly SIMD. */
+  get usesSimd(): boolean {
+    return this.simd !== undefined;
   }
 
   /**
@@ -40,12 +53,36 @@ export class ControllerKernel {
    */
   load(genome: Genome): void {
     const layers = this.layout.layers;
+    if (this.simd) {
+      this.loadSimd(genome, this.simd);
+      return;
+    }
     for (let l = 0; l < layers.length; l++) {
       const { inputs, units, kernelOffset } = layers[l]!;
       const t = this.transposed[l]!;
       for (let k = 0; k < inputs; k++) {
         const row = kernelOffset + k * units;
         for (let u = 0; u < units; u++) t[u * inputs + k] = genome[row + u]!;
+      }
+    }
+    this.transposedFrom = genome;
+  }
+
+  /** Unit pairs interleaved (simd-dot.ts): pair p's entry k holds units 2p and 2p+1; an odd layer's last lane is 0. */
+  private loadSimd(genome: Genome, simd: SimdDot): void {
+    const { f64, weightOffsets } = simd;
+    const layers = this.layout.layers;
+    for (let l = 0; l < layers.length; l++) {
+      const { inputs, units, kernelOffset } = layers[l]!;
+      const base = weightOffsets[l]! / 8;
+      const pairs = (units + 1) >> 1;
+      for (let p = 0; p < pairs; p++) {
+        for (let k = 0; k < inputs; k++) {
+          const row = kernelOffset + k * units;
+          const at = base + (p * inputs + k) * 2;
+          f64[at] = genome[row + 2 * p]!;
+          f64[at + 1] = 2 * p + 1 < units ? genome[row + 2 * p + 1]! : 0;
+        }
       }
     }
     this.transposedFrom = genome;
@@ -63,6 +100,7 @@ export class ControllerKernel {
    */
   forward(genome: Genome): Float32Array {
     if (this.transposedFrom !== genome) this.load(genome);
+    if (this.simd) return this.forwardSimd(genome, this.simd);
     const layers = this.layout.layers;
     for (let l = 0; l < layers.length; l++) {
       const { inputs, units, biasOffset } = layers[l]!;
@@ -104,6 +142,31 @@ export class ControllerKernel {
           for (let k = k0; k < kEnd; k++) sum += x[k]! * t[w + k]!;
           y[u] = y[u]! + sum;
         }
+      }
+      for (let u = 0; u < units; u++) {
+        y[u] = y[u]! + genome[biasOffset + u]!;
+        y[u] = tanhFloat32(y[u]!);
+      }
+    }
+    return this.activations[layers.length]!;
+  }
+
+  private forwardSimd(genome: Genome, simd: SimdDot): Float32Array {
+    const { f64, dot, weightOffsets, inputOffset, sumOffset } = simd;
+    const inputAt = inputOffset / 8;
+    const sumAt = sumOffset / 8;
+    const layers = this.layout.layers;
+    for (let l = 0; l < layers.length; l++) {
+      const { inputs, units, biasOffset } = layers[l]!;
+      const x = this.activations[l]!;
+      const y = this.activations[l + 1]!;
+      for (let k = 0; k < inputs; k++) f64[inputAt + k] = x[k]!;
+      y.fill(0);
+      const pairs = (units + 1) >> 1;
+      // The same blocks as above: each block's double sums added into the float32 result.
+      for (let k0 = 0; k0 < inputs; k0 += TFJS_CPU_BLOCK_SIZE) {
+        dot(inputOffset, weightOffsets[l]!, sumOffset, k0, k0 + TFJS_CPU_BLOCK_SIZE < inputs ? k0 + TFJS_CPU_BLOCK_SIZE : inputs, pairs, inputs);
+        for (let u = 0; u < units; u++) y[u] = y[u]! + f64[sumAt + u]!;
       }
       for (let u = 0; u < units; u++) {
         y[u] = y[u]! + genome[biasOffset + u]!;

@@ -45,8 +45,11 @@ describe('cross-engine determinism (golden hashes)', () => {
       const hashes = await page.evaluate(() =>
         (globalThis as unknown as { crowdanimGolden: () => Promise<Record<string, string>> }).crowdanimGolden(),
       );
+      const simd = await page.evaluate(() => (globalThis as unknown as { crowdanimKernelSimd: () => boolean }).crowdanimKernelSimd());
       expect(errors).toEqual([]);
       expect(hashes).toEqual(golden);
+      // Both engines summed in WebAssembly SIMD (Node's side: kernel.test.ts).
+      expect(simd).toBe(true);
       const version = browser.version();
       console.log(`Chromium ${version} reproduced ${Object.keys(hashes).length} golden hashes`);
     } finally {
