@@ -14,6 +14,8 @@ describe('plain kernel = tfjs model, bit for bit', () => {
     ['paper walker', [21, 30, 30, 30, 4], false],
     ['wide layers cross tfjs\'s 48-entry matMul blocks', [33, 100, 256, 7], false],
     ['no hidden layer, odd unit counts', [9, 3], false],
+    ['a lone last pair with an empty lane, one output', [50, 5, 1], true],
+    ['a lone last pair with an empty lane, one output', [50, 5, 1], false],
   ])('%s (%j), WebAssembly SIMD sums: %s', async (_name, sizes, simd) => {
     const tf = await initTfjs();
     const layout = networkLayout(sizes);

@@ -46,7 +46,8 @@ export class ControllerKernel {
   }
 
   /**
-   * Lays the genome's weights out unit-major, so each unit's sum runs over
+   * Lays the genome's weights out unit-major (pair-interleaved in
+   * WebAssembly memory on the SIMD path), so each unit's sum runs over
    * contiguous memory in a register. An episode calls this once (a genome
    * array may be refilled in place between episodes); forward does it when
    * handed another array.

@@ -36,10 +36,12 @@ function dotModule(): WasmModule | null {
 
 /**
  * A layout's weights and activations in WebAssembly memory, and the SIMD
- * sums over them (two lanes of doubles, four units side by side): about a
- * third faster than the JavaScript loop, which pays a bounds check per
- * load. Byte offsets into `memory`: each layer's pair-interleaved kernel,
- * then the input doubles, then the sums.
+ * sums over them (two lanes of doubles, four units side by side): the
+ * walker controller's sums take about 2 µs instead of 3.8 in the
+ * JavaScript loop, which pays a bounds check per load. Byte offsets into
+ * the memory: each layer's pair-interleaved kernel, then the input doubles,
+ * then the sums. One memory per kernel (a kernel holds one genome's
+ * weights).
  */
 export class SimdDot {
   readonly f64: Float64Array;
@@ -55,11 +57,12 @@ export class SimdDot {
       bytes += ((layer.units + 1) >> 1) * layer.inputs * 16;
       return offset;
     });
-    const widest = Math.max(...layout.sizes);
+    // Whole f64x2 slots (16 bytes), so every v128 access is 16-byte aligned; an odd layer's last pair has a second, unused lane.
+    const slots = (Math.max(...layout.sizes) + 1) >> 1;
     this.inputOffset = bytes;
-    bytes += widest * 8;
+    bytes += slots * 16;
     this.sumOffset = bytes;
-    bytes += (widest + 1) * 8; // an odd layer's last pair has a second, unused lane
+    bytes += slots * 16;
     const memory = new api.Memory({ initial: Math.max(1, Math.ceil(bytes / 65536)) });
     const instance = new api.Instance(module, { env: { memory } });
     this.dot = instance.exports.dot as DotFunction;
