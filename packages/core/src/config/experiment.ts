@@ -190,7 +190,7 @@ export interface ResolvedExperiment {
 }
 
 export function resolveExperiment(config: ExperimentConfig): ResolvedExperiment {
-  const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+  const skeleton = skeletonSpecOf(config);
   const preset = fitnessPresets[config.fitness.preset];
   return {
     config,
@@ -200,6 +200,11 @@ export function resolveExperiment(config: ExperimentConfig): ResolvedExperiment 
     terminate: config.fitness.terminate ?? preset.terminate,
     steps: Math.round(config.episodeSeconds / PHYSICS.timeStep),
   };
+}
+
+/** The config's skeleton: a built-in one by id, or the custom spec it carries. */
+export function skeletonSpecOf(config: ExperimentConfig): SkeletonSpec {
+  return typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
 }
 
 export function skeletonIdOf(config: ExperimentConfig): string {

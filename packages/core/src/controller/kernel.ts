@@ -144,10 +144,7 @@ export class ControllerKernel {
           y[u] = y[u]! + sum;
         }
       }
-      for (let u = 0; u < units; u++) {
-        y[u] = y[u]! + genome[biasOffset + u]!;
-        y[u] = tanhFloat32(y[u]!);
-      }
+      addBiasAndSquash(y, genome, biasOffset, units);
     }
     return this.activations[layers.length]!;
   }
@@ -169,11 +166,16 @@ export class ControllerKernel {
         dot(inputOffset, weightOffsets[l]!, sumOffset, k0, k0 + TFJS_CPU_BLOCK_SIZE < inputs ? k0 + TFJS_CPU_BLOCK_SIZE : inputs, pairs, inputs);
         for (let u = 0; u < units; u++) y[u] = y[u]! + f64[sumAt + u]!;
       }
-      for (let u = 0; u < units; u++) {
-        y[u] = y[u]! + genome[biasOffset + u]!;
-        y[u] = tanhFloat32(y[u]!);
-      }
+      addBiasAndSquash(y, genome, biasOffset, units);
     }
     return this.activations[layers.length]!;
+  }
+}
+
+/** tfjs's bias add, then tanh, each rounded to float32 on store. */
+function addBiasAndSquash(y: Float32Array, genome: Genome, biasOffset: number, units: number): void {
+  for (let u = 0; u < units; u++) {
+    y[u] = y[u]! + genome[biasOffset + u]!;
+    y[u] = tanhFloat32(y[u]!);
   }
 }

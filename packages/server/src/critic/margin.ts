@@ -2,9 +2,9 @@ import {
   CriticScorer,
   decodeClip,
   framesOf,
-  getBuiltInSkeleton,
   motionFeatures,
   parseExperimentConfig,
+  skeletonSpecOf,
   type CriticModel,
   type ExperimentConfig,
 } from '@crowdanim/core/sim';
@@ -14,8 +14,7 @@ export const storedConfig = (configJson: string): ExperimentConfig => parseExper
 
 /** The critic's motion features of a solution's stored clip. */
 export function clipFeatures(config: ExperimentConfig, clip: Uint8Array): Float32Array {
-  const skeleton = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
-  return motionFeatures(framesOf(decodeClip(clip)), skeleton, config.episodeSeconds);
+  return motionFeatures(framesOf(decodeClip(clip)), skeletonSpecOf(config), config.episodeSeconds);
 }
 
 /**

@@ -41,7 +41,7 @@ export interface GroupCommitStats {
  * the global timers do not stall every write.
  */
 export class GroupCommit {
-  private queue: Unit[] = [];
+  private readonly queue: Unit[] = [];
   private scheduled = false;
   private readonly maxUnits: number;
   private readonly begin;
@@ -104,8 +104,7 @@ export class GroupCommit {
   }
 
   private readonly flush = (): void => {
-    const units = this.queue.length <= this.maxUnits ? this.queue : this.queue.slice(0, this.maxUnits);
-    this.queue = units === this.queue ? [] : this.queue.slice(this.maxUnits);
+    const units = this.queue.splice(0, this.maxUnits);
     this.scheduled = this.queue.length > 0;
     if (this.scheduled) setImmediate(this.flush);
     try {

@@ -38,11 +38,11 @@ import {
   decodeGenome,
   ExperimentRun,
   framesOf,
-  getBuiltInSkeleton,
   motionFeatures,
   parseExperimentConfig,
   rocAuc,
   runEpisode,
+  skeletonSpecOf,
   type BestSolution,
   type CriticModel,
   type ExperimentConfig,
@@ -120,9 +120,7 @@ async function currentCritic(base: string): Promise<CriticInfo> {
 
 function hiddenNaturalness(judge: Judge, config: ExperimentConfig, best: BestSolution): { naturalness: number; distance: number } {
   const episode = runEpisode(config, decodeGenome(best.genome));
-  const clip = decodeClip(episode.clip);
-  const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
-  return { naturalness: judge(clip, spec), distance: episode.terms.distance };
+  return { naturalness: judge(decodeClip(episode.clip), skeletonSpecOf(config)), distance: episode.terms.distance };
 }
 
 const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
@@ -145,11 +143,43 @@ function unseenAuc(judge: Judge, critic: CriticModel, solutions: readonly Unseen
   const truth: boolean[] = [];
   for (const { config, genome } of solutions) {
     const clip = decodeClip(runEpisode(config, decodeGenome(genome)).clip);
-    const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+    const spec = skeletonSpecOf(config);
     scores.push(scorer.score(motionFeatures(framesOf(clip), spec, config.episodeSeconds)));
     truth.push(judge(clip, spec) >= 0.5);
   }
   return { auc: rocAuc(scores, truth), count: truth.length, good: truth.filter(Boolean).length };
+}
+
+/** A solution on the loop's server, with what the judge makes of its stored clip. */
+interface PublishedSolution {
+  config: ExperimentConfig;
+  genome: string;
+  fitness: number;
+  /** The crowd's class; null before any vote. */
+  good: boolean | null;
+  /** The judge's noise-free probability of a "yes". */
+  judged: number;
+}
+
+/** Every solution on the server, newest first, glitch-flagged ones included. */
+async function publishedSolutions(base: string, judge: Judge): Promise<PublishedSolution[]> {
+  const solutions: PublishedSolution[] = [];
+  let cursor: string | null = null;
+  do {
+    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100&flagged=include${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
+      items: { id: number; good: boolean | null }[];
+      nextCursor: string | null;
+    };
+    for (const item of page.items) {
+      const detail = (await (await fetch(`${base}/api/solutions/${item.id}`)).json()) as { config: unknown; fitness: number };
+      const config = parseExperimentConfig(detail.config);
+      const genome = Buffer.from(await (await fetch(`${base}/api/solutions/${item.id}/genome`)).arrayBuffer()).toString('base64');
+      const clip = decodeClip(new Uint8Array(await (await fetch(`${base}/api/solutions/${item.id}/clip`)).arrayBuffer()));
+      solutions.push({ config, genome, fitness: detail.fitness, good: item.good, judged: judge(clip, skeletonSpecOf(config)) });
+    }
+    cursor = page.nextCursor;
+  } while (cursor !== null);
+  return solutions;
 }
 
 /**
@@ -158,26 +188,12 @@ function unseenAuc(judge: Judge, critic: CriticModel, solutions: readonly Unseen
  * average vote of every rated solution. Label noise and solutions whose
  * probability sits near 0.5 keep it below 1.
  */
-async function judgeCeiling(base: string, judge: Judge): Promise<number> {
-  const scores: number[] = [];
-  const labels: boolean[] = [];
-  let cursor: string | null = null;
-  do {
-    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100&flagged=include${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
-      items: { id: number; good: boolean | null }[];
-      nextCursor: string | null;
-    };
-    for (const item of page.items) {
-      if (item.good === null) continue;
-      const detail = (await (await fetch(`${base}/api/solutions/${item.id}`)).json()) as { config: unknown };
-      const config = parseExperimentConfig(detail.config);
-      const clip = decodeClip(new Uint8Array(await (await fetch(`${base}/api/solutions/${item.id}/clip`)).arrayBuffer()));
-      scores.push(judge(clip, typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton));
-      labels.push(item.good);
-    }
-    cursor = page.nextCursor;
-  } while (cursor !== null);
-  return rocAuc(scores, labels);
+function judgeCeiling(solutions: readonly PublishedSolution[]): number {
+  const rated = solutions.filter((s) => s.good !== null);
+  return rocAuc(
+    rated.map((s) => s.judged),
+    rated.map((s) => s.good === true),
+  );
 }
 
 interface PolicyOutcome {
@@ -191,17 +207,7 @@ interface PolicyOutcome {
  * one per assignment policy: the votes each spends until nothing is left,
  * and how often its class (average >= 0.5) matches the judge's truth.
  */
-async function comparePolicies(source: string, judge: Judge, noise: number, votes: number, dir: string): Promise<PolicyOutcome[]> {
-  const list = (await (await fetch(`${source}/api/solutions?sort=recent&limit=100`)).json()) as { items: { id: number }[] };
-  const solutions: { config: ExperimentConfig; genome: string; fitness: number; truth: boolean }[] = [];
-  for (const item of list.items) {
-    const detail = (await (await fetch(`${source}/api/solutions/${item.id}`)).json()) as { config: unknown; fitness: number };
-    const config = parseExperimentConfig(detail.config);
-    const genome = Buffer.from(await (await fetch(`${source}/api/solutions/${item.id}/genome`)).arrayBuffer()).toString('base64');
-    const clip = decodeClip(new Uint8Array(await (await fetch(`${source}/api/solutions/${item.id}/clip`)).arrayBuffer()));
-    const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
-    solutions.push({ config, genome, fitness: detail.fitness, truth: judge(clip, spec) >= 0.5 });
-  }
+async function comparePolicies(solutions: readonly PublishedSolution[], judge: Judge, noise: number, votes: number, dir: string): Promise<PolicyOutcome[]> {
   const outcomes: PolicyOutcome[] = [];
   for (const policy of ['fewest', 'active']) {
     const port = await freePort();
@@ -220,7 +226,7 @@ async function comparePolicies(source: string, judge: Judge, noise: number, vote
         if (!outcome.accepted) continue;
         const detail = (await (await fetch(`${url}/api/solutions/${outcome.id}`)).json()) as { good: boolean | null };
         counted++;
-        if ((detail.good ?? false) === solutions[i]!.truth) correct++;
+        if ((detail.good ?? false) === solutions[i]!.judged >= 0.5) correct++;
       }
       outcomes.push({ policy, votes: report.votes, accuracy: correct / Math.max(1, counted) });
     } finally {
@@ -317,14 +323,16 @@ async function main(argv: string[]): Promise<number> {
     const dA = mean(arm('A').map((r) => r.distance));
     const dB = mean(arm('B').map((r) => r.distance));
     console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
-    const ceiling = await judgeCeiling(url, judge);
+    const onServer = await publishedSolutions(url, judge);
+    const ceiling = judgeCeiling(onServer);
     const neverRated = unseen.filter((s, i) => !published.has(s.genome) && unseen.findIndex((o) => o.genome === s.genome) === i);
     const held = unseenAuc(judge, (await currentCritic(url)).model, neverRated);
     console.log(
       `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${lastAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
         `final critic on ${held.count} never-rated solutions (${held.good} good by the judge) against the judge's class ${held.auc.toFixed(3)}`,
     );
-    const policies = await comparePolicies(url, judge, noise, votes, dir);
+    // The newest 100, as the policies' servers rate them from scratch.
+    const policies = await comparePolicies(onServer.slice(0, 100), judge, noise, votes, dir);
     console.log('\n| policy | votes until done | class accuracy vs the judge |');
     console.log('| --- | ---: | ---: |');
     for (const p of policies) console.log(`| ${p.policy} | ${p.votes} | ${p.accuracy.toFixed(3)} |`);

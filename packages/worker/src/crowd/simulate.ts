@@ -8,7 +8,7 @@
  */
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
-import { createRng, decodeClip, getBuiltInSkeleton, parseExperimentConfig, type Rng, type SkeletonSpec } from '@crowdanim/core/sim';
+import { createRng, decodeClip, parseExperimentConfig, skeletonSpecOf, type Rng, type SkeletonSpec } from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { ServerError } from '../cli/server-api.js';
 import { judge as defaultJudge, type JudgeClip, type JudgeSkeleton } from './default-judge.js';
@@ -81,7 +81,7 @@ export async function simulateCrowd(options: CrowdOptions): Promise<CrowdReport>
       if (!seen) {
         const detail = await expectJson(await call(options.server, `/api/solutions/${key}`), detailSchema, 'reading a solution');
         const config = parseExperimentConfig(detail.config);
-        const spec = typeof config.skeleton === 'string' ? getBuiltInSkeleton(config.skeleton) : config.skeleton;
+        const spec = skeletonSpecOf(config);
         const clipResponse = await call(options.server, `/api/solutions/${key}/clip`);
         if (!clipResponse.ok) throw new ServerError(`reading clip ${key} failed: HTTP ${clipResponse.status}`);
         const clip = decodeClip(new Uint8Array(await clipResponse.arrayBuffer()));
