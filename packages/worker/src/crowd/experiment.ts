@@ -249,7 +249,8 @@ async function main(argv: string[]): Promise<number> {
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
-      weight: { type: 'string', default: '1' },
+      // 0.5: as natural as 1 within the runs' spread, with more of A's distance kept (README "Closing the loop").
+      weight: { type: 'string', default: '0.5' },
       keep: { type: 'boolean', default: false },
     },
     strict: true,
