@@ -6,12 +6,14 @@ import { existsSync, readFileSync } from 'node:fs';
 const reports = [
   {
     file: 'test-results/vitest.json',
-    // A run that failed outside any test (a config error, an unhandled error) counts as one failure.
-    read: (r) => ({
-      passed: r.numPassedTests,
-      failed: r.numFailedTests + (r.numFailedTestSuites ?? 0) + (r.success === false && r.numFailedTests === 0 && (r.numFailedTestSuites ?? 0) === 0 ? 1 : 0),
-      skipped: r.numPendingTests + r.numTodoTests,
-    }),
+    // A file that failed outside its tests (an import or setup error) counts as one failure, and so
+    // does a run that failed with no failing test or file (an unhandled error); a failing test counts
+    // once, not again for its file and its describe blocks.
+    read: (r) => {
+      const brokenFiles = (r.testResults ?? []).filter((file) => file.status === 'failed' && !(file.assertionResults ?? []).some((a) => a.status === 'failed')).length;
+      const unexplained = r.success === false && r.numFailedTests === 0 && brokenFiles === 0 ? 1 : 0;
+      return { passed: r.numPassedTests, failed: r.numFailedTests + brokenFiles + unexplained, skipped: r.numPendingTests + r.numTodoTests };
+    },
   },
   { file: 'test-results/e2e.json', read: (r) => ({ passed: r.stats.expected, failed: r.stats.unexpected + r.stats.flaky, skipped: r.stats.skipped }) },
 ];

@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useRef, useState } from 'react';
+import { useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { ApiError, requestTask, vote } from '../api/client';
 import type { Task } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
@@ -90,7 +90,9 @@ export function RatePage() {
     [task, phase, loadTask],
   );
 
-  useEffect(() => {
+  // A layout effect: the keys work from the very commit that enables the buttons (a passive
+  // effect runs a moment later, and a key pressed in between was lost).
+  useLayoutEffect(() => {
     if (phase !== 'task') return;
     const onKey = (event: KeyboardEvent) => {
       if (event.defaultPrevented || event.altKey || event.ctrlKey || event.metaKey || isTyping(event.target)) return;
