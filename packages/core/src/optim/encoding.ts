@@ -11,8 +11,13 @@
  * failed episode) is stored as null. NaN and +Infinity are rejected: NaN
  * cannot be ranked, and +Infinity is never a legitimate score (it would also
  * not survive JSON).
+ *
+ * Strategy vectors that are not genomes (an ES centre, Adam moments, CMA
+ * paths and variances) are kept as doubles and stored as base64 of their
+ * Float64 bytes, little-endian: exact like the genomes (a decimal JSON number
+ * would also round-trip a double, but not -0, and takes ~2x the space).
  */
-import { decodeGenome as decodeGenomeBytes, encodeGenome } from '../controller/genome.js';
+import { base64ToBytes, bytesToBase64, decodeGenome as decodeGenomeBytes, encodeGenome } from '../controller/genome.js';
 import type { Rng } from '../rng/types.js';
 import type { Genome, OptimizerInit } from './types.js';
 
@@ -28,6 +33,24 @@ export function decodeGenome(text: string, dimension?: number): Genome {
     throw new Error(`genome: expected ${dimension} values, got ${genome.length}`);
   }
   return genome;
+}
+
+/** Base64 of little-endian float64 bytes, whatever the platform's byte order. */
+export function encodeDoubles(values: Float64Array): string {
+  const bytes = new Uint8Array(values.length * 8);
+  const view = new DataView(bytes.buffer);
+  for (let i = 0; i < values.length; i++) view.setFloat64(i * 8, values[i]!, true);
+  return bytesToBase64(bytes);
+}
+
+/** Decodes encodeDoubles' output; a length other than `length` is an error naming `label`. */
+export function decodeDoubles(text: string, length: number, label: string): Float64Array {
+  const bytes = base64ToBytes(text);
+  if (bytes.length !== length * 8) throw new Error(`${label}: expected ${length} float64 values, got ${bytes.length / 8}`);
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const values = new Float64Array(length);
+  for (let i = 0; i < length; i++) values[i] = view.getFloat64(i * 8, true);
+  return values;
 }
 
 /** Throws unless `value` is a usable fitness (finite or -Infinity). `index` names the candidate. */
@@ -87,6 +110,15 @@ export function randomIndexExcluding(rng: Rng, n: number, excluded: readonly num
 /** Indices of `fitness` from best to worst; ties keep index order. */
 export function rankDescending(fitness: readonly number[]): number[] {
   return fitness.map((_, i) => i).sort((i, j) => fitness[j]! - fitness[i]! || i - j);
+}
+
+/**
+ * The fittest of `genomes` (the first on ties) as doubles: where the
+ * distribution-based optimisers (openai-es, sep-cma-es) put their mean after
+ * scoring generation 0.
+ */
+export function fittestAsDoubles(genomes: readonly string[], fitness: readonly number[], dimension: number): Float64Array {
+  return Float64Array.from(decodeGenome(genomes[rankDescending(fitness)[0]!]!, dimension));
 }
 
 /**

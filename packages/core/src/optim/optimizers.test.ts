@@ -1,8 +1,12 @@
 import { beforeAll, describe, expect, it } from 'vitest';
+import { z } from 'zod';
 import { createRng, restoreRng } from '../rng/index.js';
 import type { Rng, RngState } from '../rng/types.js';
 import { de, deParamsSchema } from './de.js';
 import { ga, gaParamsSchema } from './ga.js';
+import { centredRanks, openAiEs, openAiEsParamsSchema } from './openai-es.js';
+import type { OpenAiEsState } from './openai-es.js';
+import { sepCmaEs, sepCmaEsConstants, sepCmaEsParamsSchema } from './sep-cma-es.js';
 import { getOptimizer, optimizers, registerOptimizer } from './registry.js';
 import type { AnyOptimizer } from './registry.js';
 import type { Genome, JsonValue } from './types.js';
@@ -69,8 +73,8 @@ function run(alg: AnyOptimizer, seed: number, checkpoints: Checkpoints = {}): Tr
 }
 
 describe('every registered optimiser', () => {
-  it('registry holds ga and de', () => {
-    expect([...optimizers.keys()]).toEqual(expect.arrayContaining(['ga', 'de']));
+  it('registry holds ga, de, openai-es and sep-cma-es', () => {
+    expect([...optimizers.keys()]).toEqual(expect.arrayContaining(['ga', 'de', 'openai-es', 'sep-cma-es']));
   });
 
   for (const alg of optimizers.values()) {
@@ -197,6 +201,53 @@ describe('parameter validation', () => {
     });
   });
 
+  it('OpenAI-ES: sigma, learning rate, Adam betas and weight decay', () => {
+    for (const sigma of [0, -0.1, 10.5, Number.NaN, 'big']) expectRejected(openAiEsParamsSchema, { sigma }, 'sigma');
+    for (const learningRate of [0, -0.01, 1.5, Infinity]) expectRejected(openAiEsParamsSchema, { learningRate }, 'learningRate');
+    for (const beta1 of [-0.1, 1, 0.99999]) expectRejected(openAiEsParamsSchema, { beta1 }, 'beta1');
+    for (const beta2 of [-0.1, 1]) expectRejected(openAiEsParamsSchema, { beta2 }, 'beta2');
+    for (const weightDecay of [-0.001, 1.5]) expectRejected(openAiEsParamsSchema, { weightDecay }, 'weightDecay');
+    expect(openAiEsParamsSchema.parse({})).toEqual({ sigma: 0.1, learningRate: 0.04, beta1: 0.9, beta2: 0.999, weightDecay: 0.005 });
+    expect(openAiEsParamsSchema.parse({ sigma: 10, learningRate: 1, beta1: 0, beta2: 0.9999, weightDecay: 0 })).toEqual({
+      sigma: 10,
+      learningRate: 1,
+      beta1: 0,
+      beta2: 0.9999,
+      weightDecay: 0,
+    });
+  });
+
+  it('sep-CMA-ES: sigma in (0, 10]', () => {
+    for (const sigma of [0, -1, 10.01, Number.NaN, '0.1']) expectRejected(sepCmaEsParamsSchema, { sigma }, 'sigma');
+    expect(sepCmaEsParamsSchema.parse({})).toEqual({ sigma: 0.1 });
+    expect(sepCmaEsParamsSchema.parse({ sigma: 10 })).toEqual({ sigma: 10 });
+  });
+
+  it('OpenAI-ES and sep-CMA-ES describe every parameter for a form (title, description, bounds, default)', () => {
+    for (const schema of [openAiEsParamsSchema, sepCmaEsParamsSchema]) {
+      const json = z.toJSONSchema(schema, { io: 'input' }) as { properties: Record<string, Record<string, unknown>> };
+      const defaults = schema.parse({}) as Record<string, number>;
+      expect(Object.keys(json.properties)).toEqual(Object.keys(defaults));
+      for (const [name, property] of Object.entries(json.properties)) {
+        expect(property.type, name).toBe('number');
+        expect(property.title, name).toMatch(/\w{3}/);
+        expect(property.description, name).toMatch(/\w{3} \w{3}/);
+        expect(property.default, name).toBe(defaults[name]);
+        expect(property.minimum ?? property.exclusiveMinimum, name).toEqual(expect.any(Number));
+        expect(property.maximum, name).toEqual(expect.any(Number));
+      }
+    }
+  });
+
+  it('OpenAI-ES: populationSize must be even', () => {
+    const rng = createRng('seeded', 9);
+    const population = initialPopulation(rng).slice(0, 5);
+    const params = openAiEsParamsSchema.parse({});
+    expect(() => openAiEs.init({ params, dimension: DIMENSION, populationSize: 5, initialPopulation: population, rng })).toThrow(
+      /openai-es: populationSize must be even/,
+    );
+  });
+
   it('GA: elitism must be below the population size', () => {
     const rng = createRng('seeded', 6);
     const population = initialPopulation(rng).slice(0, 4);
@@ -232,10 +283,96 @@ describe('draw accounting', () => {
   });
 });
 
+describe('OpenAI-ES', () => {
+  it('shapes fitness by centred ranks in [-0.5, 0.5], ties sharing their average rank', () => {
+    expect(centredRanks([3, 1, 2])).toEqual([0.5, -0.5, 0]);
+    expect(centredRanks([5, -Infinity, 5, 0, -Infinity])).toEqual([0.375, -0.375, 0.375, 0, -0.375]);
+    expect(centredRanks([-Infinity, -Infinity, -Infinity, -Infinity])).toEqual([0, 0, 0, 0]);
+  });
+
+  it('starts from the best genome of generation 0 and hands out mirrored pairs around it', () => {
+    const rng = createRng('seeded', 10);
+    const params = openAiEsParamsSchema.parse({});
+    const population = initialPopulation(rng);
+    let state = openAiEs.init({ params, dimension: DIMENSION, populationSize: POPULATION, initialPopulation: population, rng });
+    const first = openAiEs.ask(state, params, rng);
+    const fitness = first.candidates.map(fitnessOf);
+    state = openAiEs.tell(first.state, params, first.candidates, fitness, rng);
+    const best = population[fitness.indexOf(Math.max(...fitness))]!;
+    const { candidates } = openAiEs.ask(state, params, rng);
+    expect(candidates).toHaveLength(POPULATION);
+    const half = POPULATION / 2;
+    for (let k = 0; k < half; k++) {
+      const plus = candidates[k]!;
+      const minus = candidates[k + half]!;
+      for (let j = 0; j < DIMENSION; j++) {
+        // centre +- sigma eps, each rounded to float32 once.
+        expect(Math.abs((plus[j]! + minus[j]!) / 2 - best[j]!)).toBeLessThan(1e-5);
+        expect(plus[j]).not.toBe(minus[j]);
+      }
+    }
+  });
+
+  it('takes a zero step when all fitness values are equal (here all -Infinity, then all 7) and weightDecay is 0', () => {
+    const rng = createRng('seeded', 11);
+    const params = openAiEsParamsSchema.parse({ weightDecay: 0 });
+    let state: OpenAiEsState = openAiEs.init({ params, dimension: DIMENSION, populationSize: POPULATION, initialPopulation: initialPopulation(rng), rng });
+    for (let gen = 0; gen < 2; gen++) {
+      const asked = openAiEs.ask(state, params, rng);
+      state = openAiEs.tell(asked.state, params, asked.candidates, asked.candidates.map(() => -Infinity), rng);
+    }
+    const asked = openAiEs.ask(state, params, rng);
+    const told = openAiEs.tell(asked.state, params, asked.candidates, asked.candidates.map(() => 7), rng);
+    expect(told.strategy!.centre).toBe(state.strategy!.centre);
+    expect(told.strategy!.steps).toBe(state.strategy!.steps + 1);
+  });
+});
+
+describe('sep-CMA-ES', () => {
+  it("has pycma's recombination weights and cumulation constant, and the learning rates scaled by (n + 2) / 3", () => {
+    // pycma 4: cma.CMAEvolutionStrategy(20 * [0.1], 1).sp, lambda = 12 (its doctest in options_parameters.py).
+    const k = sepCmaEsConstants(20, 12);
+    expect(k.mu).toBe(6);
+    const pycmaWeights = [0.4024029428, 0.253389084, 0.1662215645, 0.1043752252, 0.05640347757, 0.01720770576];
+    k.weights.forEach((w, i) => expect(w).toBeCloseTo(pycmaWeights[i]!, 9));
+    expect(k.cc).toBeCloseTo(0.171767, 6);
+    // pycma's c1 (0.00437235...) is the full-covariance rate; the separable one is (n + 2) / 3 times it.
+    expect((k.c1 * 3) / 22).toBeCloseTo(0.00437235, 8);
+    expect(k.c1 + k.cMu).toBeLessThanOrEqual(1);
+    // Large populations in few dimensions: the rates are clipped so that C stays positive.
+    const clipped = sepCmaEsConstants(2, 4096);
+    expect(clipped.c1 + clipped.cMu).toBeLessThanOrEqual(1);
+    expect(clipped.cMu).toBeGreaterThanOrEqual(0);
+  });
+
+  it('starts from the best genome of generation 0 with sigma from the params, then adapts it', () => {
+    const rng = createRng('seeded', 12);
+    const params = sepCmaEsParamsSchema.parse({ sigma: 0.5 });
+    const population = initialPopulation(rng);
+    let state = sepCmaEs.init({ params, dimension: DIMENSION, populationSize: POPULATION, initialPopulation: population, rng });
+    const first = sepCmaEs.ask(state, params, rng);
+    const fitness = first.candidates.map(fitnessOf);
+    state = sepCmaEs.tell(first.state, params, first.candidates, fitness, rng);
+    expect(state.strategy!.sigma).toBe(0.5);
+    const asked = sepCmaEs.ask(state, params, rng);
+    const best = population[fitness.indexOf(Math.max(...fitness))]!;
+    const spread = asked.candidates.map((c) => Math.sqrt(c.reduce((s, v, j) => s + (v - best[j]!) ** 2, 0) / DIMENSION));
+    for (const s of spread) {
+      expect(s).toBeGreaterThan(0.2);
+      expect(s).toBeLessThan(1);
+    }
+    state = sepCmaEs.tell(asked.state, params, asked.candidates, asked.candidates.map(fitnessOf), rng);
+    expect(state.strategy!.sigma).not.toBe(0.5);
+    expect(state.strategy!.updates).toBe(1);
+  });
+});
+
 describe('registry', () => {
   it('getOptimizer names the known ids when the id is unknown', () => {
     expect(getOptimizer('ga')).toBe(ga);
-    expect(() => getOptimizer('cma')).toThrow(/unknown optimiser "cma"; known optimisers: ga, de/);
+    expect(getOptimizer('openai-es')).toBe(openAiEs);
+    expect(getOptimizer('sep-cma-es')).toBe(sepCmaEs);
+    expect(() => getOptimizer('cma')).toThrow(/unknown optimiser "cma"; known optimisers: ga, de, openai-es, sep-cma-es$/);
   });
 
   it('registerOptimizer refuses a duplicate id', () => {

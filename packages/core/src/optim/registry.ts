@@ -4,6 +4,8 @@
  */
 import { de } from './de.js';
 import { ga } from './ga.js';
+import { openAiEs } from './openai-es.js';
+import { sepCmaEs } from './sep-cma-es.js';
 import type { JsonValue, OptimizerAlgorithm } from './types.js';
 
 /**
@@ -35,3 +37,5 @@ export function getOptimizer(id: string): AnyOptimizer {
 
 registerOptimizer(ga);
 registerOptimizer(de);
+registerOptimizer(openAiEs);
+registerOptimizer(sepCmaEs);
