@@ -3,6 +3,10 @@
 export * from './skeleton/spec.js';
 export * from './skeleton/registry.js';
 export * from './config/experiment.js';
+// The optimiser registry (already a dependency of the config's validation) and its parameters as form fields.
+export { optimizers } from './optim/registry.js';
+export type { AnyOptimizer } from './optim/registry.js';
+export * from './optim/param-fields.js';
 export * from './fitness/terms.js';
 export * from './fitness/presets.js';
 export * from './observation/observation.js';

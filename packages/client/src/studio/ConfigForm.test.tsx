@@ -1,8 +1,10 @@
-import { builtInSkeletons, parseExperimentConfig } from '@crowdanim/core/schema';
+import { builtInSkeletons, optimizers, parseExperimentConfig } from '@crowdanim/core/schema';
+import { registerOptimizer } from '@crowdanim/core/sim';
 import { fireEvent, render, screen } from '@testing-library/react';
 import userEvent from '@testing-library/user-event';
 import { useState } from 'react';
 import { describe, expect, it } from 'vitest';
+import { z } from 'zod';
 import { ConfigForm } from './ConfigForm';
 import { defaultDraft, draftFromConfig, evaluateDraft, type Evaluated, type FormDraft } from './form-model';
 
@@ -20,12 +22,24 @@ function setup(initial?: FormDraft) {
   return { user: userEvent.setup(), last: () => last! };
 }
 
+/** The elements linked to a field by aria-describedby. */
+function describedBy(field: HTMLElement): HTMLElement[] {
+  const ids = (field.getAttribute('aria-describedby') ?? '').split(' ').filter(Boolean);
+  return ids.map((id) => document.getElementById(id)).filter((el): el is HTMLElement => el !== null);
+}
+
 /** The error text linked to a field by aria-describedby. */
 function errorOf(field: HTMLElement): string {
-  const ids = (field.getAttribute('aria-describedby') ?? '').split(' ').filter(Boolean);
-  return ids
-    .map((id) => document.getElementById(id))
-    .filter((el): el is HTMLElement => el?.getAttribute('role') === 'alert')
+  return describedBy(field)
+    .filter((el) => el.getAttribute('role') === 'alert')
+    .map((el) => el.textContent)
+    .join(' ');
+}
+
+/** The help text (not the errors) linked to a field by aria-describedby. */
+function hintOf(field: HTMLElement): string {
+  return describedBy(field)
+    .filter((el) => el.getAttribute('role') !== 'alert')
     .map((el) => el.textContent)
     .join(' ');
 }
@@ -112,6 +126,74 @@ describe('ConfigForm', () => {
     await user.clear(tournament);
     await user.type(tournament, '1');
     expect(errorOf(tournament)).toMatch(/tournamentSize must be at least 2/);
+  });
+
+  it('offers every registered optimiser by label and id, with its reference as the hint', async () => {
+    const { user } = setup();
+    const select = screen.getByRole('combobox', { name: 'Optimizer' });
+    const options = [...select.querySelectorAll('option')];
+    expect(options.map((o) => o.value)).toEqual([...optimizers.keys()]);
+    expect(options.find((o) => o.value === 'ga')?.textContent).toBe('Generational GA (ga)');
+    expect(hintOf(select)).toBe(optimizers.get('de')!.reference);
+    await user.selectOptions(select, 'ga');
+    expect(hintOf(select)).toBe(optimizers.get('ga')!.reference);
+  });
+
+  it("derives each parameter's input from the optimiser's params schema", async () => {
+    const { user } = setup();
+    const f = screen.getByRole('spinbutton', { name: 'F' });
+    expect(f.getAttribute('max')).toBe('2');
+    // F > 0 is exclusive, which an input's min cannot say; the hint does.
+    expect(f.getAttribute('min')).toBeNull();
+    expect(f.getAttribute('step')).toBe('0.01');
+    expect(f.getAttribute('placeholder')).toBe('0.5');
+    expect(hintOf(f)).toBe('Differential weight: the scale of the difference vector added to the base genome. Default 0.5; more than 0, at most 2.');
+    await user.selectOptions(screen.getByRole('combobox', { name: 'Optimizer' }), 'ga');
+    const tournament = screen.getByRole('spinbutton', { name: 'Tournament size' });
+    expect([tournament.getAttribute('min'), tournament.getAttribute('max'), tournament.getAttribute('step')]).toEqual(['2', '64', '1']);
+    expect(hintOf(tournament)).toMatch(/\. Default 3; from 2 to 64\.$/);
+    expect(hintOf(screen.getByRole('spinbutton', { name: 'Elitism' }))).toMatch(/\. Default 2; at least 0\.$/);
+    expect(screen.getByRole('spinbutton', { name: 'Mutation sigma' }).getAttribute('step')).toBe('0.01');
+  });
+
+  it("shows a newly registered optimiser's parameters and passes them to its schema", async () => {
+    registerOptimizer({
+      id: 'test-es',
+      reference: 'Test evolution strategy with antithetic sampling (Nobody 2024)',
+      paramsSchema: z.strictObject({
+        sigmaInit: z.number().positive().max(5).default(0.2).meta({ description: 'the starting step size' }),
+        lambdaScale: z.int().min(1).max(8).default(1).meta({ title: 'Offspring scale' }),
+        antithetic: z.boolean().default(true).meta({ title: 'Mirrored samples' }),
+        schedule: z.enum(['constant', 'decay']).default('constant'),
+      }),
+      init: () => null,
+      ask: (state) => ({ state, candidates: [] }),
+      tell: (state) => state,
+      best: () => null,
+    });
+    const { user, last } = setup();
+    const select = screen.getByRole('combobox', { name: 'Optimizer' });
+    expect(screen.getByRole('option', { name: 'Test evolution strategy (test-es)' })).toBeTruthy();
+    await user.selectOptions(select, 'test-es');
+    expect(hintOf(select)).toMatch(/^Test evolution strategy with antithetic sampling/);
+    const sigma = screen.getByRole('spinbutton', { name: 'Sigma init' });
+    expect(sigma.getAttribute('step')).toBe('0.01');
+    expect(hintOf(sigma)).toBe('The starting step size. Default 0.2; more than 0, at most 5.');
+    expect(last().config?.optimizer).toEqual({ id: 'test-es', params: { sigmaInit: 0.2, lambdaScale: 1, antithetic: true, schedule: 'constant' } });
+
+    await user.clear(sigma);
+    await user.type(sigma, '0.5');
+    await user.selectOptions(screen.getByRole('combobox', { name: 'Mirrored samples' }), 'no');
+    await user.selectOptions(screen.getByRole('combobox', { name: 'Schedule' }), 'decay');
+    expect(last().config?.optimizer.params).toEqual({ sigmaInit: 0.5, lambdaScale: 1, antithetic: false, schedule: 'decay' });
+
+    // Its schema's errors land at its fields, as ga's and de's do.
+    const scale = screen.getByRole('spinbutton', { name: 'Offspring scale' });
+    await user.clear(scale);
+    await user.type(scale, '9');
+    expect(scale.getAttribute('aria-invalid')).toBe('true');
+    expect(errorOf(scale)).toMatch(/8/);
+    expect(last().config).toBeNull();
   });
 
   it('a valid form yields exactly what parseExperimentConfig makes of its input', async () => {

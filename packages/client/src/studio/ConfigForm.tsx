@@ -2,10 +2,11 @@ import { useId, type ChangeEvent, type ReactNode } from 'react';
 import {
   BUILT_IN_SKELETONS,
   CUSTOM,
+  formatParamValue,
   NOISES,
   OBSERVATIONS,
-  OPTIMIZER_IDS,
-  OPTIMIZER_PARAMS,
+  optimizerChoices,
+  optimizerParams,
   PRESETS,
   presetWeight,
   skeletonTemplate,
@@ -14,6 +15,7 @@ import {
   type FieldErrors,
   type FieldKey,
   type FormDraft,
+  type ParamInput,
 } from './form-model';
 
 export interface ConfigFormProps {
@@ -60,6 +62,43 @@ function Field({ label, field, errors, hint, className, children }: FieldProps) 
   );
 }
 
+interface ParamControlProps {
+  control: { id: string; 'aria-invalid'?: true; 'aria-describedby'?: string };
+  param: ParamInput;
+  value: string;
+  onChange(typed: string): void;
+}
+
+/** An optimiser parameter's input, by its kind: a number input, or a select for a flag or a choice. */
+function ParamControl({ control, param, value, onChange }: ParamControlProps) {
+  if (param.kind === 'boolean' || param.kind === 'enum') {
+    const options = param.kind === 'boolean' ? [true, false] : (param.options ?? []);
+    return (
+      <select {...control} value={value} onChange={(e) => onChange(e.currentTarget.value)}>
+        {/* Without a default the parameter may be left out; with one, blank would only repeat it. */}
+        {param.default === undefined || value === '' ? <option value="">{param.default === undefined ? 'not set' : `default (${formatParamValue(param.default)})`}</option> : null}
+        {options.map((option) => (
+          <option key={String(option)} value={String(option)}>
+            {formatParamValue(option)}
+          </option>
+        ))}
+      </select>
+    );
+  }
+  return (
+    <input
+      {...control}
+      type="number"
+      step={param.step}
+      {...(param.min !== undefined ? { min: param.min } : {})}
+      {...(param.max !== undefined ? { max: param.max } : {})}
+      placeholder={param.placeholder}
+      value={value}
+      onChange={(e) => onChange(e.currentTarget.value)}
+    />
+  );
+}
+
 /** The ExperimentConfig form: every field of the config, validated as the user types. */
 export function ConfigForm({ draft, errors, onChange, disabled = false }: ConfigFormProps) {
   const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
@@ -88,7 +127,10 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
     onChange({ ...draft, skeleton: CUSTOM, customSkeleton: pretty });
   };
 
-  const params = OPTIMIZER_PARAMS[draft.optimizer] ?? [];
+  const optimizers = optimizerChoices();
+  const selectedOptimizer = optimizers.find((o) => o.id === draft.optimizer);
+  const params = optimizerParams(draft.optimizer);
+  const setParam = (name: string, typed: string) => set('params', { ...draft.params, [name]: typed });
 
   return (
     <form className="config-form" aria-label="Experiment configuration" onSubmit={(e) => e.preventDefault()} noValidate>
@@ -181,29 +223,26 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
 
       <fieldset disabled={disabled}>
         <legend>Evolution</legend>
-        <Field label="Optimizer" field="optimizer" errors={errors} hint="ga: genetic algorithm; de: differential evolution">
+        <Field
+          label="Optimizer"
+          field="optimizer"
+          errors={errors}
+          hint={selectedOptimizer?.reference ?? `"${draft.optimizer}" is not a registered optimiser: pick one of the list`}
+        >
           {(p) => (
             <select {...p} value={draft.optimizer} onChange={(e) => onChange(withOptimizer(draft, e.currentTarget.value))}>
-              {OPTIMIZER_IDS.map((id) => (
-                <option key={id} value={id}>
-                  {id}
+              {optimizers.map((o) => (
+                <option key={o.id} value={o.id}>
+                  {o.label === o.id ? o.id : `${o.label} (${o.id})`}
                 </option>
               ))}
-              {!(OPTIMIZER_IDS as readonly string[]).includes(draft.optimizer) ? <option value={draft.optimizer}>{draft.optimizer}</option> : null}
+              {!selectedOptimizer ? <option value={draft.optimizer}>{draft.optimizer}</option> : null}
             </select>
           )}
         </Field>
         {params.map((param) => (
-          <Field key={param.name} label={param.label} field={`param.${param.name}`} errors={errors}>
-            {(p) => (
-              <input
-                {...p}
-                type="number"
-                step={param.step}
-                value={draft.params[param.name] ?? ''}
-                onChange={(e) => set('params', { ...draft.params, [param.name]: e.currentTarget.value })}
-              />
-            )}
+          <Field key={param.name} label={param.label} field={`param.${param.name}`} errors={errors} {...(param.hint ? { hint: param.hint } : {})}>
+            {(p) => <ParamControl control={p} param={param} value={draft.params[param.name] ?? ''} onChange={(typed) => setParam(param.name, typed)} />}
           </Field>
         ))}
       </fieldset>

@@ -7,6 +7,7 @@ import { makeScene, type Scene } from '../clip/scene';
 import { downloadJson } from '../download';
 import { Link, useLocation } from '../router';
 import { readJson, STORAGE_KEYS, writeJson } from '../storage';
+import { bestEpisodeFacts, bestSummary } from './best-summary';
 import { RunCharts as PlainRunCharts } from './Charts';
 import { ConfigForm as PlainConfigForm } from './ConfigForm';
 import { fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
@@ -198,6 +199,7 @@ export default function StudioPage() {
   };
 
   const last = snapshot.history[snapshot.history.length - 1];
+  const bestInWords = snapshot.best && snapshot.config ? bestSummary(bestEpisodeFacts(snapshot.best, snapshot.bestEpisode, snapshot.config)) : null;
   const invalidCount = Object.values(evaluated.errors).reduce((n, list) => n + (list?.length ?? 0), 0);
 
   return (
@@ -246,6 +248,10 @@ export default function StudioPage() {
         <div className="studio-results">
           <ClipPlayer scene={scene} label="Best animation" info placeholder="The best animation appears after the first generation." />
           <dl className="facts run-facts">
+            <div className="fact">
+              <dt>What the best did</dt>
+              <dd data-testid="best-summary">{bestInWords ?? '–'}</dd>
+            </div>
             <div className="fact">
               <dt>Best fitness</dt>
               <dd>{snapshot.best ? snapshot.best.fitness.toFixed(3) : '–'}</dd>

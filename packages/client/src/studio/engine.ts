@@ -1,6 +1,6 @@
-import { decodeGenome, ExperimentRun, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/sim';
+import { decodeGenome, encodeGenome, ExperimentRun, parseExperimentConfig, PHYSICS, resolveExperiment, type Genome } from '@crowdanim/core/sim';
 import type { createBrowserPool } from '@crowdanim/worker/browser';
-import type { FromRunWorker, ToRunWorker } from './protocol';
+import type { EpisodeOutcome, FromRunWorker, ToRunWorker } from './protocol';
 
 /** The pool type (the browser entry point exports the factory, not the class). */
 export type EvaluationPool = ReturnType<typeof createBrowserPool>;
@@ -22,6 +22,7 @@ export class RunEngine {
   private loopingRun: ExperimentRun | undefined;
   private clipPending = false;
   private clipGenome: string | null = null;
+  private bestEpisode: EpisodeOutcome | null = null;
   private pausedSince: number | undefined;
   private pausedTotal = 0;
   private lastCheckpointAt = -Infinity;
@@ -100,6 +101,7 @@ export class RunEngine {
     this.runId = runId;
     this.run = run;
     this.clipGenome = clipGenome;
+    this.bestEpisode = null;
     this.lastCheckpointAt = -Infinity;
     const pool = this.ensurePool();
     this.emit({ type: 'started', runId, workers: pool.size });
@@ -127,7 +129,10 @@ export class RunEngine {
         const stillPaused = this.pausedSince !== undefined ? now() - this.pausedSince : 0;
         const seconds = Math.max(1e-6, (now() - started - (this.pausedTotal - pausedBefore) - stillPaused) / 1000);
         const stats = run.tell(results);
-        this.emit({ type: 'generation', runId, stats, best: run.best, population: results.map((r) => r.fitness), rate: candidates.length / seconds });
+        this.noteBestEpisode(run, candidates, results);
+        const best = run.best;
+        const bestEpisode = best && this.bestEpisode?.genome === best.genome ? this.bestEpisode : null;
+        this.emit({ type: 'generation', runId, stats, best, bestEpisode, population: results.map((r) => r.fitness), rate: candidates.length / seconds });
         this.requestBestClip(runId, run, abort.signal);
         this.checkpoint(runId, run, run.done);
       }
@@ -137,6 +142,24 @@ export class RunEngine {
       this.emit({ type: 'failed', runId, message: (e as Error).message });
     } finally {
       if (this.loopingRun === run) this.loopingRun = undefined;
+    }
+  }
+
+  /**
+   * Keeps how the run's best episode went when the best is new. The run
+   * keeps only the best's terms, so its candidate is found among this
+   * generation's: the first with its fitness and genome, as the hall of fame
+   * takes the first of equals. Only candidates of equal fitness are encoded.
+   */
+  private noteBestEpisode(run: ExperimentRun, candidates: readonly Genome[], results: readonly { fitness: number; steps: number; terminated: boolean }[]): void {
+    const best = run.best;
+    if (!best || this.bestEpisode?.genome === best.genome) return;
+    for (let i = 0; i < results.length; i++) {
+      const result = results[i]!;
+      if (result.fitness === best.fitness && encodeGenome(candidates[i]!) === best.genome) {
+        this.bestEpisode = { genome: best.genome, seconds: result.steps * PHYSICS.timeStep, terminated: result.terminated };
+        return;
+      }
     }
   }
 

@@ -6,11 +6,16 @@ import {
   fitnessPresets,
   NOISE_KINDS,
   OBSERVATION_PRESETS,
+  optimizerParamFields,
+  optimizerSummaries,
   parseExperimentConfig,
   parseSkeletonSpec,
   resolveSkeletonId,
   type ExperimentConfig,
   type FitnessTermId,
+  type OptimizerParamField,
+  type OptimizerParamValue,
+  type OptimizerSummary,
 } from '@crowdanim/core/schema';
 
 /**
@@ -21,26 +26,79 @@ import {
  */
 export const CUSTOM = 'custom';
 export const BUILT_IN_SKELETONS = Object.keys(builtInSkeletons);
-export const OPTIMIZER_IDS = ['ga', 'de'] as const;
 export const OBSERVATIONS = OBSERVATION_PRESETS;
 export const NOISES = NOISE_KINDS;
 export const PRESETS = FITNESS_PRESET_IDS;
 export const TERMS = FITNESS_TERM_IDS;
 
-/** The parameters the form offers per optimiser, with their labels (accessible names). */
-export const OPTIMIZER_PARAMS: Record<string, { name: string; label: string; step: string }[]> = {
-  de: [
-    { name: 'F', label: 'F', step: '0.05' },
-    { name: 'CR', label: 'CR', step: '0.05' },
-  ],
-  ga: [
-    { name: 'tournamentSize', label: 'Tournament size', step: '1' },
-    { name: 'elitism', label: 'Elitism', step: '1' },
-    { name: 'crossoverRate', label: 'Crossover rate', step: '0.05' },
-    { name: 'mutationRate', label: 'Mutation rate', step: '0.01' },
-    { name: 'mutationSigma', label: 'Mutation sigma', step: '0.01' },
-  ],
+/**
+ * The optimisers the form offers: every one in core's registry, read on each
+ * call because a plug-in may register one after this module loaded.
+ */
+export const optimizerChoices = (): OptimizerSummary[] => optimizerSummaries();
+
+/** An optimiser parameter as the form shows it: core's field plus what the input needs. */
+export interface ParamInput extends OptimizerParamField {
+  /** The number input's step: 1 for integers, else a power of ten about a tenth of the default. */
+  step: string;
+  /** Shown in a blank field, which means the default. */
+  placeholder: string;
+  /** What the parameter does, its default and its range, in words (the input's accessible description). */
+  hint: string;
+}
+
+/** A parameter value in words: flags read yes / no. */
+export const formatParamValue = (value: OptimizerParamValue): string => (typeof value === 'boolean' ? (value ? 'yes' : 'no') : String(value));
+
+/** The number input's step for a parameter (see ParamInput.step). */
+export function paramStep(field: OptimizerParamField): string {
+  if (field.kind === 'integer') return '1';
+  // The arrows then move a number by about a tenth of its usual size, or a hundredth of its range.
+  const scale = typeof field.default === 'number' && field.default !== 0 ? Math.abs(field.default) / 10 : undefined;
+  const low = field.min ?? field.exclusiveMin;
+  const high = field.max ?? field.exclusiveMax;
+  const span = scale ?? (low !== undefined && high !== undefined && high > low ? (high - low) / 100 : undefined);
+  // Written as 1eN: 10 ** -4 is 0.00009999999999999999 in binary floating point.
+  return span === undefined ? '0.01' : String(Number(`1e${Math.floor(Math.log10(span))}`));
+}
+
+/** "from 2 to 64", "more than 0, at most 10", "at least 0"; undefined without bounds. */
+export function rangeText(field: OptimizerParamField): string | undefined {
+  if (field.min !== undefined && field.max !== undefined) return `from ${field.min} to ${field.max}`;
+  const lower = field.min !== undefined ? `at least ${field.min}` : field.exclusiveMin !== undefined ? `more than ${field.exclusiveMin}` : undefined;
+  const upper = field.max !== undefined ? `at most ${field.max}` : field.exclusiveMax !== undefined ? `less than ${field.exclusiveMax}` : undefined;
+  const parts = [lower, upper].filter((part): part is string => part !== undefined);
+  return parts.length > 0 ? parts.join(', ') : undefined;
+}
+
+const asSentence = (text: string): string => {
+  const capitalised = text.charAt(0).toUpperCase() + text.slice(1);
+  return /[.!?]$/.test(capitalised) ? capitalised : `${capitalised}.`;
 };
+
+function paramInput(field: OptimizerParamField): ParamInput {
+  const limits = [field.default !== undefined ? `default ${formatParamValue(field.default)}` : undefined, rangeText(field)].filter(
+    (part): part is string => part !== undefined,
+  );
+  const hint = [field.description, limits.length > 0 ? limits.join('; ') : undefined]
+    .filter((part): part is string => part !== undefined)
+    .map(asSentence)
+    .join(' ');
+  return { ...field, step: paramStep(field), placeholder: field.default !== undefined ? String(field.default) : '', hint };
+}
+
+const paramInputsCache = new WeakMap<readonly OptimizerParamField[], ParamInput[]>();
+
+/** The parameters the form offers for optimiser `id`, from its params schema (core caches the fields per optimiser). */
+export function optimizerParams(id: string): readonly ParamInput[] {
+  const fields = optimizerParamFields(id);
+  let inputs = paramInputsCache.get(fields);
+  if (!inputs) {
+    inputs = fields.map(paramInput);
+    paramInputsCache.set(fields, inputs);
+  }
+  return inputs;
+}
 
 export interface FormDraft {
   skeleton: string;
@@ -95,16 +153,36 @@ export interface Evaluated {
 const text = (value: unknown): string => (value === undefined || value === null ? '' : String(value));
 
 function paramsDraft(optimizer: string, params: Record<string, unknown>): Record<string, string> {
-  let defaults: Record<string, unknown> = {};
-  try {
-    defaults = parseExperimentConfig({ optimizer: { id: optimizer } }).optimizer.params;
-  } catch {
-    // Unknown optimiser: no defaults.
-  }
   const out: Record<string, string> = {};
-  for (const { name } of OPTIMIZER_PARAMS[optimizer] ?? []) out[name] = text(params[name] ?? defaults[name]);
+  for (const field of optimizerParams(optimizer)) out[field.name] = text(params[field.name] ?? field.default);
   for (const [name, value] of Object.entries(params)) if (!(name in out)) out[name] = text(value);
   return out;
+}
+
+/**
+ * A parameter's typed text as the value the config gets: undefined when
+ * blank (the default applies), an error for text that cannot be one. A
+ * parameter the optimiser does not have (from a loaded file) is passed on
+ * as it reads, for core to reject by name.
+ */
+function paramValue(field: ParamInput | undefined, typed: string): { value: OptimizerParamValue } | { error: string } | undefined {
+  const trimmed = typed.trim();
+  if (trimmed === '') return undefined;
+  switch (field?.kind) {
+    case 'number':
+    case 'integer': {
+      const n = Number(trimmed);
+      return Number.isNaN(n) ? { error: 'must be a number' } : { value: n };
+    }
+    case 'boolean':
+      return trimmed === 'true' || trimmed === 'false' ? { value: trimmed === 'true' } : { error: 'must be yes or no' };
+    case 'enum':
+      return { value: field.options?.find((option) => String(option) === trimmed) ?? trimmed };
+    case undefined: {
+      const n = Number(trimmed);
+      return { value: !Number.isNaN(n) ? n : trimmed === 'true' || trimmed === 'false' ? trimmed === 'true' : trimmed };
+    }
+  }
 }
 
 /** A draft from any config-like value (a loaded file, local storage, a solution's config); tolerant of bad values. */
@@ -180,8 +258,8 @@ function fieldOfPath(path: string, draft: FormDraft): FieldKey {
   const weight = /^fitness\.weights\.(\w+)/.exec(path);
   if (weight && (TERMS as string[]).includes(weight[1]!)) return `weight.${weight[1] as FitnessTermId}`;
   if (path === 'optimizer.id') return 'optimizer';
-  const param = /^optimizer\.params\.(\w+)/.exec(path);
-  if (param) return (OPTIMIZER_PARAMS[draft.optimizer] ?? []).some((p) => p.name === param[1]) ? `param.${param[1]}` : 'optimizer';
+  const param = /^optimizer\.params\.([^.[]+)/.exec(path);
+  if (param) return optimizerParams(draft.optimizer).some((p) => p.name === param[1]) ? `param.${param[1]}` : 'optimizer';
   if (path.startsWith('optimizer')) return 'optimizer';
   if (path.startsWith('initialPopulation')) return 'initialPopulation';
   return 'form';
@@ -246,12 +324,13 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
   if (draft.critic !== undefined) fitness.critic = draft.critic;
   input.fitness = fitness;
 
-  const params: Record<string, number> = {};
-  for (const [name, value] of Object.entries(draft.params)) {
-    const n = numberOf(value);
-    if (n === undefined) continue;
-    if (Number.isNaN(n)) add(errors, `param.${name}`, 'must be a number');
-    else params[name] = n;
+  const paramFields = new Map(optimizerParams(draft.optimizer).map((field) => [field.name, field]));
+  const params: Record<string, OptimizerParamValue> = {};
+  for (const [name, typed] of Object.entries(draft.params)) {
+    const parsed = paramValue(paramFields.get(name), typed);
+    if (parsed === undefined) continue;
+    if ('error' in parsed) add(errors, `param.${name}`, parsed.error);
+    else params[name] = parsed.value;
   }
   input.optimizer = { id: draft.optimizer, params };
   input.noise = draft.noise;

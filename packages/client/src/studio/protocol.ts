@@ -16,6 +16,20 @@ export type ToRunWorker =
   | { type: 'resume'; runId: number }
   | { type: 'stop'; runId: number };
 
+/**
+ * How the best's episode went, as the evaluation worker that scored it
+ * reported (its steps and `terminated`, validated there): what the fitness
+ * terms alone do not say.
+ */
+export interface EpisodeOutcome {
+  /** The genome (base64) whose episode this is. */
+  genome: string;
+  /** Simulated seconds: fewer than the config's episodeSeconds when the episode ended early. */
+  seconds: number;
+  /** The pelvis dropped below the skeleton's pelvisMinHeight and the episode ended there: the character fell. */
+  terminated: boolean;
+}
+
 export type FromRunWorker =
   | { type: 'started'; runId: number; workers: number }
   | {
@@ -23,6 +37,8 @@ export type FromRunWorker =
       runId: number;
       stats: GenerationStats;
       best: BestSolution | null;
+      /** The episode of `best`; null when the run worker did not see it (a best restored from a checkpoint). */
+      bestEpisode: EpisodeOutcome | null;
       /** The fitness of every candidate of the generation. */
       population: number[];
       /** Evaluations per second (pauses excluded). */

@@ -1,11 +1,14 @@
-import { ExperimentRun, FITNESS_TERM_IDS, parseExperimentConfig, type ExperimentConfig, type Genome } from '@crowdanim/core/sim';
+import { decodeGenome, ExperimentRun, FITNESS_TERM_IDS, parseExperimentConfig, PHYSICS, type ExperimentConfig, type Genome } from '@crowdanim/core/sim';
 import { describe, expect, it } from 'vitest';
 import { walkerClip } from '../../test/fixtures';
 import { RunEngine, type EvaluationPool } from './engine';
 import type { ConnectRunPort } from './protocol';
 import { StudioRunner, type RunSnapshot } from './runner';
 
-/** A stand-in for the Web Worker pool: fitness = -|genome - 0.05|², answered asynchronously; pause holds answers. */
+/**
+ * A stand-in for the Web Worker pool: fitness = -|genome - 0.05|², answered asynchronously; pause holds answers.
+ * A genome whose first weight is negative "falls" after half a second.
+ */
 class FakePool {
   size = 2;
   paused = false;
@@ -32,7 +35,8 @@ class FakePool {
     return genomes.map((g) => {
       let f = 0;
       for (const v of g) f -= (v - 0.05) * (v - 0.05);
-      return { fitness: f, terms, steps: 1, terminated: false, ...(options.recordClip ? { clip: walkerClip(6) } : {}) };
+      const terminated = g[0]! < 0;
+      return { fitness: f, terms, steps: terminated ? 30 : 60, terminated, ...(options.recordClip ? { clip: walkerClip(6) } : {}) };
     });
   }
   async close() {}
@@ -93,6 +97,28 @@ describe('StudioRunner with its run engine', () => {
     await until(runner, (s) => s.bestClip !== null && s.bestClipGenome === s.best?.genome);
   });
 
+  it("reports how the best's episode went (its length, whether it fell) and keeps it across a reload", async () => {
+    const pool = new FakePool();
+    const runner = new StudioRunner(inProcess(pool));
+    runner.start({ ...config, generations: 4 });
+    const done = await until(runner, (s) => s.status === 'finished');
+    const [episode] = await pool.evaluate([decodeGenome(done.best!.genome)]);
+    expect(done.bestEpisode).toEqual({ genome: done.best!.genome, seconds: episode!.steps * PHYSICS.timeStep, terminated: episode!.terminated });
+    expect(stored().ui.bestEpisode).toEqual(done.bestEpisode);
+    runner.dispose();
+
+    const reloaded = new StudioRunner(inProcess(new FakePool()));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestEpisode).toEqual(done.bestEpisode);
+    // One that does not belong to the stored best, or is malformed, is not believed.
+    localStorage.setItem('crowdanim.studio.run', JSON.stringify({ ...stored(), ui: { ...stored().ui, bestEpisode: { ...done.bestEpisode, genome: 'other' } } }));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestEpisode).toBeNull();
+    localStorage.setItem('crowdanim.studio.run', JSON.stringify({ ...stored(), ui: { ...stored().ui, bestEpisode: { ...done.bestEpisode, seconds: 'ten' } } }));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestEpisode).toBeNull();
+  });
+
   it('pauses, resumes and stops', async () => {
     const pool = new FakePool();
     const runner = new StudioRunner(inProcess(pool));
@@ -138,6 +164,8 @@ describe('StudioRunner with its run engine', () => {
     expect(restored.resumable).toBe(true);
     expect(restored.generation).toBeGreaterThanOrEqual(2);
     expect(restored.history).toHaveLength(restored.generation);
+    expect(restored.bestEpisode).toEqual(first.getSnapshot().bestEpisode);
+    expect(restored.bestEpisode?.genome).toBe(restored.best?.genome);
     second.resume();
     const done = await until(second, (s) => s.status === 'finished' || s.status === 'failed');
     expect(done.error).toBeNull();

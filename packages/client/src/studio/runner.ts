@@ -1,8 +1,9 @@
 // Types only from core/sim: the page thread never loads the simulation.
 import type { BestSolution, ExperimentConfig, GenerationStats, RunCheckpoint } from '@crowdanim/core/sim';
 import { base64ToBytes, bytesToBase64 } from '@crowdanim/core/schema';
+import { z } from 'zod';
 import { readJson, removeKey, STORAGE_KEYS, writeText } from '../storage';
-import type { ConnectRunPort, FromRunWorker, RunPort } from './protocol';
+import type { ConnectRunPort, EpisodeOutcome, FromRunWorker, RunPort } from './protocol';
 
 export type RunStatus = 'idle' | 'running' | 'paused' | 'stopped' | 'finished' | 'failed';
 
@@ -18,6 +19,8 @@ export interface RunSnapshot {
   /** The fitness of every candidate of the last generation. */
   population: readonly number[];
   best: BestSolution | null;
+  /** How the best's episode went (its length, whether it fell); null when not known (bestEpisodeFacts then infers it from the terms). */
+  bestEpisode: EpisodeOutcome | null;
   /** The best's clip (recorded by an evaluation worker), and which genome it shows. */
   bestClip: Uint8Array | null;
   bestClipGenome: string | null;
@@ -47,6 +50,8 @@ export interface StoredRun {
     population: number[];
     bestClip: string | null;
     bestClipGenome: string | null;
+    /** Absent in records written before it was kept. */
+    bestEpisode?: EpisodeOutcome | null;
     parentId: number | null;
     savedAt: string;
   };
@@ -59,6 +64,20 @@ export interface StoredRun {
  * keep their history and best (not resumable after a reload).
  */
 export const MAX_STORED_CHECKPOINT_CHARS = 3_000_000;
+
+/**
+ * The best's episode outcome comes from the run worker and from local
+ * storage (which may hold a record of another version): checked before it
+ * is believed. A bad one is dropped; the studio then infers the outcome from
+ * the best's fitness terms.
+ */
+const episodeOutcomeSchema = z.object({ genome: z.string(), seconds: z.number().nonnegative(), terminated: z.boolean() });
+
+/** The outcome if it is a valid one of the genome `genome`, else null. */
+export function episodeOutcomeOf(value: unknown, genome: string | undefined): EpisodeOutcome | null {
+  const parsed = episodeOutcomeSchema.safeParse(value);
+  return parsed.success && parsed.data.genome === genome ? parsed.data : null;
+}
 
 export function browserWorkerCount(): number {
   const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
@@ -73,6 +92,7 @@ const EMPTY: RunSnapshot = {
   rates: [],
   population: [],
   best: null,
+  bestEpisode: null,
   bestClip: null,
   bestClipGenome: null,
   config: null,
@@ -213,6 +233,8 @@ export class StudioRunner {
           rates: [...s.rates, message.rate],
           population: message.population,
           best: message.best,
+          // The run worker reports an outcome only for a best it evaluated; a restored best keeps the stored one.
+          bestEpisode: episodeOutcomeOf(message.bestEpisode, message.best?.genome) ?? episodeOutcomeOf(s.bestEpisode, message.best?.genome),
         });
         return;
       case 'checkpoint':
@@ -265,6 +287,7 @@ export class StudioRunner {
           history: cp.history,
           rates: (ui.rates ?? []).slice(0, cp.generation),
           best: cp.hallOfFame[0] ?? null,
+          bestEpisode: episodeOutcomeOf(ui.bestEpisode, cp.hallOfFame[0]?.genome),
           config,
           resumable: status === 'paused',
           note: status === 'paused' ? 'Restored from this browser: press Resume to continue the run.' : null,
@@ -279,6 +302,7 @@ export class StudioRunner {
           history: sm.history,
           rates: ui.rates ?? [],
           best: sm.best,
+          bestEpisode: episodeOutcomeOf(ui.bestEpisode, sm.best?.genome),
           config: sm.config,
           note: 'This run was too large to keep whole in this browser: its history and best are shown; it cannot be resumed.',
         });
@@ -314,6 +338,7 @@ export class StudioRunner {
       population: [...s.population],
       bestClip: s.bestClip ? bytesToBase64(s.bestClip) : null,
       bestClipGenome: s.bestClipGenome,
+      bestEpisode: s.bestEpisode,
       parentId: s.parentId,
       savedAt: new Date().toISOString(),
     } satisfies StoredRun['ui']);

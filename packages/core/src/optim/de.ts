@@ -50,12 +50,14 @@ export const deParamsSchema = z.strictObject({
     .number({ error: 'F must be a number' })
     .gt(0, { error: `F must be in (0, ${MAX_F}]` })
     .lte(MAX_F, { error: `F must be in (0, ${MAX_F}]` })
-    .default(0.5),
+    .default(0.5)
+    .meta({ title: 'F', description: 'Differential weight: the scale of the difference vector added to the base genome.' }),
   CR: z
     .number({ error: 'CR must be a number' })
     .min(0, { error: 'CR must be in [0, 1]' })
     .max(1, { error: 'CR must be in [0, 1]' })
-    .default(0.9),
+    .default(0.9)
+    .meta({ title: 'CR', description: 'Crossover probability: the chance that each gene of a trial comes from the mutant.' }),
 });
 
 export type DeParams = z.output<typeof deParamsSchema>;

@@ -61,27 +61,32 @@ export const gaParamsSchema = z.strictObject({
     .int({ error: 'tournamentSize must be an integer' })
     .min(MIN_TOURNAMENT, { error: `tournamentSize must be at least ${MIN_TOURNAMENT}` })
     .max(MAX_TOURNAMENT, { error: `tournamentSize must be at most ${MAX_TOURNAMENT}` })
-    .default(3),
+    .default(3)
+    .meta({ title: 'Tournament size', description: 'How many genomes, drawn at random, compete to become each parent: more favours the fittest.' }),
   elitism: z
     .number({ error: 'elitism must be a number' })
     .int({ error: 'elitism must be an integer' })
     .min(0, { error: 'elitism must be >= 0' })
-    .default(2),
+    .default(2)
+    .meta({ title: 'Elitism', description: 'How many of the best genomes pass unchanged into the next generation.' }),
   crossoverRate: z
     .number({ error: 'crossoverRate must be a number' })
     .min(0, { error: 'crossoverRate must be in [0, 1]' })
     .max(1, { error: 'crossoverRate must be in [0, 1]' })
-    .default(0.9),
+    .default(0.9)
+    .meta({ title: 'Crossover rate', description: 'The chance that a child mixes the genes of two parents instead of copying one.' }),
   mutationRate: z
     .number({ error: 'mutationRate must be a number' })
     .min(0, { error: 'mutationRate must be in [0, 1]' })
     .max(1, { error: 'mutationRate must be in [0, 1]' })
-    .default(0.05),
+    .default(0.05)
+    .meta({ title: 'Mutation rate', description: 'The chance that each gene of a child gets random noise added.' }),
   mutationSigma: z
     .number({ error: 'mutationSigma must be a number' })
     .gt(0, { error: `mutationSigma must be in (0, ${MAX_SIGMA}]` })
     .lte(MAX_SIGMA, { error: `mutationSigma must be in (0, ${MAX_SIGMA}]` })
-    .default(0.1),
+    .default(0.1)
+    .meta({ title: 'Mutation sigma', description: 'The standard deviation of the noise added to a mutated gene.' }),
 });
 
 export type GaParams = z.output<typeof gaParamsSchema>;

@@ -1,0 +1,71 @@
+import { FITNESS_TERM_IDS, parseExperimentConfig, PHYSICS, type FitnessTerms } from '@crowdanim/core/schema';
+import { describe, expect, it } from 'vitest';
+import { bestEpisodeFacts, bestSummary, type BestEpisodeFacts } from './best-summary';
+
+const walk = (facts: Partial<BestEpisodeFacts>): BestEpisodeFacts => ({
+  preset: 'walk',
+  distance: 0,
+  timeStanding: 10,
+  jumpHeight: 0,
+  seconds: 10,
+  terminated: false,
+  ...facts,
+});
+
+function terms(values: Partial<FitnessTerms>): FitnessTerms {
+  return { ...(Object.fromEntries(FITNESS_TERM_IDS.map((t) => [t, 0])) as FitnessTerms), ...values };
+}
+
+describe('bestSummary', () => {
+  it('says how far a walker went without falling, in one decimal', () => {
+    expect(bestSummary(walk({ distance: 12.44 }))).toBe('Walked 12.4 m in 10 s without falling.');
+    expect(bestSummary(walk({ distance: 0.96, seconds: 2.5, timeStanding: 2.5 }))).toBe('Walked 1.0 m in 2.5 s without falling.');
+    expect(bestSummary(walk({ distance: -1.23 }))).toBe('Walked 1.2 m backwards in 10 s without falling.');
+    // A step back too small to show is no "backwards".
+    expect(bestSummary(walk({ distance: -0.04 }))).toBe('Walked 0.0 m in 10 s without falling.');
+  });
+
+  it('says when it fell and where', () => {
+    expect(bestSummary(walk({ distance: 1.43, seconds: 2.3, timeStanding: 2.28, terminated: true }))).toBe('Fell after 2.3 s, 1.4 m from the start.');
+    expect(bestSummary(walk({ distance: -0.6, seconds: 0.9, timeStanding: 0.88, terminated: true }))).toBe('Fell after 0.9 s, 0.6 m behind the start.');
+    expect(bestSummary(walk({ seconds: 1 / 60, timeStanding: 0, terminated: true }))).toBe('Fell after 0.02 s, 0.0 m from the start.');
+    expect(bestSummary(walk({ distance: 1.43, seconds: 2.3, terminated: true }))).not.toMatch(/Walked/);
+  });
+
+  it('says how long it was down when the episode ran on after a fall (no termination)', () => {
+    expect(bestSummary(walk({ distance: 3.21, timeStanding: 6 }))).toBe('Moved 3.2 m in 10 s, but was down for 4 s of it.');
+    expect(bestSummary(walk({ preset: 'stand', distance: 0.3, timeStanding: 6.5 }))).toBe('Was up for 6.5 s of the 10 s and moved 0.3 m.');
+  });
+
+  it('leads with staying up for the stand and jump presets', () => {
+    expect(bestSummary(walk({ preset: 'stand', distance: 0.31 }))).toBe('Stayed up for the whole 10 s. Walked 0.3 m.');
+    expect(bestSummary(walk({ preset: 'jump', jumpHeight: 0.423, distance: 0.1 }))).toBe('Jumped 0.42 m high and stayed up for the whole 10 s. Walked 0.1 m.');
+    expect(bestSummary(walk({ preset: 'jump', jumpHeight: 0.2, distance: 0.5, seconds: 1.5, terminated: true }))).toBe(
+      'Jumped 0.20 m high, then fell after 1.5 s, 0.5 m from the start.',
+    );
+    expect(bestSummary(walk({ preset: 'stand', seconds: 4, timeStanding: 3.98, terminated: true }))).toBe('Fell after 4 s, 0.0 m from the start.');
+  });
+
+  it('does not make up figures from invalid ones', () => {
+    expect(bestSummary(walk({ distance: Number.NaN }))).toBe('The best’s episode gave no valid figures.');
+  });
+});
+
+describe('bestEpisodeFacts', () => {
+  const config = parseExperimentConfig({ episodeSeconds: 10 });
+  const step = PHYSICS.timeStep;
+
+  it("takes the run worker's outcome when it has one", () => {
+    const facts = bestEpisodeFacts({ terms: terms({ distance: 2, timeStanding: 3 }) }, { genome: 'g', seconds: 3 + step, terminated: true }, config);
+    expect(facts).toEqual({ preset: 'walk', distance: 2, timeStanding: 3, jumpHeight: 0, seconds: 3 + step, terminated: true });
+  });
+
+  it('infers the outcome from the terms without one: up the whole episode, or fallen on the step after the last one up', () => {
+    const whole = 600 * step;
+    expect(bestEpisodeFacts({ terms: terms({ distance: 4, timeStanding: whole }) }, null, config)).toMatchObject({ seconds: whole, terminated: false });
+    expect(bestEpisodeFacts({ terms: terms({ distance: 1, timeStanding: 120 * step }) }, null, config)).toMatchObject({ seconds: 121 * step, terminated: true });
+    // Without termination the episode always runs its whole length.
+    const noTermination = parseExperimentConfig({ episodeSeconds: 10, fitness: { terminate: false } });
+    expect(bestEpisodeFacts({ terms: terms({ timeStanding: 2 }) }, null, noTermination)).toMatchObject({ seconds: whole, terminated: false });
+  });
+});
