@@ -12,6 +12,7 @@ export * from './fitness/presets.js';
 export * from './observation/observation.js';
 export * from './controller/layout.js';
 export * from './controller/genome.js';
+export * from './controller/actuation.js';
 export * from './physics/constants.js';
 export * from './critic/features.js';
 export * from './critic/model.js';

@@ -13,23 +13,47 @@ function errorOf(input: unknown): ConfigError {
 }
 
 describe('ExperimentConfig', () => {
-  it('fills every default: the paper\'s walker, network 21:30:30:30:4', () => {
+  it('fills every default of version 2: the walker with a clocked observation, servo actuation, sep-CMA-ES, a linear 21:4 network', () => {
     const config = parseExperimentConfig({});
+    expect(config).toMatchObject({
+      version: 2,
+      skeleton: 'walker-v1',
+      observation: 'gait',
+      network: { hidden: [] },
+      control: { actuation: 'servo', servoGain: 10, clockHz: 0.8 },
+      fitness: { preset: 'steady-walk', weights: {} },
+      optimizer: { id: 'sep-cma-es' },
+      noise: 'seeded',
+      seed: 1,
+      population: 32,
+      episodeSeconds: 10,
+      initialPopulation: [],
+    });
+    expect(resolveExperiment(config).layout.sizes).toEqual([21, 4]);
+    expect(resolveExperiment(config).steps).toBe(600);
+  });
+
+  it('reads a version 1 config with version 1\'s defaults: the paper\'s walker, network 21:30:30:30:4, torques, DE', () => {
+    const config = parseExperimentConfig({ version: 1 });
     expect(config).toMatchObject({
       version: 1,
       skeleton: 'walker-v1',
       observation: 'paper',
       network: { hidden: [30, 30, 30] },
+      control: { actuation: 'torque' },
       fitness: { preset: 'walk', weights: {} },
-      optimizer: { id: 'de' },
-      noise: 'seeded',
-      seed: 1,
+      optimizer: { id: 'de', params: { F: 0.5, CR: 0.9 } },
       population: 64,
-      episodeSeconds: 10,
-      initialPopulation: [],
+      generations: 100,
     });
     expect(resolveExperiment(config).layout.sizes).toEqual([21, 30, 30, 30, 4]);
-    expect(resolveExperiment(config).steps).toBe(600);
+    // Only missing fields take version 1's defaults; given ones stay.
+    const partial = parseExperimentConfig({ version: 1, network: { hidden: [8] }, optimizer: { params: { F: 0.7 } }, fitness: { weights: { energy: -1 } } });
+    expect(partial.network.hidden).toEqual([8]);
+    expect(partial.optimizer).toEqual({ id: 'de', params: { F: 0.7, CR: 0.9 } });
+    expect(partial.fitness.preset).toBe('walk');
+    expect(parseExperimentConfig(JSON.parse(JSON.stringify(config)))).toEqual(config);
+    expect(errorOf({ version: 3 }).message).toContain('version');
   });
 
   it('parsing is idempotent, so a stored config means the same thing when read back', () => {
@@ -62,7 +86,10 @@ describe('ExperimentConfig', () => {
     expect(parseExperimentConfig({ initialPopulation: [good] }).initialPopulation).toEqual([good]);
     const short = encodeGenome(new Float32Array(10));
     expect(errorOf({ initialPopulation: [good, short] }).message).toMatch(
-      /initialPopulation\[1\]: genome has 10 values but the network 21:30:30:30:4 needs 2644/,
+      /initialPopulation\[1\]: genome has 10 values but the network 21:4 needs 88/,
+    );
+    expect(errorOf({ version: 1, initialPopulation: [short] }).message).toMatch(
+      /initialPopulation\[0\]: genome has 10 values but the network 21:30:30:30:4 needs 2644/,
     );
     expect(errorOf({ initialPopulation: ['***'] }).message).toMatch(/initialPopulation\[0\]: invalid base64/);
     expect(errorOf({ population: 4, initialPopulation: [good, good, good, good, good] }).message).toMatch(

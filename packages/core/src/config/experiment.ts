@@ -1,6 +1,7 @@
 import { z } from 'zod';
 import { decodeGenome } from '../controller/genome.js';
 import { criticModelSchema } from '../critic/model.js';
+import { ACTUATIONS } from '../controller/actuation.js';
 import { networkLayout, type NetworkLayout } from '../controller/layout.js';
 import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPresetId } from '../fitness/presets.js';
 import { FITNESS_TERM_IDS, type FitnessTermId } from '../fitness/terms.js';
@@ -17,7 +18,15 @@ import { formatPath, skeletonSpecSchema, type SkeletonSpec } from '../skeleton/s
  *
  * Bounds keep any valid config cheap enough to re-simulate on the server.
  */
-export const CONFIG_VERSION = 1;
+/**
+ * Version 2 changed the defaults (see CONFIG_DEFAULTS) and added `control`.
+ * A config says its version; one without a version is read as the newest.
+ * A version 1 config is read with version 1's defaults, so every config
+ * stored before version 2 keeps its meaning bit for bit.
+ */
+export const CONFIG_VERSION = 2;
+export const CONFIG_VERSIONS = [1, 2] as const;
+export type ConfigVersion = (typeof CONFIG_VERSIONS)[number];
 export const LIMITS = {
   maxEpisodeSeconds: 60,
   maxHiddenLayers: 6,
@@ -28,14 +37,56 @@ export const LIMITS = {
   maxSeed: 0xffff_ffff,
 } as const;
 
-export const DEFAULT_HIDDEN_LAYERS = [30, 30, 30];
+/**
+ * The defaults of each config version, for the fields whose default changed.
+ * Version 1's are the paper's setting (21:30:30:30:4 torque network, its
+ * observation, DE, distance). Version 2's find a gait fast: a clocked,
+ * centred observation, target-angle (servo) actuation, separable CMA-ES, and a
+ * fitness that pays for distance and for staying up (docs/gaits.md has the
+ * measurements behind every choice).
+ */
+export const CONFIG_DEFAULTS = {
+  1: { observation: 'paper', hidden: [30, 30, 30], optimizer: 'de', population: 64, generations: 100, fitnessPreset: 'walk', actuation: 'torque' },
+  2: { observation: 'gait', hidden: [], optimizer: 'sep-cma-es', population: 32, generations: 150, fitnessPreset: 'steady-walk', actuation: 'servo' },
+} as const satisfies Record<ConfigVersion, object>;
+/**
+ * Named starting points (the studio's presets, `pnpm batch --preset`).
+ * `paper` is the setting of Kenwright's paper exactly: version 1's defaults.
+ */
+export const CONFIG_PRESETS = {
+  default: {
+    label: 'Walks in a minute (default)',
+    description: 'clocked observation, servo joints, separable CMA-ES, distance while staying up: finds a walking gait in a few thousand evaluations',
+    config: {},
+  },
+  paper: {
+    label: "The paper's setting",
+    description: "Kenwright's setting: a 21:30:30:30:4 network on the paper's observation, joint torques, differential evolution, distance",
+    config: { version: 1 },
+  },
+} as const satisfies Record<string, { label: string; description: string; config: object }>;
+export type ConfigPresetId = keyof typeof CONFIG_PRESETS;
+
+export const DEFAULT_HIDDEN_LAYERS: readonly number[] = CONFIG_DEFAULTS[CONFIG_VERSION].hidden;
 export const NOISE_KINDS = ['builtin', 'seeded', 'chaos'] as const;
+const NEWEST = CONFIG_DEFAULTS[CONFIG_VERSION];
+
+const controlSchema = z
+  .object({
+    /** How outputs move the joints (controller/actuation.ts): `torque` (version 1's) or `servo` target angles. */
+    actuation: z.enum(ACTUATIONS).default(NEWEST.actuation),
+    /** Servo motor speed per radian of error (1/s); actuation `servo` only. */
+    servoGain: z.number().positive().max(100).default(10),
+    /** The gait clock of observation `gait` (Hz): its sin and cos are inputs. */
+    clockHz: z.number().positive().max(10).default(0.8),
+  })
+  .strict();
 
 const termWeightsSchema = z.partialRecord(z.enum(FITNESS_TERM_IDS as [FitnessTermId, ...FitnessTermId[]]), z.number().finite());
 
 const fitnessSchema = z
   .object({
-    preset: z.enum(FITNESS_PRESET_IDS as [FitnessPresetId, ...FitnessPresetId[]]).default('walk'),
+    preset: z.enum(FITNESS_PRESET_IDS as [FitnessPresetId, ...FitnessPresetId[]]).default(NEWEST.fitnessPreset),
     /** Overrides of the preset's weights, by term id; 0 removes a term. */
     weights: termWeightsSchema.default({}),
     /** End episodes when the pelvis drops below the skeleton's pelvisMinHeight; default from the preset. */
@@ -52,39 +103,66 @@ const fitnessSchema = z
 
 const optimizerSchema = z
   .object({
-    id: z.string().default('de'),
+    id: z.string().default(NEWEST.optimizer),
     params: z.record(z.string(), z.unknown()).default({}),
   })
   .strict();
 
 const baseSchema = z
   .object({
-    version: z.literal(CONFIG_VERSION).default(CONFIG_VERSION),
+    version: z.union([z.literal(1), z.literal(2)], { error: `version must be one of ${CONFIG_VERSIONS.join(', ')}` }).default(CONFIG_VERSION),
     /** A built-in skeleton's id or short name ("walker" means the newest walker), or a whole SkeletonSpec. */
     skeleton: z.union([z.string(), skeletonSpecSchema]).default('walker-v1'),
-    observation: z.enum(OBSERVATION_PRESETS).default('paper'),
+    observation: z.enum(OBSERVATION_PRESETS).default(NEWEST.observation),
     network: z
       .object({
         hidden: z
           .array(z.int().min(1).max(LIMITS.maxLayerUnits))
           .max(LIMITS.maxHiddenLayers)
-          .default(DEFAULT_HIDDEN_LAYERS),
+          .default([...NEWEST.hidden]),
       })
       .strict()
       .prefault({}),
+    control: controlSchema.prefault({}),
     fitness: fitnessSchema.prefault({}),
     optimizer: optimizerSchema.prefault({}),
     noise: z.enum(NOISE_KINDS).default('seeded'),
     seed: z.int().min(0).max(LIMITS.maxSeed).default(1),
-    population: z.int().min(LIMITS.minPopulation).max(LIMITS.maxPopulation).default(64),
-    generations: z.int().min(1).max(LIMITS.maxGenerations).default(100),
+    population: z.int().min(LIMITS.minPopulation).max(LIMITS.maxPopulation).default(NEWEST.population),
+    generations: z.int().min(1).max(LIMITS.maxGenerations).default(NEWEST.generations),
     episodeSeconds: z.number().positive().max(LIMITS.maxEpisodeSeconds).default(10),
     /** Base64 little-endian float32 genomes placed, in order, at the start of generation 0. */
     initialPopulation: z.array(z.string()).max(LIMITS.maxPopulation).default([]),
   })
   .strict();
 
-export const experimentConfigSchema = baseSchema.transform((config, ctx) => {
+const isRecord = (value: unknown): value is Record<string, unknown> => value !== null && typeof value === 'object' && !Array.isArray(value);
+
+/** Fills, in a version 1 config, the fields whose default changed in version 2 with version 1's defaults. */
+function withVersionDefaults(input: unknown): unknown {
+  if (!isRecord(input) || input.version !== 1) return input;
+  const v1 = CONFIG_DEFAULTS[1];
+  const out: Record<string, unknown> = { ...input };
+  const fill = (key: string, nested: string | undefined, value: unknown) => {
+    if (nested === undefined) {
+      if (out[key] === undefined) out[key] = value;
+      return;
+    }
+    const inner = out[key];
+    if (inner === undefined) out[key] = { [nested]: value };
+    else if (isRecord(inner) && inner[nested] === undefined) out[key] = { ...inner, [nested]: value };
+  };
+  fill('observation', undefined, v1.observation);
+  fill('network', 'hidden', [...v1.hidden]);
+  fill('optimizer', 'id', v1.optimizer);
+  fill('population', undefined, v1.population);
+  fill('generations', undefined, v1.generations);
+  fill('fitness', 'preset', v1.fitnessPreset);
+  fill('control', 'actuation', v1.actuation);
+  return out;
+}
+
+export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSchema).transform((config, ctx) => {
   let skeleton: string | SkeletonSpec = config.skeleton;
   let spec: SkeletonSpec;
   if (typeof skeleton === 'string') {
@@ -153,7 +231,7 @@ function genomeProblem(text: string, layout: NetworkLayout): string | undefined 
 }
 
 export type ExperimentConfig = z.output<typeof experimentConfigSchema>;
-export type ExperimentConfigInput = z.input<typeof experimentConfigSchema>;
+export type ExperimentConfigInput = z.input<typeof baseSchema>;
 
 export class ConfigError extends Error {
   override readonly name = 'ConfigError';

@@ -59,9 +59,12 @@ describe('episode', () => {
     expect(full.terms.timeStanding).toBeLessThan(full.steps / 60);
   });
 
-  it('fitness is the weighted sum of the terms (walk = distance)', () => {
-    const result = runEpisode(config, genomes[2]!);
+  it('fitness is the weighted sum of the terms (walk = distance; steady-walk = distance + 0.1 s standing - 1 per fall)', () => {
+    const result = runEpisode({ ...config, fitness: { preset: 'walk' } }, genomes[2]!);
     expect(result.fitness).toBe(result.terms.distance);
+    const steady = runEpisode(config, genomes[2]!);
+    expect(steady.fitness).toBe(steady.terms.distance + 0.1 * steady.terms.timeStanding + -1 * steady.terms.fell);
+    expect(steady.terms.fell).toBe(steady.terminated ? 1 : 0);
     const mixed = parseExperimentConfig({ ...config, fitness: { preset: 'walk', weights: { energy: -0.5 } } });
     const withEnergy = runEpisode(mixed, genomes[2]!);
     expect(withEnergy.fitness).toBe(1 * withEnergy.terms.distance + -0.5 * withEnergy.terms.energy);
@@ -69,7 +72,7 @@ describe('episode', () => {
   });
 
   it('replaying the recorded torques reproduces the motion (physics alone)', () => {
-    const free = resolveExperiment(parseExperimentConfig({ episodeSeconds: 4, fitness: { terminate: false } }));
+    const free = resolveExperiment(parseExperimentConfig({ episodeSeconds: 4, control: { actuation: 'torque' }, fitness: { terminate: false } }));
     const log = new Float64Array(free.steps * 4);
     const result = new EpisodeRunner(free).run(genomes[3]!, { torqueLog: log });
     const finalX = replayTorques(free, log, free.steps);

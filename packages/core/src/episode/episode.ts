@@ -1,6 +1,7 @@
 import { CLIP_FPS, encodeClip } from '../clip/codec.js';
 import { parseExperimentConfig, resolveExperiment, skeletonIdOf, type ResolvedExperiment } from '../config/experiment.js';
 import { checkGenome, type Genome } from '../controller/genome.js';
+import { ServoActuator } from '../controller/actuation.js';
 import { ControllerKernel } from '../controller/kernel.js';
 import { combineTerms, computeTerms, type EpisodeStats, type FitnessTerms } from '../fitness/terms.js';
 import { motionFeatures } from '../critic/features.js';
@@ -31,7 +32,11 @@ export interface EpisodeResult {
 export interface EpisodeOptions {
   /** Record and encode the clip (default true). */
   recordClip?: boolean;
-  /** Receives the applied torques, step by step, joint by joint (length steps * joints). */
+  /**
+   * Receives the applied torques, step by step, joint by joint (length
+   * steps * joints); with servo actuation, the torques the motors applied
+   * (solved by the engine, so replayTorques only approximates that motion).
+   */
   torqueLog?: Float64Array;
   /** Ignore the config's termination rule (benchmarks run every step). */
   ignoreTermination?: boolean;
@@ -47,10 +52,13 @@ export class EpisodeRunner {
   private readonly kernel: ControllerKernel;
   private readonly frames: Float32Array;
   private readonly critic: CriticScorer | undefined;
+  private readonly servo: ServoActuator | undefined;
 
   constructor(experiment: ResolvedExperiment) {
     this.experiment = experiment;
     this.kernel = new ControllerKernel(experiment.layout);
+    const { control } = experiment.config;
+    this.servo = control.actuation === 'servo' ? new ServoActuator(experiment.skeleton, control.servoGain) : undefined;
     const critic = experiment.config.fitness.critic;
     this.critic = critic ? new CriticScorer(critic) : undefined;
     this.frames = new Float32Array((Math.floor(experiment.steps / STEPS_PER_FRAME) + 1) * experiment.skeleton.bodies.length * 3);
@@ -72,6 +80,8 @@ export class EpisodeRunner {
     const jointCount = skeleton.joints.length;
     const applied = options.torqueLog ? new Float64Array(jointCount) : undefined;
     const kernel = this.kernel;
+    const servo = this.servo;
+    const { clockHz } = config.control;
 
     const start = pelvis.getWorldCenter();
     const stats: EpisodeStats = {
@@ -93,10 +103,17 @@ export class EpisodeRunner {
     if (recordFrames) frameCount = this.recordFrame(world, frameCount);
 
     for (let s = 0; s < steps; s++) {
-      writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input);
-      stats.effortSum += world.applyControls(kernel.forward(genome), applied);
+      writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input, clockHz);
+      const outputs = kernel.forward(genome);
+      if (servo) {
+        servo.drive(world, outputs);
+        world.step();
+        stats.effortSum += servo.effort(world, applied);
+      } else {
+        stats.effortSum += world.applyControls(outputs, applied);
+        world.step();
+      }
       if (applied) options.torqueLog!.set(applied, s * jointCount);
-      world.step();
       stats.steps = s + 1;
 
       const centre = pelvis.getWorldCenter();

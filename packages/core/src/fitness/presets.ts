@@ -14,6 +14,12 @@ export const fitnessPresets = {
     terminate: true,
     description: 'the paper\'s walker criterion: distance to the right, ending the episode when the pelvis drops too low',
   },
+  'steady-walk': {
+    weights: { distance: 1, timeStanding: 0.1, fell: -1 },
+    terminate: true,
+    description:
+      'walk to the right without falling: distance, plus 0.1 per second standing, minus 1 for a fall (so falling forward pays less than a stable first step; docs/gaits.md)',
+  },
   stand: {
     weights: { timeStanding: 1, uprightness: 2, energy: -0.2 },
     terminate: true,

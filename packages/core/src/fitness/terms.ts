@@ -86,6 +86,12 @@ export const fitnessTerms = {
     description: 'the naturalness critic\'s score of the motion (needs fitness.critic, a model trained on the crowd\'s ratings)',
     compute: (s) => s.naturalness,
   },
+  fell: {
+    id: 'fell',
+    unit: '0 or 1',
+    description: '1 when the episode ended by a fall (the pelvis dropped below its threshold), else 0; weight it negatively',
+    compute: (s) => (s.terminated ? 1 : 0),
+  },
 } as const satisfies Record<string, FitnessTermDefinition>;
 
 export type FitnessTermId = keyof typeof fitnessTerms;

@@ -1,3 +1,4 @@
+import { cos, sin } from '../math/detmath.js';
 import type { SkeletonSpec } from '../skeleton/spec.js';
 import type { CharacterWorld } from '../physics/world.js';
 
@@ -20,8 +21,32 @@ import type { CharacterWorld } from '../physics/world.js';
  *   for each joint j:  joint angle                                            range [lowerAngle, upperAngle] of the joint
  *   for each foot f:   1 when the foot touches the ground, else 0
  * so 5B + J + F + 1 entries (32 for walker-v1).
+ *
+ * Preset `gait` (the default from config version 2) is centred on 0 and
+ * speaks in the body's own terms, so that a network of zero weights holds
+ * the spawn pose and small weights make small, meaningful changes. It has
+ * no time entry: a clock of `control.clockHz` gives the rhythm instead, and
+ * each foot's place relative to the pelvis, which is what balance by foot
+ * placement needs. Entries are scaled so that an ordinary gait stays within
+ * about [-1, 1] and clamped to [-10, 10] (a guard against explosive
+ * motion, not a normalisation):
+ *   0          pelvis angle from its spawn orientation, wrapped to [-π, π]   rad
+ *   1          pelvis angular velocity / 5                                  rad/s
+ *   2          pelvis linear velocity x / 2                                 m/s
+ *   3          pelvis linear velocity y / 2                                 m/s
+ *   4          (pelvis centre height − its spawn height) × 2                m
+ *   for each joint j, at 5 + 2j:
+ *     +0       joint angle mapped from [lowerAngle, upperAngle] to [-1, 1]
+ *     +1       joint speed / 10                                             rad/s
+ *   for each foot f, at 5 + 2J + 3f:
+ *     +0       1 when the foot touches the ground, else -1
+ *     +1       (foot centre x − pelvis centre x) × 2                        m
+ *     +2       foot centre height × 4                                       m
+ *   5 + 2J + 3F      sin(2π · clockHz · t)
+ *   5 + 2J + 3F + 1  cos(2π · clockHz · t)
+ * so 2J + 3F + 7 entries (21 for walker-v1, as many as the paper's).
  */
-export const OBSERVATION_PRESETS = ['paper', 'extended'] as const;
+export const OBSERVATION_PRESETS = ['paper', 'extended', 'gait'] as const;
 export type ObservationPreset = (typeof OBSERVATION_PRESETS)[number];
 
 export const OBSERVATION_RANGES = {
@@ -34,6 +59,7 @@ export const OBSERVATION_RANGES = {
 const TWO_PI = 2 * Math.PI;
 
 export function observationSize(spec: SkeletonSpec, preset: ObservationPreset): number {
+  if (preset === 'gait') return 2 * spec.joints.length + 3 * spec.feet.length + 7;
   const bodies = spec.bodies.length;
   const paper = 4 * bodies + 1;
   return preset === 'paper' ? paper : paper + bodies + spec.joints.length + spec.feet.length;
@@ -41,6 +67,16 @@ export function observationSize(spec: SkeletonSpec, preset: ObservationPreset): 
 
 /** One entry's names, for charts and debugging. */
 export function observationLabels(spec: SkeletonSpec, preset: ObservationPreset): string[] {
+  if (preset === 'gait') {
+    const pelvis = spec.pelvis;
+    return [
+      ...['angle', 'angularVelocity', 'vx', 'vy', 'height'].map((name) => `${pelvis}.${name}`),
+      ...spec.joints.flatMap((j) => [`${j.name}.angle`, `${j.name}.speed`]),
+      ...spec.feet.flatMap((f) => [`${f}.contact`, `${f}.dx`, `${f}.height`]),
+      'clock.sin',
+      'clock.cos',
+    ];
+  }
   const labels = spec.bodies.flatMap((b) => [`${b.name}.height`, `${b.name}.vx`, `${b.name}.vy`, `${b.name}.angularVelocity`]);
   labels.push('time');
   if (preset === 'extended') {
@@ -63,14 +99,26 @@ export function wrapAngle(angle: number): number {
   return angle - TWO_PI * Math.floor((angle + Math.PI) / TWO_PI);
 }
 
-/** Writes the observation of `world` at simulated time `t` into `out` (length observationSize). */
+/** Gait entries saturate here (see the `gait` preset). */
+const GAIT_CLAMP = 10;
+const clampGait = (value: number): number => (value > GAIT_CLAMP ? GAIT_CLAMP : value < -GAIT_CLAMP ? -GAIT_CLAMP : value);
+
+/**
+ * Writes the observation of `world` at simulated time `t` into `out` (length
+ * observationSize). `clockHz` is the gait clock's frequency (preset `gait` only).
+ */
 export function writeObservation(
   world: CharacterWorld,
   preset: ObservationPreset,
   t: number,
   episodeSeconds: number,
   out: Float32Array,
+  clockHz = 1,
 ): void {
+  if (preset === 'gait') {
+    writeGaitObservation(world, t, clockHz, out);
+    return;
+  }
   const { height, velocity, angularVelocity, angle } = OBSERVATION_RANGES;
   const bodies = world.bodies;
   let i = 0;
@@ -92,4 +140,33 @@ export function writeObservation(
     out[i++] = normalise(world.joints[j]!.getJointAngle(), joints[j]!.lowerAngle, joints[j]!.upperAngle);
   }
   for (const foot of world.footIndices) out[i++] = world.touchesGround(foot) ? 1 : 0;
+}
+
+function writeGaitObservation(world: CharacterWorld, t: number, clockHz: number, out: Float32Array): void {
+  const pelvisIndex = world.pelvisIndex;
+  const pelvis = world.bodies[pelvisIndex]!;
+  const centre = pelvis.getWorldCenter();
+  const v = pelvis.getLinearVelocity();
+  let i = 0;
+  out[i++] = wrapAngle(pelvis.getAngle() - world.spawnAngles[pelvisIndex]!);
+  out[i++] = clampGait(pelvis.getAngularVelocity() / 5);
+  out[i++] = clampGait(v.x / 2);
+  out[i++] = clampGait(v.y / 2);
+  out[i++] = clampGait((centre.y - world.spec.bodies[pelvisIndex]!.position.y) * 2);
+  const joints = world.spec.joints;
+  for (let j = 0; j < joints.length; j++) {
+    const { lowerAngle, upperAngle } = joints[j]!;
+    const joint = world.joints[j]!;
+    out[i++] = upperAngle > lowerAngle ? clampGait((2 * (joint.getJointAngle() - lowerAngle)) / (upperAngle - lowerAngle) - 1) : 0;
+    out[i++] = clampGait(joint.getJointSpeed() / 10);
+  }
+  for (const foot of world.footIndices) {
+    const footCentre = world.bodies[foot]!.getWorldCenter();
+    out[i++] = world.touchesGround(foot) ? 1 : -1;
+    out[i++] = clampGait((footCentre.x - centre.x) * 2);
+    out[i++] = clampGait(footCentre.y * 4);
+  }
+  const phase = TWO_PI * clockHz * t;
+  out[i++] = sin(phase);
+  out[i++] = cos(phase);
 }

@@ -52,14 +52,23 @@ function concat(...parts: Uint8Array[]): Uint8Array {
   return out;
 }
 
+/** The paper's setting and everything stored before version 2: these cases pin version 1's meaning. */
+const v1 = (config: object): object => ({ version: 1, ...config });
+
 export const goldenCases: GoldenCase[] = [
-  ...[1, 2, 3, 4, 5, 6].map((seed) => episodeCase(`walker-episode-${seed}`, { episodeSeconds: 8, fitness: { terminate: false } }, seed)),
-  episodeCase('walker-extended-episode', { observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }, 11),
-  episodeCase('hopper-episode', { skeleton: 'hopper', episodeSeconds: 8, fitness: { preset: 'jump', terminate: false } }, 12),
-  episodeCase('dinosaur-episode', { skeleton: 'dinosaur', observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }, 13),
-  runCase('walker-de-seeded-run', { population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'de' }, noise: 'seeded', seed: 5 }),
-  runCase('walker-ga-chaos-run', { population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, noise: 'chaos', seed: 6 }),
-  runCase('hopper-ga-seeded-run', { skeleton: 'hopper', population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, seed: 7 }),
+  ...[1, 2, 3, 4, 5, 6].map((seed) => episodeCase(`walker-episode-${seed}`, v1({ episodeSeconds: 8, fitness: { terminate: false } }), seed)),
+  episodeCase('walker-extended-episode', v1({ observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }), 11),
+  episodeCase('hopper-episode', v1({ skeleton: 'hopper', episodeSeconds: 8, fitness: { preset: 'jump', terminate: false } }), 12),
+  episodeCase('dinosaur-episode', v1({ skeleton: 'dinosaur', observation: 'extended', episodeSeconds: 8, fitness: { terminate: false } }), 13),
+  runCase('walker-de-seeded-run', v1({ population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'de' }, noise: 'seeded', seed: 5 })),
+  runCase('walker-ga-chaos-run', v1({ population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, noise: 'chaos', seed: 6 })),
+  runCase('hopper-ga-seeded-run', v1({ skeleton: 'hopper', population: 8, generations: 3, episodeSeconds: 2, optimizer: { id: 'ga' }, seed: 7 })),
+  // Version 2: the clocked observation and servo actuation, and the evolution strategies.
+  ...[21, 22].map((seed) => episodeCase(`walker-gait-servo-episode-${seed}`, { episodeSeconds: 8, fitness: { terminate: false } }, seed)),
+  episodeCase('hopper-gait-servo-episode', { skeleton: 'hopper', episodeSeconds: 8, network: { hidden: [8] }, fitness: { terminate: false } }, 23),
+  episodeCase('dinosaur-gait-servo-episode', { skeleton: 'dinosaur', episodeSeconds: 8, fitness: { terminate: false } }, 24),
+  runCase('walker-sep-cma-es-run', { population: 8, generations: 3, episodeSeconds: 3, seed: 8 }),
+  runCase('walker-openai-es-chaos-run', { population: 8, generations: 3, episodeSeconds: 3, optimizer: { id: 'openai-es' }, noise: 'chaos', seed: 9 }),
 ];
 
 /** Hex SHA-256 with Web Crypto, available in Node 20 and every browser. */
