@@ -93,6 +93,11 @@ describe('SolutionPage', () => {
     expect(screen.getByRole('link', { name: 'Download genome' }).getAttribute('href')).toBe('/api/solutions/2/genome');
     expect(screen.getByRole('link', { name: 'Download config' }).getAttribute('download')).toBe('solution-2-config.json');
     expect(screen.getByRole('button', { name: 'Download controller (tfjs model)' })).toBeTruthy();
+    // The configuration's facts include how the network drives the joints and, for the gait observation, its clock.
+    const fact = (name: string) => screen.getByText(name, { selector: 'dt' }).nextElementSibling?.textContent;
+    expect(fact('Actuation')).toBe(`servo (gain ${config.control.servoGain} /s)`);
+    expect(fact('Clock')).toBe(`${config.control.clockHz} Hz`);
+    expect(fact('Config version')).toBe(String(config.version));
     await waitFor(() => expect((screen.getByRole('button', { name: 'Pause' }) as HTMLButtonElement).disabled).toBe(false));
     expect(screen.getByRole('slider', { name: 'Position' })).toBeTruthy();
     expect(screen.getByRole('combobox', { name: 'Speed' })).toBeTruthy();

@@ -29,6 +29,9 @@ function summarise(config: unknown): ConfigSummary | null {
         ['Skeleton', resolved.skeleton.id],
         ['Observation', parsed.observation],
         ['Network', resolved.layout.sizes.join(':')],
+        ['Actuation', parsed.control.actuation === 'servo' ? `servo (gain ${parsed.control.servoGain} /s)` : parsed.control.actuation],
+        // Only the gait observation reads the clock: elsewhere its value changes nothing.
+        ...(parsed.observation === 'gait' ? ([['Clock', `${parsed.control.clockHz} Hz`]] as [string, string][]) : []),
         ['Fitness preset', parsed.fitness.preset],
         ['Optimizer', `${parsed.optimizer.id} ${JSON.stringify(parsed.optimizer.params)}`],
         ['Noise', parsed.noise],
@@ -36,6 +39,7 @@ function summarise(config: unknown): ConfigSummary | null {
         ['Population', String(parsed.population)],
         ['Generations', String(parsed.generations)],
         ['Episode', `${parsed.episodeSeconds} s`],
+        ['Config version', String(parsed.version)],
       ],
     };
   } catch {

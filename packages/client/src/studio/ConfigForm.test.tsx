@@ -1,4 +1,4 @@
-import { builtInSkeletons, optimizers, parseExperimentConfig } from '@crowdanim/core/schema';
+import { builtInSkeletons, CONFIG_PRESETS, CONFIG_VERSION, optimizers, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
 import { registerOptimizer } from '@crowdanim/core/sim';
 import { fireEvent, render, screen } from '@testing-library/react';
 import userEvent from '@testing-library/user-event';
@@ -48,7 +48,107 @@ describe('ConfigForm', () => {
   it('starts valid with the default config', () => {
     const { last } = setup();
     expect(last().config).toEqual(parseExperimentConfig({}));
+    expect(last().input.version).toBe(CONFIG_VERSION);
+    expect(screen.getByText(`Config version ${CONFIG_VERSION}`)).toBeTruthy();
     expect(screen.queryAllByRole('alert')).toHaveLength(0);
+  });
+
+  it("offers the new observation, fitness preset and term, and the control fields at the newest version's defaults", () => {
+    setup();
+    const defaults = parseExperimentConfig({});
+    const observation = screen.getByRole('combobox', { name: 'Observation' }) as HTMLSelectElement;
+    expect([...observation.options].map((o) => o.value)).toContain('gait');
+    expect(observation.value).toBe(defaults.observation);
+    const preset = screen.getByRole('combobox', { name: 'Fitness preset' }) as HTMLSelectElement;
+    expect([...preset.options].map((o) => o.value)).toContain('steady-walk');
+    expect(preset.value).toBe(defaults.fitness.preset);
+    expect(screen.getByRole('spinbutton', { name: 'Weight fell' })).toBeTruthy();
+    const actuation = screen.getByRole('combobox', { name: 'Actuation' }) as HTMLSelectElement;
+    expect([...actuation.options].map((o) => o.value)).toEqual(['torque', 'servo']);
+    expect(actuation.value).toBe(defaults.control.actuation);
+    expect(hintOf(actuation)).toBe("torque: the paper's raw joint torques; servo: outputs are target angles held by joint motors");
+    expect(screen.getByRole('spinbutton', { name: 'Servo gain' })).toHaveProperty('value', String(defaults.control.servoGain));
+    expect(screen.getByRole('spinbutton', { name: 'Clock (Hz)' })).toHaveProperty('value', String(defaults.control.clockHz));
+    expect(screen.getByRole('textbox', { name: 'Hidden layers' })).toHaveProperty('value', defaults.network.hidden.join(','));
+  });
+
+  it("the paper preset gives exactly the paper's setting, and the default preset the default config", async () => {
+    const { user, last } = setup();
+    // Edits are replaced by the preset, not merged into it.
+    const population = screen.getByRole('spinbutton', { name: 'Population' });
+    await user.clear(population);
+    await user.type(population, '12');
+    const paperButton = screen.getByRole('button', { name: "Preset: The paper's setting" });
+    expect(hintOf(paperButton)).toBe(CONFIG_PRESETS.paper.description);
+    await user.click(paperButton);
+    const paper = last().config!;
+    expect(paper).toEqual(parseExperimentConfig({ version: 1 }));
+    expect(last().input.version).toBe(1);
+    expect(resolveExperiment(paper).layout.sizes.join(':')).toBe('21:30:30:30:4');
+    expect(paper).toMatchObject({
+      version: 1,
+      observation: 'paper',
+      network: { hidden: [30, 30, 30] },
+      control: { actuation: 'torque' },
+      optimizer: { id: 'de' },
+      population: 64,
+      generations: 100,
+      fitness: { preset: 'walk' },
+    });
+    expect(screen.getByRole('textbox', { name: 'Hidden layers' })).toHaveProperty('value', '30,30,30');
+    expect(screen.getByRole('combobox', { name: 'Actuation' })).toHaveProperty('value', 'torque');
+    expect(screen.getByText('Config version 1')).toBeTruthy();
+
+    const defaultButton = screen.getByRole('button', { name: 'Preset: Walks in a minute (default)' });
+    expect(hintOf(defaultButton)).toBe(CONFIG_PRESETS.default.description);
+    await user.click(defaultButton);
+    expect(last().config).toEqual(parseExperimentConfig({}));
+    expect(screen.getByText(`Config version ${CONFIG_VERSION}`)).toBeTruthy();
+  });
+
+  it('keeps a loaded version 1 config at version 1, with version 1 defaults in the fields', () => {
+    const { last } = setup(draftFromConfig({ version: 1, population: 10 }));
+    expect(last().config).toEqual(parseExperimentConfig({ version: 1, population: 10 }));
+    expect(last().input.version).toBe(1);
+    expect(screen.getByText('Config version 1')).toBeTruthy();
+    expect(screen.getByRole('combobox', { name: 'Observation' })).toHaveProperty('value', 'paper');
+    expect(screen.getByRole('combobox', { name: 'Optimizer' })).toHaveProperty('value', 'de');
+    expect(screen.getByRole('combobox', { name: 'Fitness preset' })).toHaveProperty('value', 'walk');
+    expect(screen.getByRole('spinbutton', { name: 'Generations' })).toHaveProperty('value', '100');
+  });
+
+  it('gives the control fields to the config and shows their errors at those fields', async () => {
+    const { user, last } = setup();
+    await user.selectOptions(screen.getByRole('combobox', { name: 'Actuation' }), 'torque');
+    const gain = screen.getByRole('spinbutton', { name: 'Servo gain' });
+    await user.clear(gain);
+    await user.type(gain, '25');
+    const clock = screen.getByRole('spinbutton', { name: 'Clock (Hz)' });
+    await user.clear(clock);
+    await user.type(clock, '1.5');
+    expect(last().config?.control).toEqual({ actuation: 'torque', servoGain: 25, clockHz: 1.5 });
+    expect(evaluateDraft(draftFromConfig(last().config)).config).toEqual(last().config);
+
+    await user.clear(gain);
+    await user.type(gain, '0');
+    expect(gain.getAttribute('aria-invalid')).toBe('true');
+    expect(errorOf(gain)).toMatch(/>\s*0|too small/i);
+    expect(last().config).toBeNull();
+    expect(clock.getAttribute('aria-invalid')).toBeNull();
+    expect(screen.getByRole('combobox', { name: 'Actuation' }).getAttribute('aria-invalid')).toBeNull();
+    await user.clear(gain);
+    await user.type(gain, '150');
+    expect(errorOf(gain)).toMatch(/100/);
+    await user.clear(gain);
+    expect(errorOf(gain)).toBe('required');
+    await user.type(gain, '5');
+    expect(gain.getAttribute('aria-invalid')).toBeNull();
+
+    await user.clear(clock);
+    await user.type(clock, '11');
+    expect(clock.getAttribute('aria-invalid')).toBe('true');
+    expect(errorOf(clock)).toMatch(/10/);
+    expect(gain.getAttribute('aria-invalid')).toBeNull();
   });
 
   it('shows a bad population at the Population field as the user types', async () => {
@@ -115,7 +215,7 @@ describe('ConfigForm', () => {
   });
 
   it('maps optimiser parameter errors to their fields', async () => {
-    const { user } = setup();
+    const { user } = setup(draftFromConfig({ optimizer: { id: 'de' } }));
     const f = screen.getByRole('spinbutton', { name: 'F' });
     await user.clear(f);
     await user.type(f, '3');
@@ -134,13 +234,17 @@ describe('ConfigForm', () => {
     const options = [...select.querySelectorAll('option')];
     expect(options.map((o) => o.value)).toEqual([...optimizers.keys()]);
     expect(options.find((o) => o.value === 'ga')?.textContent).toBe('Generational GA (ga)');
+    const defaultOptimizer = parseExperimentConfig({}).optimizer.id;
+    expect(select).toHaveProperty('value', defaultOptimizer);
+    expect(hintOf(select)).toBe(optimizers.get(defaultOptimizer)!.reference);
+    await user.selectOptions(select, 'de');
     expect(hintOf(select)).toBe(optimizers.get('de')!.reference);
     await user.selectOptions(select, 'ga');
     expect(hintOf(select)).toBe(optimizers.get('ga')!.reference);
   });
 
   it("derives each parameter's input from the optimiser's params schema", async () => {
-    const { user } = setup();
+    const { user } = setup(draftFromConfig({ optimizer: { id: 'de' } }));
     const f = screen.getByRole('spinbutton', { name: 'F' });
     expect(f.getAttribute('max')).toBe('2');
     // F > 0 is exclusive, which an input's min cannot say; the hint does.
@@ -240,12 +344,18 @@ describe('ConfigForm', () => {
   it('loads any valid config into the form and gives it back unchanged', () => {
     const configs = [
       {},
+      { version: 1 },
+      { version: 1, skeleton: 'hopper', population: 10, control: { servoGain: 5 }, fitness: { preset: 'stand' } },
+      { version: 2, observation: 'paper', control: { actuation: 'torque', clockHz: 2 } },
+      { control: { actuation: 'servo', servoGain: 40, clockHz: 0.5 }, network: { hidden: [8] } },
       { skeleton: 'dinosaur', optimizer: { id: 'ga', params: { elitism: 1 } }, fitness: { preset: 'stand', terminate: false }, noise: 'builtin' },
       { skeleton: { ...builtInSkeletons['hopper-v1']!, id: 'my_hopper-v1' }, network: { hidden: [] }, fitness: { weights: { distance: 2 } } },
     ];
     for (const input of configs) {
       const config = parseExperimentConfig(input);
       expect(evaluateDraft(draftFromConfig(config)).config).toEqual(config);
+      // The config as written (unset fields left to its version's defaults) reads the same as the parsed one.
+      expect(evaluateDraft(draftFromConfig(input)).config).toEqual(config);
     }
   });
 });

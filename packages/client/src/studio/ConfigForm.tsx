@@ -1,6 +1,9 @@
+import { CONFIG_PRESETS } from '@crowdanim/core/schema';
 import { useId, type ChangeEvent, type ReactNode } from 'react';
 import {
+  ACTUATION_CHOICES,
   BUILT_IN_SKELETONS,
+  CONFIG_PRESET_IDS,
   CUSTOM,
   formatParamValue,
   NOISES,
@@ -8,6 +11,7 @@ import {
   optimizerChoices,
   optimizerParams,
   PRESETS,
+  presetDraft,
   presetWeight,
   skeletonTemplate,
   TERMS,
@@ -99,10 +103,39 @@ function ParamControl({ control, param, value, onChange }: ParamControlProps) {
   );
 }
 
+/**
+ * "Start from": each of core's CONFIG_PRESETS replaces the whole draft, with
+ * its description as the button's help text. The draft's config version is
+ * shown, not edited: it is what the config's unset fields default to, and
+ * only a preset (or a loaded config) changes it.
+ */
+function StartFrom({ version, disabled, onPick }: { version: unknown; disabled: boolean; onPick(id: (typeof CONFIG_PRESET_IDS)[number]): void }) {
+  const id = useId();
+  return (
+    <fieldset disabled={disabled} className="start-from">
+      <legend>Start from</legend>
+      <ul className="start-from-presets">
+        {CONFIG_PRESET_IDS.map((preset) => (
+          <li key={preset}>
+            <button type="button" aria-describedby={`${id}-${preset}`} onClick={() => onPick(preset)}>
+              <span className="sr-only">Preset: </span>
+              {CONFIG_PRESETS[preset].label}
+            </button>
+            <span className="hint" id={`${id}-${preset}`}>
+              {CONFIG_PRESETS[preset].description}
+            </span>
+          </li>
+        ))}
+      </ul>
+      <p className="hint config-version">Config version {String(version)}</p>
+    </fieldset>
+  );
+}
+
 /** The ExperimentConfig form: every field of the config, validated as the user types. */
 export function ConfigForm({ draft, errors, onChange, disabled = false }: ConfigFormProps) {
   const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
-  const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
+  const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
     set(key, e.currentTarget.value);
   const uploadId = useId();
 
@@ -134,6 +167,8 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
 
   return (
     <form className="config-form" aria-label="Experiment configuration" onSubmit={(e) => e.preventDefault()} noValidate>
+      <StartFrom version={draft.version} disabled={disabled} onPick={(preset) => onChange(presetDraft(preset))} />
+
       <fieldset disabled={disabled}>
         <legend>Character</legend>
         <Field label="Skeleton" field="skeleton" errors={errors}>
@@ -161,7 +196,12 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
             </div>
           </>
         ) : null}
-        <Field label="Observation" field="observation" errors={errors} hint="paper: 4 per body + time; extended adds angles and contacts">
+        <Field
+          label="Observation"
+          field="observation"
+          errors={errors}
+          hint="paper: 4 per body + time; extended adds angles and contacts; gait: joint angles, foot places and a clock, centred on the spawn pose"
+        >
           {(p) => (
             <select {...p} value={draft.observation} onChange={(e) => set('observation', e.currentTarget.value)}>
               {OBSERVATIONS.map((o) => (
@@ -172,8 +212,36 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
             </select>
           )}
         </Field>
-        <Field label="Hidden layers" field="hidden" errors={errors} hint="units per hidden layer, e.g. 30,30,30">
+        <Field label="Hidden layers" field="hidden" errors={errors} hint="units per hidden layer, e.g. 30,30,30; blank for none (a linear network)">
           {(p) => <input {...p} type="text" inputMode="numeric" autoComplete="off" value={draft.hidden} onChange={value('hidden')} />}
+        </Field>
+      </fieldset>
+
+      <fieldset disabled={disabled}>
+        <legend>Control</legend>
+        <Field
+          label="Actuation"
+          field="actuation"
+          errors={errors}
+          hint="torque: the paper's raw joint torques; servo: outputs are target angles held by joint motors"
+        >
+          {(p) => (
+            <select {...p} value={draft.actuation} onChange={(e) => set('actuation', e.currentTarget.value)}>
+              {ACTUATION_CHOICES.map((a) => (
+                <option key={a} value={a}>
+                  {a}
+                </option>
+              ))}
+              {/* A loaded file's unknown value stays visible, so its error has something to point at. */}
+              {!(ACTUATION_CHOICES as readonly string[]).includes(draft.actuation) ? <option value={draft.actuation}>{draft.actuation}</option> : null}
+            </select>
+          )}
+        </Field>
+        <Field label="Servo gain" field="servoGain" errors={errors} hint="motor speed per radian of error (1/s), servo actuation only; more than 0, at most 100">
+          {(p) => <input {...p} type="number" step="any" max="100" value={draft.servoGain} onChange={value('servoGain')} />}
+        </Field>
+        <Field label="Clock (Hz)" field="clockHz" errors={errors} hint="the rhythm the gait observation gives the network (its sin and cos), gait observation only; more than 0, at most 10">
+          {(p) => <input {...p} type="number" step="any" max="10" value={draft.clockHz} onChange={value('clockHz')} />}
         </Field>
       </fieldset>
 

@@ -46,6 +46,11 @@ describe('bestSummary', () => {
     expect(bestSummary(walk({ preset: 'stand', seconds: 4, timeStanding: 3.98, terminated: true }))).toBe('Fell after 4 s, 0.0 m from the start.');
   });
 
+  it('leads with the distance for steady-walk, as for walk', () => {
+    expect(bestSummary(walk({ preset: 'steady-walk', distance: 3.14 }))).toBe('Walked 3.1 m in 10 s without falling.');
+    expect(bestSummary(walk({ preset: 'steady-walk', distance: 1.43, seconds: 2.3, timeStanding: 2.28, terminated: true }))).toBe('Fell after 2.3 s, 1.4 m from the start.');
+  });
+
   it('does not make up figures from invalid ones', () => {
     expect(bestSummary(walk({ distance: Number.NaN }))).toBe('The best’s episode gave no valid figures.');
   });
@@ -57,7 +62,9 @@ describe('bestEpisodeFacts', () => {
 
   it("takes the run worker's outcome when it has one", () => {
     const facts = bestEpisodeFacts({ terms: terms({ distance: 2, timeStanding: 3 }) }, { genome: 'g', seconds: 3 + step, terminated: true }, config);
-    expect(facts).toEqual({ preset: 'walk', distance: 2, timeStanding: 3, jumpHeight: 0, seconds: 3 + step, terminated: true });
+    expect(facts).toEqual({ preset: config.fitness.preset, distance: 2, timeStanding: 3, jumpHeight: 0, seconds: 3 + step, terminated: true });
+    const walkConfig = parseExperimentConfig({ episodeSeconds: 10, fitness: { preset: 'walk' } });
+    expect(bestEpisodeFacts({ terms: terms({ distance: 2 }) }, { genome: 'g', seconds: 10, terminated: false }, walkConfig).preset).toBe('walk');
   });
 
   it('infers the outcome from the terms without one: up the whole episode, or fallen on the step after the last one up', () => {

@@ -8,7 +8,12 @@ export interface CrowdSeeds {
   ids: number[];
 }
 
-/** Whether a solution's config can share a population with `config`: same skeleton, observation and network layout. */
+/**
+ * Whether a solution's config can share a population with `config`: same
+ * skeleton, observation, network layout and actuation. A torque genome and a
+ * servo genome have the same length but their outputs mean different things
+ * (a force, a target angle), so one is no seed for the other.
+ */
 export function compatible(config: ExperimentConfig, other: unknown): boolean {
   let parsed: ExperimentConfig;
   try {
@@ -17,6 +22,7 @@ export function compatible(config: ExperimentConfig, other: unknown): boolean {
     return false;
   }
   if (skeletonIdOf(parsed) !== skeletonIdOf(config) || parsed.observation !== config.observation) return false;
+  if (parsed.control.actuation !== config.control.actuation) return false;
   const a = resolveExperiment(config);
   const b = resolveExperiment(parsed);
   if (typeof config.skeleton !== 'string' && JSON.stringify(a.skeleton) !== JSON.stringify(b.skeleton)) return false;

@@ -1,6 +1,71 @@
-import { parseExperimentConfig } from '@crowdanim/core/schema';
+import { CONFIG_VERSION, parseExperimentConfig } from '@crowdanim/core/schema';
 import { describe, expect, it } from 'vitest';
-import { draftFromConfig, evaluateDraft, optimizerChoices, optimizerParams, paramStep, rangeText, withOptimizer } from './form-model';
+import { defaultDraft, draftFromConfig, evaluateDraft, optimizerChoices, optimizerParams, paramStep, presetDraft, rangeText, withOptimizer } from './form-model';
+
+describe('config versions in the form model', () => {
+  it('evaluates the default draft to the default config, at the newest version', () => {
+    const evaluated = evaluateDraft(defaultDraft());
+    expect(evaluated.config).toEqual(parseExperimentConfig({}));
+    expect(evaluated.input.version).toBe(CONFIG_VERSION);
+    expect(evaluated.errors).toEqual({});
+  });
+
+  it("fills a version 1 config's draft with version 1's defaults and gives back a version 1 config of the same meaning", () => {
+    const draft = draftFromConfig({ version: 1 });
+    expect(draft).toMatchObject({
+      version: 1,
+      observation: 'paper',
+      hidden: '30,30,30',
+      optimizer: 'de',
+      population: '64',
+      generations: '100',
+      fitnessPreset: 'walk',
+      actuation: 'torque',
+      servoGain: '10',
+      clockHz: '0.8',
+    });
+    const evaluated = evaluateDraft(draft);
+    expect(evaluated.config).toEqual(parseExperimentConfig({ version: 1 }));
+    expect(evaluated.input.version).toBe(1);
+    // What "Save configuration" writes, read again, means the same.
+    expect(parseExperimentConfig(evaluated.input)).toEqual(parseExperimentConfig({ version: 1 }));
+  });
+
+  it("fills a versionless config's draft with the newest version's defaults", () => {
+    const newest = parseExperimentConfig({});
+    expect(draftFromConfig({ population: 10 })).toMatchObject({
+      version: CONFIG_VERSION,
+      observation: newest.observation,
+      hidden: newest.network.hidden.join(','),
+      optimizer: newest.optimizer.id,
+      generations: String(newest.generations),
+      fitnessPreset: newest.fitness.preset,
+      actuation: newest.control.actuation,
+    });
+    expect(evaluateDraft(draftFromConfig({ population: 10 })).config).toEqual(parseExperimentConfig({ population: 10 }));
+  });
+
+  it('gives the presets as whole drafts', () => {
+    expect(presetDraft('default')).toEqual(defaultDraft());
+    expect(presetDraft('paper')).toEqual(draftFromConfig({ version: 1 }));
+  });
+
+  it('keeps a version core does not know and reports it, rather than reading it as another version', () => {
+    const evaluated = evaluateDraft(draftFromConfig({ version: 3 }));
+    expect(evaluated.input.version).toBe(3);
+    expect(evaluated.config).toBeNull();
+    expect(evaluated.errors.form?.join(' ')).toMatch(/^version: .*1, 2/);
+  });
+
+  it('maps control errors to the control fields', () => {
+    const draft = defaultDraft();
+    expect(evaluateDraft({ ...draft, actuation: 'pd' }).errors.actuation?.join(' ')).toMatch(/torque|servo/);
+    expect(evaluateDraft({ ...draft, servoGain: 'fast' }).errors.servoGain).toEqual(['must be a number']);
+    expect(evaluateDraft({ ...draft, servoGain: '-1' }).errors.servoGain).toHaveLength(1);
+    expect(evaluateDraft({ ...draft, clockHz: '' }).errors.clockHz).toEqual(['required']);
+    expect(Object.keys(evaluateDraft({ ...draft, clockHz: '20' }).errors)).toEqual(['clockHz']);
+  });
+});
 
 describe('optimiser parameters in the form model', () => {
   it('offers the registered optimisers', () => {

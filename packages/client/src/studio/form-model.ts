@@ -1,5 +1,9 @@
 import {
+  ACTUATIONS,
   builtInSkeletons,
+  CONFIG_PRESETS,
+  CONFIG_VERSION,
+  CONFIG_VERSIONS,
   ConfigError,
   FITNESS_PRESET_IDS,
   FITNESS_TERM_IDS,
@@ -11,6 +15,8 @@ import {
   parseExperimentConfig,
   parseSkeletonSpec,
   resolveSkeletonId,
+  type ConfigPresetId,
+  type ConfigVersion,
   type ExperimentConfig,
   type FitnessTermId,
   type OptimizerParamField,
@@ -30,6 +36,20 @@ export const OBSERVATIONS = OBSERVATION_PRESETS;
 export const NOISES = NOISE_KINDS;
 export const PRESETS = FITNESS_PRESET_IDS;
 export const TERMS = FITNESS_TERM_IDS;
+export const ACTUATION_CHOICES = ACTUATIONS;
+export const CONFIG_PRESET_IDS = Object.keys(CONFIG_PRESETS) as ConfigPresetId[];
+
+const isConfigVersion = (value: unknown): value is ConfigVersion => (CONFIG_VERSIONS as readonly unknown[]).includes(value);
+
+/**
+ * The defaults a draft of config version `version` fills in: that version's
+ * own (a version 1 config is read with version 1's defaults, so filling in
+ * the newest ones would change its meaning). A version core does not know
+ * gets the newest defaults; core then reports the version itself.
+ */
+function defaultsOf(version: unknown): ExperimentConfig {
+  return parseExperimentConfig({ version: isConfigVersion(version) ? version : CONFIG_VERSION });
+}
 
 /**
  * The optimisers the form offers: every one in core's registry, read on each
@@ -101,10 +121,22 @@ export function optimizerParams(id: string): readonly ParamInput[] {
 }
 
 export interface FormDraft {
+  /**
+   * The config's version, kept from a loaded config (not a form input): it
+   * decides what the fields' defaults mean. Unknown while a loaded file says
+   * a version core does not know; core's error then says so.
+   */
+  version: unknown;
   skeleton: string;
   customSkeleton: string;
   observation: string;
   hidden: string;
+  /** control.actuation: how the outputs move the joints. */
+  actuation: string;
+  /** control.servoGain (1/s). */
+  servoGain: string;
+  /** control.clockHz: the gait clock (Hz). */
+  clockHz: string;
   fitnessPreset: string;
   /** '' follows the preset. */
   terminate: '' | 'yes' | 'no';
@@ -127,6 +159,9 @@ export type FieldKey =
   | 'customSkeleton'
   | 'observation'
   | 'hidden'
+  | 'actuation'
+  | 'servoGain'
+  | 'clockHz'
   | 'fitnessPreset'
   | 'terminate'
   | `weight.${FitnessTermId}`
@@ -188,7 +223,9 @@ function paramValue(field: ParamInput | undefined, typed: string): { value: Opti
 /** A draft from any config-like value (a loaded file, local storage, a solution's config); tolerant of bad values. */
 export function draftFromConfig(value: unknown): FormDraft {
   const input = (value !== null && typeof value === 'object' ? value : {}) as Record<string, unknown>;
-  const defaults = parseExperimentConfig({});
+  // Without a version a config is read as the newest, as core reads it.
+  const version = input.version === undefined ? CONFIG_VERSION : input.version;
+  const defaults = defaultsOf(version);
   let skeleton = defaults.skeleton as string;
   let customSkeleton = '';
   const sk = input.skeleton;
@@ -205,6 +242,7 @@ export function draftFromConfig(value: unknown): FormDraft {
   }
   const network = (input.network ?? {}) as { hidden?: unknown };
   const hidden = Array.isArray(network.hidden) ? network.hidden.join(',') : defaults.network.hidden.join(',');
+  const control = (input.control !== null && typeof input.control === 'object' ? input.control : {}) as { actuation?: unknown; servoGain?: unknown; clockHz?: unknown };
   const fitness = (input.fitness ?? {}) as { preset?: unknown; weights?: unknown; terminate?: unknown; critic?: unknown };
   const weightsIn = (fitness.weights !== null && typeof fitness.weights === 'object' ? fitness.weights : {}) as Record<string, unknown>;
   const weights = Object.fromEntries(TERMS.map((t) => [t, text(weightsIn[t])])) as Record<FitnessTermId, string>;
@@ -213,10 +251,14 @@ export function draftFromConfig(value: unknown): FormDraft {
   const paramsIn = (optimizerIn.params !== null && typeof optimizerIn.params === 'object' ? optimizerIn.params : {}) as Record<string, unknown>;
   const pick = (key: string, fallback: unknown) => text(input[key] ?? fallback);
   return {
+    version,
     skeleton,
     customSkeleton,
     observation: pick('observation', defaults.observation),
     hidden,
+    actuation: text(control.actuation ?? defaults.control.actuation),
+    servoGain: text(control.servoGain ?? defaults.control.servoGain),
+    clockHz: text(control.clockHz ?? defaults.control.clockHz),
     fitnessPreset: text(fitness.preset ?? defaults.fitness.preset),
     terminate: fitness.terminate === true ? 'yes' : fitness.terminate === false ? 'no' : '',
     weights,
@@ -233,6 +275,9 @@ export function draftFromConfig(value: unknown): FormDraft {
 }
 
 export const defaultDraft = (): FormDraft => draftFromConfig({});
+
+/** The draft a "Start from" preset gives: the whole form replaced by that preset's config. */
+export const presetDraft = (id: ConfigPresetId): FormDraft => draftFromConfig(CONFIG_PRESETS[id].config);
 
 /** The draft after the user picks another optimiser: its parameters start at their defaults. */
 export function withOptimizer(draft: FormDraft, optimizer: string): FormDraft {
@@ -252,6 +297,9 @@ function fieldOfPath(path: string, draft: FormDraft): FieldKey {
     return path;
   }
   if (path.startsWith('network')) return 'hidden';
+  if (path === 'control.actuation') return 'actuation';
+  if (path === 'control.servoGain') return 'servoGain';
+  if (path === 'control.clockHz') return 'clockHz';
   if (path === 'fitness.preset') return 'fitnessPreset';
   if (path === 'fitness.terminate') return 'terminate';
   if (path.startsWith('fitness.critic')) return (TERMS as string[]).includes('naturalness') ? ('weight.naturalness' as FieldKey) : 'form';
@@ -279,7 +327,8 @@ function numberOf(value: string): number | undefined {
 /** Builds the config input from a draft and validates it; errors are keyed by field. */
 export function evaluateDraft(draft: FormDraft): Evaluated {
   const errors: FieldErrors = {};
-  const input: Record<string, unknown> = { version: 1 };
+  // The draft's own version: a version 1 config loaded into the form is saved as version 1, meaning what it meant.
+  const input: Record<string, unknown> = { version: draft.version };
 
   // Skeleton: a built-in id, or a custom SkeletonSpec checked on its own so errors name its fields.
   let skeletonOk = true;
@@ -311,6 +360,15 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
   const parts = hiddenText === '' ? [] : hiddenText.split(/[\s,:;]+/).filter(Boolean);
   if (parts.every((p) => /^\d+$/.test(p))) input.network = { hidden: parts.map(Number) };
   else add(errors, 'hidden', 'layer sizes are whole numbers separated by commas, e.g. 30,30,30');
+
+  const control: Record<string, unknown> = { actuation: draft.actuation };
+  for (const key of ['servoGain', 'clockHz'] as const) {
+    const n = numberOf(draft[key]);
+    if (n === undefined) add(errors, key, 'required');
+    else if (Number.isNaN(n)) add(errors, key, 'must be a number');
+    else control[key] = n;
+  }
+  input.control = control;
 
   const weights: Record<string, number> = {};
   for (const term of TERMS) {
