@@ -1,29 +1,38 @@
 /**
- * Worker-pool speed and time-to-walk.
+ * Worker-pool speed and how fast the default config finds a gait.
  *
  * 1. Evaluations per second of one walker generation (P = 64, 600 steps,
- *    no early termination) on 1 and on 2 worker threads, median of 3.
- * 2. Wall time until the walker first reaches 10 m in a 10 s episode in
- *    which the pelvis never dropped below its termination threshold, on 2
- *    workers, for 5 seeds, each capped at 180 s (a capped seed counts as
- *    180 s). Settings: bench/walker-10m.config.json.
+ *    no early termination) on 1 and on 2 worker threads, median of 3. The
+ *    workload is the paper's network (config version 1, 21:30:30:30:4), so
+ *    the figure stays comparable with earlier measurements.
+ * 2. Evaluations until the default config (`{}`: config version 2) first
+ *    produces a 10 s walker episode without a fall that covers 10 m, for 5
+ *    seeds, each capped at 20,000 evaluations (a capped seed counts as
+ *    20,000), counted candidate by candidate; with the wall time on 2
+ *    workers beside it. BENCH_CAP_SECONDS (default 600) also stops a seed
+ *    by wall time, which then counts as capped: the evaluation counts are the
+ *    figures that matter, since this machine's speed varies by 2x.
+ * 3. The best non-falling 10 s distance of the hopper and of the dinosaur
+ *    after 5,000 evaluations of the default config, median of 3 seeds.
  *
  * Prints tables, then the DESIGN.md keys as `key: value` lines.
  */
-import { readFileSync } from 'node:fs';
-import { ExperimentRun, parseExperimentConfig, randomGenome, resolveExperiment, createRng } from '@crowdanim/core/sim';
+import { parseExperimentConfig, randomGenome, resolveExperiment, createRng } from '@crowdanim/core/sim';
 import { createNodePool } from '../src/node/node-pool.js';
+import { CAP_SECONDS, search, type Search } from './search.js';
 
 const POPULATION = 64;
 const REPEATS = 3;
 const SEEDS = [1, 2, 3, 4, 5];
-const CAP_SECONDS = Number(process.env.BENCH_CAP_SECONDS ?? 180);
+const EVALUATION_CAP = 20_000;
 const TARGET_METRES = 10;
+const DISTANCE_BUDGET = 5_000;
+const DISTANCE_SEEDS = [1, 2, 3];
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
 async function evaluationsPerSecond(workers: number): Promise<number> {
-  const config = parseExperimentConfig({ population: POPULATION, episodeSeconds: 10, fitness: { terminate: false } });
+  const config = parseExperimentConfig({ version: 1, population: POPULATION, episodeSeconds: 10, fitness: { terminate: false } });
   const experiment = resolveExperiment(config);
   const rng = createRng('seeded', 77);
   const genomes = Array.from({ length: POPULATION }, () => randomGenome(experiment.layout, rng));
@@ -43,30 +52,6 @@ async function evaluationsPerSecond(workers: number): Promise<number> {
   }
 }
 
-async function secondsTo10m(seed: number): Promise<{ seconds: number; capped: boolean; best: number; evaluations: number }> {
-  const base = JSON.parse(readFileSync(new URL('./walker-10m.config.json', import.meta.url), 'utf8')) as object;
-  const run = ExperimentRun.create({ ...base, seed });
-  const pool = createNodePool({ workers: 2 });
-  let best = -Infinity;
-  try {
-    pool.configure(run.config);
-    const start = performance.now();
-    while ((performance.now() - start) / 1000 < CAP_SECONDS) {
-      const results = await pool.evaluate(run.ask());
-      run.tell(results);
-      for (const r of results) {
-        if (!r.terminated && r.terms.distance > best) best = r.terms.distance;
-      }
-      if (best >= TARGET_METRES) {
-        return { seconds: (performance.now() - start) / 1000, capped: false, best, evaluations: run.history.at(-1)!.evaluations };
-      }
-    }
-    return { seconds: CAP_SECONDS, capped: true, best, evaluations: run.history.at(-1)?.evaluations ?? 0 };
-  } finally {
-    await pool.close();
-  }
-}
-
 const one = await evaluationsPerSecond(1);
 const two = await evaluationsPerSecond(2);
 console.log(`walker generation: P = ${POPULATION}, 600 steps, median of ${REPEATS}`);
@@ -75,19 +60,35 @@ console.log('| ---: | ---: |');
 console.log(`| 1 | ${one.toFixed(1)} |`);
 console.log(`| 2 | ${two.toFixed(1)} |`);
 
-const outcomes = [];
-console.log(`\ntime to ${TARGET_METRES} m in a 10 s episode without falling (2 workers, cap ${CAP_SECONDS} s)`);
-console.log('| seed | seconds | best non-falling distance (m) | evaluations |');
+const outcomes: Search[] = [];
+console.log(`\nevaluations until the default config first walks ${TARGET_METRES} m in a 10 s episode without falling (2 workers, cap ${EVALUATION_CAP} evaluations or ${CAP_SECONDS} s)`);
+console.log('| seed | evaluations | seconds | best non-falling distance (m) |');
 console.log('| ---: | ---: | ---: | ---: |');
 for (const seed of SEEDS) {
-  const outcome = await secondsTo10m(seed);
+  const outcome = await search({ seed }, EVALUATION_CAP, TARGET_METRES);
   outcomes.push(outcome);
-  console.log(`| ${seed} | ${outcome.capped ? `${CAP_SECONDS} (capped)` : outcome.seconds.toFixed(1)} | ${outcome.best.toFixed(2)} | ${outcome.evaluations} |`);
+  console.log(`| ${seed} | ${outcome.capped ? `${EVALUATION_CAP} (capped)` : outcome.evaluations} | ${outcome.seconds.toFixed(1)} | ${outcome.best.toFixed(2)} |`);
 }
 const capped = outcomes.filter((o) => o.capped).length;
-if (capped > 0) console.log(`${capped} of ${SEEDS.length} seeds hit the ${CAP_SECONDS} s cap and count as ${CAP_SECONDS} s`);
+if (capped > 0) console.log(`${capped} of ${SEEDS.length} seeds were capped and count as ${EVALUATION_CAP} evaluations`);
+
+const distances: Record<string, number[]> = {};
+console.log(`\nbest non-falling 10 s distance after ${DISTANCE_BUDGET} evaluations of the default config (2 workers)`);
+console.log('| skeleton | seed | distance (m) | seconds |');
+console.log('| --- | ---: | ---: | ---: |');
+for (const skeleton of ['hopper', 'dinosaur']) {
+  distances[skeleton] = [];
+  for (const seed of DISTANCE_SEEDS) {
+    const outcome = await search({ skeleton, seed }, DISTANCE_BUDGET, Infinity);
+    distances[skeleton]!.push(outcome.best);
+    console.log(`| ${skeleton} | ${seed} | ${outcome.best.toFixed(2)} | ${outcome.seconds.toFixed(1)} |`);
+  }
+}
 
 console.log(`eval_per_s_1_worker: ${one.toFixed(2)}`);
 console.log(`eval_per_s_2_workers: ${two.toFixed(2)}`);
 console.log(`ratio_2_workers: ${(two / one).toFixed(3)}`);
+console.log(`evaluations_to_10m_median: ${median(outcomes.map((o) => (o.capped ? EVALUATION_CAP : o.evaluations)))}`);
 console.log(`seconds_to_10m_median: ${median(outcomes.map((o) => o.seconds)).toFixed(1)}`);
+console.log(`hopper_distance_5k: ${median(distances.hopper!).toFixed(2)}`);
+console.log(`dinosaur_distance_5k: ${median(distances.dinosaur!).toFixed(2)}`);

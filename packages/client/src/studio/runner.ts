@@ -1,6 +1,7 @@
 // Types only from core/sim: the page thread never loads the simulation.
 import type { BestSolution, ExperimentConfig, GenerationStats, RunCheckpoint } from '@crowdanim/core/sim';
 import { base64ToBytes, bytesToBase64 } from '@crowdanim/core/schema';
+import { defaultBrowserWorkers } from '@crowdanim/worker/browser';
 import { z } from 'zod';
 import { readJson, removeKey, STORAGE_KEYS, writeText } from '../storage';
 import type { ConnectRunPort, EpisodeOutcome, FromRunWorker, RunPort } from './protocol';
@@ -79,10 +80,6 @@ export function episodeOutcomeOf(value: unknown, genome: string | undefined): Ep
   return parsed.success && parsed.data.genome === genome ? parsed.data : null;
 }
 
-export function browserWorkerCount(): number {
-  const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
-  return Math.max(1, cores - 1);
-}
 
 const EMPTY: RunSnapshot = {
   status: 'idle',
@@ -134,7 +131,7 @@ export class StudioRunner {
   private storePending = false;
 
   constructor(private readonly connect: ConnectRunPort = connectRunWorker) {
-    this.snapshot = { ...EMPTY, workers: browserWorkerCount() };
+    this.snapshot = { ...EMPTY, workers: defaultBrowserWorkers() };
   }
 
   subscribe = (listener: () => void): (() => void) => {
@@ -173,7 +170,7 @@ export class StudioRunner {
       generations: config.generations,
       config,
       parentId: options.parentId ?? null,
-      workers: this.snapshot.workers || browserWorkerCount(),
+      workers: this.snapshot.workers || defaultBrowserWorkers(),
       resumable: true,
       live: true,
       note: options.note ?? null,
@@ -271,7 +268,7 @@ export class StudioRunner {
         bestClip: clip,
         bestClipGenome: ui.bestClipGenome ?? null,
         parentId: ui.parentId ?? null,
-        workers: browserWorkerCount(),
+        workers: defaultBrowserWorkers(),
       };
       if (stored.checkpoint) {
         const cp = stored.checkpoint;
@@ -309,7 +306,7 @@ export class StudioRunner {
       }
     } catch (e) {
       removeKey(STORAGE_KEYS.studioRun);
-      this.update({ ...EMPTY, workers: browserWorkerCount(), note: `The saved run could not be restored (${(e as Error).message}).` });
+      this.update({ ...EMPTY, workers: defaultBrowserWorkers(), note: `The saved run could not be restored (${(e as Error).message}).` });
     }
   }
 

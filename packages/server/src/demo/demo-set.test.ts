@@ -19,10 +19,24 @@ describe('the committed demo set', () => {
     expect(set.solutions.filter((s) => s.gold === 'poor').length).toBeGreaterThanOrEqual(1);
   });
 
-  it.each(set.solutions.map((s) => [s.name, s] as const))('%s re-simulates to its stored fitness', (_name, demo) => {
+  it('has motions worth rating: several walkers that walk 10 m in 10 s without falling, a hopper that hops on, a dinosaur that walks', () => {
+    const walks = (skeleton: string, metres: number) =>
+      set.solutions.filter((s) => s.skeleton === skeleton && s.claim !== undefined && s.claim.noFall && s.claim.minDistance >= metres);
+    expect(walks('walker-v1', 10).length).toBeGreaterThanOrEqual(3);
+    expect(walks('hopper-v1', 5).length).toBeGreaterThanOrEqual(1);
+    expect(walks('dinosaur-v1', 5).length).toBeGreaterThanOrEqual(1);
+    for (const s of set.solutions.filter((s) => s.claim)) expect(parseExperimentConfig(s.config).episodeSeconds, s.name).toBe(10);
+  });
+
+  it.each(set.solutions.map((s) => [s.name, s] as const))('%s re-simulates to its stored fitness and keeps its claim', (_name, demo) => {
     const config = parseExperimentConfig(demo.config);
     expect(skeletonIdOf(config)).toBe(demo.skeleton);
-    expect(runEpisode(config, decodeGenome(demo.genome)).fitness).toBe(demo.fitness);
+    const episode = runEpisode(config, decodeGenome(demo.genome));
+    expect(episode.fitness).toBe(demo.fitness);
+    if (demo.claim) {
+      expect(episode.terms.distance).toBeGreaterThanOrEqual(demo.claim.minDistance);
+      if (demo.claim.noFall) expect(episode.terminated).toBe(false);
+    }
   });
 });
 

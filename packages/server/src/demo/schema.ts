@@ -16,6 +16,8 @@ export const demoSolutionSchema = z
     generation: z.int().nonnegative(),
     /** A gold check's known class: the server marks it when it loads the set. */
     gold: z.enum(['good', 'poor']).optional(),
+    /** What the motion promises (e.g. walks 10 m without falling); the demo set's test holds it to this. */
+    claim: z.object({ minDistance: z.number(), noFall: z.boolean() }).strict().optional(),
   })
   .strict();
 

@@ -20,10 +20,15 @@ export const browserWorkerFactory: WorkerFactory = (events) => {
   };
 };
 
-/** Workers for the page: one per core the browser reports, minus one for the page itself. */
+/**
+ * Workers for the page: one per core the browser reports, minus one for the
+ * page itself, except on one or two cores, where the page's own work
+ * (drawing a replay, a chart per generation) is too little to keep a core
+ * from the search: there, one per core.
+ */
 export function defaultBrowserWorkers(): number {
   const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
-  return Math.max(1, cores - 1);
+  return cores <= 2 ? Math.max(1, cores) : cores - 1;
 }
 
 export function createBrowserPool(options: PoolOptions = {}): EvaluationPool {

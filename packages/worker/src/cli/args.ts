@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
+import { CONFIG_PRESETS, type ConfigPresetId } from '@crowdanim/core/schema';
 
 /** Bad command-line input: the CLI prints the message and exits with 2. */
 export class UsageError extends Error {
@@ -12,6 +13,8 @@ Evolves a controller headlessly on worker threads.
 
 Experiment (override the --config file field by field):
   --config FILE          a whole ExperimentConfig as JSON
+  --preset NAME          start from a named config instead: default (walks in a few
+                         thousand evaluations) or paper (Kenwright's exact setting)
   --skeleton ID          walker | hopper | dinosaur, or a versioned id (walker-v1)
   --optimizer ID         de | ga
   --population N         individuals per generation (4..4096)
@@ -38,6 +41,7 @@ Exit codes: 0 success, 2 bad arguments or config, 1 failure.`;
 
 export interface BatchOptions {
   config?: string;
+  preset?: ConfigPresetId;
   overrides: Record<string, unknown>;
   workers?: number;
   out?: string;
@@ -51,6 +55,7 @@ export interface BatchOptions {
 
 const OPTIONS = {
   config: { type: 'string' },
+  preset: { type: 'string' },
   skeleton: { type: 'string' },
   optimizer: { type: 'string' },
   population: { type: 'string' },
@@ -119,6 +124,13 @@ export function parseBatchArgs(argv: string[]): BatchOptions {
     help: values.help ?? false,
   };
   if (values.config !== undefined) options.config = values.config;
+  if (values.preset !== undefined) {
+    if (!Object.hasOwn(CONFIG_PRESETS, values.preset)) {
+      throw new UsageError(`--preset must be one of ${Object.keys(CONFIG_PRESETS).join(', ')}, got "${values.preset}"`);
+    }
+    if (options.config !== undefined) throw new UsageError('--preset and --config both give the starting config; use one');
+    options.preset = values.preset as ConfigPresetId;
+  }
   if (values.workers !== undefined) options.workers = integer('workers', values.workers, 1);
   if (values.out !== undefined) options.out = values.out;
   if (values.checkpoint !== undefined) options.checkpoint = values.checkpoint;
@@ -126,7 +138,12 @@ export function parseBatchArgs(argv: string[]): BatchOptions {
   if (values['seed-from'] !== undefined) options.seedFrom = url('seed-from', values['seed-from']);
   if (values.publish !== undefined) options.publish = url('publish', values.publish);
   if (options.resume !== undefined) {
-    const conflicting = [...Object.keys(overrides), ...(options.config ? ['config'] : []), ...(options.seedFrom ? ['seed-from'] : [])];
+    const conflicting = [
+      ...Object.keys(overrides),
+      ...(options.config ? ['config'] : []),
+      ...(options.preset ? ['preset'] : []),
+      ...(options.seedFrom ? ['seed-from'] : []),
+    ];
     if (conflicting.length > 0) {
       throw new UsageError(`--resume continues the checkpoint's own experiment; drop ${conflicting.map((f) => `--${f}`).join(', ')}`);
     }
@@ -136,7 +153,7 @@ export function parseBatchArgs(argv: string[]): BatchOptions {
 
 /** The config file (if any) with the flags applied on top, not yet validated. */
 export function composeConfig(options: BatchOptions): Record<string, unknown> {
-  let base: Record<string, unknown> = {};
+  let base: Record<string, unknown> = options.preset ? { ...CONFIG_PRESETS[options.preset].config } : {};
   if (options.config !== undefined) {
     let text: string;
     try {

@@ -73,10 +73,24 @@ describe('pnpm batch', () => {
     [['--skeleton', 'spider'], /skeleton: unknown skeleton "spider"/],
     [['--resume', 'missing.json'], /--resume .*missing\.json: no such file/],
     [['--publish', 'ftp://x'], /--publish must be an http\(s\) URL/],
+    [['--preset', 'fastest'], /--preset must be one of default, paper, got "fastest"/],
+    [['--preset', 'paper', '--config', 'x.json'], /--preset and --config both give the starting config/],
   ])('rejects %j with exit 2 and a message naming it', async (args, message) => {
     const child = batch(args);
     expect(await child.code).toBe(2);
     expect(child.stderr()).toMatch(message);
+  });
+
+  it('--preset paper runs the paper\'s setting (version 1: 21:30:30:30:4, torques, DE), the default the walking one', async () => {
+    const out = join(dir, 'paper.json');
+    const paper = batch(['--preset', 'paper', '--population', '8', '--generations', '1', '--episode-seconds', '1', '--workers', '1', '--out', 'paper.json']);
+    expect(await paper.code, paper.stderr()).toBe(0);
+    const result = JSON.parse(readFileSync(out, 'utf8')) as { config: Record<string, unknown> };
+    expect(result.config).toMatchObject({ version: 1, observation: 'paper', network: { hidden: [30, 30, 30] }, control: { actuation: 'torque' }, optimizer: { id: 'de' } });
+    const plain = batch(['--population', '8', '--generations', '1', '--episode-seconds', '1', '--workers', '1', '--out', 'default.json']);
+    expect(await plain.code, plain.stderr()).toBe(0);
+    const defaults = JSON.parse(readFileSync(join(dir, 'default.json'), 'utf8')) as { config: Record<string, unknown> };
+    expect(defaults.config).toMatchObject({ version: 2, observation: 'gait', network: { hidden: [] }, control: { actuation: 'servo' }, optimizer: { id: 'sep-cma-es' } });
   });
 
   it('names the bad field of a --config file', async () => {

@@ -16,6 +16,7 @@ import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import {
   createRng,
+  decodeGenome,
   encodeGenome,
   ExperimentRun,
   parseExperimentConfig,
@@ -35,22 +36,37 @@ export const SEED_COMMAND = 'pnpm seed:demo';
 /** Keep in step with packages/server/src/demo/schema.ts, which validates the file when the server loads it. */
 export const DEMO_SET_VERSION = 1;
 const DEFAULT_OUT = new URL('../../../server/demo/solutions.json', import.meta.url).pathname;
-const BUDGET = { population: 16, generations: 10, episodeSeconds: 8 } as const;
+/** Short runs for poses and jumps; gaits get the budget they need to walk (a few thousand evaluations). */
+const SHORT = { population: 16, generations: 10, episodeSeconds: 8 } as const;
+const GAIT = { population: 32, generations: 190, episodeSeconds: 10 } as const;
 
 /** A gold check's known class (packages/server/src/demo/schema.ts); the server marks these on load. */
 type GoldLabel = 'good' | 'poor';
 
-export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: GoldLabel }[] = [
-  { name: 'walker, walk, DE seed 1', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
-  { name: 'walker, walk, GA seed 2', config: { skeleton: 'walker', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 2 } },
-  { name: 'walker, stand, DE seed 3', config: { skeleton: 'walker', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 3 }, gold: 'good' },
-  { name: 'walker, jump, DE seed 4', config: { skeleton: 'walker', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 4 } },
-  { name: 'hopper, walk, DE seed 1', config: { skeleton: 'hopper', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
-  { name: 'hopper, jump, DE seed 2', config: { skeleton: 'hopper', fitness: { preset: 'jump' }, optimizer: { id: 'de' }, seed: 2 } },
-  { name: 'hopper, stand, GA seed 3', config: { skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
-  { name: 'dinosaur, walk, DE seed 1', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'de' }, seed: 1 } },
-  { name: 'dinosaur, stand, DE seed 2', config: { skeleton: 'dinosaur', fitness: { preset: 'stand' }, optimizer: { id: 'de' }, seed: 2 }, gold: 'good' },
-  { name: 'dinosaur, walk, GA seed 3', config: { skeleton: 'dinosaur', fitness: { preset: 'walk' }, optimizer: { id: 'ga' }, seed: 3 } },
+/** What a demo solution promises; the demo set's test re-simulates each one and holds it to this. */
+export interface DemoClaim {
+  /** Forward distance of the pelvis (m) at least. */
+  minDistance: number;
+  /** The episode ran its whole length without a fall. */
+  noFall: boolean;
+}
+
+const WALKS: DemoClaim = { minDistance: 10, noFall: true };
+const MOVES_ON: DemoClaim = { minDistance: 5, noFall: true };
+
+export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: GoldLabel; claim?: DemoClaim }[] = [
+  { name: 'walker walks, sep-CMA-ES seed 1', config: { ...GAIT, skeleton: 'walker', seed: 1 }, claim: WALKS },
+  { name: 'walker walks, sep-CMA-ES seed 2', config: { ...GAIT, skeleton: 'walker', seed: 2 }, claim: WALKS },
+  { name: 'walker walks, 1 Hz clock, seed 3', config: { ...GAIT, skeleton: 'walker', control: { clockHz: 1 }, seed: 3 }, claim: WALKS },
+  { name: 'walker walks, 8 hidden units, seed 4', config: { ...GAIT, skeleton: 'walker', network: { hidden: [8] }, seed: 4 }, claim: WALKS },
+  { name: 'walker, the paper\'s setting, DE seed 1', config: { ...SHORT, version: 1, skeleton: 'walker', seed: 1 } },
+  { name: 'walker, stand, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'stand' }, seed: 3 }, gold: 'good' },
+  { name: 'walker, jump, sep-CMA-ES seed 4', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'jump' }, seed: 4 } },
+  { name: 'hopper hops, sep-CMA-ES seed 1', config: { ...GAIT, generations: 156, skeleton: 'hopper', seed: 1 }, claim: MOVES_ON },
+  { name: 'hopper, jump, sep-CMA-ES seed 2', config: { ...SHORT, skeleton: 'hopper', fitness: { preset: 'jump' }, seed: 2 } },
+  { name: 'hopper, stand, GA seed 3', config: { ...SHORT, skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
+  { name: 'dinosaur walks, sep-CMA-ES seed 2', config: { ...GAIT, generations: 156, skeleton: 'dinosaur', seed: 2 }, claim: WALKS },
+  { name: 'dinosaur, stand, sep-CMA-ES seed 2', config: { ...SHORT, skeleton: 'dinosaur', fitness: { preset: 'stand' }, seed: 2 }, gold: 'good' },
 ];
 
 /**
@@ -61,13 +77,13 @@ export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: 
 export const DEMO_FIXED: { name: string; config: Record<string, unknown>; gold: GoldLabel; genome: (layout: NetworkLayout) => Genome }[] = [
   {
     name: 'walker, no controller (collapses)',
-    config: { skeleton: 'walker', fitness: { preset: 'walk' }, episodeSeconds: BUDGET.episodeSeconds, seed: 1 },
+    config: { version: 1, skeleton: 'walker', fitness: { preset: 'walk' }, episodeSeconds: SHORT.episodeSeconds, seed: 1 },
     gold: 'poor',
     genome: (layout) => new Float32Array(layout.genomeLength),
   },
   {
     name: 'hopper, random controller x8 (flails)',
-    config: { skeleton: 'hopper', fitness: { preset: 'walk', terminate: false }, episodeSeconds: BUDGET.episodeSeconds, seed: 1 },
+    config: { version: 1, skeleton: 'hopper', fitness: { preset: 'walk', terminate: false }, episodeSeconds: SHORT.episodeSeconds, seed: 1 },
     gold: 'poor',
     genome: (layout) => randomGenome(layout, createRng('seeded', 8)).map((w) => w * 8),
   },
@@ -90,10 +106,11 @@ async function main(argv: string[]): Promise<number> {
   const pool = createNodePool({ workers });
   const solutions = [];
   const runs: ExperimentRun[] = [];
+  const unmet: string[] = [];
   try {
-    for (const { name, config } of DEMO_RUNS) {
+    for (const { name, config, claim } of DEMO_RUNS) {
       const started = performance.now();
-      const run = ExperimentRun.create({ ...BUDGET, ...config });
+      const run = ExperimentRun.create(config);
       await driveRun(run, pool);
       const best = run.best!;
       runs.push(run);
@@ -106,8 +123,14 @@ async function main(argv: string[]): Promise<number> {
         fitness: best.fitness,
         generation: best.generation,
         ...(gold ? { gold } : {}),
+        ...(claim ? { claim } : {}),
       });
-      console.log(`${name.padEnd(28)} fitness ${best.fitness.toFixed(4).padStart(9)}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s`);
+      const episode = runEpisode(run.config, decodeGenome(best.genome));
+      const kept = claim === undefined || (episode.terms.distance >= claim.minDistance && (!claim.noFall || !episode.terminated));
+      console.log(
+        `${name.padEnd(40)} fitness ${best.fitness.toFixed(4).padStart(9)}  ${episode.terms.distance.toFixed(2)} m${episode.terminated ? ', fell' : ''}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s${kept ? '' : '  CLAIM NOT MET'}`,
+      );
+      if (!kept) unmet.push(name);
     }
   } finally {
     await pool.close();
@@ -123,6 +146,10 @@ async function main(argv: string[]): Promise<number> {
     const { fitness } = runEpisode(config, genome);
     solutions.push({ name: fixed.name, skeleton: skeletonIdOf(config), config, genome: encodeGenome(genome), fitness, generation: 0, gold: fixed.gold });
     console.log(`${fixed.name.padEnd(28)} fitness ${fitness.toFixed(4).padStart(9)}  gold: ${fixed.gold}`);
+  }
+  if (unmet.length > 0) {
+    console.error(`seed:demo: these runs did not make what they claim, so nothing was written: ${unmet.join('; ')}`);
+    return 1;
   }
   writeJsonAtomic(out, { version: DEMO_SET_VERSION, command: SEED_COMMAND, solutions });
   console.log(`${solutions.length} demo solutions written to ${out}`);
