@@ -31,10 +31,11 @@ async function runOnPool(pool: EvaluationPool, input: object = config) {
 }
 
 describe('evaluation pool (worker_threads)', () => {
-  it('gives the same run, bit for bit, with 1, 2 and 3 workers as core\'s single thread', async () => {
-    const reference = runExperiment(config);
+  it.each(['sep-cma-es', 'openai-es', 'de'])('%s: the same run, bit for bit, with 1, 2 and 3 workers as core\'s single thread', async (id) => {
+    const input = { ...config, optimizer: { id } };
+    const reference = runExperiment(input);
     for (const workers of [1, 2, 3]) {
-      const run = await runOnPool(track(createNodePool({ workers })));
+      const run = await runOnPool(track(createNodePool({ workers })), input);
       expect(run.history).toEqual(reference.history);
       expect(run.hallOfFame).toEqual(reference.hallOfFame);
     }

@@ -74,6 +74,8 @@ describe('ExperimentConfig', () => {
     [{ optimizer: { id: 'de', params: { F: 5 } } }, 'optimizer.params.F'],
     [{ fitness: { weights: { flying: 1 } } }, 'fitness.weights'],
     [{ seed: -1 }, 'seed'],
+    [{ optimizer: { id: 'openai-es' }, population: 33 }, 'population'],
+    [{ optimizer: { id: 'ga', params: { elitism: 8 } }, population: 8 }, 'population'],
     [{ colour: 'red' }, '(root)'],
   ])('rejects %j naming %s', (input, path) => {
     const error = errorOf(input);

@@ -195,6 +195,12 @@ export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSche
     return z.NEVER;
   }
 
+  const populationProblem = optimizer.populationProblem?.(config.population, params.data);
+  if (populationProblem !== undefined) {
+    ctx.addIssue({ code: 'custom', path: ['population'], message: populationProblem, input: config.population });
+    return z.NEVER;
+  }
+
   const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, spec.joints.length]);
   if (spec.joints.length === 0) {
     ctx.addIssue({ code: 'custom', path: ['skeleton'], message: 'the skeleton has no joints, so there is nothing to control', input: config.skeleton });

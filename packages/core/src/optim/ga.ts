@@ -92,10 +92,13 @@ export const gaParamsSchema = z.strictObject({
 export type GaParams = z.output<typeof gaParamsSchema>;
 export type GaState = PopulationState;
 
+function populationProblem(populationSize: number, params: GaParams): string | undefined {
+  return params.elitism < populationSize ? undefined : `ga: elitism (${params.elitism}) must be less than populationSize (${populationSize})`;
+}
+
 function assertElitism(params: GaParams, populationSize: number): void {
-  if (params.elitism >= populationSize) {
-    throw new Error(`ga: elitism (${params.elitism}) must be less than populationSize (${populationSize})`);
-  }
+  const problem = populationProblem(populationSize, params);
+  if (problem) throw new Error(problem);
 }
 
 /** Index of the tournament winner; exactly `size` draws. */
@@ -175,6 +178,7 @@ export const ga: OptimizerAlgorithm<GaParams, GaState> = {
   reference:
     'Generational GA with tournament selection, elitism, uniform crossover and gaussian mutation (Holland 1975; Goldberg 1989; Montana & Davis 1989)',
   paramsSchema: gaParamsSchema,
+  populationProblem,
   init,
   ask,
   tell,

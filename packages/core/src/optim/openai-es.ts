@@ -243,10 +243,13 @@ export function adamStep(
   }
 }
 
+function populationProblem(populationSize: number): string | undefined {
+  return populationSize % 2 === 0 ? undefined : `${OPENAI_ES_ID}: populationSize must be even (candidates come in mirrored pairs), got ${populationSize}`;
+}
+
 function assertEven(populationSize: number): void {
-  if (populationSize % 2 !== 0) {
-    throw new Error(`${OPENAI_ES_ID}: populationSize must be even (candidates come in mirrored pairs), got ${populationSize}`);
-  }
+  const problem = populationProblem(populationSize);
+  if (problem) throw new Error(problem);
 }
 
 function init(args: OptimizerInit<OpenAiEsParams>): OpenAiEsState {
@@ -306,6 +309,7 @@ export const openAiEs: OptimizerAlgorithm<OpenAiEsParams, OpenAiEsState> = {
   reference:
     'OpenAI-ES: mirrored gaussian sampling, centred-rank shaping, Adam on the centre, L2 weight decay (Salimans et al. 2017; Kingma & Ba 2015)',
   paramsSchema: openAiEsParamsSchema,
+  populationProblem,
   init,
   ask,
   tell,

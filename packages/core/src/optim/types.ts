@@ -31,6 +31,12 @@ export interface OptimizerAlgorithm<P = unknown, S extends JsonValue = JsonValue
   readonly reference: string;
   /** Validates and defaults the user's parameters; errors name the field. */
   readonly paramsSchema: z.ZodType<P>;
+  /**
+   * Why this population size cannot work with these params (e.g. an odd
+   * size for mirrored sampling), or undefined; configs are checked with it,
+   * so the error names `population` before any run starts.
+   */
+  populationProblem?(populationSize: number, params: P): string | undefined;
   init(args: OptimizerInit<P>): S;
   /** The candidates of the next generation, in a fixed order. */
   ask(state: S, params: P, rng: Rng): { state: S; candidates: Genome[] };

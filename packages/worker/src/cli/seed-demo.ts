@@ -67,6 +67,7 @@ export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: 
   { name: 'hopper, stand, GA seed 3', config: { ...SHORT, skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
   { name: 'dinosaur walks, sep-CMA-ES seed 2', config: { ...GAIT, generations: 156, skeleton: 'dinosaur', seed: 2 }, claim: WALKS },
   { name: 'dinosaur, stand, sep-CMA-ES seed 2', config: { ...SHORT, skeleton: 'dinosaur', fitness: { preset: 'stand' }, seed: 2 }, gold: 'good' },
+  { name: 'dinosaur, jump, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'dinosaur', fitness: { preset: 'jump' }, seed: 3 } },
 ];
 
 /**
