@@ -22,7 +22,8 @@ const POPULATION = 64;
 const NAIVE_POPULATION = 8;
 const REPEATS = 3;
 
-const experiment = resolveExperiment(parseExperimentConfig({ skeleton: 'walker', episodeSeconds: 10, population: POPULATION }));
+// The paper's network and torques (config version 1): the workload these figures have always measured, so they stay comparable.
+const experiment = resolveExperiment(parseExperimentConfig({ version: 1, skeleton: 'walker', episodeSeconds: 10, population: POPULATION }));
 const steps = experiment.steps;
 const joints = experiment.skeleton.joints.length;
 const rng = createRng('seeded', 2024);

@@ -212,8 +212,9 @@ async function createRaters(url: string, n: number): Promise<string[]> {
 }
 
 async function resimulation(url: string, token: string): Promise<{ median: number; min: number }> {
-  const demo = readDemoSet().solutions.find((s) => s.skeleton === 'walker-v1' && s.name.includes('walk'))!;
-  const config = { skeleton: 'walker-v1', episodeSeconds: 10, fitness: { preset: 'walk', terminate: false } };
+  // The paper's walker (config version 1), as this figure has always measured: the costliest built-in network.
+  const demo = readDemoSet().solutions.find((s) => s.skeleton === 'walker-v1' && s.config.version === 1 && s.gold === undefined)!;
+  const config = { version: 1, skeleton: 'walker-v1', episodeSeconds: 10, fitness: { preset: 'walk', terminate: false } };
   const genome = decodeGenome(demo.genome);
   const fitness = runEpisode(config, genome).fitness;
   const body = JSON.stringify({ config, genome: encodeGenome(genome), fitness, source: 'batch' });
