@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { encodeGenome } from '../controller/genome.js';
+import { getBuiltInSkeleton } from '../skeleton/registry.js';
 import { ConfigError, experimentConfigJsonSchema, parseExperimentConfig, resolveExperiment } from './experiment.js';
 
 function errorOf(input: unknown): ConfigError {
@@ -76,11 +77,16 @@ describe('ExperimentConfig', () => {
     [{ seed: -1 }, 'seed'],
     [{ optimizer: { id: 'openai-es' }, population: 33 }, 'population'],
     [{ optimizer: { id: 'ga', params: { elitism: 8 } }, population: 8 }, 'population'],
+    [{ skeleton: { ...getBuiltInSkeleton('hopper-v1'), id: 'benthopper-v1', joints: getBuiltInSkeleton('hopper-v1').joints.map((j) => (j.name === 'knee' ? { ...j, lowerAngle: -2.2, upperAngle: -0.2 } : j)) } }, 'control.actuation'],
     [{ colour: 'red' }, '(root)'],
   ])('rejects %j naming %s', (input, path) => {
     const error = errorOf(input);
     expect(error.issues.map((i) => i.path)).toContain(path);
     expect(error.message).toContain(path);
+  });
+
+  it('keeps parsing version 1 configs that later checks would refuse (stored configs must stay readable)', () => {
+    expect(parseExperimentConfig({ version: 1, optimizer: { id: 'ga', params: { elitism: 4 } }, population: 4 }).population).toBe(4);
   });
 
   it('checks initialPopulation genomes against the network', () => {

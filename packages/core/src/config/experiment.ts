@@ -195,10 +195,26 @@ export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSche
     return z.NEVER;
   }
 
-  const populationProblem = optimizer.populationProblem?.(config.population, params.data);
+  // Version 1 configs were stored without this check (ga's elitism was checked only when a run started),
+  // and a stored config must keep parsing.
+  const populationProblem = config.version >= 2 ? optimizer.populationProblem?.(config.population, params.data) : undefined;
   if (populationProblem !== undefined) {
     ctx.addIssue({ code: 'custom', path: ['population'], message: populationProblem, input: config.population });
     return z.NEVER;
+  }
+
+  if (config.control.actuation === 'servo') {
+    // Output 0 is the spawn pose (joint angle 0), so the servo needs 0 within every joint's range.
+    const joint = spec.joints.find((j) => j.lowerAngle > 0 || j.upperAngle < 0);
+    if (joint) {
+      ctx.addIssue({
+        code: 'custom',
+        path: ['control', 'actuation'],
+        message: `servo actuation needs angle 0 (the spawn pose) within every joint's range; joint "${joint.name}" has [${joint.lowerAngle}, ${joint.upperAngle}] (use actuation "torque", or a skeleton whose spawn pose is inside its limits)`,
+        input: config.control.actuation,
+      });
+      return z.NEVER;
+    }
   }
 
   const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, spec.joints.length]);

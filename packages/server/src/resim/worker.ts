@@ -16,12 +16,15 @@ function post(message: WorkerMessage, transfer: ArrayBuffer[] = []): void {
 
 // Warm-up: walker episodes without termination, so the JIT has compiled the
 // hot paths before the first upload is timed.
+// Both config versions: the paper's torque network and version 2's servo joints.
 if (data.warmup > 0) {
-  const config = parseExperimentConfig({ skeleton: 'walker', fitness: { terminate: false }, episodeSeconds: 10 });
-  const length = resolveExperiment(config).layout.genomeLength;
-  const genome = new Float32Array(length);
-  for (let i = 0; i < length; i++) genome[i] = ((i * 7919) % 200) / 1000 - 0.1;
-  for (let i = 0; i < data.warmup; i++) runEpisode(config, genome);
+  for (const version of [1, 2]) {
+    const config = parseExperimentConfig({ version, skeleton: 'walker', fitness: { terminate: false }, episodeSeconds: 10 });
+    const length = resolveExperiment(config).layout.genomeLength;
+    const genome = new Float32Array(length);
+    for (let i = 0; i < length; i++) genome[i] = ((i * 7919) % 200) / 1000 - 0.1;
+    for (let i = 0; i < data.warmup; i++) runEpisode(config, genome);
+  }
 }
 
 port.on('message', (raw: unknown) => {

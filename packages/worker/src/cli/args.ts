@@ -16,15 +16,15 @@ Experiment (override the --config file field by field):
   --preset NAME          start from a named config instead: default (walks in a few
                          thousand evaluations) or paper (Kenwright's exact setting)
   --skeleton ID          walker | hopper | dinosaur, or a versioned id (walker-v1)
-  --optimizer ID         de | ga
+  --optimizer ID         sep-cma-es (the default) | openai-es | de | ga
   --population N         individuals per generation (4..4096)
   --generations N        generations to run
   --seed N               seed of the run's noise generator (0..4294967295)
   --noise KIND           seeded | chaos | builtin (builtin is not reproducible)
   --episode-seconds S    episode length in seconds (at most 60)
-  --observation PRESET   paper | extended
+  --observation PRESET   gait (the default) | paper | extended
   --hidden LIST          hidden layer sizes, e.g. 30,30,30 (empty for none)
-  --fitness PRESET       walk | stand | jump
+  --fitness PRESET       steady-walk (the default) | walk | stand | jump
 
 Execution:
   --workers N            worker threads (default: one per core)
