@@ -236,3 +236,151 @@ describe('the reliability-weighted aggregate through the API', () => {
     expect(total('weightedRight')).toBeGreaterThan(total('plainRight'));
   });
 });
+
+describe('admin actions', () => {
+  it('need the admin token: none is 401, a rater token is 403, and a server without one is 403 admin_disabled; nothing changes', async () => {
+    const h = makeApp({ adminToken: ADMIN });
+    const id = insertSolution(h.app);
+    const a = await newRater(h.app);
+    const attempts: [string, string, object][] = [
+      ['post', `/api/admin/solutions/${id}/gold`, { label: 'good' }],
+      ['post', `/api/admin/solutions/${id}/hidden`, { hidden: true }],
+      ['post', `/api/admin/raters/${a.raterId}/ban`, { banned: true }],
+      ['post', '/api/admin/reliability/refit', {}],
+      ['get', '/api/admin/log', {}],
+    ];
+    const before = snapshot(h.db);
+    for (const [method, path, body] of attempts) {
+      const send = (auth?: string) => {
+        const req = method === 'get' ? request(h.app).get(path) : request(h.app).post(path).send(body);
+        return auth ? req.set('Authorization', auth) : req;
+      };
+      expect((await send()).status).toBe(401);
+      const asRater = await send(a.auth);
+      expect(asRater.status).toBe(403);
+      expect(errorCode(asRater)).toBe('forbidden');
+      expect((await send('Bearer not-a-token')).status).toBe(401);
+    }
+    const off = makeApp();
+    const res = await request(off.app).post(`/api/admin/solutions/1/hidden`).set('Authorization', adminAuth).send({ hidden: true });
+    expect(res.status).toBe(403);
+    expect(errorCode(res)).toBe('admin_disabled');
+    expect(snapshot(h.db)).toEqual(before);
+  });
+
+  it('hide a solution (gallery and queue), ban a rater (403 banned, votes kept), and are logged', async () => {
+    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
+    const hidden = insertSolution(h.app);
+    const shown = insertSolution(h.app);
+    const a = await newRater(h.app);
+    await request(h.app).post(`/api/admin/solutions/${hidden}/hidden`).set('Authorization', adminAuth).send({ hidden: true }).expect(200);
+    expect(((await request(h.app).get('/api/solutions')).body as { items: { id: number }[] }).items.map((s) => s.id)).toEqual([shown]);
+    expect((await request(h.app).get(`/api/solutions/${hidden}`)).body).toMatchObject({ hidden: true });
+    const t = (await task(h, a.auth))!;
+    expect(t.solutionId).toBe(shown);
+    await vote(h, a.auth, t.taskId, 1);
+
+    await request(h.app).post(`/api/admin/raters/${a.raterId}/ban`).set('Authorization', adminAuth).send({ banned: true }).expect(200);
+    const refused = await request(h.app).post('/api/tasks').set('Authorization', a.auth);
+    expect(refused.status).toBe(403);
+    expect(errorCode(refused)).toBe('banned');
+    // Their page still works, and their vote is kept.
+    expect((await request(h.app).get('/api/raters/me').set('Authorization', a.auth).expect(200)).body).toMatchObject({ banned: true, votes: 1 });
+    expect((await request(h.app).get(`/api/solutions/${shown}`)).body).toMatchObject({ votes: 1 });
+
+    // A ban made on the database by another process (pnpm crowd:admin) reaches the server at its next refresh of the ban list.
+    const b = await newRater(h.app);
+    h.db.prepare('UPDATE raters SET banned = 1 WHERE id = ?').run(b.raterId);
+    expect((await request(h.app).post('/api/tasks').set('Authorization', b.auth)).status).not.toBe(403);
+    h.app.locals.services.raters.refreshBans();
+    expect(errorCode(await request(h.app).post('/api/tasks').set('Authorization', b.auth))).toBe('banned');
+
+    const log = (await request(h.app).get('/api/admin/log').set('Authorization', adminAuth).expect(200)).body as { items: { action: string; target: string; via: string }[] };
+    expect(log.items.map((e) => [e.action, e.target, e.via])).toEqual([
+      ['ban', `rater:${a.raterId}`, 'api'],
+      ['hide', `solution:${hidden}`, 'api'],
+    ]);
+  });
+
+  it('reject unknown targets (404) and bad bodies (400), changing nothing', async () => {
+    const h = makeApp({ adminToken: ADMIN });
+    const id = insertSolution(h.app);
+    const before = snapshot(h.db);
+    const cases: [string, object, number, string][] = [
+      [`/api/admin/solutions/999/gold`, { label: 'good' }, 404, 'not_found'],
+      [`/api/admin/solutions/${id}/gold`, { label: 'great' }, 400, 'invalid_request'],
+      [`/api/admin/solutions/${id}/gold`, {}, 400, 'invalid_request'],
+      [`/api/admin/solutions/${id}/hidden`, { hidden: 'yes' }, 400, 'invalid_request'],
+      [`/api/admin/raters/00000000-0000-4000-8000-000000000000/ban`, { banned: true }, 404, 'not_found'],
+      [`/api/admin/raters/not-a-uuid/ban`, { banned: true }, 404, 'not_found'],
+    ];
+    for (const [path, body, status, code] of cases) {
+      const res = await request(h.app).post(path).set('Authorization', adminAuth).send(body);
+      expect([path, res.status, errorCode(res)]).toEqual([path, status, code]);
+    }
+    expect(snapshot(h.db)).toEqual(before);
+  });
+});
+
+describe("a rater's page and the leaderboards", () => {
+  it('shows votes, a streak over days, agreement with the crowd and gold accuracy', async () => {
+    const h = makeApp({ goldRate: 0 });
+    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    const others = [await newRater(h.app), await newRater(h.app)];
+    const me = await newRater(h.app);
+    // Two others say yes to everything.
+    for (const r of others) for (let i = 0; i < 3; i++) await vote(h, r.auth, (await task(h, r.auth))!.taskId, 1);
+    // I vote on three days in a row: yes, yes, no.
+    const values: (0 | 1)[] = [1, 1, 0];
+    for (const value of values) {
+      await vote(h, me.auth, (await task(h, me.auth))!.taskId, value);
+      h.clock.advance(86_400_000);
+    }
+    const page = (await request(h.app).get('/api/raters/me').set('Authorization', me.auth).expect(200)).body as Record<string, unknown>;
+    expect(page).toMatchObject({
+      raterId: me.raterId,
+      displayName: null,
+      votes: 3,
+      goldVotes: 0,
+      goldAccuracy: null,
+      streak: { current: 3, best: 3 },
+      agreement: { compared: 3, agreed: 2, rate: 2 / 3 },
+      published: 0,
+    });
+    expect(ids).toHaveLength(3);
+    h.clock.advance(3 * 86_400_000);
+    expect(((await request(h.app).get('/api/raters/me').set('Authorization', me.auth)).body as { streak: unknown }).streak).toEqual({ current: 0, best: 3 });
+  });
+
+  it('sets an opt-in display name (validated, 400 otherwise, changing nothing) shown on the leaderboards', async () => {
+    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
+    const contributor = await newRater(h.app);
+    const voter = await newRater(h.app);
+    const best = insertSolution(h.app, { contributorId: contributor.raterId });
+    insertSolution(h.app, { contributorId: contributor.raterId });
+    for (let i = 0; i < 2; i++) await vote(h, voter.auth, (await task(h, voter.auth))!.taskId, 1);
+    await request(h.app).post('/api/admin/reliability/refit').set('Authorization', adminAuth).expect(200);
+
+    const before = snapshot(h.db);
+    for (const displayName of ['<script>alert(1)</script>', 'x', 'a'.repeat(33), ' ', 'bad\u0000name', 42, 'Anonymous 1a2b3c']) {
+      const res = await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName });
+      expect([displayName, res.status, errorCode(res)]).toEqual([displayName, 400, 'invalid_request']);
+    }
+    expect(snapshot(h.db)).toEqual(before);
+    const named = await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName: '  Ada L.  ' }).expect(200);
+    expect((named.body as { displayName: string }).displayName).toBe('Ada L.');
+
+    const boards = (await request(h.app).get('/api/leaderboards').set('Authorization', voter.auth).expect(200)).body as {
+      contributors: { name: string; anonymous: boolean; you: boolean; solutions: number; rated: number; good: number; bestScore: number }[];
+      raters: { name: string; anonymous: boolean; you: boolean; usefulVotes: number }[];
+    };
+    expect(boards.contributors).toEqual([expect.objectContaining({ rank: 1, name: 'Ada L.', anonymous: false, you: false, solutions: 2, rated: 2, good: 2 })]);
+    expect(boards.contributors[0]!.bestScore).toBeGreaterThan(0);
+    expect(boards.raters).toEqual([expect.objectContaining({ rank: 1, anonymous: true, you: true, usefulVotes: 2 })]);
+    expect(boards.raters[0]!.name).toMatch(/^anonymous [0-9a-f]{6}$/);
+    expect(best).toBeGreaterThan(0);
+    // Removing the name makes the contributor anonymous again.
+    await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName: null }).expect(200);
+    expect(((await request(h.app).get('/api/leaderboards')).body as { contributors: { anonymous: boolean }[] }).contributors[0]!.anonymous).toBe(true);
+  });
+});
