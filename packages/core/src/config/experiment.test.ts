@@ -14,13 +14,13 @@ function errorOf(input: unknown): ConfigError {
 }
 
 describe('ExperimentConfig', () => {
-  it('fills every default of version 2: the walker with a clocked observation, servo actuation, sep-CMA-ES, a linear 21:4 network', () => {
+  it('fills every default of version 2: the walker with a clocked observation, servo actuation, sep-CMA-ES, a 21:8:4 network', () => {
     const config = parseExperimentConfig({});
     expect(config).toMatchObject({
       version: 2,
       skeleton: 'walker-v1',
       observation: 'gait',
-      network: { hidden: [] },
+      network: { hidden: [8] },
       control: { actuation: 'servo', servoGain: 10, clockHz: 0.8 },
       fitness: { preset: 'steady-walk', weights: {} },
       optimizer: { id: 'sep-cma-es' },
@@ -30,7 +30,7 @@ describe('ExperimentConfig', () => {
       episodeSeconds: 10,
       initialPopulation: [],
     });
-    expect(resolveExperiment(config).layout.sizes).toEqual([21, 4]);
+    expect(resolveExperiment(config).layout.sizes).toEqual([21, 8, 4]);
     expect(resolveExperiment(config).steps).toBe(600);
   });
 
@@ -94,7 +94,7 @@ describe('ExperimentConfig', () => {
     expect(parseExperimentConfig({ initialPopulation: [good] }).initialPopulation).toEqual([good]);
     const short = encodeGenome(new Float32Array(10));
     expect(errorOf({ initialPopulation: [good, short] }).message).toMatch(
-      /initialPopulation\[1\]: genome has 10 values but the network 21:4 needs 88/,
+      /initialPopulation\[1\]: genome has 10 values but the network 21:8:4 needs 212/,
     );
     expect(errorOf({ version: 1, initialPopulation: [short] }).message).toMatch(
       /initialPopulation\[0\]: genome has 10 values but the network 21:30:30:30:4 needs 2644/,

@@ -47,7 +47,7 @@ export const LIMITS = {
  */
 export const CONFIG_DEFAULTS = {
   1: { observation: 'paper', hidden: [30, 30, 30], optimizer: 'de', population: 64, generations: 100, fitnessPreset: 'walk', actuation: 'torque' },
-  2: { observation: 'gait', hidden: [], optimizer: 'sep-cma-es', population: 32, generations: 150, fitnessPreset: 'steady-walk', actuation: 'servo' },
+  2: { observation: 'gait', hidden: [8], optimizer: 'sep-cma-es', population: 32, generations: 150, fitnessPreset: 'steady-walk', actuation: 'servo' },
 } as const satisfies Record<ConfigVersion, object>;
 /**
  * Named starting points (the studio's presets, `pnpm batch --preset`).

@@ -90,7 +90,7 @@ describe('pnpm batch', () => {
     const plain = batch(['--population', '8', '--generations', '1', '--episode-seconds', '1', '--workers', '1', '--out', 'default.json']);
     expect(await plain.code, plain.stderr()).toBe(0);
     const defaults = JSON.parse(readFileSync(join(dir, 'default.json'), 'utf8')) as { config: Record<string, unknown> };
-    expect(defaults.config).toMatchObject({ version: 2, observation: 'gait', network: { hidden: [] }, control: { actuation: 'servo' }, optimizer: { id: 'sep-cma-es' } });
+    expect(defaults.config).toMatchObject({ version: 2, observation: 'gait', network: { hidden: [8] }, control: { actuation: 'servo' }, optimizer: { id: 'sep-cma-es' } });
   });
 
   it('names the bad field of a --config file', async () => {
