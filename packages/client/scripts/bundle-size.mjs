@@ -5,7 +5,7 @@
 //   rater  = the entry chunk and its static imports (the /rate route is part of the entry)
 //   studio = that, plus the lazy studio chunk with its static and dynamic
 //            imports, plus the Web Worker chunks it starts
-// Ends with the DESIGN.md keys: rater_js_gzip_kb, studio_js_gzip_kb.
+// Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb.
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';

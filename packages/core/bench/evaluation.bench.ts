@@ -7,7 +7,7 @@
  *   eval      the project's evaluation: observation, plain kernel, fitness, clip
  *   naive     the naive design: tfjs `model.predict` per individual per step
  *
- * Prints a table, then the DESIGN.md keys as `key: value` lines.
+ * Prints a table, then the benchmark keys (docs/benchmarks.md) as `key: value` lines.
  */
 import { parseExperimentConfig, resolveExperiment } from '../src/config/experiment.js';
 import { randomGenome } from '../src/controller/genome.js';

@@ -15,7 +15,7 @@
  * 3. The best non-falling 10 s distance of the hopper and of the dinosaur
  *    after 5,000 evaluations of the default config, median of 3 seeds.
  *
- * Prints tables, then the DESIGN.md keys as `key: value` lines.
+ * Prints tables, then the benchmark keys (docs/benchmarks.md) as `key: value` lines.
  */
 import { parseExperimentConfig, randomGenome, resolveExperiment, createRng } from '@crowdanim/core/sim';
 import { createNodePool } from '../src/node/node-pool.js';

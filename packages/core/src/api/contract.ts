@@ -1,5 +1,5 @@
 /**
- * The HTTP API's JSON shapes (shared/DESIGN.md, "Contracts"), shared by the
+ * The HTTP API's JSON shapes (packages/server/README.md, "HTTP API"), shared by the
  * server that produces them and the clients (browser, batch tool) that read
  * them. Types only: nothing here runs.
  */

@@ -45,7 +45,7 @@ export interface CriticMetrics {
 /**
  * The default L2 penalty. Votes are noisy and a loop has ~100 rated
  * solutions for 15 features: unpenalised, the logistic regression fits the
- * noise. See README "Closing the loop" for the sweep that chose it.
+ * noise. See packages/worker/README.md, "Closing the loop", for the sweep that chose it.
  */
 export const CRITIC_DEFAULT_L2 = 0.3;
 
@@ -70,7 +70,7 @@ export async function trainCritic(
   const fit: FitOptions = {
     // A linear critic (logistic regression on the features) by default: on the crowd loop's ~100 rated
     // solutions it generalised better than hidden [16] or [8] (held-out AUC 0.97 vs 0.85 with the
-    // default judge, 0.77 vs 0.70 with the steady one, mean of 8 splits; README "Closing the loop").
+    // default judge, 0.77 vs 0.70 with the steady one, mean of 8 splits; packages/worker/README.md, "Closing the loop").
     // With the L2 penalty 300 epochs do as well as 1000.
     hidden: options.hidden ?? [],
     epochs: options.epochs ?? 300,

@@ -1,6 +1,6 @@
 /**
  * `pnpm batch`: evolves a controller headlessly on worker threads (see
- * --help and the README). Exit codes: 0 success, 2 bad arguments or config,
+ * --help and packages/worker/README.md). Exit codes: 0 success, 2 bad arguments or config,
  * 1 failure.
  */
 import { existsSync, readFileSync } from 'node:fs';

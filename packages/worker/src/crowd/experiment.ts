@@ -14,7 +14,7 @@
  * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
  * --workers N, --generations N (per arm), --population N, --rounds N,
  * --keep (leave the temporary database, e.g. to study critics on it).
- * Ends with the DESIGN.md lines naturalness_ratio, naturalness_gain,
+ * Ends with the documented key lines naturalness_ratio, naturalness_gain,
  * distance_ratio, ratings_used, critic_auc (the critic's 5-fold held-out
  * AUC against the crowd's classes), after active_votes_saved,
  * active_accuracy_minus_fewest, judge_auc_ceiling (the judge's own AUC
@@ -23,7 +23,7 @@
  * against the judge's class).
  *
  * Its figures vary from run to run (the server breaks assignment ties at
- * random, so who rates what differs); README "Closing the loop" has runs.
+ * random, so who rates what differs); docs/crowd-loop.md has runs.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -249,7 +249,7 @@ async function main(argv: string[]): Promise<number> {
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
-      // 0.5: as natural as 1 within the runs' spread, with more of A's distance kept (README "Closing the loop").
+      // 0.5: as natural as 1 within the runs' spread, with more of A's distance kept (docs/crowd-loop.md).
       weight: { type: 'string', default: '0.5' },
       keep: { type: 'boolean', default: false },
     },
