@@ -17,3 +17,4 @@ export * from './physics/constants.js';
 export * from './critic/features.js';
 export * from './critic/model.js';
 export type * from './api/contract.js';
+export * from './api/seeds.js';
