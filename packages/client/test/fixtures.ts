@@ -1,5 +1,15 @@
 import { encodeClip } from '@crowdanim/core/clip';
-import { builtInSkeletons } from '@crowdanim/core/schema';
+import {
+  builtInSkeletons,
+  CRITIC_FORMAT_VERSION,
+  criticLayout,
+  encodeGenome,
+  FEATURE_COUNT,
+  FEATURE_VERSION,
+  type CriticModel,
+  type CriticReport,
+  type CriticStatus,
+} from '@crowdanim/core/schema';
 
 export const WALKER = builtInSkeletons['walker-v1']!;
 
@@ -37,4 +47,52 @@ export function fakeFetch(route: Route) {
     return new Response(JSON.stringify(answer.body ?? {}), { status: answer.status, headers: { 'Content-Type': 'application/json' } });
   };
   return { fetch, requests };
+}
+
+/** A valid critic model (core's criticModelSchema): no hidden layer, small weights. */
+export function criticModel(id = 'critic-3'): CriticModel {
+  const length = criticLayout({ hidden: [] }).genomeLength;
+  const weights = new Float32Array(length).map((_, i) => ((i % 7) - 3) / 100);
+  return {
+    format: CRITIC_FORMAT_VERSION,
+    featureVersion: FEATURE_VERSION,
+    id,
+    hidden: [],
+    mean: Array.from({ length: FEATURE_COUNT }, () => 0),
+    scale: Array.from({ length: FEATURE_COUNT }, () => 1),
+    weights: encodeGenome(weights),
+  };
+}
+
+/** GET /api/critic's answer for critic `id`, trained `ageMs` ago. */
+export function criticReport(id = 3, ageMs = 4 * 60_000 + 5_000): Omit<CriticReport, 'model'> & { model: CriticModel } {
+  return {
+    id,
+    createdAt: new Date(Date.now() - ageMs).toISOString(),
+    ratings: 240,
+    solutions: 31,
+    metrics: { auc: 0.853, accuracy: 0.78, trainSamples: 25, heldOutSamples: 31, folds: 5 },
+    model: criticModel(`critic-${id}`),
+  };
+}
+
+/** GET /api/critic/status's answer; `critic` null before the first one. */
+export function criticStatus(critic: ReturnType<typeof criticReport> | null, retrain: Partial<CriticStatus['retrain']> = {}): CriticStatus {
+  const summary = critic ? (({ model: _model, ...rest }) => rest)(critic) : null;
+  return {
+    critic: summary,
+    retrain: {
+      enabled: true,
+      everyRatings: 200,
+      minSolutions: 30,
+      minVotes: 3,
+      labelledSolutions: critic ? 31 : 18,
+      ratingsSinceLast: critic ? 143 : 50,
+      solutionsNeeded: critic ? 0 : 12,
+      ratingsNeeded: critic ? 57 : 150,
+      running: false,
+      ...retrain,
+    },
+    lastTraining: null,
+  };
 }

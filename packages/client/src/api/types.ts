@@ -2,6 +2,10 @@ import type {
   Leaderboards,
   NewRater,
   RaterProfile,
+  CriticReport,
+  CriticStatus,
+  CriticTraining,
+  SolutionCriticScore,
   SolutionDetail,
   SolutionList,
   SolutionSummary,
@@ -12,7 +16,7 @@ import type {
 } from '@crowdanim/core/schema';
 
 /** Response shapes of the HTTP API: the contract's types, shared with the server through core. */
-export type { Leaderboards, RaterProfile, SolutionDetail, SolutionList, SolutionSummary, VoteResult };
+export type { CriticReport, CriticStatus, CriticTraining, Leaderboards, RaterProfile, SolutionCriticScore, SolutionDetail, SolutionList, SolutionSummary, VoteResult };
 export type Rater = NewRater;
 export type Task = TaskAssignment;
 export type PublishBody = UploadBody;

@@ -21,6 +21,8 @@ import {
   type FormDraft,
   type ParamInput,
 } from './form-model';
+import type { CrowdCriticState } from './crowd-critic';
+import { CrowdCriticControl } from './CrowdCriticControl';
 
 export interface ConfigFormProps {
   draft: FormDraft;
@@ -28,6 +30,8 @@ export interface ConfigFormProps {
   onChange(draft: FormDraft): void;
   /** Disables editing (e.g. while a file is read). */
   disabled?: boolean;
+  /** The server's critic ("Naturalness from the crowd"); without it the form only says whether the draft carries a critic. */
+  crowdCritic?: CrowdCriticState;
 }
 
 interface FieldProps {
@@ -133,7 +137,7 @@ function StartFrom({ version, disabled, onPick }: { version: unknown; disabled: 
 }
 
 /** The ExperimentConfig form: every field of the config, validated as the user types. */
-export function ConfigForm({ draft, errors, onChange, disabled = false }: ConfigFormProps) {
+export function ConfigForm({ draft, errors, onChange, disabled = false, crowdCritic }: ConfigFormProps) {
   const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
   const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
     set(key, e.currentTarget.value);
@@ -283,10 +287,21 @@ export function ConfigForm({ draft, errors, onChange, disabled = false }: Config
             </Field>
           ))}
         </div>
-        <p className="hint">
-          Naturalness critic:{' '}
-          {draft.critic === undefined ? 'none (a non-zero naturalness weight needs a config that carries a trained critic)' : 'carried by the loaded configuration'}
-        </p>
+        {crowdCritic ? (
+          <CrowdCriticControl
+            source={crowdCritic.source}
+            refreshing={crowdCritic.refreshing}
+            onRefresh={crowdCritic.refresh}
+            draft={draft}
+            errors={errors}
+            onChange={onChange}
+          />
+        ) : (
+          <p className="hint">
+            Naturalness critic:{' '}
+            {draft.critic === undefined ? 'none (a non-zero naturalness weight needs a config that carries a trained critic)' : 'carried by the loaded configuration'}
+          </p>
+        )}
       </fieldset>
 
       <fieldset disabled={disabled}>

@@ -1,5 +1,5 @@
 import { decodeClip } from '@crowdanim/core/clip';
-import { parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
+import { describeCrowdSeeds, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
 import { memo, useCallback, useEffect, useMemo, useState, useSyncExternalStore, type ChangeEvent } from 'react';
 import { ApiError, publishSolution } from '../api/client';
 import { ClipPlayer } from '../clip/ClipPlayer';
@@ -10,7 +10,8 @@ import { readJson, STORAGE_KEYS, writeJson } from '../storage';
 import { bestEpisodeFacts, bestSummary } from './best-summary';
 import { RunCharts as PlainRunCharts } from './Charts';
 import { ConfigForm as PlainConfigForm } from './ConfigForm';
-import { fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
+import { crowdSeededPopulation, fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
+import { useCrowdCritic, type CrowdCriticState } from './crowd-critic';
 import { defaultDraft, draftFromConfig, evaluateDraft, type FormDraft } from './form-model';
 import { StudioRunner, type RunSnapshot } from './runner';
 
@@ -67,6 +68,12 @@ export default function StudioPage() {
   const [publish, setPublish] = useState<PublishState>({ kind: 'none' });
   const evaluated = useMemo(() => evaluateDraft(draft), [draft]);
   const scene = useBestScene(snapshot);
+  // "Naturalness from the crowd": the server's newest critic, asked for when the studio opens (and on Refresh).
+  const { source: criticSource, refreshing: criticRefreshing, refresh: refreshCritic } = useCrowdCritic();
+  const crowdCritic = useMemo<CrowdCriticState>(
+    () => ({ source: criticSource, refreshing: criticRefreshing, refresh: refreshCritic }),
+    [criticSource, criticRefreshing, refreshCritic],
+  );
 
   // Workers load while the user edits the form, so Start answers at once.
   useEffect(() => {
@@ -135,14 +142,16 @@ export default function StudioPage() {
     setNotice('Asking the server for the top-rated solutions of this skeleton and network…');
     try {
       const seeds = await fetchCrowdSeeds(config, Math.min(CROWD_SEEDS, config.population));
-      const merged = [...new Set([...config.initialPopulation, ...seeds.genomes])].slice(0, config.population);
+      // The crowd's genomes first (best rated first), then the config's own, so a full population keeps the crowd's.
+      const merged = crowdSeededPopulation(config, seeds);
       const seeded = parseExperimentConfig({ ...config, initialPopulation: merged });
       setDraft((d) => ({ ...d, initialPopulation: merged }));
-      const added = merged.length - config.initialPopulation.length;
+      const own = new Set(config.initialPopulation);
+      const added = merged.filter((genome) => !own.has(genome)).length;
       const note =
         seeds.ids.length > 0
-          ? `Seeded from the crowd: ${added} distinct genome${added === 1 ? '' : 's'} from the top-rated solutions ${seeds.ids.join(', ')}.`
-          : 'No compatible solutions on the server yet: the run starts from random genomes.';
+          ? `Seeded from the crowd: ${added} distinct genome${added === 1 ? '' : 's'} from the top-rated solutions ${seeds.ids.join(', ')}, placed first (${describeCrowdSeeds(seeds)}).`
+          : `No compatible solutions on the server yet (${describeCrowdSeeds(seeds)}): the run starts from random genomes.`;
       setNotice(note);
       runner.start(seeded, { parentId, note });
     } catch (e) {
@@ -293,7 +302,7 @@ export default function StudioPage() {
             <input id="load-configuration" type="file" accept="application/json,.json" className="file-input" onChange={(e) => void loadConfiguration(e)} />
           </div>
           {active ? <p className="hint">The run uses the configuration it started with; changes here apply to the next run.</p> : null}
-          <ConfigForm draft={draft} errors={evaluated.errors} onChange={changeDraft} disabled={busy} />
+          <ConfigForm draft={draft} errors={evaluated.errors} onChange={changeDraft} disabled={busy} crowdCritic={crowdCritic} />
         </div>
       </div>
     </section>
