@@ -1,13 +1,15 @@
 import { parseExperimentConfig } from '@crowdanim/core/schema';
 import { fireEvent, render, screen, waitFor, within } from '@testing-library/react';
 import { describe, expect, it, vi } from 'vitest';
-import { fakeFetch, walkerClip } from '../../test/fixtures';
+import { criticModel, fakeFetch, walkerClip } from '../../test/fixtures';
 import { BrowsePage } from './BrowsePage';
 import { LeaderboardsPage } from './LeaderboardsPage';
 import { RaterPage } from './RaterPage';
 import { SolutionPage } from './SolutionPage';
 
 const config = parseExperimentConfig({ population: 8, generations: 3 });
+// Evolved with the crowd's critic-3 at the naturalness weight the studio offers.
+const criticConfig = parseExperimentConfig({ population: 8, generations: 3, fitness: { critic: criticModel('critic-3'), weights: { naturalness: 0.5 } } });
 const terms = { distance: 1.5, uprightness: 0.9, footHeight: 0.1, energy: 2, jumpHeight: 0, timeStanding: 3, naturalness: 0 };
 const summary = (id: number, average: number | null, votes: number) => ({
   id,
@@ -35,7 +37,13 @@ function serve() {
     if (url.pathname === '/api/solutions/2') {
       return {
         status: 200,
-        body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false },
+        body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false, critic: null },
+      };
+    }
+    if (url.pathname === '/api/solutions/7') {
+      return {
+        status: 200,
+        body: { ...summary(7, 0.75, 4), config: criticConfig, terms: { ...terms, naturalness: 0.64 }, source: 'browser', generation: 3, parentId: null, children: [], hidden: false, critic: { criticId: 4, score: 0.714 } },
       };
     }
     return undefined;
@@ -102,8 +110,26 @@ describe('SolutionPage', () => {
     expect(screen.getByRole('slider', { name: 'Position' })).toBeTruthy();
     expect(screen.getByRole('combobox', { name: 'Speed' })).toBeTruthy();
 
+    // No critic yet, and none in its config: nothing said about critics.
+    expect(screen.queryByText(/predicts/)).toBeNull();
+    expect(screen.queryByText(/Evolved with/)).toBeNull();
+
     fireEvent.click(screen.getByRole('button', { name: 'Continue evolving from this' }));
     expect(window.location.pathname + window.location.search).toBe('/studio?from=2');
+  });
+
+  it("says what the newest critic predicts beside the crowd's average, and which critic the config was evolved with", async () => {
+    serve();
+    window.history.replaceState(null, '', '/solutions/7');
+    render(<SolutionPage id="7" />);
+    await screen.findByText('Average 0.75');
+    const line = screen.getByText('Average 0.75').parentElement!;
+    expect(within(line).getByText('Critic #4 predicts 71% natural')).toBeTruthy();
+    expect(screen.getByText('Evolved with critic-3 (naturalness weight 0.5)')).toBeTruthy();
+    expect(screen.getByText('Naturalness critic', { selector: 'dt' }).nextElementSibling?.textContent).toBe('critic-3');
+    const table = screen.getByRole('table', { name: 'Fitness terms' });
+    const row = within(table).getByRole('rowheader', { name: 'naturalness' }).parentElement!;
+    expect([...row.querySelectorAll('td')].map((td) => td.textContent)).toEqual(['0.640', '0.5', '0.320']);
   });
 });
 

@@ -1,7 +1,7 @@
 import { bytesToGenome, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, type FitnessTermId } from '@crowdanim/core/schema';
 import { useEffect, useMemo, useState } from 'react';
 import { ApiError, genomeUrl, getGenomeBytes, getSolution } from '../api/client';
-import type { SolutionDetail } from '../api/types';
+import type { SolutionCriticScore, SolutionDetail } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
 import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
@@ -17,14 +17,18 @@ function describe(error: unknown): string {
 interface ConfigSummary {
   rows: [string, string][];
   weights: Partial<Record<FitnessTermId, number>>;
+  /** The naturalness critic the config carries (fitness.critic): its model id and the naturalness weight. */
+  critic: { id: string; weight: number } | null;
 }
 
 function summarise(config: unknown): ConfigSummary | null {
   try {
     const parsed = parseExperimentConfig(config);
     const resolved = resolveExperiment(parsed);
+    const critic = parsed.fitness.critic ? { id: parsed.fitness.critic.id, weight: resolved.weights.naturalness ?? 0 } : null;
     return {
       weights: resolved.weights,
+      critic,
       rows: [
         ['Skeleton', resolved.skeleton.id],
         ['Observation', parsed.observation],
@@ -33,6 +37,7 @@ function summarise(config: unknown): ConfigSummary | null {
         // Only the gait observation reads the clock: elsewhere its value changes nothing.
         ...(parsed.observation === 'gait' ? ([['Clock', `${parsed.control.clockHz} Hz`]] as [string, string][]) : []),
         ['Fitness preset', parsed.fitness.preset],
+        ...(critic ? ([['Naturalness critic', critic.id]] as [string, string][]) : []),
         ['Optimizer', `${parsed.optimizer.id} ${JSON.stringify(parsed.optimizer.params)}`],
         ['Noise', parsed.noise],
         ['Seed', String(parsed.seed)],
@@ -46,6 +51,12 @@ function summarise(config: unknown): ConfigSummary | null {
     return null;
   }
 }
+
+/** "Critic #3 predicts 71% natural": the newest critic's score of the stored clip. */
+export const criticPrediction = (critic: SolutionCriticScore): string => `Critic #${critic.criticId} predicts ${Math.round(critic.score * 100)}% natural`;
+
+/** "Evolved with critic-3 (naturalness weight 0.5)": the critic the config's naturalness term scored with. */
+export const evolvedWith = (critic: { id: string; weight: number }): string => `Evolved with ${critic.id} (naturalness weight ${critic.weight})`;
 
 /** One solution: its player, figures, lineage, downloads and "continue evolving". */
 export function SolutionPage({ id }: { id: string }) {
@@ -123,7 +134,9 @@ export function SolutionPage({ id }: { id: string }) {
               <span>{detail.average === null ? 'Average – (no votes yet)' : `Average ${formatAverage(detail.average)}`}</span>
               <span>{formatVotes(detail.votes)}</span>
               <Badge good={detail.good} />
+              {detail.critic ? <span className="critic-prediction">{criticPrediction(detail.critic)}</span> : null}
             </p>
+            {summary?.critic ? <p className="critic-evolved">{evolvedWith(summary.critic)}</p> : null}
             {detail.flagged ? (
               <p className="notice notice-warning" role="note">
                 Flagged as a physics glitch by {detail.glitchFlags} raters: it is left out of the gallery&apos;s default views.
