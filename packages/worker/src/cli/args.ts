@@ -25,6 +25,12 @@ Experiment (override the --config file field by field):
   --observation PRESET   gait (the default) | paper | extended
   --hidden LIST          hidden layer sizes, e.g. 30,30,30 (empty for none)
   --fitness PRESET       steady-walk (the default) | walk | stand | jump
+  --critic URL|FILE      add the crowd's naturalness critic to the fitness: a server
+                         (its newest critic), a critic's URL (.../api/critic/N), or a
+                         JSON file with a critic report or model (fitness.critic)
+  --naturalness-weight W weight of the naturalness term with --critic (default 0.5:
+                         the critic's score is in 0..1 beside distance in metres, so it
+                         prefers the natural among gaits that get about as far)
 
 Execution:
   --workers N            worker threads (default: one per core)
@@ -50,6 +56,9 @@ export interface BatchOptions {
   seedFrom?: string;
   publish?: string;
   top: number;
+  /** A server URL, a critic's URL or a file (a file path is resolved like the others). */
+  critic?: string;
+  naturalnessWeight?: number;
   help: boolean;
 }
 
@@ -73,6 +82,8 @@ const OPTIONS = {
   'seed-from': { type: 'string' },
   publish: { type: 'string' },
   top: { type: 'string' },
+  critic: { type: 'string' },
+  'naturalness-weight': { type: 'string' },
   help: { type: 'boolean' },
 } as const;
 
@@ -80,6 +91,13 @@ function integer(flag: string, text: string, min: number): number {
   if (!/^-?\d+$/.test(text.trim())) throw new UsageError(`--${flag} must be an integer, got "${text}"`);
   const value = Number(text);
   if (value < min) throw new UsageError(`--${flag} must be at least ${min}, got ${value}`);
+  return value;
+}
+
+/** A weight: a finite number above 0. */
+export function positiveNumber(flag: string, text: string): number {
+  const value = Number(text.trim());
+  if (text.trim() === '' || !Number.isFinite(value) || value <= 0) throw new UsageError(`--${flag} must be a finite number above 0, got "${text}"`);
   return value;
 }
 
@@ -137,12 +155,22 @@ export function parseBatchArgs(argv: string[]): BatchOptions {
   if (values.resume !== undefined) options.resume = values.resume;
   if (values['seed-from'] !== undefined) options.seedFrom = url('seed-from', values['seed-from']);
   if (values.publish !== undefined) options.publish = url('publish', values.publish);
+  if (values.critic !== undefined) {
+    if (/^https?:\/\//i.test(values.critic)) url('critic', values.critic);
+    else if (/^[a-z][a-z0-9+.-]*:\/\//i.test(values.critic)) throw new UsageError(`--critic must be an http(s) URL or a file, got "${values.critic}"`);
+    options.critic = values.critic;
+  }
+  if (values['naturalness-weight'] !== undefined) {
+    if (values.critic === undefined) throw new UsageError('--naturalness-weight weights the critic\'s term: give --critic too');
+    options.naturalnessWeight = positiveNumber('naturalness-weight', values['naturalness-weight']);
+  }
   if (options.resume !== undefined) {
     const conflicting = [
-      ...Object.keys(overrides),
+      ...Object.keys(overrides).map((key) => key.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)),
       ...(options.config ? ['config'] : []),
       ...(options.preset ? ['preset'] : []),
       ...(options.seedFrom ? ['seed-from'] : []),
+      ...(options.critic ? ['critic'] : []),
     ];
     if (conflicting.length > 0) {
       throw new UsageError(`--resume continues the checkpoint's own experiment; drop ${conflicting.map((f) => `--${f}`).join(', ')}`);

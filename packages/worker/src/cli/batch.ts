@@ -6,14 +6,15 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
-import { ConfigError, ExperimentRun, parseExperimentConfig, type RunCheckpoint } from '@crowdanim/core/sim';
+import { ConfigError, describeCrowdSeeds, ExperimentRun, parseExperimentConfig, seededPopulation, skeletonIdOf, type RunCheckpoint } from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { createNodePool } from '../node/node-pool.js';
 import { driveRun } from '../run-driver.js';
 import { composeConfig, HELP, parseBatchArgs, UsageError, type BatchOptions } from './args.js';
 import { writeJsonAtomic } from './files.js';
 import { Progress } from './progress.js';
-import { fetchTopGenomes, publishSolutions, ServerError } from './server-api.js';
+import { CriticInputError, DEFAULT_NATURALNESS_WEIGHT, describeCritic, loadCritic, withCritic } from './critic-source.js';
+import { fetchCrowdSeeds, publishSolutions, ServerAnswer, ServerError } from './server-api.js';
 
 export const BATCH_CHECKPOINT_FORMAT = 'crowdanim-batch-checkpoint';
 
@@ -47,6 +48,17 @@ interface Job {
   options: { out?: string; checkpoint?: string; publish?: string; top: number };
 }
 
+/** A server's failure (down, or an error answer) as a ServerError naming the flag (exit 1). */
+async function fromServer<T>(flag: string, work: Promise<T>): Promise<T> {
+  try {
+    return await work;
+  } catch (error) {
+    if (error instanceof ServerAnswer) throw new ServerError(`${flag}: the server answered ${error.status} ${error.code}: ${error.message}`);
+    if (error instanceof ServerError) throw new ServerError(`${flag}: ${error.message}`);
+    throw error;
+  }
+}
+
 async function prepare(options: BatchOptions): Promise<Job> {
   if (options.resume !== undefined) {
     if (!existsSync(options.resume)) throw new UsageError(`--resume ${options.resume}: no such file`);
@@ -71,12 +83,22 @@ async function prepare(options: BatchOptions): Promise<Job> {
       },
     };
   }
-  let config = parseExperimentConfig(composeConfig(options));
+  let composed = composeConfig(options);
+  if (options.critic !== undefined) {
+    const base = process.env.INIT_CWD ?? process.cwd();
+    const critic = await fromServer('--critic', loadCritic(options.critic, resolve(base, options.critic)));
+    const weight = options.naturalnessWeight ?? DEFAULT_NATURALNESS_WEIGHT;
+    composed = withCritic(composed, critic.model, weight);
+    console.error(`batch: ${describeCritic(critic, weight)}`);
+  }
+  let config = parseExperimentConfig(composed);
   if (options.seedFrom !== undefined) {
-    const seeds = await fetchTopGenomes(options.seedFrom, config, options.top);
-    const room = config.population - config.initialPopulation.length;
-    console.error(`seed-from: ${seeds.length} top-rated solutions of ${typeof config.skeleton === 'string' ? config.skeleton : config.skeleton.id} from ${options.seedFrom}`);
-    config = parseExperimentConfig({ ...config, initialPopulation: [...seeds.slice(0, room), ...config.initialPopulation] });
+    const seeds = await fromServer('--seed-from', fetchCrowdSeeds(options.seedFrom, config, Math.min(options.top, config.population)));
+    console.error(
+      `seed-from: ${describeCrowdSeeds(seeds)} (${skeletonIdOf(config)} at ${options.seedFrom}); ` +
+        (seeds.ids.length > 0 ? `solutions ${seeds.ids.join(', ')} first in the initial population` : 'the run starts from random genomes'),
+    );
+    config = parseExperimentConfig({ ...config, initialPopulation: seededPopulation(config, seeds.genomes) });
   }
   const job: Job = { run: ExperimentRun.create(config), options: { top: options.top } };
   if (options.out !== undefined) job.options.out = options.out;
@@ -120,12 +142,12 @@ export async function main(argv: string[]): Promise<number> {
     }
     job = await prepare(options);
   } catch (error) {
-    if (error instanceof UsageError || error instanceof ConfigError) {
+    if (error instanceof UsageError || error instanceof ConfigError || error instanceof CriticInputError) {
       console.error(`batch: ${error.message}`);
       return 2;
     }
     if (error instanceof ServerError) {
-      console.error(`batch: --seed-from: ${error.message}`);
+      console.error(`batch: ${error.message}`);
       return 1;
     }
     throw error;

@@ -1,12 +1,4 @@
-import {
-  bytesToGenome,
-  encodeGenome,
-  parseExperimentConfig,
-  resolveExperiment,
-  skeletonIdOf,
-  type BestSolution,
-  type ExperimentConfig,
-} from '@crowdanim/core/sim';
+import { collectCrowdSeeds, type BestSolution, type CrowdSeeds, type ExperimentConfig } from '@crowdanim/core/sim';
 import { z } from 'zod';
 
 /** The server could not be reached or answered something unusable. */
@@ -28,10 +20,11 @@ function networkErrorCode(error: unknown): string {
   return cause?.code ?? cause?.errors?.[0]?.code ?? cause?.message ?? (error as Error).message;
 }
 
-async function request(base: string, path: string, init?: RequestInit): Promise<Response> {
+async function request(base: string, path: string, init?: RequestInit, timeoutMs = 60_000): Promise<Response> {
   try {
-    return await fetch(`${base}${path}`, { ...init, signal: AbortSignal.timeout(60_000) });
+    return await fetch(`${base}${path}`, { ...init, signal: init?.signal ? AbortSignal.any([init.signal, AbortSignal.timeout(timeoutMs)]) : AbortSignal.timeout(timeoutMs) });
   } catch (error) {
+    if (init?.signal?.aborted) throw error;
     const cause = networkErrorCode(error);
     throw new ServerError(`could not reach the server at ${base} (${cause}); is it running?`);
   }
@@ -48,38 +41,33 @@ async function json<T>(response: Response, schema: z.ZodType<T>, what: string): 
   return parsed.data;
 }
 
-const sameNetwork = (a: ExperimentConfig, b: ExperimentConfig) =>
-  resolveExperiment(a).layout.sizes.join(':') === resolveExperiment(b).layout.sizes.join(':');
-
 /**
- * The server's top-rated solutions of the same skeleton and network as
- * `config`, best first, as base64 genomes (at most `top`).
+ * The server's top-rated solutions compatible with `config` (core's one
+ * rule, seeds.ts), best first, at most `max`: pages through GET
+ * /api/solutions?skeleton=&sort=rating following nextCursor, as the studio
+ * does. `describeCrowdSeeds` says what it left out.
  */
-export async function fetchTopGenomes(base: string, config: ExperimentConfig, top: number): Promise<string[]> {
-  const skeleton = skeletonIdOf(config);
-  const genomes: string[] = [];
-  let cursor: string | number | null | undefined;
-  do {
-    const query = new URLSearchParams({ skeleton, sort: 'rating', limit: '100' });
-    if (cursor !== undefined && cursor !== null) query.set('cursor', String(cursor));
-    const page = await json(await request(base, `/api/solutions?${query}`), listSchema, 'listing solutions');
-    for (const item of page.items) {
-      if (genomes.length >= top) break;
-      const detail = await json(await request(base, `/api/solutions/${item.id}`), detailSchema, `reading solution ${item.id}`);
-      let candidate: ExperimentConfig;
-      try {
-        candidate = parseExperimentConfig(detail.config);
-      } catch {
-        continue;
-      }
-      if (skeletonIdOf(candidate) !== skeleton || candidate.observation !== config.observation || !sameNetwork(candidate, config)) continue;
-      const response = await request(base, `/api/solutions/${item.id}/genome`);
-      if (!response.ok) throw new ServerError(`reading the genome of solution ${item.id} failed (HTTP ${response.status})`);
-      genomes.push(encodeGenome(bytesToGenome(new Uint8Array(await response.arrayBuffer()))));
-    }
-    cursor = page.nextCursor;
-  } while (genomes.length < top && cursor !== undefined && cursor !== null);
-  return genomes;
+export async function fetchCrowdSeeds(base: string, config: ExperimentConfig, max: number, options: { only?: (id: number) => boolean } = {}): Promise<CrowdSeeds> {
+  return collectCrowdSeeds(
+    config,
+    {
+      async list(skeleton, cursor, limit) {
+        const query = new URLSearchParams({ skeleton, sort: 'rating', limit: String(limit) });
+        if (cursor !== null) query.set('cursor', cursor);
+        const page = await json(await request(base, `/api/solutions?${query}`), listSchema, 'listing solutions');
+        return { items: page.items.map((item) => ({ id: Number(item.id) })), nextCursor: page.nextCursor === undefined || page.nextCursor === null ? null : String(page.nextCursor) };
+      },
+      async config(id) {
+        return (await json(await request(base, `/api/solutions/${id}`), detailSchema, `reading solution ${id}`)).config;
+      },
+      async genome(id) {
+        const response = await request(base, `/api/solutions/${id}/genome`);
+        if (!response.ok) throw new ServerError(`reading the genome of solution ${id} failed (HTTP ${response.status})`);
+        return new Uint8Array(await response.arrayBuffer());
+      },
+    },
+    { max, ...(options.only ? { only: options.only } : {}) },
+  );
 }
 
 export interface PublishOutcome {
@@ -122,4 +110,114 @@ export async function publishSolutions(
     }
   }
   return outcomes;
+}
+
+// --- the critic -------------------------------------------------------------
+
+/** GET /api/critic and /api/critic/:id (core's CriticReport); `model` is checked apart with criticModelSchema, for a message that names its field. */
+export const criticReportSchema = z
+  .object({
+    id: z.int(),
+    createdAt: z.string(),
+    ratings: z.number(),
+    solutions: z.number(),
+    metrics: z.object({ auc: z.number().nullable(), accuracy: z.number() }).loose(),
+    model: z.unknown(),
+  })
+  .loose();
+export type CriticReportBody = z.infer<typeof criticReportSchema>;
+
+/** GET /api/critic/status (core's CriticStatus), the parts a client reads. */
+export const criticStatusSchema = z
+  .object({
+    critic: z.object({ id: z.int() }).loose().nullable(),
+    retrain: z
+      .object({
+        enabled: z.boolean(),
+        everyRatings: z.number(),
+        minSolutions: z.number(),
+        minVotes: z.number(),
+        labelledSolutions: z.number(),
+        ratingsSinceLast: z.number(),
+        solutionsNeeded: z.number(),
+        ratingsNeeded: z.number(),
+        running: z.boolean(),
+      })
+      .loose(),
+    lastTraining: z.unknown(),
+  })
+  .loose();
+export type CriticStatusBody = z.infer<typeof criticStatusSchema>;
+
+/** POST /api/admin/critic/retrain (core's CriticTraining). */
+export const criticTrainingSchema = z
+  .object({
+    id: z.int(),
+    trigger: z.string(),
+    outcome: z.enum(['running', 'accepted', 'rejected', 'failed']),
+    reason: z.string().nullable(),
+    criticId: z.int().nullable(),
+    auc: z.number().nullable(),
+  })
+  .loose();
+export type CriticTrainingBody = z.infer<typeof criticTrainingSchema>;
+
+/** An answer of the server's own: a status and its `{ error: { code, message } }`. */
+export class ServerAnswer extends Error {
+  override readonly name = 'ServerAnswer';
+  constructor(
+    readonly status: number,
+    readonly code: string,
+    message: string,
+  ) {
+    super(message);
+  }
+}
+
+async function answer<T>(base: string, path: string, schema: z.ZodType<T>, what: string, init?: RequestInit, timeoutMs?: number): Promise<T> {
+  const response = await request(base, path, init, timeoutMs);
+  const body: unknown = await response.json().catch(() => undefined);
+  if (!response.ok) {
+    const error = errorSchema.safeParse(body);
+    if (error.success) throw new ServerAnswer(response.status, error.data.error.code, error.data.error.message);
+    throw new ServerError(`${what} failed (HTTP ${response.status})`);
+  }
+  const parsed = schema.safeParse(body);
+  if (!parsed.success) throw new ServerError(`${what}: unexpected answer (${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')})`);
+  return parsed.data;
+}
+
+/** GET {base}{path} for a critic report (path /api/critic for the newest, /api/critic/N for one); ServerAnswer 404 when there is none. */
+export const fetchCriticReport = (base: string, path = '/api/critic'): Promise<CriticReportBody> => answer(base, path, criticReportSchema, `GET ${path}`);
+
+/** The newest critic, or null before the first. */
+export async function newestCritic(base: string): Promise<CriticReportBody | null> {
+  try {
+    return await fetchCriticReport(base);
+  } catch (error) {
+    if (error instanceof ServerAnswer && error.status === 404) return null;
+    throw error;
+  }
+}
+
+export const fetchCriticStatus = (base: string): Promise<CriticStatusBody> => answer(base, '/api/critic/status', criticStatusSchema, 'GET /api/critic/status');
+
+/** POST /api/admin/critic/retrain: the server trains a critic now and answers once it has finished. */
+export const retrainCritic = (base: string, adminToken: string): Promise<CriticTrainingBody> =>
+  answer(base, '/api/admin/critic/retrain', criticTrainingSchema, 'POST /api/admin/critic/retrain', {
+    method: 'POST',
+    headers: { authorization: `Bearer ${adminToken}` },
+  }, 30 * 60_000);
+
+const aggregateSchema = z.object({ id: z.union([z.string(), z.number()]), votes: z.int(), average: z.number().nullable() }).loose();
+
+/** A solution's crowd figures (GET /api/solutions/:id). */
+export const fetchSolutionAggregate = (base: string, id: number | string): Promise<z.infer<typeof aggregateSchema>> =>
+  answer(base, `/api/solutions/${id}`, aggregateSchema, `reading solution ${id}`);
+
+const statsSchema = z.object({ simulation: z.boolean().optional() }).loose();
+
+/** Whether the server hosts a simulated crowd (CROWDANIM_SIMULATION=1: it admits simulated raters only). */
+export async function isSimulationServer(base: string): Promise<boolean> {
+  return (await answer(base, '/api/stats', statsSchema, 'GET /api/stats')).simulation === true;
 }

@@ -1,29 +1,27 @@
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import type { ChildProcess } from 'node:child_process';
 import { runExperiment } from '@crowdanim/core/sim';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { publishSolutions } from '../cli/server-api.js';
-import { freePort, startServer } from './experiment.js';
+import { startCrowdServer, type CrowdServer } from './server-process.js';
 import { judge as defaultJudge } from './default-judge.js';
 import { simulateCrowd } from './simulate.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'crowdanim-crowd-'));
-let server: ChildProcess;
+let server: CrowdServer;
 let url = '';
 
 beforeAll(async () => {
-  const port = await freePort();
-  server = await startServer(join(dir, 'crowd.db'), port, 3, 'fewest');
-  url = `http://127.0.0.1:${port}`;
+  server = await startCrowdServer({ db: join(dir, 'crowd.db'), votes: 3 });
+  url = server.url;
   const run = runExperiment({ population: 4, generations: 1, episodeSeconds: 1 });
   const outcomes = await publishSolutions(url, run.hallOfFame.slice(0, 3).map((solution) => ({ config: run.config, solution })), { simulated: true });
   expect(outcomes.every((o) => o.accepted)).toBe(true);
 });
 
-afterAll(() => {
-  server?.kill('SIGTERM');
+afterAll(async () => {
+  await server?.stop();
   rmSync(dir, { recursive: true, force: true });
 });
 
