@@ -88,18 +88,20 @@ export function CrowdCriticControl({ source, refreshing, onRefresh, draft, error
           <input type="checkbox" checked={on} disabled={!critic} aria-describedby={`${id}-summary`} onChange={(e) => toggle(e.currentTarget.checked)} />
           Use the crowd&apos;s critic
         </label>
-        <label htmlFor={`${id}-weight`}>Critic weight</label>
-        <input
-          id={`${id}-weight`}
-          type="number"
-          step="any"
-          className="critic-weight"
-          value={shownWeight}
-          disabled={!critic}
-          aria-describedby={weightErrors ? `${id}-weight-error` : `${id}-weight-hint`}
-          {...(weightErrors ? { 'aria-invalid': true as const } : {})}
-          onChange={(e) => changeWeight(e.currentTarget.value)}
-        />
+        <span className="critic-weight-field">
+          <label htmlFor={`${id}-weight`}>Critic weight</label>
+          <input
+            id={`${id}-weight`}
+            type="number"
+            step="any"
+            className="critic-weight"
+            value={shownWeight}
+            disabled={!critic}
+            aria-describedby={weightErrors ? `${id}-weight-error` : `${id}-weight-hint`}
+            {...(weightErrors ? { 'aria-invalid': true as const } : {})}
+            onChange={(e) => changeWeight(e.currentTarget.value)}
+          />
+        </span>
         <button type="button" onClick={onRefresh} disabled={refreshing} aria-busy={refreshing}>
           Refresh
         </button>
