@@ -1,17 +1,26 @@
-import { mkdtempSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { readFileSync } from 'node:fs';
 import { defineConfig } from '@playwright/test';
+import { BASE_URL, CROWD_LOOP_CRITIC, CROWD_LOOP_PORT, CROWD_LOOP_URL, PORT, temporaryDatabase } from './support/servers.js';
 
 /**
  * The real server (packages/server) on a fresh temporary database, serving
  * the built client (packages/client/dist: run `pnpm build` first), driven by
  * Debian's Chromium: Playwright's own browser download cannot work here.
+ * A second server, with a critic that retrains after a dozen ratings, is
+ * the crowd loop's (tests/crowd-loop.spec.ts).
  */
 const launch = JSON.parse(readFileSync(new URL('../scripts/chromium.json', import.meta.url), 'utf8')) as { executablePath: string; args: string[] };
-const PORT = Number(process.env.E2E_PORT ?? 3917);
-const BASE_URL = `http://127.0.0.1:${PORT}`;
-const database = join(mkdtempSync(join(tmpdir(), 'crowdanim-e2e-')), 'e2e.db');
+
+const server = (port: number, env: Record<string, string>) => ({
+  command: 'node --import tsx src/main.ts',
+  cwd: '../packages/server',
+  url: `http://127.0.0.1:${port}/api/health`,
+  reuseExistingServer: false,
+  timeout: 120_000,
+  stdout: 'ignore' as const,
+  stderr: 'pipe' as const,
+  env: { PORT: String(port), HOST: '127.0.0.1', CROWDANIM_LOG_LEVEL: 'warn', ...env },
+});
 
 export default defineConfig({
   testDir: './tests',
@@ -27,25 +36,29 @@ export default defineConfig({
     trace: 'retain-on-failure',
     launchOptions: { executablePath: process.env.CHROMIUM_PATH ?? launch.executablePath, args: launch.args },
   },
-  webServer: {
-    command: 'node --import tsx src/main.ts',
-    cwd: '../packages/server',
-    url: `${BASE_URL}/api/health`,
-    reuseExistingServer: false,
-    timeout: 120_000,
-    stdout: 'ignore',
-    stderr: 'pipe',
-    env: {
-      PORT: String(PORT),
-      HOST: '127.0.0.1',
-      CROWDANIM_DB: database,
+  webServer: [
+    server(PORT, {
+      CROWDANIM_DB: temporaryDatabase('e2e'),
       // Two votes complete a solution, so the "nothing left" state is quick to reach.
       CROWDANIM_TARGET_VOTES: '2',
       // The tests create many raters from one address.
       CROWDANIM_RATE_RATER_CREATION: '0',
       // Gold checks are random; the tests count votes (server tests cover gold checks).
       CROWDANIM_GOLD_RATE: '0',
-      CROWDANIM_LOG_LEVEL: 'warn',
-    },
-  },
+    }),
+    server(CROWD_LOOP_PORT, {
+      CROWDANIM_DB: temporaryDatabase('crowd-loop'),
+      CROWDANIM_DEMO: '1',
+      CROWDANIM_TARGET_VOTES: '2',
+      CROWDANIM_GOLD_RATE: '0',
+      // No rate limits: three raters and a studio from one address, as fast as the browser goes.
+      CROWDANIM_RATE_IP: '0',
+      CROWDANIM_RATE_RATER: '0',
+      CROWDANIM_RATE_RATER_CREATION: '0',
+      CROWDANIM_RATE_UPLOAD: '0',
+      CROWDANIM_CRITIC_RETRAIN_RATINGS: String(CROWD_LOOP_CRITIC.retrainRatings),
+      CROWDANIM_CRITIC_MIN_SOLUTIONS: String(CROWD_LOOP_CRITIC.minSolutions),
+      CROWDANIM_CRITIC_MIN_VOTES: String(CROWD_LOOP_CRITIC.minVotes),
+    }),
+  ],
 });
