@@ -1,3 +1,4 @@
+import { encodeGenome, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
 import { expect, test, type APIRequestContext, type Browser, type Response } from '@playwright/test';
 import { screenshot } from '../support/app.js';
 import { CROWD_LOOP_CRITIC, CROWD_LOOP_URL } from '../support/servers.js';
@@ -128,7 +129,18 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   const report = (await (await request.get('/api/critic')).json()) as { id: number; model: { id: string } };
   expect(report.model.id).toBe(`critic-${report.id}`);
 
-  // The studio picks it up on Refresh.
+  // A short run of the default walker, from a file whose initial population holds a genome of its own.
+  const small = { population: 8, generations: 3, episodeSeconds: 3 };
+  const length = resolveExperiment(parseExperimentConfig(small)).layout.genomeLength;
+  const own = encodeGenome(new Float32Array(length).map((_, i) => Math.sin(i) / 10));
+  await page.getByLabel('Load configuration').setInputFiles({
+    name: 'small-run.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ ...small, initialPopulation: [own] })),
+  });
+  await expect(page.getByText('Initial population: 1 seeded genome, then random')).toBeVisible();
+
+  // The studio picks the critic up on Refresh.
   await page.getByRole('button', { name: 'Refresh' }).click();
   await expect(criticStatus).toContainText(new RegExp(`^Critic #${report.id} \\(critic-${report.id}\\): held-out AUC`));
   await expect(criticStatus).toContainText(/trained (just now|\d+ seconds ago|1 minute ago)/);
@@ -138,10 +150,7 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   await expect(page.getByLabel('Weight naturalness')).toHaveValue('0.5');
   await expect(page.getByText(`Naturalness critic: critic-${report.id} from the crowd`)).toBeVisible();
 
-  // A short run of the default walker, seeded from the crowd's top-rated compatible solutions.
-  await page.getByLabel('Population').fill('8');
-  await page.getByLabel('Generations').fill('3');
-  await page.getByLabel('Episode seconds').fill('3');
+  // Seeded from the crowd's top-rated compatible solutions.
   await screenshot(page, 'crowd-loop-studio-critic');
   await page.getByRole('button', { name: 'Seed from crowd' }).click();
   const message = page.getByRole('status', { name: 'Studio message' });
@@ -149,7 +158,7 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   const runStatus = page.getByRole('status', { name: 'Run status' });
   await expect(runStatus).toContainText('Generation 3 of 3 — finished', { timeout: 120_000 });
 
-  // The run's config: the crowd's genomes first, in their order, and the critic by id and content.
+  // The run's config: the crowd's genomes first, in their order, then the file's own; and the critic by id and content.
   const ids = /top-rated solutions ([\d, ]+), placed first/
     .exec((await message.textContent()) ?? '')![1]!
     .split(',')
@@ -158,7 +167,8 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   const genomes = await Promise.all(ids.map(async (id) => Buffer.from(await (await request.get(`/api/solutions/${id}/genome`)).body()).toString('base64')));
   const run = await page.evaluate(() => JSON.parse(localStorage.getItem('crowdanim.studio.run') ?? 'null'));
   const config = (run?.checkpoint?.config ?? run?.summary?.config) as { initialPopulation: string[]; fitness: { critic: unknown; weights: Record<string, number> } };
-  expect(config.initialPopulation.slice(0, ids.length)).toEqual(genomes);
+  expect(ids.length).toBeLessThan(small.population);
+  expect(config.initialPopulation).toEqual([...genomes, own]);
   expect(config.fitness.weights.naturalness).toBe(0.5);
   const full = (await (await request.get(`/api/critic/${report.id}`)).json()) as { model: unknown };
   expect(config.fitness.critic).toEqual(full.model);
