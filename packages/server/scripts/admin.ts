@@ -1,4 +1,4 @@
 /** `pnpm crowd:admin ...`: see src/cli/admin.ts (ADMIN_USAGE). */
 import { runAdmin } from '../src/cli/admin.js';
 
-process.exitCode = runAdmin(process.argv.slice(2));
+process.exitCode = await runAdmin(process.argv.slice(2));

@@ -37,6 +37,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
     onWorkerError: (error) => logger.error({ err: error }, 're-simulation worker error'),
   });
   let server: Server | undefined;
+  let createdApp: CrowdApp | undefined;
   try {
     const app = createApp({
       db,
@@ -55,8 +56,10 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
       reliabilityThreshold: settings.reliabilityThreshold,
       refitSeconds: settings.refitSeconds,
       ...(settings.adminToken !== undefined ? { adminToken: settings.adminToken } : {}),
+      criticRetrain: settings.criticRetrain,
       logger,
     });
+    createdApp = app;
     await pool.ready();
     const demo = settings.loadDemo
       ? await loadDemoSet(app.locals.repos, app.locals.services.solutions, logger)
@@ -95,6 +98,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
         });
         app.locals.services.reliability.stop();
         app.locals.services.raters.stop();
+        await app.locals.services.criticRetrainer.stop();
         await app.locals.services.writes.idle();
         const { transactions, units } = app.locals.services.writes.stats;
         logger.info({ groupCommit: { transactions, units } }, 'rating writes committed');
@@ -105,6 +109,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
     return { app, server: listening, db, pool, url, demo, close };
   } catch (error) {
     server?.close();
+    await createdApp?.locals.services.criticRetrainer.stop();
     await pool.close();
     await checkpointer?.stop();
     db.close();

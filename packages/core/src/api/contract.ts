@@ -57,6 +57,8 @@ export interface SolutionDetail extends SolutionSummary {
   children: number[];
   /** Hidden by an admin (out of the gallery and the rating queue). */
   hidden: boolean;
+  /** The newest critic's prediction for its motion; null before any critic. */
+  critic: SolutionCriticScore | null;
 }
 
 /** A gold check's known class. */
@@ -159,4 +161,88 @@ export interface VoteResult extends Aggregate {
 /** The contract's error body. */
 export interface ErrorBody {
   error: { code: string; message: string };
+}
+
+/** A critic's held-out metrics (core's CriticMetrics). */
+export interface CriticMetricsReport {
+  /** 5-fold out-of-fold ROC AUC against the crowd's classes (null when one class is missing). */
+  auc: number | null;
+  accuracy: number;
+  trainSamples: number;
+  heldOutSamples: number;
+  folds: number;
+}
+
+/**
+ * GET /api/critic (the newest) and GET /api/critic/:id: a trained
+ * naturalness critic. `model` is core's CriticModel, what a config's
+ * `fitness.critic` takes; its `id` is "critic-<id>".
+ */
+export interface CriticReport {
+  id: number;
+  /** ISO 8601. */
+  createdAt: string;
+  /** Votes behind the labelled solutions it learned from. */
+  ratings: number;
+  /** Labelled solutions it learned from. */
+  solutions: number;
+  metrics: CriticMetricsReport;
+  model: unknown;
+}
+
+/** One retraining attempt, kept whether or not it replaced the critic. */
+export interface CriticTraining {
+  id: number;
+  /** `ratings`: the new-ratings threshold; `admin`: POST /api/admin/critic/retrain or pnpm crowd:admin retrain. */
+  trigger: 'ratings' | 'admin';
+  /** ISO 8601. */
+  startedAt: string;
+  finishedAt: string | null;
+  /** running; accepted (the new newest critic); rejected (worse AUC, or too few labelled solutions); failed (an error). */
+  outcome: 'running' | 'accepted' | 'rejected' | 'failed';
+  /** Why it was rejected or failed; null when accepted. */
+  reason: string | null;
+  /** The critic it stored (accepted only). */
+  criticId: number | null;
+  auc: number | null;
+  accuracy: number | null;
+  solutions: number;
+  ratings: number;
+}
+
+/**
+ * GET /api/critic/status: the newest critic's summary, what the automatic
+ * retraining waits for, and the last attempt. Answers 200 with or without
+ * a critic, so that a client can say how many ratings are still needed.
+ */
+export interface CriticStatus {
+  critic: Omit<CriticReport, 'model'> | null;
+  retrain: {
+    /** false when CROWDANIM_CRITIC_RETRAIN_RATINGS is 0 (admin retraining still works). */
+    enabled: boolean;
+    /** CROWDANIM_CRITIC_RETRAIN_RATINGS: new ratings since the last critic that start a retraining. */
+    everyRatings: number;
+    /** CROWDANIM_CRITIC_MIN_SOLUTIONS: labelled solutions a critic needs. */
+    minSolutions: number;
+    /** CROWDANIM_CRITIC_MIN_VOTES: votes that make a solution labelled. */
+    minVotes: number;
+    labelledSolutions: number;
+    /** Ratings (gold checks not counted) since the newest critic was trained (all of them without one). */
+    ratingsSinceLast: number;
+    /** Labelled solutions still missing (0 once there are enough). */
+    solutionsNeeded: number;
+    /** New ratings still missing before the next automatic retraining (0 when due). */
+    ratingsNeeded: number;
+    /** A retraining is under way. */
+    running: boolean;
+  };
+  lastTraining: CriticTraining | null;
+}
+
+/** What the newest critic predicts for a solution (SolutionDetail.critic). */
+export interface SolutionCriticScore {
+  /** The critic that scored its stored clip (the newest when it was trained or the solution arrived). */
+  criticId: number;
+  /** Predicted share of "natural" votes in [0, 1]. */
+  score: number;
 }

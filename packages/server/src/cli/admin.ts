@@ -2,7 +2,9 @@ import { parseArgs } from 'node:util';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
 import { createRepositories } from '../repositories/index.js';
+import { computeCritic } from '../critic/train.js';
 import { AdminService } from '../services/admin.js';
+import { CriticRetrainer } from '../services/critic-retrainer.js';
 import { ReliabilityService } from '../services/reliability.js';
 import { commandSettings, openCommandDatabase, UsageError } from './database.js';
 
@@ -11,6 +13,9 @@ export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE]
   hide <solutionId> | unhide <solutionId>
   ban <raterId> | unban <raterId>
   refit                              refit the reliability-weighted estimates now
+  retrain                            train the naturalness critic now (as the server's
+                                     POST /api/admin/critic/retrain; kept only if its AUC
+                                     is within 0.05 of the current critic's)
   log [--limit N]                    the newest admin actions
 The database is --db FILE, else CROWDANIM_DB, else the server's default. Every
 action is recorded in the admin log (via "cli"); a running server sees gold and
@@ -34,7 +39,12 @@ function parse<T>(schema: z.ZodType<T>, value: string | undefined, what: string)
  * directly. Returns the exit code: 0, 2 bad arguments, 1 failure (e.g. an
  * unknown solution).
  */
-export function runAdmin(argv: readonly string[], out: (line: string) => void = console.log, err: (line: string) => void = console.error, env = process.env): number {
+export async function runAdmin(
+  argv: readonly string[],
+  out: (line: string) => void = console.log,
+  err: (line: string) => void = console.error,
+  env = process.env,
+): Promise<number> {
   let db;
   try {
     const { values, positionals } = parseArgs({
@@ -49,7 +59,7 @@ export function runAdmin(argv: readonly string[], out: (line: string) => void = 
     }
     const [command, target, label, ...extra] = positionals;
     if (command === undefined) throw new UsageError(`a command is missing\n${ADMIN_USAGE}`);
-    const arity: Record<string, number> = { gold: 3, hide: 2, unhide: 2, ban: 2, unban: 2, refit: 1, log: 1 };
+    const arity: Record<string, number> = { gold: 3, hide: 2, unhide: 2, ban: 2, unban: 2, refit: 1, retrain: 1, log: 1 };
     const wanted = arity[command];
     if (wanted === undefined) throw new UsageError(`unknown command "${command}"\n${ADMIN_USAGE}`);
     if (positionals.length > wanted || extra.length > 0) throw new UsageError(`${command}: too many arguments\n${ADMIN_USAGE}`);
@@ -87,6 +97,17 @@ export function runAdmin(argv: readonly string[], out: (line: string) => void = 
       const entry = action(admin);
       out(`${entry.action} ${entry.target}${Object.keys(entry.detail).length > 0 ? ` ${JSON.stringify(entry.detail)}` : ''} (admin log ${entry.id})`);
       reliability.refit();
+    } else if (command === 'retrain') {
+      // This process is the command's own: the training runs in it, not on a server's thread.
+      const settings = commandSettings(values.db, env).criticRetrain;
+      const retrainer = new CriticRetrainer(repos, { compute: computeCritic, close: () => Promise.resolve() }, { ...settings, checkSeconds: 0 }, Date.now);
+      const training = await retrainer.retrain('admin', 'cli');
+      const metrics = training.auc === null ? '' : ` (AUC ${training.auc.toFixed(3)}, accuracy ${training.accuracy?.toFixed(3)}, ${training.solutions} solutions, ${training.ratings} ratings)`;
+      if (training.outcome === 'accepted') out(`retrain: critic ${training.criticId} is the newest${metrics} (training ${training.id})`);
+      else {
+        err(`crowd:admin: retrain ${training.outcome}: ${training.reason}${metrics} (training ${training.id})`);
+        return 1;
+      }
     } else if (command === 'refit') {
       const summary = reliability.refit();
       out(`refit: ${summary.votes} votes, ${summary.raters} raters, ${summary.solutions} solutions (${summary.goldSolutions} gold), ${summary.downWeighted} raters down-weighted, ${summary.iterations} EM iterations, ${summary.ms.toFixed(1)} ms`);

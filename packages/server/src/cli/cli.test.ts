@@ -5,6 +5,7 @@ import { PassThrough } from 'node:stream';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { openDatabase } from '../db/open.js';
+import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { insertSolution, makeApp, newRater, snapshot } from '../test-support/harness.js';
 import { runAdmin } from './admin.js';
 import { runExport } from './export.js';
@@ -32,11 +33,11 @@ describe('pnpm crowd:admin', () => {
   it('marks gold, hides, bans and lists the log (via cli), on the database directly', async () => {
     const { file, first, raterId } = await fixture();
     const out = capture();
-    expect(runAdmin(['gold', String(first), 'good', '--db', file], out.push)).toBe(0);
-    expect(runAdmin(['hide', '2', '--db', file], out.push)).toBe(0);
-    expect(runAdmin(['ban', raterId, '--db', file], out.push)).toBe(0);
-    expect(runAdmin(['refit', '--db', file], out.push)).toBe(0);
-    expect(runAdmin(['log', '--db', file], out.push)).toBe(0);
+    expect(await runAdmin(['gold', String(first), 'good', '--db', file], out.push)).toBe(0);
+    expect(await runAdmin(['hide', '2', '--db', file], out.push)).toBe(0);
+    expect(await runAdmin(['ban', raterId, '--db', file], out.push)).toBe(0);
+    expect(await runAdmin(['refit', '--db', file], out.push)).toBe(0);
+    expect(await runAdmin(['log', '--db', file], out.push)).toBe(0);
     expect(out.lines[0]).toMatch(new RegExp(`^gold solution:${first} \\{"label":"good"\\} \\(admin log 1\\)$`));
     expect(out.lines.join('\n')).toContain('refit: 1 votes');
     const db = openDatabase(file);
@@ -75,12 +76,45 @@ describe('pnpm crowd:admin', () => {
     ];
     for (const [args, code, message] of bad) {
       const err = capture();
-      expect([args.join(' '), runAdmin([...args, '--db', file], () => {}, err.push)]).toEqual([args.join(' '), code]);
+      expect([args.join(' '), await runAdmin([...args, '--db', file], () => {}, err.push)]).toEqual([args.join(' '), code]);
       expect(err.lines.join('\n')).toContain(message);
     }
     const db = openDatabase(file);
     expect(snapshot(db)).toEqual(before);
     db.close();
+  });
+});
+
+describe('pnpm crowd:admin retrain', () => {
+  it('trains the critic in the command, records the attempt (via cli), and says why when it cannot', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-cli-'));
+    const file = join(dir, 'crowd.db');
+    const env = { CROWDANIM_CRITIC_MIN_SOLUTIONS: '10', CROWDANIM_CRITIC_MIN_VOTES: '4' };
+    const h = makeApp({ db: openDatabase(file) });
+    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    h.db.close();
+
+    const err = capture();
+    expect(await runAdmin(['retrain', '--db', file], () => {}, err.push, env)).toBe(1);
+    expect(err.lines.join('\n')).toContain('retrain rejected: a critic needs 10 labelled solutions (each with at least 4 votes); there are 0');
+    expect(await runAdmin(['retrain', 'now', '--db', file], () => {}, err.push, env)).toBe(2);
+    expect(await runAdmin(['retrain', '--db', file], () => {}, err.push, { CROWDANIM_CRITIC_MIN_SOLUTIONS: '3' })).toBe(2);
+    expect(err.lines.at(-1)).toMatch(/CROWDANIM_CRITIC_MIN_SOLUTIONS="3": must be at least 8/);
+
+    const db = openDatabase(file);
+    const median = [...solutions.map((s) => s.distance)].sort((a, b) => a - b)[6]!;
+    for (const { id, distance } of solutions) db.prepare('UPDATE solutions SET vote_sum = ?, vote_count = 5, load = 5 WHERE id = ?').run(distance >= median ? 4 : 1, id);
+    db.close();
+    const out = capture();
+    expect(await runAdmin(['retrain', '--db', file], out.push, err.push, env)).toBe(0);
+    expect(out.lines[0]).toMatch(/^retrain: critic 1 is the newest \(AUC [0-9.]+, accuracy [0-9.]+, 12 solutions, 60 ratings\) \(training 2\)$/);
+    const after = openDatabase(file);
+    expect(after.prepare('SELECT via, action, target FROM admin_log ORDER BY id').all()).toEqual([
+      { via: 'cli', action: 'critic_retrain', target: 'training:1' },
+      { via: 'cli', action: 'critic_retrain', target: 'training:2' },
+    ]);
+    expect(after.prepare("SELECT count(*) FROM solutions WHERE critic_id = 1").pluck().get()).toBe(12);
+    after.close();
   });
 });
 

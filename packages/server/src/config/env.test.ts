@@ -53,6 +53,9 @@ describe('loadSettings', () => {
       CROWDANIM_RELIABILITY_THRESHOLD: '.7',
       CROWDANIM_REFIT_S: '0',
       CROWDANIM_ADMIN_TOKEN: 'an-admin-token-of-some-length',
+      CROWDANIM_CRITIC_RETRAIN_RATINGS: '0',
+      CROWDANIM_CRITIC_MIN_SOLUTIONS: '8',
+      CROWDANIM_CRITIC_MIN_VOTES: '1',
     });
     expect(s).toEqual({
       port: 0,
@@ -76,6 +79,7 @@ describe('loadSettings', () => {
       reliabilityThreshold: 0.7,
       refitSeconds: 0,
       adminToken: 'an-admin-token-of-some-length',
+      criticRetrain: { everyRatings: 0, minSolutions: 8, minVotes: 1 },
     });
   });
 

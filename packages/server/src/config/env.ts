@@ -61,6 +61,10 @@ const envSchema = z.object({
   CROWDANIM_GLITCH_FLAGS: int(1, 1000).default(3),
   CROWDANIM_RELIABILITY_THRESHOLD: fraction.default(0.6),
   CROWDANIM_REFIT_S: int(0, 86_400).default(30),
+  CROWDANIM_CRITIC_RETRAIN_RATINGS: int(0, 10_000_000).default(200),
+  // core's trainCritic needs 8 samples for its 5-fold held-out metrics.
+  CROWDANIM_CRITIC_MIN_SOLUTIONS: int(8, 10_000_000).default(30),
+  CROWDANIM_CRITIC_MIN_VOTES: int(1, 1000).default(3),
   CROWDANIM_ADMIN_TOKEN: z.string().trim().min(16, 'must have at least 16 characters (use a long random string)').regex(/^\S+$/, 'must not contain spaces').optional(),
 });
 
@@ -109,6 +113,8 @@ export interface Settings {
   refitSeconds: number;
   /** Enables the admin routes; undefined keeps them off. */
   adminToken: string | undefined;
+  /** When the critic retrains by itself: after `everyRatings` new ratings (0: never by itself), once `minSolutions` solutions have `minVotes` votes. */
+  criticRetrain: { everyRatings: number; minSolutions: number; minVotes: number };
 }
 
 export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE]
@@ -204,5 +210,6 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     reliabilityThreshold: e.CROWDANIM_RELIABILITY_THRESHOLD,
     refitSeconds: e.CROWDANIM_REFIT_S,
     adminToken: e.CROWDANIM_ADMIN_TOKEN,
+    criticRetrain: { everyRatings: e.CROWDANIM_CRITIC_RETRAIN_RATINGS, minSolutions: e.CROWDANIM_CRITIC_MIN_SOLUTIONS, minVotes: e.CROWDANIM_CRITIC_MIN_VOTES },
   };
 }

@@ -1,22 +1,17 @@
 import {
-  createRng,
   CriticScorer,
   decodeClip,
   FEATURE_COUNT,
   framesOf,
-  genomeToBytes,
   getBuiltInSkeleton,
   initTfjs,
   motionFeatures,
   parseExperimentConfig,
-  randomGenome,
-  resolveExperiment,
-  runEpisode,
 } from '@crowdanim/core';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { binaryParser, errorCode, makeApp } from '../test-support/harness.js';
-import { drawShuffle } from '../services/tasks.js';
+import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { trainCriticFromDatabase } from './train.js';
 
 describe('naturalness critic from the database', () => {
@@ -24,29 +19,9 @@ describe('naturalness critic from the database', () => {
     const { app, db } = makeApp();
     expect(errorCode(await request(app).get('/api/critic').expect(404))).toBe('not_found');
 
-    const config = parseExperimentConfig({ episodeSeconds: 1 });
-    const layout = resolveExperiment(config).layout;
-    const rng = createRng('seeded', 5);
-    for (let i = 0; i < 12; i++) {
-      const genome = randomGenome(layout, rng);
-      const episode = runEpisode(config, genome);
-      const id = app.locals.repos.solutions.insert({
-        skeleton: 'walker-v1',
-        network: layout.sizes.join(':'),
-        fitness: episode.fitness,
-        source: 'api',
-        parentId: null,
-        generation: 0,
-        contributorId: null,
-        createdAt: Date.UTC(2026, 0, 1),
-        shuffle: drawShuffle(),
-        terms: JSON.stringify(episode.terms),
-        config: JSON.stringify(config),
-        genome: genomeToBytes(genome),
-        clip: episode.clip,
-      });
+    for (const { id, distance } of insertEpisodeSolutions(app, 12, 5)) {
       // Votes as a crowd would have left them: a share that follows the distance.
-      const yes = episode.terms.distance > 0 ? 8 : 2;
+      const yes = distance > 0 ? 8 : 2;
       db.prepare('UPDATE solutions SET vote_sum = ?, vote_count = 10, load = 10 WHERE id = ?').run(yes, id);
     }
 

@@ -11,11 +11,37 @@ import {
   type CriticSample,
 } from '@crowdanim/core';
 import type { Repositories } from '../repositories/index.js';
-import { clipFeatures, criticMargin, storedConfig } from './margin.js';
+import { clipFeatures, criticView, storedConfig } from './margin.js';
 
 /** What the tfjs artefacts say about using them (model.json's userDefinedMetadata). */
 export const CRITIC_TFJS_USAGE =
   'input: the motion features (featureNames, core/src/critic/features.ts) of a clip, each standardised as (x - mean) / scale; output y in [-1, 1]; score = (y + 1) / 2, the predicted share of "natural and life-like" votes';
+
+/** A critic needs this many labelled solutions (core's trainCritic: at least one per fold of its 5-fold metrics, and a few more). */
+export const MIN_CRITIC_SOLUTIONS = 8;
+
+/** Everything a training reads from the database, as plain data (it crosses to a worker thread). */
+export interface CriticTrainingJob {
+  seed: number;
+  epochs?: number | undefined;
+  /** Solutions with enough votes: config JSON, stored clip, votes. */
+  rated: { config: string; clip: Uint8Array; voteSum: number; voteCount: number }[];
+  /** Every solution, for the new critic's view of each. */
+  solutions: { id: number; config: string; clip: Uint8Array }[];
+}
+
+/** A trained critic before it is stored: the model, its metrics, its tfjs artefacts and its score of every solution. */
+export interface ComputedCritic {
+  model: CriticModel;
+  metrics: CriticMetrics;
+  /** tfjs model.json (naming weights.bin), as an object. */
+  modelJson: Record<string, unknown>;
+  weights: Uint8Array;
+  /** [solution id, score, margin]. */
+  views: [number, number, number][];
+  ratings: number;
+  solutions: number;
+}
 
 export interface TrainedCritic {
   id: number;
@@ -25,51 +51,90 @@ export interface TrainedCritic {
   solutions: number;
 }
 
+/** Reads a training job: the labelled solutions (at least `minVotes` votes) and every solution to rescore, and the newest rating's id. */
+export function readTrainingJob(repos: Repositories, options: { seed: number; minVotes: number; epochs?: number | undefined }): { job: CriticTrainingJob; watermark: number } {
+  const watermark = repos.critics.ratingWatermark();
+  const rated = [...repos.critics.rated(options.minVotes)].map((row) => ({ config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
+  const solutions = [...repos.critics.all()].map((row) => ({ id: row.id, config: row.config, clip: row.clip }));
+  return { job: { seed: options.seed, epochs: options.epochs, rated, solutions }, watermark };
+}
+
+/**
+ * Trains a critic on a job's labelled solutions (features of the stored
+ * clip; target the average vote, weighted by the votes), exports it as a
+ * tfjs LayersModel and scores every solution with it. CPU-bound (tfjs):
+ * the server runs it on a worker thread. Deterministic for a seed.
+ */
+export async function computeCritic(job: CriticTrainingJob): Promise<ComputedCritic> {
+  const samples: CriticSample[] = [];
+  let ratings = 0;
+  for (const row of job.rated) {
+    samples.push({ features: clipFeatures(storedConfig(row.config), row.clip), target: row.voteSum / row.voteCount, votes: row.voteCount });
+    ratings += row.voteCount;
+  }
+  const { model, metrics } = await trainCritic(samples, createRng('seeded', job.seed), {
+    ...(job.epochs !== undefined ? { epochs: job.epochs } : {}),
+    // Renamed "critic-<id>" once stored.
+    id: 'critic',
+  });
+  // The same network as a tfjs LayersModel (bit-identical to the plain kernel the server and fitness use).
+  const exported = await exportController(criticLayout(model), decodeGenome(model.weights), 'weights.bin');
+  const scorer = new CriticScorer(model);
+  const views: [number, number, number][] = job.solutions.map((row) => {
+    const view = criticView(scorer, storedConfig(row.config), row.clip);
+    return [row.id, view.score, view.margin];
+  });
+  return { model, metrics, modelJson: exported.modelJson as unknown as Record<string, unknown>, weights: exported.weights, views, ratings, solutions: samples.length };
+}
+
+/** tfjs model.json with the critic's metadata (its id, features and standardisation). */
+function tfjsModelJson(computed: ComputedCritic, model: CriticModel): string {
+  return JSON.stringify({
+    ...computed.modelJson,
+    userDefinedMetadata: { critic: { id: model.id, featureVersion: model.featureVersion, featureNames: FEATURE_NAMES, mean: model.mean, scale: model.scale, usage: CRITIC_TFJS_USAGE } },
+  });
+}
+
+/**
+ * Stores a computed critic as the newest, named "critic-<id>" (the id a
+ * config's fitness.critic then carries), and every solution's view under it,
+ * in one transaction. Returns the stored model with its final id.
+ */
+export function storeCritic(repos: Repositories, computed: ComputedCritic, options: { now: number; watermark: number }): { id: number; model: CriticModel } {
+  return repos.db
+    .transaction(() => {
+      const { metrics } = computed;
+      const id = repos.critics.insert({
+        createdAt: options.now,
+        ratings: computed.ratings,
+        solutions: computed.solutions,
+        auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
+        accuracy: metrics.accuracy,
+        metrics: JSON.stringify(metrics),
+        model: '{}',
+        tfjsWeights: computed.weights,
+        ratingWatermark: options.watermark,
+      });
+      const model: CriticModel = { ...computed.model, id: `critic-${id}` };
+      repos.critics.rename(id, JSON.stringify(model), tfjsModelJson(computed, model));
+      for (const [solutionId, score, margin] of computed.views) repos.critics.setView(solutionId, id, { score, margin });
+      return { id, model };
+    })
+    .immediate();
+}
+
 /**
  * Trains the naturalness critic on every solution with at least `minVotes`
- * votes (features of its stored clip; target its average vote, weighted by
- * its votes) and stores it as the newest critic, with its tfjs LayersModel
- * artefacts, and rescores every solution's critic margin. Deterministic for
- * a seed.
+ * votes and stores it as the newest critic, in this thread (pnpm
+ * critic:train; the server's own retraining runs computeCritic on a worker
+ * thread). Deterministic for a seed.
  */
 export async function trainCriticFromDatabase(
   repos: Repositories,
   options: { seed: number; minVotes: number; epochs?: number; now: () => number },
 ): Promise<TrainedCritic> {
-  const samples: CriticSample[] = [];
-  let ratings = 0;
-  for (const row of repos.critics.rated(options.minVotes)) {
-    samples.push({ features: clipFeatures(storedConfig(row.config), row.clip), target: row.vote_sum / row.vote_count, votes: row.vote_count });
-    ratings += row.vote_count;
-  }
-  const { model, metrics } = await trainCritic(samples, createRng('seeded', options.seed), {
-    ...(options.epochs !== undefined ? { epochs: options.epochs } : {}),
-    id: `critic-${options.now()}`,
-  });
-  // The same network as a tfjs LayersModel (bit-identical to the plain kernel the server and fitness use).
-  const exported = await exportController(criticLayout(model), decodeGenome(model.weights), 'weights.bin');
-  const modelJson = {
-    ...exported.modelJson,
-    userDefinedMetadata: { critic: { id: model.id, featureVersion: model.featureVersion, featureNames: FEATURE_NAMES, mean: model.mean, scale: model.scale, usage: CRITIC_TFJS_USAGE } },
-  };
-  // Every solution's margin under the new critic (policy `active` asks about the least sure first).
-  const scorer = new CriticScorer(model);
-  const margins: [number, number][] = [];
-  for (const row of repos.critics.all()) margins.push([row.id, criticMargin(scorer, storedConfig(row.config), row.clip)]);
-  const id = repos.db.transaction(() => {
-    const stored = repos.critics.insert({
-      createdAt: options.now(),
-      ratings,
-      solutions: samples.length,
-      auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
-      accuracy: metrics.accuracy,
-      metrics: JSON.stringify(metrics),
-      model: JSON.stringify(model),
-      tfjsModel: JSON.stringify(modelJson),
-      tfjsWeights: exported.weights,
-    });
-    for (const [solutionId, margin] of margins) repos.critics.setMargin(solutionId, margin);
-    return stored;
-  }).immediate();
-  return { id, model, metrics, ratings, solutions: samples.length };
+  const { job, watermark } = readTrainingJob(repos, options);
+  const computed = await computeCritic(job);
+  const { id, model } = storeCritic(repos, computed, { now: options.now(), watermark });
+  return { id, model, metrics: computed.metrics, ratings: computed.ratings, solutions: computed.solutions };
 }

@@ -23,9 +23,10 @@ describe('migrations', () => {
       { version: 4, name: 'trust', applied_at: 42 },
       { version: 5, name: 'active_queue_on_demand', applied_at: 42 },
       { version: 6, name: 'critic_export_and_margin', applied_at: 42 },
+      { version: 7, name: 'critic_retraining', applied_at: 42 },
     ]);
     const tables = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name").pluck().all();
-    expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks', 'critics', 'admin_log']));
+    expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks', 'critics', 'admin_log', 'critic_trainings']));
   });
 
   it('refuse a database newer than this server', () => {

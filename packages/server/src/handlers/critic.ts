@@ -1,12 +1,32 @@
 import type { Request, Response } from 'express';
-import { notFound } from '../errors.js';
+import type { criticIdParams } from '../http/schemas.js';
+import type { Input } from '../http/validate.js';
 import type { Services } from '../services/index.js';
+
+type CriticIdInput = Input<{ params: typeof criticIdParams }>;
 
 /** GET /api/critic: the newest trained naturalness critic, its held-out metrics and the ratings behind it. */
 export const getCritic = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
-  const critic = services.critics.latest();
-  if (!critic) throw notFound('no critic has been trained yet (pnpm critic:train)');
+  res.json(services.critics.newest());
+};
+
+/** GET /api/critic/:id: any stored critic (a config's fitness.critic names it "critic-<id>"). */
+export const getCriticById = (services: Services) => (input: CriticIdInput, _req: Request, res: Response) => {
+  const critic = services.critics.byId(input.params.id);
+  // A stored critic never changes.
+  res.setHeader('Cache-Control', 'public, max-age=31536000, immutable');
   res.json(critic);
+};
+
+/** GET /api/critic/status: the newest critic's summary, what the next automatic retraining waits for, the last attempt. */
+export const getCriticStatus = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
+  res.setHeader('Cache-Control', 'no-cache');
+  res.json(services.criticRetrainer.status());
+};
+
+/** POST /api/admin/critic/retrain: trains a critic now (after any training under way) and answers with the attempt once it has finished. */
+export const retrainCritic = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  res.json(await services.criticRetrainer.retrain('admin', 'api'));
 };
 
 /** GET /api/critic/model.json: the newest critic as a tfjs LayersModel (tf.loadLayersModel('/api/critic/model.json')). */

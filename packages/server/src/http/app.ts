@@ -4,7 +4,9 @@ import { DEFAULT_CLIENT_DIR } from '../config/paths.js';
 import type { Db } from '../db/open.js';
 import { migrate } from '../db/migrate.js';
 import { createRepositories, type Repositories } from '../repositories/index.js';
+import { ThreadCriticComputer, type CriticComputer } from '../critic/thread-trainer.js';
 import { ResimFailedError } from '../resim/errors.js';
+import type { CriticRetrainSettings } from '../services/critic-retrainer.js';
 import { apiRouter, type ApiLimiters } from '../routes/api.js';
 import type { AssignmentPolicyId } from '../services/assignment.js';
 import { createServices, type Services } from '../services/index.js';
@@ -53,7 +55,14 @@ export interface AppOptions {
   refitSeconds?: number;
   /** Enables the /api/admin routes. */
   adminToken?: string;
+  /** When the critic retrains by itself (defaults DEFAULT_CRITIC_RETRAIN). */
+  criticRetrain?: Partial<CriticRetrainSettings>;
+  /** Trains critics (default: a worker thread per training). */
+  criticComputer?: CriticComputer;
 }
+
+/** CROWDANIM_CRITIC_RETRAIN_RATINGS, _MIN_SOLUTIONS and _MIN_VOTES defaults, and a look at the database every 30 s for ratings stored by another process. */
+export const DEFAULT_CRITIC_RETRAIN: CriticRetrainSettings = { everyRatings: 200, minSolutions: 30, minVotes: 3, checkSeconds: 30 };
 
 export const DEFAULT_RATE_LIMITS: RateLimitSettings = { windowMs: 60_000, perIp: 1200, perRater: 600, raterCreation: 30, upload: 60 };
 export const DEFAULT_BODY_LIMIT_BYTES = 3072 * 1024;
@@ -78,6 +87,7 @@ export function createApp(options: AppOptions): CrowdApp {
   const services = createServices(
     repos,
     options.resim ?? noResim,
+    options.criticComputer ?? new ThreadCriticComputer(),
     {
       targetVotes: options.targetVotes ?? 10,
       leaseSeconds: options.leaseSeconds ?? 600,
@@ -87,12 +97,14 @@ export function createApp(options: AppOptions): CrowdApp {
       glitchThreshold: options.glitchThreshold ?? 3,
       reliabilityThreshold: options.reliabilityThreshold ?? 0.6,
       refitSeconds: options.refitSeconds ?? 0,
+      criticRetrain: { ...DEFAULT_CRITIC_RETRAIN, ...options.criticRetrain },
     },
     now,
     logger,
   );
   services.reliability.start();
   services.raters.start();
+  services.criticRetrainer.start();
   const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
   const limiters: ApiLimiters = {
     perIp: new RateLimiter(rates.perIp, rates.windowMs, now),

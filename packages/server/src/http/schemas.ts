@@ -17,14 +17,20 @@ export const uploadBodySchema = z.object({
   source: z.enum(UPLOAD_SOURCES).optional(),
 });
 
-export const solutionIdParams = z.object({ id: z.string() }).transform((p, ctx) => {
-  const id = /^[1-9][0-9]{0,14}$/.test(p.id) ? Number(p.id) : NaN;
-  if (Number.isNaN(id)) {
-    ctx.addIssue({ code: 'custom', message: 'not a solution id' });
-    return z.NEVER;
-  }
-  return { id };
-});
+/** An `:id` path parameter: a positive integer, else 404 ("not a <what> id"). */
+const idParams = (what: string) =>
+  z.object({ id: z.string() }).transform((p, ctx) => {
+    const id = /^[1-9][0-9]{0,14}$/.test(p.id) ? Number(p.id) : NaN;
+    if (Number.isNaN(id)) {
+      ctx.addIssue({ code: 'custom', message: `not a ${what} id` });
+      return z.NEVER;
+    }
+    return { id };
+  });
+
+export const solutionIdParams = idParams('solution');
+/** GET /api/critic/:id: the id GET /api/critic gives (a critic's model is named "critic-<id>"). */
+export const criticIdParams = idParams('critic');
 
 export const taskIdParams = z.object({ taskId: z.string() }).transform((p, ctx) => {
   const taskId = /^[1-9][0-9]{0,14}$/.test(p.taskId) ? Number(p.taskId) : NaN;

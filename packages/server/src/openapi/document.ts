@@ -127,6 +127,64 @@ export function openApiDocument(): Json {
             parentId: { type: ['integer', 'null'] },
             children: { type: 'array', items: { type: 'integer' }, description: 'ids of the solutions that name this one as parent' },
             hidden: { type: 'boolean', description: 'hidden by an admin' },
+            critic: {
+              description: 'the newest critic\'s prediction for its stored clip; null before any critic',
+              oneOf: [{ type: 'null' }, { type: 'object', properties: { criticId: { type: 'integer' }, score: { type: 'number', minimum: 0, maximum: 1 } } }],
+            },
+          },
+        },
+        Critic: {
+          type: 'object',
+          required: ['id', 'createdAt', 'ratings', 'solutions', 'metrics', 'model'],
+          properties: {
+            id: { type: 'integer' },
+            createdAt: { type: 'string', format: 'date-time' },
+            ratings: { type: 'integer', description: 'votes behind the labelled solutions it learned from' },
+            solutions: { type: 'integer', description: 'labelled solutions it learned from' },
+            metrics: ref('CriticMetrics'),
+            model: { type: 'object', description: 'core\'s CriticModel (ExperimentConfig fitness.critic)' },
+          },
+        },
+        CriticMetrics: {
+          type: 'object',
+          description: 'held-out metrics from k-fold cross-validation: every labelled solution scored by a critic trained without its fold',
+          properties: { auc: { type: ['number', 'null'] }, accuracy: { type: 'number' }, trainSamples: { type: 'integer' }, heldOutSamples: { type: 'integer' }, folds: { type: 'integer' } },
+        },
+        CriticTraining: {
+          type: 'object',
+          properties: {
+            id: { type: 'integer' },
+            trigger: { type: 'string', enum: ['ratings', 'admin'] },
+            startedAt: { type: 'string', format: 'date-time' },
+            finishedAt: { type: ['string', 'null'], format: 'date-time' },
+            outcome: { type: 'string', enum: ['running', 'accepted', 'rejected', 'failed'] },
+            reason: { type: ['string', 'null'] },
+            criticId: { type: ['integer', 'null'] },
+            auc: { type: ['number', 'null'] },
+            accuracy: { type: ['number', 'null'] },
+            solutions: { type: 'integer' },
+            ratings: { type: 'integer' },
+          },
+        },
+        CriticStatus: {
+          type: 'object',
+          properties: {
+            critic: { oneOf: [{ type: 'null' }, { type: 'object', description: 'Critic without model' }] },
+            retrain: {
+              type: 'object',
+              properties: {
+                enabled: { type: 'boolean', description: 'false with CROWDANIM_CRITIC_RETRAIN_RATINGS=0' },
+                everyRatings: { type: 'integer' },
+                minSolutions: { type: 'integer' },
+                minVotes: { type: 'integer' },
+                labelledSolutions: { type: 'integer' },
+                ratingsSinceLast: { type: 'integer' },
+                solutionsNeeded: { type: 'integer' },
+                ratingsNeeded: { type: 'integer' },
+                running: { type: 'boolean' },
+              },
+            },
+            lastTraining: { oneOf: [{ type: 'null' }, ref('CriticTraining')] },
           },
         },
         RaterProfile: {
@@ -312,6 +370,13 @@ export function openApiDocument(): Json {
           },
         },
       },
+      '/api/admin/critic/retrain': {
+        post: {
+          summary: 'train the naturalness critic now (after any training under way); answers once it has finished. The new critic replaces the newest only if its AUC is at most 0.05 below',
+          security: admin,
+          responses: { 200: { description: 'the attempt: accepted, rejected (with why) or failed', content: json(ref('CriticTraining')) }, ...adminRefused },
+        },
+      },
       '/api/admin/log': {
         get: {
           summary: 'the newest admin actions',
@@ -418,27 +483,26 @@ export function openApiDocument(): Json {
       },
       '/api/critic': {
         get: {
-          summary: 'the newest naturalness critic (pnpm critic:train): model, held-out metrics, the ratings behind it',
+          summary: 'the newest naturalness critic: model, held-out metrics, the ratings behind it (the server retrains it by itself; see /api/critic/status)',
           responses: {
-            200: {
-              description: 'the critic; `model` is what an ExperimentConfig takes as fitness.critic',
-              content: json({
-                type: 'object',
-                properties: {
-                  id: { type: 'integer' },
-                  createdAt: { type: 'string', format: 'date-time' },
-                  ratings: { type: 'integer' },
-                  solutions: { type: 'integer' },
-                  metrics: {
-                    type: 'object',
-                    description: 'held-out metrics from k-fold cross-validation: every rated solution scored by a critic trained without its fold',
-                    properties: { auc: { type: ['number', 'null'] }, accuracy: { type: 'number' }, trainSamples: { type: 'integer' }, heldOutSamples: { type: 'integer' }, folds: { type: 'integer' } },
-                  },
-                  model: { type: 'object' },
-                },
-              }),
-            },
-            404: errorResponse('no critic trained yet', ['not_found']),
+            200: { description: 'the critic; `model` is what an ExperimentConfig takes as fitness.critic, named "critic-<id>"', content: json(ref('Critic')) },
+            404: errorResponse('no critic trained yet (the message says what the first one waits for)', ['not_found']),
+          },
+        },
+      },
+      '/api/critic/status': {
+        get: {
+          summary: 'the newest critic (without its model), what the next automatic retraining waits for, and the last attempt',
+          responses: { 200: { description: 'with or without a critic', content: json(ref('CriticStatus')) } },
+        },
+      },
+      '/api/critic/{id}': {
+        get: {
+          summary: 'any stored critic, by the id GET /api/critic gives (a config\'s fitness.critic names it "critic-<id>"); never changes',
+          parameters: [{ name: 'id', in: 'path', required: true, schema: { type: 'string', pattern: '^[1-9][0-9]{0,14}$' } }],
+          responses: {
+            200: { description: 'the critic', content: json(ref('Critic')) },
+            404: errorResponse('no such critic', ['not_found']),
           },
         },
       },

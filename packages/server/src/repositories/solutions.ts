@@ -18,6 +18,8 @@ export interface NewSolutionRow {
   clip: Uint8Array;
   /** |score - 0.5| under the newest critic (0 without one). */
   criticMargin?: number;
+  /** The newest critic's id and score of the clip (null without one). */
+  critic?: { id: number; score: number } | null;
 }
 
 /** A solution without its BLOBs. */
@@ -43,6 +45,8 @@ export interface SolutionRow {
   hidden: number;
   glitch_flags: number;
   weighted: number | null;
+  critic_score: number | null;
+  critic_id: number | null;
 }
 
 export interface SolutionListRow {
@@ -107,7 +111,7 @@ const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: 
 
 const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags';
 const DETAIL_COLUMNS =
-  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted';
+  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id';
 
 /** What the solutions export reads: a solution row without contributor, leases or config. */
 export type ExportSolutionRow = Pick<
@@ -168,15 +172,15 @@ export class SolutionsRepository {
   private readonly listStmts = new Map<string, Statement<unknown[], SolutionListRow>>();
 
   constructor(private readonly db: Db) {
-    this.insertStmt = db.prepare<[NewSolutionRow]>(
-      `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin)
-       VALUES (@skeleton, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms, @criticMargin)`,
+    this.insertStmt = db.prepare<[NewSolutionRow & { criticScore: number | null; criticId: number | null }]>(
+      `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id)
+       VALUES (@skeleton, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms, @criticMargin, @criticScore, @criticId)`,
     );
     this.insertPayloadStmt = db.prepare<[number, string, Uint8Array, Uint8Array]>(
       'INSERT INTO solution_payloads (solution_id, config, genome, clip) VALUES (?, ?, ?, ?)',
     );
     this.insertTx = db.transaction((row: NewSolutionRow): number => {
-      const id = Number(this.insertStmt.run({ ...row, criticMargin: row.criticMargin ?? 0 }).lastInsertRowid);
+      const id = Number(this.insertStmt.run({ ...row, critic: null, criticMargin: row.criticMargin ?? 0, criticScore: row.critic?.score ?? null, criticId: row.critic?.id ?? null }).lastInsertRowid);
       this.insertPayloadStmt.run(id, row.config, row.genome, row.clip);
       return id;
     });

@@ -7,7 +7,7 @@ import { adminLog, banRater, markGold, refitReliability, setHidden } from '../ha
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
 import { getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
-import { getCritic, getCriticModelJson, getCriticWeights } from '../handlers/critic.js';
+import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
 import { requireAdmin } from '../http/admin-auth.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
@@ -15,6 +15,7 @@ import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
 import {
   adminLogQuerySchema,
+  criticIdParams,
   banBodySchema,
   exportQuerySchema,
   goldBodySchema,
@@ -72,6 +73,8 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.get('/critic', validate({}, getCritic(services)));
   api.get('/critic/model.json', validate({}, getCriticModelJson(services)));
   api.get('/critic/weights.bin', validate({}, getCriticWeights(services)));
+  api.get('/critic/status', validate({}, getCriticStatus(services)));
+  api.get('/critic/:id', validate({ params: criticIdParams }, getCriticById(services)));
 
   api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
   api.get('/raters/me', ...anyRater, validate({}, getOwnProfile(services)));
@@ -97,6 +100,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.post('/admin/solutions/:id/hidden', admin, json, validate({ params: solutionIdParams, body: hiddenBodySchema }, setHidden(services)));
   api.post('/admin/raters/:raterId/ban', admin, json, validate({ params: raterIdParams, body: banBodySchema }, banRater(services)));
   api.post('/admin/reliability/refit', admin, validate({}, refitReliability(services)));
+  api.post('/admin/critic/retrain', admin, validate({}, retrainCritic(services)));
   api.get('/admin/log', admin, validate({ query: adminLogQuerySchema }, adminLog(services)));
 
   api.use(apiNotFound);

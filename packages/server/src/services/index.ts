@@ -5,6 +5,8 @@ import { AdminService } from './admin.js';
 import type { AssignmentPolicyId } from './assignment.js';
 import { LeaderboardService } from './leaderboards.js';
 import { ReliabilityService } from './reliability.js';
+import type { CriticComputer } from '../critic/thread-trainer.js';
+import { CriticRetrainer, type CriticRetrainSettings } from './critic-retrainer.js';
 import { CriticService } from './critics.js';
 import { ExportService } from './export.js';
 import { RaterService } from './raters.js';
@@ -27,6 +29,8 @@ export interface ServiceSettings {
   reliabilityThreshold: number;
   /** Background refit period of the weighted estimates, in seconds (0: on demand only). */
   refitSeconds: number;
+  /** When and how the critic retrains by itself. */
+  criticRetrain: CriticRetrainSettings;
 }
 
 export interface Services {
@@ -37,6 +41,7 @@ export interface Services {
   stats: StatsService;
   exports: ExportService;
   critics: CriticService;
+  criticRetrainer: CriticRetrainer;
   reliability: ReliabilityService;
   admin: AdminService;
   leaderboards: LeaderboardService;
@@ -44,12 +49,20 @@ export interface Services {
   writes: GroupCommit;
 }
 
-export function createServices(repos: Repositories, resim: Resimulator, settings: ServiceSettings, now: () => number, logger?: Logger): Services {
+export function createServices(
+  repos: Repositories,
+  resim: Resimulator,
+  criticComputer: CriticComputer,
+  settings: ServiceSettings,
+  now: () => number,
+  logger?: Logger,
+): Services {
   const leaderboards = new LeaderboardService(repos, now);
   const raters = new RaterService(repos, now, settings.simulation, () => leaderboards.invalidate());
   // The rating loop's writes (task leases and votes) share commits.
   const writes = new GroupCommit(repos.db);
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
+  const criticRetrainer = new CriticRetrainer(repos, criticComputer, settings.criticRetrain, now, logger);
   return {
     raters,
     solutions: new SolutionService(repos, resim, now, settings.glitchThreshold),
@@ -59,13 +72,26 @@ export function createServices(repos: Repositories, resim: Resimulator, settings
       now,
       writes,
     ),
-    ratings: new RatingService(repos, now, writes, settings.simulation, () => reliability.markStale()),
+    ratings: new RatingService(repos, now, writes, settings.simulation, () => {
+      reliability.markStale();
+      criticRetrainer.noteVotes(1);
+    }),
     stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
-    critics: new CriticService(repos),
+    critics: new CriticService(repos, () => waitingFor(criticRetrainer)),
+    criticRetrainer,
     reliability,
     admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
     leaderboards,
     writes,
   };
+}
+
+/** What the first critic waits for, in words. */
+function waitingFor(retrainer: CriticRetrainer): string {
+  const { retrain } = retrainer.status();
+  const solutions = retrain.solutionsNeeded > 0 ? `${retrain.solutionsNeeded} more solutions need ${retrain.minVotes} votes each` : 'enough solutions are labelled';
+  if (!retrain.enabled) return `${solutions}; automatic retraining is off (CROWDANIM_CRITIC_RETRAIN_RATINGS=0): POST /api/admin/critic/retrain or pnpm crowd:admin retrain`;
+  if (retrain.running) return 'the first one is training now';
+  return `${solutions}, and it trains by itself after ${retrain.ratingsNeeded} more ratings`;
 }

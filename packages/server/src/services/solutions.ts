@@ -7,7 +7,7 @@ import type { Repositories } from '../repositories/index.js';
 import type { SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
 import { ResimBusyError, ResimRejectedError, ResimTimeoutError } from '../resim/errors.js';
 import type { ResimJob, ResimResult } from '../resim/pool.js';
-import { criticMargin, LatestCriticScorer } from '../critic/margin.js';
+import { criticView, LatestCriticScorer } from '../critic/margin.js';
 import { checkConfig } from './config-check.js';
 import { decodeCursor, encodeCursor } from './cursor.js';
 import { checkGenome } from './genome-check.js';
@@ -131,7 +131,8 @@ export class SolutionService {
     this.checkParent(verified.parentId);
     const { own } = verified;
     const config = JSON.stringify(verified.config);
-    const scorer = this.critic.get(this.repos.critics.latest());
+    const critic = this.critic.get(this.repos.critics.latest());
+    const view = critic ? criticView(critic.scorer, verified.config, own.clip) : undefined;
     const id = this.repos.solutions.insert({
       skeleton: verified.skeleton,
       network: verified.network,
@@ -146,7 +147,8 @@ export class SolutionService {
       config,
       genome: verified.genome,
       clip: own.clip,
-      criticMargin: scorer ? criticMargin(scorer, verified.config, own.clip) : 0,
+      criticMargin: view?.margin ?? 0,
+      critic: critic && view ? { id: critic.id, score: view.score } : null,
     });
     return { id, fitness: own.fitness, terms: own.terms };
   }
@@ -184,6 +186,7 @@ export class SolutionService {
       generation: row.generation,
       parentId: row.parent_id,
       children: this.repos.solutions.children(row.id),
+      critic: row.critic_id === null || row.critic_score === null ? null : { criticId: row.critic_id, score: row.critic_score },
     };
   }
 

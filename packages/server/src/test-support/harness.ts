@@ -28,7 +28,8 @@ export interface Harness {
 export function makeApp(options: Partial<AppOptions> = {}): Harness {
   const db = options.db ?? openDatabase(':memory:');
   const clock = manualClock();
-  const app = createApp({ now: clock.now, clientDir: '/nonexistent/client/dist', ...options, db });
+  // The critic retrains by itself only in the tests that ask for it.
+  const app = createApp({ now: clock.now, clientDir: '/nonexistent/client/dist', ...options, criticRetrain: { everyRatings: 0, ...options.criticRetrain }, db });
   return { app, db, clock };
 }
 

@@ -1,0 +1,34 @@
+import { criticModelSchema } from '@crowdanim/core';
+import { z } from 'zod';
+
+const bytes = z.custom<Uint8Array>((value) => value instanceof Uint8Array, 'expected a Uint8Array');
+
+/** The job a critic-training thread gets in its workerData (a CriticTrainingJob). */
+export const trainingJobSchema = z
+  .object({
+    seed: z.int(),
+    epochs: z.int().positive().optional(),
+    rated: z.array(z.object({ config: z.string(), clip: bytes, voteSum: z.int().nonnegative(), voteCount: z.int().positive() }).strict()),
+    solutions: z.array(z.object({ id: z.int().positive(), config: z.string(), clip: bytes }).strict()),
+  })
+  .strict();
+
+export const trainingWorkerDataSchema = z.object({ entry: z.string(), job: trainingJobSchema }).strict();
+
+/** What the thread posts back: a ComputedCritic, or why training failed. */
+export const trainingResultSchema = z.discriminatedUnion('type', [
+  z
+    .object({
+      type: z.literal('trained'),
+      model: criticModelSchema,
+      metrics: z.object({ auc: z.number(), accuracy: z.number(), trainSamples: z.int(), heldOutSamples: z.int(), folds: z.int() }).strict(),
+      modelJson: z.record(z.string(), z.unknown()),
+      weights: bytes,
+      views: z.array(z.tuple([z.int().positive(), z.number(), z.number()])),
+      ratings: z.int().nonnegative(),
+      solutions: z.int().nonnegative(),
+    })
+    .strict(),
+  z.object({ type: z.literal('failed'), message: z.string() }).strict(),
+]);
+export type TrainingResultMessage = z.infer<typeof trainingResultSchema>;
