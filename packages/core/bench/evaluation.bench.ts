@@ -6,6 +6,8 @@
  *   physics   planck alone, replaying the very torques the full evaluation applied
  *   eval      the project's evaluation: observation, plain kernel, fitness, clip
  *   naive     the naive design: tfjs `model.predict` per individual per step
+ *   stairs    the evaluation on stairs (scenario terrain, starting 0.5 m ahead,
+ *             where the falling and stumbling walkers meet them)
  *
  * Prints a table, then the benchmark keys (docs/benchmarks.md) as `key: value` lines.
  */
@@ -51,6 +53,13 @@ const torqueLogs = genomes.map((genome) => {
 const evalRate = rate(POPULATION * steps, () => {
   for (const genome of genomes) runner.run(genome, { ignoreTermination: true });
 });
+// The same workload on uneven ground: the fixtures and contacts of a terrain's pieces.
+const stairsRunner = new EpisodeRunner(
+  resolveExperiment(parseExperimentConfig({ ...experiment.config, scenarios: [{ terrain: { kind: 'stairs', start: 0.5, stepDepth: 0.3, count: 30 } }] })),
+);
+const stairsRate = rate(POPULATION * steps, () => {
+  for (const genome of genomes) stairsRunner.run(genome, { ignoreTermination: true });
+});
 const physicsRate = rate(POPULATION * steps, () => {
   for (const log of torqueLogs) replayTorques(experiment, log, steps);
 });
@@ -77,7 +86,10 @@ console.log('| --- | ---: | ---: |');
 console.log(`| physics alone (replayed torques) | ${physicsRate.toFixed(0)} | ${micro(physicsRate)} |`);
 console.log(`| full evaluation (plain kernel) | ${evalRate.toFixed(0)} | ${micro(evalRate)} |`);
 console.log(`| naive (tfjs predict per step) | ${naiveRate.toFixed(0)} | ${micro(naiveRate)} |`);
+console.log(`| full evaluation on stairs | ${stairsRate.toFixed(0)} | ${micro(stairsRate)} |`);
 console.log(`physics_ind_steps_per_s: ${physicsRate.toFixed(0)}`);
 console.log(`eval_ind_steps_per_s: ${evalRate.toFixed(0)}`);
 console.log(`naive_ind_steps_per_s: ${naiveRate.toFixed(0)}`);
 console.log(`ratio_eval_physics: ${(evalRate / physicsRate).toFixed(3)}`);
+console.log(`eval_ind_steps_per_s_stairs: ${stairsRate.toFixed(0)}`);
+console.log(`ratio_stairs_flat: ${(stairsRate / evalRate).toFixed(3)}`);

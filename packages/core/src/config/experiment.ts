@@ -6,6 +6,7 @@ import { networkLayout, type NetworkLayout } from '../controller/layout.js';
 import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPresetId } from '../fitness/presets.js';
 import { FITNESS_TERM_IDS, type FitnessTermId } from '../fitness/terms.js';
 import { PHYSICS } from '../physics/constants.js';
+import { SCENARIO_COMBINES, scenariosSchema } from '../scenario/scenario.js';
 import { OBSERVATION_PRESETS, observationSize } from '../observation/observation.js';
 import { optimizers } from '../optim/registry.js';
 import { getBuiltInSkeleton, resolveSkeletonId } from '../skeleton/registry.js';
@@ -93,6 +94,8 @@ const fitnessSchema = z
     terminate: z.boolean().optional(),
     /** The naturalness critic the `naturalness` term scores with (carried in the config so re-simulation matches). */
     critic: criticModelSchema.optional(),
+    /** With several scenarios: a genome's fitness is the mean of its episodes' (default), or the worst. */
+    acrossScenarios: z.enum(SCENARIO_COMBINES).optional(),
   })
   .strict()
   .superRefine((fitness, ctx) => {
@@ -133,6 +136,8 @@ const baseSchema = z
     episodeSeconds: z.number().positive().max(LIMITS.maxEpisodeSeconds).default(10),
     /** Base64 little-endian float32 genomes placed, in order, at the start of generation 0. */
     initialPopulation: z.array(z.string()).max(LIMITS.maxPopulation).default([]),
+    /** The situations each genome is evaluated in (scenario/scenario.ts); absent: flat ground, no pushes. */
+    scenarios: scenariosSchema.optional(),
   })
   .strict();
 
@@ -216,6 +221,22 @@ export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSche
       return z.NEVER;
     }
   }
+
+  const bodyNames = new Set(spec.bodies.map((b) => b.name));
+  const unknownBody = (name: string) => `no body "${name}" in skeleton ${spec.id} (its bodies: ${[...bodyNames].join(', ')})`;
+  config.scenarios?.forEach((scenario, i) => {
+    scenario.pushes.forEach((push, p) => {
+      if (!bodyNames.has(push.body)) ctx.addIssue({ code: 'custom', path: ['scenarios', i, 'pushes', p, 'body'], message: unknownBody(push.body), input: push.body });
+      if (push.time >= config.episodeSeconds) {
+        ctx.addIssue({ code: 'custom', path: ['scenarios', i, 'pushes', p, 'time'], message: `the push at ${push.time} s comes after the episode's end (episodeSeconds ${config.episodeSeconds})`, input: push.time });
+      }
+    });
+    const random = scenario.randomPushes;
+    if (random?.body !== undefined && !bodyNames.has(random.body)) ctx.addIssue({ code: 'custom', path: ['scenarios', i, 'randomPushes', 'body'], message: unknownBody(random.body), input: random.body });
+    if (random && random.to >= config.episodeSeconds) {
+      ctx.addIssue({ code: 'custom', path: ['scenarios', i, 'randomPushes', 'to'], message: `pushes up to ${random.to} s would come after the episode's end (episodeSeconds ${config.episodeSeconds})`, input: random.to });
+    }
+  });
 
   const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, spec.joints.length]);
   if (spec.joints.length === 0) {

@@ -10,6 +10,10 @@ import { cos } from '../math/detmath.js';
 import { writeObservation } from '../observation/observation.js';
 import { PHYSICS } from '../physics/constants.js';
 import { CharacterWorld } from '../physics/world.js';
+import { schedulePushes, type ScheduledPush } from '../scenario/pushes.js';
+import { FLAT_SCENARIO, isPlainScenario, type Scenario } from '../scenario/scenario.js';
+import { buildGround, type Ground } from '../scenario/terrain.js';
+import type { ClipWorld } from '../clip/codec.js';
 
 /** Physics steps per clip frame: 60 Hz physics recorded at 30 fps. */
 const STEPS_PER_FRAME = Math.round(1 / (PHYSICS.timeStep * CLIP_FPS));
@@ -22,11 +26,34 @@ export const INVALID_FITNESS = -1e9;
 
 export interface EpisodeResult {
   fitness: number;
+  /** With several scenarios: the mean of each term (acrossScenarios mean) or the worst episode's terms (worst). */
   terms: FitnessTerms;
-  /** Encoded clip (clip/codec.ts); empty when not recorded. */
+  /** Encoded clip (clip/codec.ts) of the first scenario; empty when not recorded. */
   clip: Uint8Array;
+  /** Physics steps over every scenario. */
+  steps: number;
+  /** Whether any scenario's episode ended early. */
+  terminated: boolean;
+  /** Per scenario, in config order, when the config lists scenarios. */
+  scenarios?: ScenarioResult[];
+}
+
+/** One scenario's episode of a genome. */
+export interface ScenarioResult {
+  fitness: number;
+  terms: FitnessTerms;
   steps: number;
   terminated: boolean;
+}
+
+/** A scenario with what its episodes need, built once per runner. */
+interface PreparedScenario {
+  scenario: Scenario;
+  /** undefined for flat ground. */
+  ground: Ground | undefined;
+  pushes: ScheduledPush[];
+  /** What its clips carry; undefined for the plain world (flat, no pushes): a version 1 clip. */
+  clipWorld: ClipWorld | undefined;
 }
 
 export interface EpisodeOptions {
@@ -53,6 +80,7 @@ export class EpisodeRunner {
   private readonly frames: Float32Array;
   private readonly critic: CriticScorer | undefined;
   private readonly servo: ServoActuator | undefined;
+  private readonly scenarios: PreparedScenario[];
 
   constructor(experiment: ResolvedExperiment) {
     this.experiment = experiment;
@@ -62,17 +90,47 @@ export class EpisodeRunner {
     const critic = experiment.config.fitness.critic;
     this.critic = critic ? new CriticScorer(critic) : undefined;
     this.frames = new Float32Array((Math.floor(experiment.steps / STEPS_PER_FRAME) + 1) * experiment.skeleton.bodies.length * 3);
+    this.scenarios = (experiment.config.scenarios ?? [FLAT_SCENARIO]).map((scenario) => prepareScenario(scenario, experiment));
   }
 
+  /**
+   * One episode per scenario (one, on flat ground, without `scenarios`);
+   * the fitness is their mean, or the worst with acrossScenarios "worst".
+   */
   run(genome: Genome, options: EpisodeOptions = {}): EpisodeResult {
-    const { skeleton, config, steps, layout } = this.experiment;
-    checkGenome(genome, layout);
+    checkGenome(genome, this.experiment.layout);
     this.kernel.load(genome);
+    if (this.experiment.config.scenarios === undefined) return this.runScenario(this.scenarios[0]!, genome, options);
+    const results: EpisodeResult[] = this.scenarios.map((scenario, i) => this.runScenario(scenario, genome, i === 0 ? options : { ...options, recordClip: false }));
+    const scenarios = results.map(({ fitness, terms, steps, terminated }) => ({ fitness, terms, steps, terminated }));
+    const steps = results.reduce((n, r) => n + r.steps, 0);
+    const terminated = results.some((r) => r.terminated);
+    const clip = results[0]!.clip;
+    if (this.experiment.config.fitness.acrossScenarios === 'worst') {
+      let worst = results[0]!;
+      for (const result of results) if (result.fitness < worst.fitness) worst = result;
+      return { fitness: worst.fitness, terms: worst.terms, clip, steps, terminated, scenarios };
+    }
+    const terms = { ...results[0]!.terms };
+    for (const key of Object.keys(terms) as (keyof FitnessTerms)[]) {
+      let sum = 0;
+      for (const result of results) sum += result.terms[key];
+      terms[key] = sum / results.length;
+    }
+    let sum = 0;
+    for (const result of results) sum += result.fitness;
+    return { fitness: sum / results.length, terms, clip, steps, terminated, scenarios };
+  }
+
+  private runScenario(prepared: PreparedScenario, genome: Genome, options: EpisodeOptions): EpisodeResult {
+    const { skeleton, config, steps } = this.experiment;
     const recordClip = options.recordClip ?? true;
     // The critic judges the recorded motion, so its frames are kept even when no clip is wanted.
     const recordFrames = recordClip || this.critic !== undefined;
     const terminate = this.experiment.terminate && !options.ignoreTermination;
-    const world = new CharacterWorld(skeleton);
+    const world = new CharacterWorld(skeleton, prepared.ground);
+    const pushes = prepared.pushes;
+    let nextPush = 0;
     const pelvis = world.bodies[world.pelvisIndex]!;
     const pelvisSpawnAngle = world.spawnAngles[world.pelvisIndex]!;
     const feet = world.footIndices.map((i) => world.bodies[i]!);
@@ -103,6 +161,10 @@ export class EpisodeRunner {
     if (recordFrames) frameCount = this.recordFrame(world, frameCount);
 
     for (let s = 0; s < steps; s++) {
+      while (nextPush < pushes.length && pushes[nextPush]!.step === s) {
+        const push = pushes[nextPush++]!;
+        world.push(push.body, push.x, push.y);
+      }
       writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input, clockHz);
       const outputs = kernel.forward(genome);
       if (servo) {
@@ -123,7 +185,8 @@ export class EpisodeRunner {
         const rise = feet[f]!.getWorldCenter().y - footSpawnY[f]!;
         if (rise > stats.footMaxRise) stats.footMaxRise = rise;
       }
-      const standing = centre.y >= skeleton.pelvisMinHeight;
+      // Height above the ground under the pelvis (on flat ground, y itself).
+      const standing = centre.y - world.groundHeight(centre.x) >= skeleton.pelvisMinHeight;
       if (standing) stats.standingSteps++;
       if (recordFrames && stats.steps % STEPS_PER_FRAME === 0) frameCount = this.recordFrame(world, frameCount);
       if (terminate && !standing) {
@@ -143,7 +206,7 @@ export class EpisodeRunner {
     return {
       fitness: Number.isFinite(fitness) ? fitness : INVALID_FITNESS,
       terms,
-      clip: recordClip ? encodeClip(skeletonIdOf(config), bodyNames, CLIP_FPS, this.frames, frameCount) : new Uint8Array(0),
+      clip: recordClip ? encodeClip(skeletonIdOf(config), bodyNames, CLIP_FPS, this.frames, frameCount, prepared.clipWorld) : new Uint8Array(0),
       steps: stats.steps,
       terminated: stats.terminated,
     };
@@ -160,6 +223,19 @@ export class EpisodeRunner {
     }
     return frame + 1;
   }
+}
+
+function prepareScenario(scenario: Scenario, experiment: ResolvedExperiment): PreparedScenario {
+  const ground = scenario.terrain.kind === 'flat' ? undefined : buildGround(scenario.terrain);
+  const pushes = schedulePushes(scenario, experiment.skeleton);
+  const clipWorld = isPlainScenario(scenario)
+    ? undefined
+    : {
+        terrain: scenario.terrain.kind,
+        ground: (ground ?? buildGround(scenario.terrain)).pieces,
+        pushes: pushes.map((p) => ({ time: p.step * PHYSICS.timeStep, body: p.body, x: p.x, y: p.y })),
+      };
+  return { scenario, ground, pushes, clipWorld };
 }
 
 /** The single-genome path (the server re-simulates uploads with it). */

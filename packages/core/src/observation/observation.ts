@@ -9,7 +9,7 @@ import type { CharacterWorld } from '../physics/world.js';
  *
  * Preset `paper` (the default; the paper's inputs, 4 * bodies + 1 entries,
  * 21 for walker-v1). For each body b in spec order, at index 4b:
- *   4b + 0  centre-of-mass height y          range [0, 3] m
+ *   4b + 0  centre-of-mass height y above the ground under it   range [0, 3] m
  *   4b + 1  linear velocity x                range [-10, 10] m/s
  *   4b + 2  linear velocity y                range [-10, 10] m/s
  *   4b + 3  angular velocity                 range [-20, 20] rad/s
@@ -34,17 +34,21 @@ import type { CharacterWorld } from '../physics/world.js';
  *   1          pelvis angular velocity / 5                                  rad/s
  *   2          pelvis linear velocity x / 2                                 m/s
  *   3          pelvis linear velocity y / 2                                 m/s
- *   4          (pelvis centre height − its spawn height) × 2                m
+ *   4          (pelvis centre height above the ground − its spawn height) × 2   m
  *   for each joint j, at 5 + 2j:
  *     +0       joint angle mapped from [lowerAngle, upperAngle] to [-1, 1]
  *     +1       joint speed / 10                                             rad/s
  *   for each foot f, at 5 + 2J + 3f:
  *     +0       1 when the foot touches the ground, else -1
  *     +1       (foot centre x − pelvis centre x) × 2                        m
- *     +2       foot centre height × 4                                       m
+ *     +2       foot centre height above the ground under it × 4             m
  *   5 + 2J + 3F      sin(2π · clockHz · t)
  *   5 + 2J + 3F + 1  cos(2π · clockHz · t)
  * so 2J + 3F + 7 entries (21 for walker-v1, as many as the paper's).
+ *
+ * Heights are above the ground under the body (its height at the body's x),
+ * so a character on stairs or a slope sees what it sees on flat ground; on
+ * flat ground that height is y itself.
  */
 export const OBSERVATION_PRESETS = ['paper', 'extended', 'gait'] as const;
 export type ObservationPreset = (typeof OBSERVATION_PRESETS)[number];
@@ -125,7 +129,8 @@ export function writeObservation(
   for (let b = 0; b < bodies.length; b++) {
     const body = bodies[b]!;
     const v = body.getLinearVelocity();
-    out[i++] = normalise(body.getWorldCenter().y, height.min, height.max);
+    const centre = body.getWorldCenter();
+    out[i++] = normalise(centre.y - world.groundHeight(centre.x), height.min, height.max);
     out[i++] = normalise(v.x, velocity.min, velocity.max);
     out[i++] = normalise(v.y, velocity.min, velocity.max);
     out[i++] = normalise(body.getAngularVelocity(), angularVelocity.min, angularVelocity.max);
@@ -152,7 +157,7 @@ function writeGaitObservation(world: CharacterWorld, t: number, clockHz: number,
   out[i++] = clampGait(pelvis.getAngularVelocity() / 5);
   out[i++] = clampGait(v.x / 2);
   out[i++] = clampGait(v.y / 2);
-  out[i++] = clampGait((centre.y - world.spec.bodies[pelvisIndex]!.position.y) * 2);
+  out[i++] = clampGait((centre.y - world.groundHeight(centre.x) - world.spec.bodies[pelvisIndex]!.position.y) * 2);
   const joints = world.spec.joints;
   for (let j = 0; j < joints.length; j++) {
     const { lowerAngle, upperAngle } = joints[j]!;
@@ -164,7 +169,7 @@ function writeGaitObservation(world: CharacterWorld, t: number, clockHz: number,
     const footCentre = world.bodies[foot]!.getWorldCenter();
     out[i++] = world.touchesGround(foot) ? 1 : -1;
     out[i++] = clampGait((footCentre.x - centre.x) * 2);
-    out[i++] = clampGait(footCentre.y * 4);
+    out[i++] = clampGait((footCentre.y - world.groundHeight(footCentre.x)) * 4);
   }
   const phase = TWO_PI * clockHz * t;
   out[i++] = sin(phase);

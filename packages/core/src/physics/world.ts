@@ -1,5 +1,6 @@
 import { Box, Polygon, RevoluteJoint, Vec2, World, setTrigonometry, type Body } from 'planck';
 import { atan2, cos, sin } from '../math/detmath.js';
+import { groundHeightAt, type Ground } from '../scenario/terrain.js';
 import type { BodySpec, SkeletonSpec } from '../skeleton/spec.js';
 import { PHYSICS } from './constants.js';
 
@@ -34,10 +35,12 @@ function capsuleOutline(radius: number, halfLength: number): Vec2[] {
 /** Character fixtures share this negative group: its limbs never collide with each other. */
 const CHARACTER_GROUP = -1;
 
-/** One character on flat ground in its own planck world. */
+/** One character on the ground of its scenario (flat without one) in its own planck world. */
 export class CharacterWorld {
   readonly spec: SkeletonSpec;
   readonly world: World;
+  /** The terrain's ground; undefined for flat ground, the one box every config had before scenarios. */
+  readonly ground: Ground | undefined;
   /** In spec order. */
   readonly bodies: Body[];
   /** In spec order. */
@@ -49,15 +52,24 @@ export class CharacterWorld {
   private readonly childOfJoint: Body[];
   private readonly maxTorques: Float64Array;
 
-  constructor(spec: SkeletonSpec) {
+  constructor(spec: SkeletonSpec, ground?: Ground) {
     this.spec = spec;
     this.world = new World({ gravity: new Vec2(0, PHYSICS.gravity), continuousPhysics: PHYSICS.continuousPhysics });
-    const ground = this.world.createBody({ type: 'static' });
-    const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
-    ground.createFixture({
-      shape: new Box(halfLength, PHYSICS.groundThickness / 2, new Vec2(PHYSICS.groundStart + halfLength, -PHYSICS.groundThickness / 2), 0),
-      friction: PHYSICS.groundFriction,
-    });
+    this.ground = ground?.kind === 'flat' ? undefined : ground;
+    const groundBody = this.world.createBody({ type: 'static' });
+    if (this.ground === undefined) {
+      // Flat ground is this one box, bit for bit as before scenarios existed.
+      const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
+      groundBody.createFixture({
+        shape: new Box(halfLength, PHYSICS.groundThickness / 2, new Vec2(PHYSICS.groundStart + halfLength, -PHYSICS.groundThickness / 2), 0),
+        friction: PHYSICS.groundFriction,
+      });
+    } else {
+      for (const piece of this.ground.pieces) {
+        const outline = [new Vec2(piece.x0, piece.bottom), new Vec2(piece.x1, piece.bottom), new Vec2(piece.x1, piece.y1), new Vec2(piece.x0, piece.y0)];
+        groundBody.createFixture({ shape: new Polygon(outline), friction: PHYSICS.groundFriction });
+      }
+    }
 
     const byName = new Map<string, Body>();
     this.bodies = spec.bodies.map((bodySpec) => {
@@ -130,6 +142,17 @@ export class CharacterWorld {
       this.childOfJoint[j]!.applyTorque(torque, true);
       this.parentOfJoint[j]!.applyTorque(-torque, true);
     }
+  }
+
+  /** The ground's height under x (0 on flat ground). */
+  groundHeight(x: number): number {
+    return this.ground === undefined ? 0 : groundHeightAt(this.ground, x);
+  }
+
+  /** Adds an impulse (N·s) at a body's centre of mass, as a push. */
+  push(bodyIndex: number, x: number, y: number): void {
+    const body = this.bodies[bodyIndex]!;
+    body.applyLinearImpulse(new Vec2(x, y), body.getWorldCenter(), true);
   }
 
   step(): void {

@@ -69,6 +69,27 @@ export const goldenCases: GoldenCase[] = [
   episodeCase('dinosaur-gait-servo-episode', { skeleton: 'dinosaur', episodeSeconds: 8, fitness: { terminate: false } }, 24),
   runCase('walker-sep-cma-es-run', { population: 8, generations: 3, episodeSeconds: 3, seed: 8 }),
   runCase('walker-openai-es-chaos-run', { population: 8, generations: 3, episodeSeconds: 3, optimizer: { id: 'openai-es' }, noise: 'chaos', seed: 9 }),
+  // Scenarios: every terrain kind, pushes explicit and seeded, and a run over several scenarios.
+  episodeCase('walker-stairs-up-episode', { episodeSeconds: 6, fitness: { terminate: false }, scenarios: [{ terrain: { kind: 'stairs', start: 0.6 } }] }, 31),
+  episodeCase('walker-stairs-down-episode', { episodeSeconds: 6, fitness: { terminate: false }, scenarios: [{ terrain: { kind: 'stairs', direction: 'down', start: 0.6 } }] }, 32),
+  episodeCase('walker-slope-rough-gaps-episode', {
+    episodeSeconds: 6,
+    fitness: { terminate: false },
+    scenarios: [{ terrain: { kind: 'slope', angle: -6, start: 0.5 } }, { terrain: { kind: 'rough', amplitude: 0.08, seed: 5, start: 0.5 } }, { terrain: { kind: 'gaps', start: 0.8, spacing: 1 } }],
+  }, 33),
+  episodeCase('walker-pushed-episode', {
+    episodeSeconds: 6,
+    fitness: { terminate: false },
+    scenarios: [{ pushes: [{ time: 1, body: 'torso', impulse: { x: 30, y: 5 } }], randomPushes: { count: 4, seed: 3, from: 1.5, to: 5, maxImpulse: { x: 40, y: 10 } } }],
+  }, 34),
+  runCase('walker-scenarios-worst-run', {
+    population: 8,
+    generations: 3,
+    episodeSeconds: 3,
+    seed: 10,
+    fitness: { acrossScenarios: 'worst' },
+    scenarios: [{ terrain: { kind: 'stairs', start: 0.6 } }, { pushes: [{ time: 1, body: 'torso', impulse: { x: -30 } }] }],
+  }),
 ];
 
 /** Hex SHA-256 with Web Crypto, available in Node 20 and every browser. */
