@@ -1,4 +1,4 @@
-import { collectCrowdSeeds, type BestSolution, type CrowdSeeds, type ExperimentConfig } from '@crowdanim/core/sim';
+import { bytesToBase64, collectCrowdSeeds, type BestSolution, type CrowdSeeds, type ExperimentConfig } from '@crowdanim/core/sim';
 import { z } from 'zod';
 
 /** The server could not be reached or answered something unusable. */
@@ -77,6 +77,41 @@ export interface PublishOutcome {
   error?: string;
 }
 
+/** Posts solutions as one rater (POST /api/raters once). */
+export interface Publisher {
+  publish(config: ExperimentConfig, solution: Pick<BestSolution, 'genome' | 'fitness' | 'generation'>, signal?: AbortSignal): Promise<PublishOutcome>;
+}
+
+/** A rater token to publish with; on a simulated-crowd server (experiments) the publisher is a simulated rater too. */
+export async function createPublisher(base: string, options: { simulated?: boolean; signal?: AbortSignal } = {}): Promise<Publisher> {
+  const raterRequest: RequestInit = options.simulated
+    ? { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) }
+    : { method: 'POST' };
+  if (options.signal) raterRequest.signal = options.signal;
+  const rater = await json(await request(base, '/api/raters', raterRequest), raterSchema, 'creating a rater');
+  return {
+    async publish(config, solution, signal) {
+      // The genome alone is the solution: seed genomes are not part of what it means.
+      const published = { ...config, initialPopulation: [] };
+      const init: RequestInit = {
+        method: 'POST',
+        headers: { 'content-type': 'application/json', authorization: `Bearer ${rater.token}` },
+        body: JSON.stringify({ config: published, genome: solution.genome, fitness: solution.fitness, generation: solution.generation, source: 'batch' }),
+      };
+      if (signal) init.signal = signal;
+      const response = await request(base, '/api/solutions', init);
+      const body: unknown = await response.json().catch(() => undefined);
+      if (response.status === 201) return { fitness: solution.fitness, accepted: true, id: (body as { id?: string | number } | undefined)?.id };
+      const error = errorSchema.safeParse(body);
+      return {
+        fitness: solution.fitness,
+        accepted: false,
+        error: error.success ? `${response.status} ${error.data.error.code}: ${error.data.error.message}` : `HTTP ${response.status}`,
+      };
+    },
+  };
+}
+
 /** Posts solutions, each with the config that scores it, through the API with one rater token it creates; reports each one's fate. */
 export async function publishSolutions(
   base: string,
@@ -84,32 +119,43 @@ export async function publishSolutions(
   /** On a simulated-crowd server (experiments) the publisher is a simulated rater too. */
   options: { simulated?: boolean } = {},
 ): Promise<PublishOutcome[]> {
-  const raterRequest: RequestInit = options.simulated
-    ? { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) }
-    : { method: 'POST' };
-  const rater = await json(await request(base, '/api/raters', raterRequest), raterSchema, 'creating a rater');
+  const publisher = await createPublisher(base, options);
   const outcomes: PublishOutcome[] = [];
-  for (const { config, solution } of items) {
-    // The genome alone is the solution: seed genomes are not part of what it means.
-    const published = { ...config, initialPopulation: [] };
-    const response = await request(base, '/api/solutions', {
-      method: 'POST',
-      headers: { 'content-type': 'application/json', authorization: `Bearer ${rater.token}` },
-      body: JSON.stringify({ config: published, genome: solution.genome, fitness: solution.fitness, generation: solution.generation, source: 'batch' }),
-    });
-    const body: unknown = await response.json().catch(() => undefined);
-    if (response.status === 201) {
-      outcomes.push({ fitness: solution.fitness, accepted: true, id: (body as { id?: string | number } | undefined)?.id });
-    } else {
-      const error = errorSchema.safeParse(body);
-      outcomes.push({
-        fitness: solution.fitness,
-        accepted: false,
-        error: error.success ? `${response.status} ${error.data.error.code}: ${error.data.error.message}` : `HTTP ${response.status}`,
-      });
-    }
-  }
+  for (const { config, solution } of items) outcomes.push(await publisher.publish(config, solution));
   return outcomes;
+}
+
+const recentSchema = z.object({
+  items: z.array(z.object({ id: z.int(), createdAt: z.string() }).loose()),
+  nextCursor: z.string().nullable(),
+});
+
+/**
+ * Which of `genomes` (base64) the server already holds, among the skeleton's
+ * solutions created at or after `since` (newest first, glitch-flagged ones
+ * included): genome -> solution id. For a publisher that may have died
+ * between a POST and writing down its answer.
+ */
+export async function findPublished(base: string, skeleton: string, genomes: readonly string[], since: Date): Promise<Map<string, number>> {
+  const wanted = new Set(genomes);
+  const found = new Map<string, number>();
+  let cursor: string | null = null;
+  do {
+    const query = new URLSearchParams({ skeleton, sort: 'recent', limit: '100', flagged: 'include' });
+    if (cursor !== null) query.set('cursor', cursor);
+    const page = await json(await request(base, `/api/solutions?${query}`), recentSchema, 'listing recent solutions');
+    for (const item of page.items) {
+      // A minute of slack for clocks that disagree.
+      if (Date.parse(item.createdAt) < since.getTime() - 60_000) return found;
+      const response = await request(base, `/api/solutions/${item.id}/genome`);
+      if (!response.ok) continue;
+      const genome = bytesToBase64(new Uint8Array(await response.arrayBuffer()));
+      if (wanted.has(genome) && !found.has(genome)) found.set(genome, item.id);
+      if (found.size === wanted.size) return found;
+    }
+    cursor = page.nextCursor;
+  } while (cursor !== null);
+  return found;
 }
 
 // --- the critic -------------------------------------------------------------

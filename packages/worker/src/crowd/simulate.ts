@@ -57,7 +57,8 @@ async function expectJson<T>(response: Response, schema: z.ZodType<T>, what: str
   return schema.parse(await response.json());
 }
 
-export async function simulateCrowd(options: CrowdOptions): Promise<CrowdReport> {
+/** One simulated crowd's raters and judge: each `turn` asks for a task as one rater and votes on it. */
+async function createCrowd(options: CrowdOptions) {
   const judge = options.judge ?? defaultJudge;
   const rng: Rng = createRng('seeded', options.seed);
   const headers = (token: string) => ({ authorization: `Bearer ${token}`, 'content-type': 'application/json' });
@@ -66,38 +67,75 @@ export async function simulateCrowd(options: CrowdOptions): Promise<CrowdReport>
     const response = await call(options.server, '/api/raters', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) });
     tokens.push((await expectJson(response, raterSchema, 'creating a simulated rater')).token);
   }
-  const skeletons = new Map<string, { spec: SkeletonSpec; clip: JudgeClip }>();
+  const seen = new Map<string, { spec: SkeletonSpec; clip: JudgeClip }>();
   const report: CrowdReport = { votes: 0, yes: 0, raters: tokens.length };
-  let active = [...tokens];
-  while (active.length > 0 && (options.maxVotes === undefined || report.votes < options.maxVotes)) {
+  /** One rater's turn: false when the server has nothing left for it. */
+  async function turn(token: string): Promise<boolean> {
+    const response = await call(options.server, '/api/tasks', { method: 'POST', headers: headers(token) });
+    if (response.status === 204) return false;
+    const task = await expectJson(response, taskSchema, 'asking for a task');
+    const key = String(task.solutionId);
+    let motion = seen.get(key);
+    if (!motion) {
+      const detail = await expectJson(await call(options.server, `/api/solutions/${key}`), detailSchema, 'reading a solution');
+      const config = parseExperimentConfig(detail.config);
+      const spec = skeletonSpecOf(config);
+      const clipResponse = await call(options.server, `/api/solutions/${key}/clip`);
+      if (!clipResponse.ok) throw new ServerError(`reading clip ${key} failed: HTTP ${clipResponse.status}`);
+      motion = { spec, clip: decodeClip(new Uint8Array(await clipResponse.arrayBuffer())) };
+      seen.set(key, motion);
+    }
+    const probability = judge(motion.clip, motion.spec);
+    let yes = rng.next() < probability;
+    if (rng.next() < options.noise) yes = !yes;
+    const vote = await call(options.server, `/api/tasks/${task.taskId}/rating`, { method: 'POST', headers: headers(token), body: JSON.stringify({ value: yes ? 1 : 0 }) });
+    await expectJson(vote, z.unknown(), 'voting');
+    report.votes++;
+    if (yes) report.yes++;
+    return true;
+  }
+  return { tokens, report, turn };
+}
+
+/** Rates, rater by rater in turn, until nothing is left to rate (or maxVotes). */
+async function rateAll(crowd: Awaited<ReturnType<typeof createCrowd>>, maxVotes: number | undefined): Promise<void> {
+  let active = [...crowd.tokens];
+  while (active.length > 0 && (maxVotes === undefined || crowd.report.votes < maxVotes)) {
     const stillActive: string[] = [];
     for (const token of active) {
-      if (options.maxVotes !== undefined && report.votes >= options.maxVotes) break;
-      const response = await call(options.server, '/api/tasks', { method: 'POST', headers: headers(token) });
-      if (response.status === 204) continue;
-      const task = await expectJson(response, taskSchema, 'asking for a task');
-      const key = String(task.solutionId);
-      let seen = skeletons.get(key);
-      if (!seen) {
-        const detail = await expectJson(await call(options.server, `/api/solutions/${key}`), detailSchema, 'reading a solution');
-        const config = parseExperimentConfig(detail.config);
-        const spec = skeletonSpecOf(config);
-        const clipResponse = await call(options.server, `/api/solutions/${key}/clip`);
-        if (!clipResponse.ok) throw new ServerError(`reading clip ${key} failed: HTTP ${clipResponse.status}`);
-        const clip = decodeClip(new Uint8Array(await clipResponse.arrayBuffer()));
-        seen = { spec, clip };
-        skeletons.set(key, seen);
-      }
-      const probability = judge(seen.clip, seen.spec);
-      let yes = rng.next() < probability;
-      if (rng.next() < options.noise) yes = !yes;
-      const vote = await call(options.server, `/api/tasks/${task.taskId}/rating`, { method: 'POST', headers: headers(token), body: JSON.stringify({ value: yes ? 1 : 0 }) });
-      await expectJson(vote, z.unknown(), 'voting');
-      report.votes++;
-      if (yes) report.yes++;
-      stillActive.push(token);
+      if (maxVotes !== undefined && crowd.report.votes >= maxVotes) break;
+      if (await crowd.turn(token)) stillActive.push(token);
     }
     active = stillActive;
   }
-  return report;
+}
+
+export async function simulateCrowd(options: CrowdOptions): Promise<CrowdReport> {
+  const crowd = await createCrowd(options);
+  await rateAll(crowd, options.maxVotes);
+  return crowd.report;
+}
+
+/**
+ * A crowd that stays: rates everything left, then looks again every
+ * `pollMs` for new solutions, until the signal (or maxVotes). For a driver
+ * beside `pnpm crowd:loop` on a simulated-crowd server.
+ */
+export async function followCrowd(options: CrowdOptions & { pollMs?: number }, signal: AbortSignal): Promise<CrowdReport> {
+  const crowd = await createCrowd(options);
+  while (!signal.aborted && (options.maxVotes === undefined || crowd.report.votes < options.maxVotes)) {
+    const before = crowd.report.votes;
+    await rateAll(crowd, options.maxVotes);
+    if (crowd.report.votes > before) continue;
+    await new Promise<void>((resolve) => {
+      const timer = setTimeout(done, options.pollMs ?? 1000);
+      function done() {
+        clearTimeout(timer);
+        signal.removeEventListener('abort', done);
+        resolve();
+      }
+      signal.addEventListener('abort', done, { once: true });
+    });
+  }
+  return crowd.report;
 }
