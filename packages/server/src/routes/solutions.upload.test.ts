@@ -46,6 +46,23 @@ async function rejected(h: Harness, auth: string | undefined, payload: unknown, 
 }
 
 describe('POST /api/solutions', () => {
+  it('re-simulates scenarios (terrain and pushes) exactly, and stores the clip with its world', async () => {
+    const h = harness();
+    const { auth } = await newRater(h.app);
+    const scenarios = [{ terrain: { kind: 'stairs', start: 0.6 } }, { pushes: [{ time: 0.2, body: 'torso', impulse: { x: 20 } }] }];
+    const withWorld = uploadFixture(2, { ...FIXTURE_CONFIG, scenarios, fitness: { terminate: false, acrossScenarios: 'worst' } });
+    const res = await request(h.app).post('/api/solutions').set('Authorization', auth).send({ config: withWorld.config, genome: withWorld.genome, fitness: withWorld.fitness }).expect(201);
+    expect((res.body as { fitness: number }).fitness).toBe(withWorld.fitness);
+    const { id } = res.body as { id: number };
+    const clip = decodeClip(new Uint8Array((await request(h.app).get(`/api/solutions/${id}/clip`).buffer(true).parse(binaryParser).expect(200)).body as Buffer));
+    expect(clip.version).toBe(2);
+    expect(clip.world?.terrain).toBe('stairs');
+    const detail = (await request(h.app).get(`/api/solutions/${id}`).expect(200)).body as { config: { scenarios: unknown[] } };
+    expect(detail.config.scenarios).toHaveLength(2);
+    // A fitness that is not the scenarios' worst is refused as any mismatch.
+    await rejected(h, auth, { config: withWorld.config, genome: withWorld.genome, fitness: withWorld.fitness + 1 }, 422, 'fitness_mismatch');
+  });
+
   it('stores a verified upload with the server\'s own fitness, terms and clip', async () => {
     const h = harness();
     const { auth, raterId } = await newRater(h.app);
