@@ -57,9 +57,18 @@ const evalRate = rate(POPULATION * steps, () => {
 const stairsRunner = new EpisodeRunner(
   resolveExperiment(parseExperimentConfig({ ...experiment.config, scenarios: [{ terrain: { kind: 'stairs', start: 0.5, stepDepth: 0.3, count: 30 } }] })),
 );
-const stairsRate = rate(POPULATION * steps, () => {
-  for (const genome of genomes) stairsRunner.run(genome, { ignoreTermination: true });
-});
+// Flat and stairs alternate, so that warm-up and the machine's drift weigh on both alike.
+const flatTimes: number[] = [];
+const stairsTimes: number[] = [];
+for (let r = 0; r < REPEATS; r++) {
+  for (const [times, which] of [[flatTimes, runner], [stairsTimes, stairsRunner]] as const) {
+    const start = performance.now();
+    for (const genome of genomes) which.run(genome, { ignoreTermination: true });
+    times.push((performance.now() - start) / 1000);
+  }
+}
+const stairsRate = (POPULATION * steps) / median(stairsTimes);
+const flatBesideStairs = (POPULATION * steps) / median(flatTimes);
 const physicsRate = rate(POPULATION * steps, () => {
   for (const log of torqueLogs) replayTorques(experiment, log, steps);
 });
@@ -92,4 +101,4 @@ console.log(`eval_ind_steps_per_s: ${evalRate.toFixed(0)}`);
 console.log(`naive_ind_steps_per_s: ${naiveRate.toFixed(0)}`);
 console.log(`ratio_eval_physics: ${(evalRate / physicsRate).toFixed(3)}`);
 console.log(`eval_ind_steps_per_s_stairs: ${stairsRate.toFixed(0)}`);
-console.log(`ratio_stairs_flat: ${(stairsRate / evalRate).toFixed(3)}`);
+console.log(`ratio_stairs_flat: ${(stairsRate / flatBesideStairs).toFixed(3)}`);
