@@ -1,4 +1,4 @@
-import { encodeClip } from '@crowdanim/core/clip';
+import { encodeClip, type ClipWorld } from '@crowdanim/core/clip';
 import {
   builtInSkeletons,
   CRITIC_FORMAT_VERSION,
@@ -21,6 +21,21 @@ export function walkerClip(frames = 30, fps = 30): Uint8Array {
     for (const body of WALKER.bodies) flat.push(body.position.x + f * 0.1, body.position.y, 0.01 * f);
   }
   return encodeClip(WALKER.id, names, fps, flat, frames);
+}
+
+/**
+ * A walker clip in a world (version 2): frame f puts the walker's spawn pose
+ * at pelvis x = x(f) and lifted by lift(f) m (its lowest body then
+ * `lift(f)` above where it stood at the start).
+ */
+export function walkerWorldClip(world: ClipWorld, frames: number, x: (f: number) => number, lift: (f: number) => number = () => 0, fps = 30): Uint8Array {
+  const names = WALKER.bodies.map((b) => b.name);
+  const pelvisX = WALKER.bodies.find((b) => b.name === WALKER.pelvis)!.position.x;
+  const flat: number[] = [];
+  for (let f = 0; f < frames; f++) {
+    for (const body of WALKER.bodies) flat.push(body.position.x - pelvisX + x(f), body.position.y + lift(f), 0);
+  }
+  return encodeClip(WALKER.id, names, fps, flat, frames, world);
 }
 
 export interface FakeResponse {

@@ -1,5 +1,5 @@
 import { useCallback, useEffect, useId, useRef, useState } from 'react';
-import { drawScene, fitCanvas, observeSize } from './render';
+import { drawScene, fitCanvas, markCanvas, observeSize } from './render';
 import { distanceAt, type Scene } from './scene';
 import { Playback, SPEEDS } from './playback';
 import { onAnimationFrame } from './ticker';
@@ -45,7 +45,7 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
       if (!canvas || !scene) return;
       const { width, height } = sizeRef.current;
       const ctx = fitCanvas(canvas, width, height);
-      if (ctx) drawScene(ctx, width, height, scene, f);
+      if (ctx) markCanvas(canvas, scene, drawScene(ctx, width, height, scene, f));
       canvas.dataset.frame = String(f);
       drawnRef.current = f;
     },

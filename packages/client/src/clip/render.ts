@@ -1,4 +1,6 @@
+import { groundHeightAt, type GroundPiece } from '@crowdanim/core/schema';
 import type { Scene } from './scene';
+import { pieceHeightAt, piecesInView, pushArrow, pushesShownAt } from './world';
 
 const COLOURS = {
   sky: '#eef4fa',
@@ -7,52 +9,84 @@ const COLOURS = {
   mark: '#6b5d48',
   body: { left: '#9bbbe0', centre: '#1f3a5f', right: '#2f6da3' },
   outline: '#0f2035',
+  push: '#d9480f',
 };
+
+/**
+ * How a drawn frame maps the world to the canvas, and what it showed: a
+ * world point (x, y) is at canvas (originX + x * scale, originY - y * scale)
+ * in CSS pixels.
+ */
+export interface FrameView {
+  originX: number;
+  originY: number;
+  scale: number;
+  /** Ground pieces drawn (0 for the plain flat ground of a clip without a world). */
+  groundDrawn: number;
+  /** Push arrows drawn. */
+  pushesShown: number;
+}
 
 /**
  * Draws frame `frame` of a scene on a 2D context whose drawing area is
  * width × height CSS pixels (the caller applies the device pixel ratio).
- * World: metres, y up, ground top at y = 0; the camera follows the pelvis.
+ * World: metres, y up; the camera follows the pelvis. A clip without a world
+ * gets the flat ground (top at y = 0) as always; one with a world gets its
+ * ground pieces, the camera's height following the ground the character is
+ * on (world.ts, cameraBase), and an arrow at each pushed body for
+ * PUSH_SHOW_S after the push.
  */
-export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, scene: Scene, frame: number): void {
+export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, scene: Scene, frame: number): FrameView {
   const frames = scene.clip.frames;
-  const poses = frames[Math.max(0, Math.min(frame, frames.length - 1))];
+  const index = Math.max(0, Math.min(frame, frames.length - 1));
+  const poses = frames[index];
+  const world = scene.world;
   const groundY = Math.round(height * 0.8);
   const scale = Math.max(4, Math.min((groundY - 8) / scene.viewHeight, width / 2.5));
   const cameraX = poses?.[scene.pelvis]?.[0] ?? 0;
+  const base = world?.base[index] ?? 0;
   const toX = (x: number) => width / 2 + (x - cameraX) * scale;
+  const toY = (y: number) => groundY - (y - base) * scale;
+  const left = cameraX - width / 2 / scale;
+  const right = cameraX + width / 2 / scale;
+  const surface = world ? (x: number) => groundHeightAt(world.ground, x) : () => 0;
 
   ctx.fillStyle = COLOURS.sky;
   ctx.fillRect(0, 0, width, height);
-  ctx.fillStyle = COLOURS.ground;
-  ctx.fillRect(0, groundY, width, height - groundY);
-  ctx.strokeStyle = COLOURS.groundLine;
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  ctx.moveTo(0, groundY);
-  ctx.lineTo(width, groundY);
-  ctx.stroke();
+  let groundDrawn = 0;
+  if (world) groundDrawn = drawGround(ctx, world.ground.pieces, left, right, toX, toY);
+  else {
+    ctx.fillStyle = COLOURS.ground;
+    ctx.fillRect(0, groundY, width, height - groundY);
+    ctx.strokeStyle = COLOURS.groundLine;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(0, groundY);
+    ctx.lineTo(width, groundY);
+    ctx.stroke();
+  }
 
-  // Distance marks every metre (labels thinned out when zoomed far out).
-  const left = cameraX - width / 2 / scale;
-  const right = cameraX + width / 2 / scale;
+  // Distance marks every metre, on the ground's top (labels thinned out when zoomed far out).
   const labelEvery = scale >= 40 ? 1 : scale >= 12 ? 5 : 10;
   ctx.lineWidth = 1;
+  ctx.strokeStyle = COLOURS.groundLine;
   ctx.fillStyle = COLOURS.mark;
   ctx.font = `${Math.max(9, Math.min(12, Math.round(height / 18)))}px system-ui, sans-serif`;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (let m = Math.ceil(left); m <= Math.floor(right); m++) {
     const x = Math.round(toX(m)) + 0.5;
+    const y = world ? toY(surface(m)) : groundY;
     const major = m % labelEvery === 0;
     ctx.beginPath();
-    ctx.moveTo(x, groundY);
-    ctx.lineTo(x, groundY + (major ? 8 : 4));
+    ctx.moveTo(x, y);
+    ctx.lineTo(x, y + (major ? 8 : 4));
     ctx.stroke();
-    if (major && groundY + 10 < height) ctx.fillText(`${m} m`, x, groundY + 10);
+    if (major && y + 10 < height) ctx.fillText(`${m} m`, x, y + 10);
   }
 
-  if (!poses) return;
+  const view: FrameView = { originX: toX(0), originY: toY(0), scale, groundDrawn, pushesShown: 0 };
+  if (!poses) return view;
   ctx.lineWidth = 1;
   ctx.strokeStyle = COLOURS.outline;
   for (const b of scene.paintOrder) {
@@ -61,7 +95,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
     if (!pose || !body) continue;
     const [x, y, angle] = pose;
     ctx.save();
-    ctx.translate(toX(x), groundY - y * scale);
+    ctx.translate(toX(x), toY(y));
     // Canvas y points down, so a counter-clockwise world angle is a negative canvas rotation.
     ctx.rotate(-(body.spawnAngle + angle));
     const w = body.width * scale;
@@ -74,6 +108,119 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
     ctx.stroke();
     ctx.restore();
   }
+
+  if (world && world.pushes.length > 0) view.pushesShown = drawPushes(ctx, scene, poses, index / scene.clip.fps, toX, toY, scale);
+  return view;
+}
+
+/**
+ * Fills the ground pieces in view, each the polygon (x0, bottom), (x1,
+ * bottom), (x1, y1), (x0, y0), in one path (no seams between neighbours),
+ * then strokes their tops joined into one line (risers and pit walls are
+ * the joins). Pieces reaching far outside the view are cut at its edges.
+ * Returns how many pieces it drew.
+ */
+function drawGround(
+  ctx: CanvasRenderingContext2D,
+  pieces: readonly GroundPiece[],
+  left: number,
+  right: number,
+  toX: (x: number) => number,
+  toY: (y: number) => number,
+): number {
+  const [first, end] = piecesInView(pieces, left, right);
+  if (first >= end) return 0;
+  const cut = (piece: GroundPiece) => {
+    const xa = Math.max(piece.x0, left - 1);
+    const xb = Math.min(piece.x1, right + 1);
+    return { xa, xb, ya: pieceHeightAt(piece, xa), yb: pieceHeightAt(piece, xb) };
+  };
+  ctx.fillStyle = COLOURS.ground;
+  ctx.beginPath();
+  for (let i = first; i < end; i++) {
+    const piece = pieces[i]!;
+    const { xa, xb, ya, yb } = cut(piece);
+    ctx.moveTo(toX(xa), toY(piece.bottom));
+    ctx.lineTo(toX(xb), toY(piece.bottom));
+    ctx.lineTo(toX(xb), toY(yb));
+    ctx.lineTo(toX(xa), toY(ya));
+    ctx.closePath();
+  }
+  ctx.fill();
+  ctx.strokeStyle = COLOURS.groundLine;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  for (let i = first; i < end; i++) {
+    const { xa, xb, ya, yb } = cut(pieces[i]!);
+    if (i === first) ctx.moveTo(toX(xa), toY(ya));
+    else ctx.lineTo(toX(xa), toY(ya));
+    ctx.lineTo(toX(xb), toY(yb));
+  }
+  ctx.stroke();
+  return end - first;
+}
+
+/** An arrow at each body pushed within the last PUSH_SHOW_S, fading as it ages; returns how many it drew. */
+function drawPushes(
+  ctx: CanvasRenderingContext2D,
+  scene: Scene,
+  poses: readonly (readonly [number, number, number])[],
+  time: number,
+  toX: (x: number) => number,
+  toY: (y: number) => number,
+  scale: number,
+): number {
+  let drawn = 0;
+  for (const { push, age } of pushesShownAt(scene.world!.pushes, time)) {
+    const pose = poses[push.body];
+    const body = scene.bodies[push.body];
+    if (!pose || !body) continue;
+    const arrow = pushArrow(push.x, push.y, pose[0], pose[1], Math.min(body.width, body.height) / 2);
+    if (!arrow) continue;
+    const x0 = toX(arrow.tailX);
+    const y0 = toY(arrow.tailY);
+    const x1 = toX(arrow.tipX);
+    const y1 = toY(arrow.tipY);
+    const head = Math.max(6, Math.min(14, 0.12 * scale));
+    const angle = Math.atan2(y1 - y0, x1 - x0);
+    ctx.save();
+    ctx.globalAlpha = 1 - 0.6 * age;
+    ctx.strokeStyle = COLOURS.push;
+    ctx.fillStyle = COLOURS.push;
+    ctx.lineWidth = Math.max(2, Math.min(5, 0.03 * scale));
+    ctx.lineCap = 'round';
+    ctx.beginPath();
+    ctx.moveTo(x0, y0);
+    ctx.lineTo(x1 - Math.cos(angle) * head * 0.8, y1 - Math.sin(angle) * head * 0.8);
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(x1, y1);
+    ctx.lineTo(x1 - Math.cos(angle - 0.45) * head, y1 - Math.sin(angle - 0.45) * head);
+    ctx.lineTo(x1 - Math.cos(angle + 0.45) * head, y1 - Math.sin(angle + 0.45) * head);
+    ctx.closePath();
+    ctx.fill();
+    ctx.restore();
+    drawn++;
+  }
+  return drawn;
+}
+
+/**
+ * Writes what a drawn frame shows onto the canvas's data attributes, for
+ * tests and tools that cannot read pixels back: `data-terrain` (the clip's
+ * terrain, "flat" without a world), `data-ground-pieces` (the pieces the
+ * clip carries, 0 without a world), `data-ground-drawn` (pieces drawn in
+ * this frame), `data-pushes-shown` (arrows drawn) and `data-world-view`
+ * ("originX originY scale": world (x, y) is at canvas CSS pixel
+ * (originX + x * scale, originY - y * scale)).
+ */
+export function markCanvas(canvas: HTMLCanvasElement, scene: Scene, view: FrameView): void {
+  const data = canvas.dataset;
+  data.terrain = scene.world?.terrain ?? 'flat';
+  data.groundPieces = String(scene.world?.ground.pieces.length ?? 0);
+  data.groundDrawn = String(view.groundDrawn);
+  data.pushesShown = String(view.pushesShown);
+  data.worldView = `${view.originX.toFixed(2)} ${view.originY.toFixed(2)} ${view.scale.toFixed(4)}`;
 }
 
 function roundedRect(ctx: CanvasRenderingContext2D, x: number, y: number, w: number, h: number, r: number): void {

@@ -1,5 +1,6 @@
 import type { DecodedClip } from '@crowdanim/core/clip';
 import { builtInSkeletons, parseSkeletonSpec, resolveSkeletonId, type SkeletonSpec } from '@crowdanim/core/schema';
+import { sceneWorld, type SceneWorld } from './world';
 
 /** How one clip body is drawn. */
 export interface BodyView {
@@ -24,6 +25,8 @@ export interface Scene {
   viewHeight: number;
   /** The order bodies are painted in: the far (left) side first. */
   paintOrder: number[];
+  /** The ground and pushes of a version 2 clip; undefined for flat ground without pushes (drawn as before). */
+  world?: SceneWorld;
 }
 
 /**
@@ -77,7 +80,10 @@ export function makeScene(clip: DecodedClip, spec: SkeletonSpec | null): Scene {
   }
   const rank = { left: 0, centre: 1, right: 2 } as const;
   const paintOrder = bodies.map((_, i) => i).sort((a, b) => rank[bodies[a]!.side] - rank[bodies[b]!.side] || a - b);
-  return { clip, bodies, pelvis, viewHeight: top * 1.35, paintOrder };
+  const world = sceneWorld(clip, pelvis);
+  const scene: Scene = { clip, bodies, pelvis, viewHeight: top * 1.35, paintOrder };
+  if (world) scene.world = world;
+  return scene;
 }
 
 /** Metres the pelvis travelled forward from the first frame to `frame`. */

@@ -1,5 +1,5 @@
 import { useEffect, useRef, useState } from 'react';
-import { drawScene, fitCanvas, observeSize } from '../clip/render';
+import { drawScene, fitCanvas, markCanvas, observeSize } from '../clip/render';
 import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { onAnimationFrame } from '../clip/ticker';
@@ -49,7 +49,7 @@ export function Preview({ id }: { id: number }) {
       if (frame === drawn) return;
       drawn = frame;
       const ctx = fitCanvas(canvas, size.width, size.height);
-      if (ctx) drawScene(ctx, size.width, size.height, scene, frame);
+      if (ctx) markCanvas(canvas, scene, drawScene(ctx, size.width, size.height, scene, frame));
       canvas.dataset.frame = String(frame);
     });
     return () => {
