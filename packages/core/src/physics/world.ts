@@ -1,36 +1,12 @@
 import { Box, Polygon, RevoluteJoint, Vec2, World, setTrigonometry, type Body } from 'planck';
 import { atan2, cos, sin } from '../math/detmath.js';
 import { groundHeightAt, type Ground } from '../scenario/terrain.js';
+import { bodyOutline } from '../skeleton/outline.js';
 import type { BodySpec, SkeletonSpec } from '../skeleton/spec.js';
 import { PHYSICS } from './constants.js';
 
 // planck's rotations must round the same in every engine (see the patch in patches/).
 setTrigonometry({ sin, cos, atan2 });
-
-const HALF_SQRT3 = Math.sqrt(3) / 2;
-
-/**
- * A capsule as one convex octagon: the rectangle plus each end cap
- * approximated by the points at 0°, 60°, 120° and 180° of its half circle.
- * One fixture instead of a box and two circles makes contacts several
- * times cheaper; the outline stays within 13% of the radius of a true cap.
- */
-function capsuleOutline(radius: number, halfLength: number): Vec2[] {
-  const r = radius;
-  const top = halfLength;
-  const capX = r / 2;
-  const capY = r * HALF_SQRT3;
-  return [
-    new Vec2(r, -top),
-    new Vec2(r, top),
-    new Vec2(capX, top + capY),
-    new Vec2(-capX, top + capY),
-    new Vec2(-r, top),
-    new Vec2(-r, -top),
-    new Vec2(-capX, -top - capY),
-    new Vec2(capX, -top - capY),
-  ];
-}
 
 /** Character fixtures share this negative group: its limbs never collide with each other. */
 const CHARACTER_GROUP = -1;
@@ -110,7 +86,7 @@ export class CharacterWorld {
     if (spec.shape === 'box') {
       body.createFixture({ ...fixture, shape: new Box(spec.width / 2, spec.height / 2) });
     } else {
-      body.createFixture({ ...fixture, shape: new Polygon(capsuleOutline(spec.radius, spec.length / 2)) });
+      body.createFixture({ ...fixture, shape: new Polygon(bodyOutline(spec).map(([x, y]) => new Vec2(x, y))) });
     }
     return body;
   }

@@ -1,7 +1,7 @@
 import type { Request, Response } from 'express';
 import { raterOf } from '../http/auth.js';
 import type { Input } from '../http/validate.js';
-import type { listQuerySchema, solutionIdParams, uploadBodySchema } from '../http/schemas.js';
+import type { animationParams, listQuerySchema, solutionIdParams, uploadBodySchema } from '../http/schemas.js';
 import type { Services } from '../services/index.js';
 
 type UploadInput = Input<{ body: typeof uploadBodySchema }>;
@@ -34,4 +34,14 @@ export const getGenome = (services: Services) => (input: IdInput, _req: Request,
   const genome = services.solutions.genome(input.params.id);
   res.setHeader('Cache-Control', IMMUTABLE);
   res.type('application/octet-stream').send(genome);
+};
+
+type AnimationInput = Input<{ params: typeof animationParams }>;
+
+/** GET /api/solutions/:id/animation.gltf | animation.bvh: the stored clip as an animation file; never changes. */
+export const getAnimation = (services: Services) => async (input: AnimationInput, _req: Request, res: Response) => {
+  const { body, contentType, filename } = await services.animations.export(input.params.id, input.params.format);
+  res.setHeader('Cache-Control', IMMUTABLE);
+  res.setHeader('Content-Disposition', `inline; filename="${filename}"`);
+  res.type(contentType).send(body);
 };

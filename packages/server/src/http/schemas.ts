@@ -17,11 +17,14 @@ export const uploadBodySchema = z.object({
   source: z.enum(UPLOAD_SOURCES).optional(),
 });
 
+/** A path id: a positive integer of at most 15 digits, else undefined. */
+const positiveId = (text: string): number | undefined => (/^[1-9][0-9]{0,14}$/.test(text) ? Number(text) : undefined);
+
 /** An `:id` path parameter: a positive integer, else 404 ("not a <what> id"). */
 const idParams = (what: string) =>
   z.object({ id: z.string() }).transform((p, ctx) => {
-    const id = /^[1-9][0-9]{0,14}$/.test(p.id) ? Number(p.id) : NaN;
-    if (Number.isNaN(id)) {
+    const id = positiveId(p.id);
+    if (id === undefined) {
       ctx.addIssue({ code: 'custom', message: `not a ${what} id` });
       return z.NEVER;
     }
@@ -31,6 +34,16 @@ const idParams = (what: string) =>
 export const solutionIdParams = idParams('solution');
 /** GET /api/critic/:id: the id GET /api/critic gives (a critic's model is named "critic-<id>"). */
 export const criticIdParams = idParams('critic');
+
+/** GET /api/solutions/:id/animation.:format: the id here (404); the format in the export, which names the formats in its 400. */
+export const animationParams = z.object({ id: z.string(), format: z.string() }).transform((p, ctx) => {
+  const id = positiveId(p.id);
+  if (id === undefined) {
+    ctx.addIssue({ code: 'custom', message: 'not a solution id' });
+    return z.NEVER;
+  }
+  return { id, format: p.format };
+});
 
 export const taskIdParams = z.object({ taskId: z.string() }).transform((p, ctx) => {
   const taskId = /^[1-9][0-9]{0,14}$/.test(p.taskId) ? Number(p.taskId) : NaN;

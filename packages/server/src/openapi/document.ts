@@ -451,6 +451,23 @@ export function openApiDocument(): Json {
           responses: { 200: { description: 'the genome', content: binary }, 404: errorResponse('no such solution', ['not_found']) },
         },
       },
+      '/api/solutions/{id}/animation.{format}': {
+        get: {
+          summary: 'the stored clip as an animation file: glTF 2.0 (the skeleton as nodes in the XY plane, one animation with translation and rotation per body, buffer embedded) or BVH (a joint per body, centimetres and degrees); never changes',
+          parameters: [
+            idParameter('id', 'solution'),
+            { name: 'format', in: 'path', required: true, schema: { type: 'string', enum: ['gltf', 'bvh'] } },
+          ],
+          responses: {
+            200: {
+              description: 'the animation',
+              content: { 'model/gltf+json': { schema: { type: 'object' } }, 'text/plain': { schema: { type: 'string' } } },
+            },
+            400: errorResponse('not an animation format (the message names them)', ['invalid_request']),
+            404: errorResponse('no such solution', ['not_found']),
+          },
+        },
+      },
       '/api/tasks': {
         post: {
           summary: 'the rater\'s open task, or a new one',

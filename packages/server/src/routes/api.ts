@@ -5,7 +5,7 @@ import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
 import { adminLog, banRater, markGold, refitReliability, setHidden } from '../handlers/admin.js';
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
-import { getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
+import { getAnimation, getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
 import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
@@ -15,6 +15,7 @@ import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
 import {
   adminLogQuerySchema,
+  animationParams,
   criticIdParams,
   banBodySchema,
   exportQuerySchema,
@@ -92,6 +93,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.get('/solutions/:id', validate({ params: solutionIdParams }, getSolution(services)));
   api.get('/solutions/:id/clip', validate({ params: solutionIdParams }, getClip(services)));
   api.get('/solutions/:id/genome', validate({ params: solutionIdParams }, getGenome(services)));
+  api.get('/solutions/:id/animation.:format', validate({ params: animationParams }, getAnimation(services)));
 
   api.get('/export/solutions', validate({ query: exportQuerySchema }, exportSolutions(services)));
   api.get('/export/votes', validate({ query: exportQuerySchema }, exportVotes(services)));

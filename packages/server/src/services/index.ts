@@ -2,6 +2,7 @@ import type { Logger } from 'pino';
 import { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 import { AdminService } from './admin.js';
+import { AnimationExportService } from './animation-export.js';
 import type { AssignmentPolicyId } from './assignment.js';
 import { LeaderboardService } from './leaderboards.js';
 import { ReliabilityService } from './reliability.js';
@@ -41,6 +42,7 @@ export interface Services {
   stats: StatsService;
   exports: ExportService;
   critics: CriticService;
+  animations: AnimationExportService;
   criticRetrainer: CriticRetrainer;
   reliability: ReliabilityService;
   admin: AdminService;
@@ -63,9 +65,11 @@ export function createServices(
   const writes = new GroupCommit(repos.db);
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   const criticRetrainer = new CriticRetrainer(repos, criticComputer, settings.criticRetrain, now, logger);
+  const solutions = new SolutionService(repos, resim, now, settings.glitchThreshold);
   return {
     raters,
-    solutions: new SolutionService(repos, resim, now, settings.glitchThreshold),
+    solutions,
+    animations: new AnimationExportService(solutions),
     tasks: new TaskService(
       repos,
       { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },

@@ -1,0 +1,102 @@
+import { decodeClip, parseExperimentConfig, runEpisode, skeletonSpecOf } from '@crowdanim/core/sim';
+import { skeletonTree } from '@crowdanim/core/export';
+import { pino } from 'pino';
+import request from 'supertest';
+import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { Quaternion, Vector3 } from 'three';
+import { beforeAll, describe, expect, it } from 'vitest';
+// @ts-expect-error gltf-validator ships no type declarations
+import validator from 'gltf-validator';
+import { loadDemoSet } from '../demo/load.js';
+import type { Resimulator } from '../services/solutions.js';
+import { binaryParser, errorCode, makeApp, snapshot, type Harness } from '../test-support/harness.js';
+
+/** Re-simulation in this thread: core's episode, as the pool's workers run it. */
+const inlineResim: Resimulator = {
+  run: (job) =>
+    Promise.resolve().then(() => {
+      const genome = new Float32Array(job.genome.buffer.slice(job.genome.byteOffset, job.genome.byteOffset + job.genome.byteLength));
+      const result = runEpisode(job.config, genome);
+      return { fitness: result.fitness, terms: { ...result.terms }, clip: result.clip, steps: result.steps, ms: 0 };
+    }),
+};
+
+interface ValidationReport {
+  issues: { numErrors: number; numWarnings: number; messages: { code: string; message: string; pointer?: string; severity: number }[] };
+}
+const validateGltf = (text: string) =>
+  (validator as { validateString: (json: string, options: object) => Promise<ValidationReport> }).validateString(text, { uri: 'animation.gltf' });
+
+let h: Harness;
+let ids: number[];
+
+beforeAll(async () => {
+  h = makeApp({ resim: inlineResim });
+  const loaded = await loadDemoSet(h.app.locals.repos, h.app.locals.services.solutions, pino({ level: 'silent' }));
+  expect(loaded.loaded).toBeGreaterThan(10);
+  ids = (h.db.prepare('SELECT id FROM solutions ORDER BY id').pluck().all() as number[]);
+});
+
+async function stored(id: number) {
+  const detail = (await request(h.app).get(`/api/solutions/${id}`).expect(200)).body as { config: unknown };
+  const clip = decodeClip(new Uint8Array((await request(h.app).get(`/api/solutions/${id}/clip`).buffer(true).parse(binaryParser).expect(200)).body as Buffer));
+  return { spec: skeletonSpecOf(parseExperimentConfig(detail.config)), clip };
+}
+
+describe('GET /api/solutions/:id/animation.gltf', () => {
+  it('passes the Khronos glTF-Validator without errors for every demo solution, and is cacheable for good', async () => {
+    for (const id of ids) {
+      const res = await request(h.app).get(`/api/solutions/${id}/animation.gltf`).expect(200);
+      expect(res.headers['content-type']).toMatch(/^model\/gltf\+json/);
+      expect(res.headers['cache-control']).toMatch(/immutable/);
+      const report = await validateGltf(res.text);
+      const errors = report.issues.messages.filter((m) => m.severity === 0);
+      expect(errors, `solution ${id}: ${JSON.stringify(errors.slice(0, 3))}`).toEqual([]);
+      const { spec, clip } = await stored(id);
+      const json = JSON.parse(res.text) as { nodes: unknown[]; animations: { channels: unknown[] }[] };
+      expect(json.nodes).toHaveLength(spec.bodies.length);
+      expect(json.animations[0]!.channels).toHaveLength(spec.bodies.length * 2);
+      expect(clip.frames.length).toBeGreaterThan(0);
+    }
+  });
+});
+
+describe('GET /api/solutions/:id/animation.bvh', () => {
+  it('is read back by three.js\'s BVHLoader with the clip\'s joints, frames, frame time and joint angles, for every demo solution', async () => {
+    for (const id of ids) {
+      const res = await request(h.app).get(`/api/solutions/${id}/animation.bvh`).expect(200);
+      expect(res.headers['content-type']).toMatch(/^text\/plain/);
+      const { spec, clip } = await stored(id);
+      const { skeleton, clip: animation } = new BVHLoader().parse(res.text);
+      const joints = skeleton.bones.filter((b) => b.name !== 'ENDSITE');
+      expect(joints.map((b) => b.name)).toEqual(skeletonTree(spec).map((b) => b.name));
+      const rotation = animation.tracks.find((t) => t.name === `${joints[1]!.name}.quaternion`)!;
+      expect(rotation.times).toHaveLength(clip.frames.length);
+      expect(rotation.times[1]! - rotation.times[0]!).toBeCloseTo(1 / clip.fps, 6);
+      // A sampled joint angle: the second body's rotation relative to its parent, about Z.
+      const tree = skeletonTree(spec);
+      const body = tree[1]!;
+      const parent = tree[body.parent]!;
+      const f = Math.floor(clip.frames.length / 2);
+      const q = new Quaternion().fromArray(Array.from(rotation.values.slice(f * 4, f * 4 + 4)));
+      const axis = new Vector3(1, 0, 0).applyQuaternion(q);
+      const expected = clip.frames[f]![body.index]![2] - clip.frames[f]![parent.index]![2];
+      expect(Math.cos(Math.atan2(axis.y, axis.x) - expected)).toBeCloseTo(1, 6);
+      // The root's position track follows the pelvis (centimetres).
+      const position = animation.tracks.find((t) => t.name === `${joints[0]!.name}.position`)!;
+      expect(position.values[f * 3]).toBeCloseTo(clip.frames[f]![tree[0]!.index]![0] * 100, 2);
+    }
+  });
+});
+
+describe('animation export errors', () => {
+  it('an unknown solution is 404, an unsupported format 400 naming the formats; nothing changes', async () => {
+    const before = snapshot(h.db);
+    expect(errorCode(await request(h.app).get('/api/solutions/9999/animation.gltf').expect(404))).toBe('not_found');
+    expect(errorCode(await request(h.app).get('/api/solutions/abc/animation.bvh').expect(404))).toBe('not_found');
+    const fbx = await request(h.app).get(`/api/solutions/${ids[0]}/animation.fbx`).expect(400);
+    expect(errorCode(fbx)).toBe('invalid_request');
+    expect((fbx.body as { error: { message: string } }).error.message).toMatch(/use one of animation.gltf, animation.bvh/);
+    expect(snapshot(h.db)).toEqual(before);
+  });
+});
