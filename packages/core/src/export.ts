@@ -2,3 +2,4 @@
 export * from './export/hierarchy.js';
 export * from './export/gltf.js';
 export * from './export/bvh.js';
+export * from './export/svg.js';

@@ -45,3 +45,10 @@ export const getAnimation = (services: Services) => async (input: AnimationInput
   res.setHeader('Content-Disposition', `inline; filename="${filename}"`);
   res.type(contentType).send(body);
 };
+
+/** GET /api/solutions/:id/poster.png: one frame of the motion (1200 × 630), for link previews; never changes. */
+export const getPoster = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
+  const png = services.posters.png(input.params.id);
+  res.setHeader('Cache-Control', IMMUTABLE);
+  res.type('image/png').send(png);
+};

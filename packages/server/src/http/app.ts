@@ -12,6 +12,7 @@ import type { AssignmentPolicyId } from '../services/assignment.js';
 import { createServices, type Services } from '../services/index.js';
 import type { Resimulator } from '../services/solutions.js';
 import { clientRouter } from './client.js';
+import { solutionPageMeta } from './page-meta.js';
 import { errorHandler } from './errors.js';
 import { createLogger, requestLogger } from './logging.js';
 import { clientIpResolver, RateLimiter } from './rate-limit.js';
@@ -135,7 +136,7 @@ export function createApp(options: AppOptions): CrowdApp {
       adminToken: options.adminToken,
     }),
   );
-  app.use(clientRouter(options.clientDir ?? DEFAULT_CLIENT_DIR));
+  app.use(clientRouter(options.clientDir ?? DEFAULT_CLIENT_DIR, { headFor: (path, origin) => solutionPageMeta(services.solutions, path, origin) }));
   app.use(errorHandler(logger));
   return app;
 }

@@ -1,4 +1,4 @@
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import express, { type RequestHandler, type Router } from 'express';
 
@@ -18,11 +18,12 @@ export const NOT_BUILT_PAGE = `<!doctype html>
 /**
  * Serves the built client (Vite's dist folder): hashed assets cached for a
  * year, index.html never cached, and index.html for any other GET that is
- * not under /api (the SPA's own routes). Without a build, a clear page
- * says so. The folder is looked at per request, so a build made while the
+ * not under /api (the SPA's own routes), with the head `headFor` gives a
+ * path (the link-preview tags of a solution's page). Without a build, a
+ * clear page says so. The folder is looked at per request, so a build made while the
  * server runs is picked up.
  */
-export function clientRouter(dir: string): Router {
+export function clientRouter(dir: string, options: { headFor?: (path: string, origin: string) => string | undefined } = {}): Router {
   const router = express.Router();
   const index = join(dir, 'index.html');
   router.use(
@@ -45,8 +46,14 @@ export function clientRouter(dir: string): Router {
       return;
     }
     res.setHeader('Cache-Control', 'no-cache');
-    if (existsSync(index)) res.sendFile(index);
-    else res.status(200).type('html').send(NOT_BUILT_PAGE);
+    if (!existsSync(index)) {
+      res.status(200).type('html').send(NOT_BUILT_PAGE);
+      return;
+    }
+    // Link previews: crawlers read the page's head without running the client.
+    const head = options.headFor?.(req.path, `${req.protocol}://${req.get('host') ?? 'localhost'}`);
+    if (head === undefined) res.sendFile(index);
+    else res.type('html').send(readFileSync(index, 'utf8').replace('</head>', `  ${head}\n  </head>`));
   };
   router.use(fallback);
   return router;

@@ -451,6 +451,13 @@ export function openApiDocument(): Json {
           responses: { 200: { description: 'the genome', content: binary }, 404: errorResponse('no such solution', ['not_found']) },
         },
       },
+      '/api/solutions/{id}/poster.png': {
+        get: {
+          summary: 'one frame of the motion as a 1200 × 630 PNG (the Open Graph image of the solution page); never changes',
+          parameters: [idParameter('id', 'solution')],
+          responses: { 200: { description: 'the poster', content: { 'image/png': { schema: { type: 'string', format: 'binary' } } } }, 404: errorResponse('no such solution', ['not_found']) },
+        },
+      },
       '/api/solutions/{id}/animation.{format}': {
         get: {
           summary: 'the stored clip as an animation file: glTF 2.0 (the skeleton as nodes in the XY plane, one animation with translation and rotation per body, buffer embedded) or BVH (a joint per body, centimetres and degrees); never changes',

@@ -4,6 +4,9 @@ import { pino } from 'pino';
 import request from 'supertest';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { Quaternion, Vector3 } from 'three';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 // @ts-expect-error gltf-validator ships no type declarations
 import validator from 'gltf-validator';
@@ -86,6 +89,37 @@ describe('GET /api/solutions/:id/animation.bvh', () => {
       const position = animation.tracks.find((t) => t.name === `${joints[0]!.name}.position`)!;
       expect(position.values[f * 3]).toBeCloseTo(clip.frames[f]![tree[0]!.index]![0] * 100, 2);
     }
+  });
+});
+
+describe('GET /api/solutions/:id/poster.png', () => {
+  it('is a 1200 x 630 PNG of one frame, cacheable for good; 404 for an unknown solution', async () => {
+    const res = await request(h.app).get(`/api/solutions/${ids[0]}/poster.png`).buffer(true).parse(binaryParser).expect(200);
+    expect(res.headers['content-type']).toBe('image/png');
+    expect(res.headers['cache-control']).toMatch(/immutable/);
+    const png = res.body as Buffer;
+    expect(png.subarray(1, 4).toString('latin1')).toBe('PNG');
+    // IHDR: width and height, big-endian, at bytes 16 and 20.
+    expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([1200, 630]);
+    expect(png.length).toBeGreaterThan(5000);
+    expect(errorCode(await request(h.app).get('/api/solutions/9999/poster.png').expect(404))).toBe('not_found');
+  });
+});
+
+describe('link previews', () => {
+  it("a solution's page and its embed carry Open Graph and Twitter card tags with the poster; other pages do not", async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-client-'));
+    writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><title>crowdanim</title></head><body></body></html>');
+    const site = makeApp({ db: h.db, clientDir: dir });
+    const id = ids[0]!;
+    for (const path of [`/solutions/${id}`, `/embed/${id}`]) {
+      const page = await request(site.app).get(path).set('Host', 'crowd.example').expect(200);
+      expect(page.text).toContain(`<meta property="og:image" content="http://crowd.example/api/solutions/${id}/poster.png" />`);
+      expect(page.text).toContain('<meta name="twitter:card" content="summary_large_image" />');
+      expect(page.text).toMatch(/<meta property="og:title" content="crowdanim solution \d+: [a-z]+-v1" \/>/);
+      expect(page.text).toMatch(/<meta property="og:description" content="A physically simulated [a-z]+, evolved: [-0-9.]+ m forward; (not rated yet|\d+% of \d+ raters? call it natural)\." \/>/);
+    }
+    for (const path of ['/', '/solutions/9999', '/rate']) expect((await request(site.app).get(path).expect(200)).text).not.toContain('og:image');
   });
 });
 

@@ -5,7 +5,7 @@ import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
 import { adminLog, banRater, markGold, refitReliability, setHidden } from '../handlers/admin.js';
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
-import { getAnimation, getClip, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
+import { getAnimation, getClip, getPoster, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
 import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
@@ -93,6 +93,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.get('/solutions/:id', validate({ params: solutionIdParams }, getSolution(services)));
   api.get('/solutions/:id/clip', validate({ params: solutionIdParams }, getClip(services)));
   api.get('/solutions/:id/genome', validate({ params: solutionIdParams }, getGenome(services)));
+  api.get('/solutions/:id/poster.png', validate({ params: solutionIdParams }, getPoster(services)));
   api.get('/solutions/:id/animation.:format', validate({ params: animationParams }, getAnimation(services)));
 
   api.get('/export/solutions', validate({ query: exportQuerySchema }, exportSolutions(services)));

@@ -3,6 +3,7 @@ import { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 import { AdminService } from './admin.js';
 import { AnimationExportService } from './animation-export.js';
+import { PosterService } from './poster.js';
 import type { AssignmentPolicyId } from './assignment.js';
 import { LeaderboardService } from './leaderboards.js';
 import { ReliabilityService } from './reliability.js';
@@ -43,6 +44,7 @@ export interface Services {
   exports: ExportService;
   critics: CriticService;
   animations: AnimationExportService;
+  posters: PosterService;
   criticRetrainer: CriticRetrainer;
   reliability: ReliabilityService;
   admin: AdminService;
@@ -70,6 +72,7 @@ export function createServices(
     raters,
     solutions,
     animations: new AnimationExportService(solutions),
+    posters: new PosterService(solutions),
     tasks: new TaskService(
       repos,
       { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
