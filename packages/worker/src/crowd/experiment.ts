@@ -1,37 +1,36 @@
 /**
  * `pnpm experiment:crowd-loop`: does the crowd make motions more natural?
  *
- * Starts its own server on a temporary database (the only place simulated
- * raters exist), then for each seed runs, with equal evaluation budgets,
- *   A  fitness only: the walker, `walk` preset, one run;
- *   B  rounds of optimise -> publish the best -> the simulated crowd rates
- *      -> the critic retrains on every rating so far (pnpm critic:train) ->
- *      optimise again with the naturalness term, seeded from the last
- *      round's best.
+ * Starts its own simulated-crowd server on a temporary database (the only
+ * place simulated raters exist), with an admin token, then for each seed
+ * runs, with equal evaluation budgets, on the project's default config
+ * (version 2: gait observation, servo, sep-CMA-ES, 21:8:4):
+ *   A  fitness only: one run of rounds x generations-per-round;
+ *   B  the crowd loop (runCrowdLoop, `pnpm crowd:loop`'s library): rounds of
+ *      optimise -> publish the best -> the simulated crowd rates (the
+ *      afterPublish hook) -> the server retrains its critic (the admin
+ *      action) -> optimise again with the naturalness term, seeded from the
+ *      crowd's best of this loop's publications and the round's best.
+ * Round 0 of B runs A's seed, so B and A share their first round.
  * The hidden naturalness of a final best is the judge's probability of a
  * "yes" (noise-free); the critic never sees the judge, only votes.
  *
  * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
  * --workers N, --generations N (per arm), --population N, --rounds N,
- * --keep (leave the temporary database, e.g. to study critics on it).
- * Ends with the documented key lines naturalness_ratio, naturalness_gain,
- * distance_ratio, ratings_used, critic_auc (the critic's 5-fold held-out
- * AUC against the crowd's classes), after active_votes_saved,
- * active_accuracy_minus_fewest, judge_auc_ceiling (the judge's own AUC
- * against those classes: what label noise leaves) and
- * critic_auc_unseen_vs_judge (the final critic on never-rated solutions
- * against the judge's class).
+ * --publish N (8), --weight W, --keep (leave the temporary database).
+ * Ends with the documented key lines active_votes_saved,
+ * active_accuracy_minus_fewest, judge_auc_ceiling,
+ * critic_auc_unseen_vs_judge, naturalness_ratio, naturalness_gain,
+ * distance_ratio, ratings_used, critic_auc and distance_b_m.
  *
  * Its figures vary from run to run (the server breaks assignment ties at
  * random, so who rates what differs); docs/crowd-loop.md has runs.
  */
-import { spawn, type ChildProcess } from 'node:child_process';
+import { randomBytes } from 'node:crypto';
 import { mkdtempSync, rmSync } from 'node:fs';
-import { createServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
-import { fileURLToPath } from 'node:url';
 import {
   CriticScorer,
   decodeClip,
@@ -49,81 +48,24 @@ import {
 } from '@crowdanim/core/sim';
 import { createNodePool } from '../node/node-pool.js';
 import { driveRun } from '../run-driver.js';
-import { publishSolutions } from '../cli/server-api.js';
+import { parseCriticModel } from '../cli/critic-source.js';
+import { newestCritic, publishSolutions } from '../cli/server-api.js';
 import { judge as defaultJudge } from './default-judge.js';
+import { newCrowdLoop, runCrowdLoop } from './loop.js';
+import { startCrowdServer } from './server-process.js';
 import { loadJudge, simulateCrowd, type Judge } from './simulate.js';
 
-const ROOT = fileURLToPath(new URL('../../../../', import.meta.url));
-
-export function freePort(): Promise<number> {
-  return new Promise((resolve) => {
-    const server = createServer();
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address() as AddressInfo;
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-export async function startServer(db: string, port: number, votes: number, assignment: string): Promise<ChildProcess> {
-  const child = spawn(process.execPath, ['--import', 'tsx', 'src/main.ts'], {
-    cwd: join(ROOT, 'packages/server'),
-    env: {
-      ...process.env,
-      PORT: String(port),
-      HOST: '127.0.0.1',
-      CROWDANIM_DB: db,
-      CROWDANIM_TARGET_VOTES: String(votes),
-      CROWDANIM_ASSIGNMENT: assignment,
-      CROWDANIM_SIMULATION: '1',
-      CROWDANIM_DEMO: '0',
-      // A script is the crowd here: no rate limits.
-      CROWDANIM_RATE_IP: '0',
-      CROWDANIM_RATE_RATER: '0',
-      CROWDANIM_RATE_RATER_CREATION: '0',
-      CROWDANIM_RATE_UPLOAD: '0',
-      CROWDANIM_RESIM_QUEUE: '1000',
-      CROWDANIM_LOG_LEVEL: 'warn',
-    },
-    stdio: ['ignore', 'ignore', 'inherit'],
-  });
-  for (let attempt = 0; attempt < 600; attempt++) {
-    try {
-      if ((await fetch(`http://127.0.0.1:${port}/api/health`)).ok) return child;
-    } catch {
-      // not listening yet
-    }
-    if (child.exitCode !== null) throw new Error(`the server exited with code ${child.exitCode}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error('the server did not answer /api/health within 60 s');
-}
-
-function trainCritic(db: string, seed: number): Promise<void> {
-  return new Promise((resolve, reject) => {
-    const child = spawn('pnpm', ['--silent', 'critic:train', '--db', db, '--seed', String(seed)], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-    child.on('close', (code) => (code === 0 ? resolve() : reject(new Error(`critic:train exited with ${code}`))));
-  });
-}
-
-interface CriticInfo {
-  model: CriticModel;
-  metrics: { auc: number | null; accuracy: number };
-  ratings: number;
-}
-
-async function currentCritic(base: string): Promise<CriticInfo> {
-  const response = await fetch(`${base}/api/critic`);
-  if (!response.ok) throw new Error(`GET /api/critic: HTTP ${response.status}`);
-  return (await response.json()) as CriticInfo;
-}
-
-function hiddenNaturalness(judge: Judge, config: ExperimentConfig, best: BestSolution): { naturalness: number; distance: number } {
-  const episode = runEpisode(config, decodeGenome(best.genome));
+function hiddenNaturalness(judge: Judge, config: ExperimentConfig, genome: string): { naturalness: number; distance: number } {
+  const episode = runEpisode(config, decodeGenome(genome));
   return { naturalness: judge(decodeClip(episode.clip), skeletonSpecOf(config)), distance: episode.terms.distance };
 }
 
 const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
+const median = (xs: number[]) => {
+  const sorted = [...xs].sort((a, b) => a - b);
+  const mid = Math.floor(sorted.length / 2);
+  return sorted.length % 2 === 1 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
+};
 
 /** A solution the crowd never rated (a run's hall of fame minus what was published). */
 interface UnseenSolution {
@@ -209,28 +151,26 @@ interface PolicyOutcome {
  */
 async function comparePolicies(solutions: readonly PublishedSolution[], judge: Judge, noise: number, votes: number, dir: string): Promise<PolicyOutcome[]> {
   const outcomes: PolicyOutcome[] = [];
-  for (const policy of ['fewest', 'active']) {
-    const port = await freePort();
-    const server = await startServer(join(dir, `${policy}.db`), port, votes, policy);
-    const url = `http://127.0.0.1:${port}`;
+  for (const policy of ['fewest', 'active'] as const) {
+    const server = await startCrowdServer({ db: join(dir, `${policy}.db`), votes, assignment: policy });
     try {
       const published = await publishSolutions(
-        url,
+        server.url,
         solutions.map((s) => ({ config: s.config, solution: { genome: s.genome, fitness: s.fitness, terms: {} as BestSolution['terms'], generation: 0 } })),
         { simulated: true },
       );
-      const report = await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: 4242 });
+      const report = await simulateCrowd({ server: server.url, raters: votes + 2, noise, judge, seed: 4242 });
       let correct = 0;
       let counted = 0;
       for (const [i, outcome] of published.entries()) {
         if (!outcome.accepted) continue;
-        const detail = (await (await fetch(`${url}/api/solutions/${outcome.id}`)).json()) as { good: boolean | null };
+        const detail = (await (await fetch(`${server.url}/api/solutions/${outcome.id}`)).json()) as { good: boolean | null };
         counted++;
         if ((detail.good ?? false) === solutions[i]!.judged >= 0.5) correct++;
       }
       outcomes.push({ policy, votes: report.votes, accuracy: correct / Math.max(1, counted) });
     } finally {
-      server.kill('SIGTERM');
+      await server.stop();
     }
   }
   return outcomes;
@@ -245,11 +185,10 @@ async function main(argv: string[]): Promise<number> {
       votes: { type: 'string', default: '10' },
       seeds: { type: 'string', default: '3' },
       workers: { type: 'string', default: '2' },
-      generations: { type: 'string', default: '48' },
+      generations: { type: 'string', default: '160' },
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
-      // 0.5: as natural as 1 within the runs' spread, with more of A's distance kept (docs/crowd-loop.md).
       weight: { type: 'string', default: '0.5' },
       keep: { type: 'boolean', default: false },
     },
@@ -265,53 +204,79 @@ async function main(argv: string[]): Promise<number> {
   const perRound = Math.floor(generations / rounds);
   const publishCount = Number(values.publish);
   const weight = Number(values.weight);
-  const base = { skeleton: 'walker-v1', observation: 'extended', network: { hidden: [16] }, population, episodeSeconds: 6, optimizer: { id: 'ga', params: { mutationRate: 0.1, mutationSigma: 0.3 } } };
+  // The project's default config (version 2), which walks 10 m in a few thousand evaluations.
+  const base = parseExperimentConfig({ population });
 
   const dir = mkdtempSync(join(tmpdir(), 'crowdanim-loop-'));
   const db = join(dir, 'loop.db');
-  const port = await freePort();
-  const server = await startServer(db, port, votes, 'fewest');
-  const url = `http://127.0.0.1:${port}`;
+  const adminToken = randomBytes(24).toString('hex');
+  // The loop asks for a retraining after each round's votes; the server's own threshold is off so that it trains at those points only.
+  const server = await startCrowdServer({
+    db,
+    votes,
+    env: { CROWDANIM_ADMIN_TOKEN: adminToken, CROWDANIM_CRITIC_RETRAIN_RATINGS: '0', CROWDANIM_CRITIC_MIN_SOLUTIONS: '8', CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)) },
+  });
+  const url = server.url;
   const pool = createNodePool({ workers: Number(values.workers) });
   const started = performance.now();
   const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
   const unseen: UnseenSolution[] = [];
   // Genomes the crowd saw: a round seeds the next with its best, published ones included, so they come back.
   const published = new Set<string>();
-  const distinctFame = (run: ExperimentRun) => run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i);
-  let lastAuc = NaN;
+  const distinctFame = <T extends { fitness: number }>(fame: readonly T[]) => fame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i);
+  const elapsed = () => `${((performance.now() - started) / 1000).toFixed(0)} s`;
   try {
-    console.log(`budget: ${population * perRound * rounds} evaluations per arm and seed (population ${population} x ${perRound * rounds} generations); B in ${rounds} rounds of ${perRound}`);
+    console.log(
+      `budget: ${population * perRound * rounds} evaluations per arm and seed (population ${population} x ${perRound * rounds} generations); B in ${rounds} rounds of ${perRound}, ` +
+        `publishing ${publishCount} a round for ${votes} votes each, naturalness weight ${weight}`,
+    );
     for (let seed = 1; seed <= seeds; seed++) {
       const a = ExperimentRun.create({ ...base, generations: perRound * rounds, seed });
       await driveRun(a, pool);
-      rows.push({ seed, arm: 'A', ...hiddenNaturalness(judge, a.config, a.best!) });
-      for (const solution of distinctFame(a)) unseen.push({ config: a.config, genome: solution.genome });
+      rows.push({ seed, arm: 'A', ...hiddenNaturalness(judge, a.config, a.best!.genome) });
+      for (const solution of distinctFame(a.hallOfFame)) unseen.push({ config: a.config, genome: solution.genome });
+      console.log(`seed ${seed} A: best ${a.best!.fitness.toFixed(3)}, distance ${a.best!.terms.distance.toFixed(2)} m, ${elapsed()}`);
 
-      let seedsForNext: string[] = [];
-      let last: ExperimentRun | undefined;
-      for (let round = 0; round < rounds; round++) {
-        const critic = round === 0 ? undefined : await currentCritic(url).catch(() => undefined);
-        const fitness = critic ? { preset: 'walk', weights: { naturalness: weight }, critic: critic.model } : { preset: 'walk' };
-        const run = ExperimentRun.create({ ...base, fitness, generations: perRound, seed: seed * 100 + round, initialPopulation: seedsForNext });
-        await driveRun(run, pool);
-        const fame = distinctFame(run);
-        const distinct = fame.slice(0, publishCount);
-        for (const solution of fame.slice(publishCount)) unseen.push({ config: run.config, genome: solution.genome });
-        for (const solution of distinct) published.add(solution.genome);
-        await publishSolutions(url, distinct.map((solution) => ({ config: run.config, solution })), { simulated: true });
-        await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
-        const rated = ((await (await fetch(`${url}/api/stats`)).json()) as { solutions: number }).solutions;
-        // The critic needs a few rated solutions before it can learn anything.
-        if (rated >= 8) {
-          await trainCritic(db, seed * 10 + round);
-          lastAuc = (await currentCritic(url)).metrics.auc ?? NaN;
-        }
-        seedsForNext = run.hallOfFame.slice(0, Math.floor(population / 2)).map((s) => s.genome);
-        last = run;
-        console.log(`seed ${seed} round ${round}: best ${run.best!.fitness.toFixed(3)}, critic AUC ${lastAuc.toFixed(3)}, ${((performance.now() - started) / 1000).toFixed(0)} s`);
+      const loop = newCrowdLoop(
+        {
+          server: url,
+          rounds,
+          generations: perRound,
+          publishTop: publishCount,
+          votes,
+          waitMinutes: 10,
+          seed,
+          naturalnessWeight: weight,
+          crowdSeeds: Math.floor(population / 4),
+          carry: Math.floor(population / 4),
+          // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
+          crowdScope: 'loop',
+          pollSeconds: 0.2,
+        },
+        base,
+      );
+      const { state } = await runCrowdLoop(
+        loop,
+        { checkpoint: join(dir, `loop-${seed}.json`), adminToken, pool },
+        {
+          afterPublish: async (round) => {
+            await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
+          },
+          onRoundEnd: (round) => {
+            const critic = round.criticAfter ? `critic-${round.criticAfter.criticId} AUC ${round.criticAfter.auc?.toFixed(3) ?? 'n/a'}` : 'no critic';
+            console.log(
+              `seed ${seed} round ${round.round}: best ${round.best.fitness.toFixed(3)}, distance ${round.distance.toFixed(2)} m, critic score ${round.naturalness?.toFixed(3) ?? 'n/a'}, ` +
+                `${round.votes.received} votes, ${critic} (${round.training?.outcome ?? 'no training'}), ${elapsed()}`,
+            );
+          },
+        },
+      );
+      for (const round of state.rounds) {
+        for (const p of round.published) published.add(p.genome);
+        for (const solution of distinctFame(round.hallOfFame)) unseen.push({ config: round.config, genome: solution.genome });
       }
-      rows.push({ seed, arm: 'B', ...hiddenNaturalness(judge, parseExperimentConfig(last!.config), last!.best!) });
+      const last = state.rounds.at(-1)!;
+      rows.push({ seed, arm: 'B', ...hiddenNaturalness(judge, last.config, last.best.genome) });
     }
     const stats = (await (await fetch(`${url}/api/stats`)).json()) as Record<string, number>;
     const ratings = stats.simulatedRatings ?? stats.ratings ?? NaN;
@@ -323,13 +288,18 @@ async function main(argv: string[]): Promise<number> {
     const nB = mean(arm('B').map((r) => r.naturalness));
     const dA = mean(arm('A').map((r) => r.distance));
     const dB = mean(arm('B').map((r) => r.distance));
-    console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; final critic AUC ${lastAuc.toFixed(3)}; ${((performance.now() - started) / 60000).toFixed(1)} min`);
+    const critic = await newestCritic(url);
+    const criticAuc = critic?.metrics.auc ?? NaN;
+    console.log(
+      `\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; ` +
+        `final critic ${critic ? `critic-${critic.id} on ${critic.solutions} solutions, 5-fold AUC ${criticAuc.toFixed(3)}` : 'none'}; ${((performance.now() - started) / 60000).toFixed(1)} min`,
+    );
     const onServer = await publishedSolutions(url, judge);
     const ceiling = judgeCeiling(onServer);
     const neverRated = unseen.filter((s, i) => !published.has(s.genome) && unseen.findIndex((o) => o.genome === s.genome) === i);
-    const held = unseenAuc(judge, (await currentCritic(url)).model, neverRated);
+    const held = critic ? unseenAuc(judge, parseCriticModel(critic.model, 'the final critic'), neverRated) : { auc: NaN, count: 0, good: 0 };
     console.log(
-      `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${lastAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
+      `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${criticAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
         `final critic on ${held.count} never-rated solutions (${held.good} good by the judge) against the judge's class ${held.auc.toFixed(3)}`,
     );
     // The newest 100, as the policies' servers rate them from scratch.
@@ -346,21 +316,23 @@ async function main(argv: string[]): Promise<number> {
     console.log(`naturalness_gain: ${(nB - nA).toFixed(3)}`);
     console.log(`distance_ratio: ${(dB / dA).toFixed(3)}`);
     console.log(`ratings_used: ${ratings}`);
-    console.log(`critic_auc: ${lastAuc.toFixed(3)}`);
-
+    console.log(`critic_auc: ${criticAuc.toFixed(3)}`);
+    console.log(`distance_b_m: ${median(arm('B').map((r) => r.distance)).toFixed(3)}`);
     return 0;
   } finally {
     await pool.close();
-    server.kill('SIGTERM');
+    await server.stop();
     if (values.keep) console.log(`kept the loop's database: ${db}`);
     else rmSync(dir, { recursive: true, force: true });
   }
 }
 
-if (import.meta.url === `file://${process.argv[1]}`) main(process.argv.slice(2)).then(
-  (code) => process.exit(code),
-  (error: unknown) => {
-    console.error(`experiment: ${(error as Error).message}`);
-    process.exit(1);
-  },
-);
+if (import.meta.url === `file://${process.argv[1]}`) {
+  main(process.argv.slice(2)).then(
+    (code) => process.exit(code),
+    (error: unknown) => {
+      console.error(`experiment: ${(error as Error).stack ?? String(error)}`);
+      process.exit(1);
+    },
+  );
+}
