@@ -1,11 +1,11 @@
-import { CONFIG_PRESETS } from '@crowdanim/core/schema';
-import { useId, type ChangeEvent, type ReactNode } from 'react';
+import { CONFIG_PRESETS, parseSkeletonSpec } from '@crowdanim/core/schema';
+import { useId, useMemo, type ChangeEvent } from 'react';
+import { Field, ParamControl } from './fields';
 import {
   ACTUATION_CHOICES,
   BUILT_IN_SKELETONS,
   CONFIG_PRESET_IDS,
   CUSTOM,
-  formatParamValue,
   NOISES,
   OBSERVATIONS,
   optimizerChoices,
@@ -17,12 +17,12 @@ import {
   TERMS,
   withOptimizer,
   type FieldErrors,
-  type FieldKey,
   type FormDraft,
-  type ParamInput,
 } from './form-model';
 import type { CrowdCriticState } from './crowd-critic';
 import { CrowdCriticControl } from './CrowdCriticControl';
+import { draftSkeleton } from './scenario-model';
+import { ScenariosEditor } from './ScenariosEditor';
 
 export interface ConfigFormProps {
   draft: FormDraft;
@@ -32,79 +32,6 @@ export interface ConfigFormProps {
   disabled?: boolean;
   /** The server's critic ("Naturalness from the crowd"); without it the form only says whether the draft carries a critic. */
   crowdCritic?: CrowdCriticState;
-}
-
-interface FieldProps {
-  label: string;
-  field: FieldKey;
-  errors: FieldErrors;
-  hint?: ReactNode;
-  className?: string;
-  children(props: { id: string; 'aria-invalid'?: true; 'aria-describedby'?: string }): ReactNode;
-}
-
-/** A labelled control with its hint and, when invalid, its error (role="alert", linked by aria-describedby). */
-function Field({ label, field, errors, hint, className, children }: FieldProps) {
-  const id = useId();
-  const messages = errors[field];
-  const errorId = `${id}-error`;
-  const hintId = `${id}-hint`;
-  const describedBy = [messages ? errorId : '', hint ? hintId : ''].filter(Boolean).join(' ');
-  return (
-    <div className={`field${messages ? ' invalid' : ''}${className ? ` ${className}` : ''}`}>
-      <label htmlFor={id}>{label}</label>
-      {children({ id, ...(messages ? { 'aria-invalid': true as const } : {}), ...(describedBy ? { 'aria-describedby': describedBy } : {}) })}
-      {hint ? (
-        <span className="hint" id={hintId}>
-          {hint}
-        </span>
-      ) : null}
-      {messages ? (
-        <p className="field-error" id={errorId} role="alert">
-          {messages.map((m, i) => (
-            <span key={i}>{m}</span>
-          ))}
-        </p>
-      ) : null}
-    </div>
-  );
-}
-
-interface ParamControlProps {
-  control: { id: string; 'aria-invalid'?: true; 'aria-describedby'?: string };
-  param: ParamInput;
-  value: string;
-  onChange(typed: string): void;
-}
-
-/** An optimiser parameter's input, by its kind: a number input, or a select for a flag or a choice. */
-function ParamControl({ control, param, value, onChange }: ParamControlProps) {
-  if (param.kind === 'boolean' || param.kind === 'enum') {
-    const options = param.kind === 'boolean' ? [true, false] : (param.options ?? []);
-    return (
-      <select {...control} value={value} onChange={(e) => onChange(e.currentTarget.value)}>
-        {/* Without a default the parameter may be left out; with one, blank would only repeat it. */}
-        {param.default === undefined || value === '' ? <option value="">{param.default === undefined ? 'not set' : `default (${formatParamValue(param.default)})`}</option> : null}
-        {options.map((option) => (
-          <option key={String(option)} value={String(option)}>
-            {formatParamValue(option)}
-          </option>
-        ))}
-      </select>
-    );
-  }
-  return (
-    <input
-      {...control}
-      type="number"
-      step={param.step}
-      {...(param.min !== undefined ? { min: param.min } : {})}
-      {...(param.max !== undefined ? { max: param.max } : {})}
-      placeholder={param.placeholder}
-      value={value}
-      onChange={(e) => onChange(e.currentTarget.value)}
-    />
-  );
 }
 
 /**
@@ -168,6 +95,7 @@ export function ConfigForm({ draft, errors, onChange, disabled = false, crowdCri
   const selectedOptimizer = optimizers.find((o) => o.id === draft.optimizer);
   const params = optimizerParams(draft.optimizer);
   const setParam = (name: string, typed: string) => set('params', { ...draft.params, [name]: typed });
+  const spec = useMemo(() => draftSkeleton(draft.skeleton, draft.customSkeleton, parseSkeletonSpec), [draft.skeleton, draft.customSkeleton]);
 
   return (
     <form className="config-form" aria-label="Experiment configuration" onSubmit={(e) => e.preventDefault()} noValidate>
@@ -302,6 +230,11 @@ export function ConfigForm({ draft, errors, onChange, disabled = false, crowdCri
             {draft.critic === undefined ? 'none (a non-zero naturalness weight needs a config that carries a trained critic)' : 'carried by the loaded configuration'}
           </p>
         )}
+      </fieldset>
+
+      <fieldset disabled={disabled} className="scenarios">
+        <legend>Scenarios</legend>
+        <ScenariosEditor draft={draft} errors={errors} onChange={onChange} spec={spec} />
       </fieldset>
 
       <fieldset disabled={disabled}>

@@ -23,6 +23,8 @@ import {
   type OptimizerParamValue,
   type OptimizerSummary,
 } from '@crowdanim/core/schema';
+import { paramInput, type ParamInput } from './param-input';
+import { scenarioDraftFromInput, scenarioFieldOfPath, scenarioInput, type ScenarioDraft, type ScenarioFieldKey } from './scenario-model';
 
 /**
  * The studio form's model: a draft of strings (what the user typed), turned
@@ -57,55 +59,7 @@ function defaultsOf(version: unknown): ExperimentConfig {
  */
 export const optimizerChoices = (): OptimizerSummary[] => optimizerSummaries();
 
-/** An optimiser parameter as the form shows it: core's field plus what the input needs. */
-export interface ParamInput extends OptimizerParamField {
-  /** The number input's step: 1 for integers, else a power of ten about a tenth of the default. */
-  step: string;
-  /** Shown in a blank field, which means the default. */
-  placeholder: string;
-  /** What the parameter does, its default and its range, in words (the input's accessible description). */
-  hint: string;
-}
-
-/** A parameter value in words: flags read yes / no. */
-export const formatParamValue = (value: OptimizerParamValue): string => (typeof value === 'boolean' ? (value ? 'yes' : 'no') : String(value));
-
-/** The number input's step for a parameter (see ParamInput.step). */
-export function paramStep(field: OptimizerParamField): string {
-  if (field.kind === 'integer') return '1';
-  // The arrows then move a number by about a tenth of its usual size, or a hundredth of its range.
-  const scale = typeof field.default === 'number' && field.default !== 0 ? Math.abs(field.default) / 10 : undefined;
-  const low = field.min ?? field.exclusiveMin;
-  const high = field.max ?? field.exclusiveMax;
-  const span = scale ?? (low !== undefined && high !== undefined && high > low ? (high - low) / 100 : undefined);
-  // Written as 1eN: 10 ** -4 is 0.00009999999999999999 in binary floating point.
-  return span === undefined ? '0.01' : String(Number(`1e${Math.floor(Math.log10(span))}`));
-}
-
-/** "from 2 to 64", "more than 0, at most 10", "at least 0"; undefined without bounds. */
-export function rangeText(field: OptimizerParamField): string | undefined {
-  if (field.min !== undefined && field.max !== undefined) return `from ${field.min} to ${field.max}`;
-  const lower = field.min !== undefined ? `at least ${field.min}` : field.exclusiveMin !== undefined ? `more than ${field.exclusiveMin}` : undefined;
-  const upper = field.max !== undefined ? `at most ${field.max}` : field.exclusiveMax !== undefined ? `less than ${field.exclusiveMax}` : undefined;
-  const parts = [lower, upper].filter((part): part is string => part !== undefined);
-  return parts.length > 0 ? parts.join(', ') : undefined;
-}
-
-const asSentence = (text: string): string => {
-  const capitalised = text.charAt(0).toUpperCase() + text.slice(1);
-  return /[.!?]$/.test(capitalised) ? capitalised : `${capitalised}.`;
-};
-
-function paramInput(field: OptimizerParamField): ParamInput {
-  const limits = [field.default !== undefined ? `default ${formatParamValue(field.default)}` : undefined, rangeText(field)].filter(
-    (part): part is string => part !== undefined,
-  );
-  const hint = [field.description, limits.length > 0 ? limits.join('; ') : undefined]
-    .filter((part): part is string => part !== undefined)
-    .map(asSentence)
-    .join(' ');
-  return { ...field, step: paramStep(field), placeholder: field.default !== undefined ? String(field.default) : '', hint };
-}
+export { formatParamValue, paramStep, rangeText, type ParamInput } from './param-input';
 
 const paramInputsCache = new WeakMap<readonly OptimizerParamField[], ParamInput[]>();
 
@@ -152,6 +106,10 @@ export interface FormDraft {
   generations: string;
   episodeSeconds: string;
   initialPopulation: string[];
+  /** The config's scenarios; none: the config has no `scenarios` (flat ground, no pushes). */
+  scenarios: ScenarioDraft[];
+  /** fitness.acrossScenarios: '' leaves it out (the mean). */
+  acrossScenarios: string;
 }
 
 export type FieldKey =
@@ -173,6 +131,7 @@ export type FieldKey =
   | 'generations'
   | 'episodeSeconds'
   | 'initialPopulation'
+  | ScenarioFieldKey
   | 'form';
 
 export type FieldErrors = Partial<Record<FieldKey, string[]>>;
@@ -243,7 +202,7 @@ export function draftFromConfig(value: unknown): FormDraft {
   const network = (input.network ?? {}) as { hidden?: unknown };
   const hidden = Array.isArray(network.hidden) ? network.hidden.join(',') : defaults.network.hidden.join(',');
   const control = (input.control !== null && typeof input.control === 'object' ? input.control : {}) as { actuation?: unknown; servoGain?: unknown; clockHz?: unknown };
-  const fitness = (input.fitness ?? {}) as { preset?: unknown; weights?: unknown; terminate?: unknown; critic?: unknown };
+  const fitness = (input.fitness ?? {}) as { preset?: unknown; weights?: unknown; terminate?: unknown; critic?: unknown; acrossScenarios?: unknown };
   const weightsIn = (fitness.weights !== null && typeof fitness.weights === 'object' ? fitness.weights : {}) as Record<string, unknown>;
   const weights = Object.fromEntries(TERMS.map((t) => [t, text(weightsIn[t])])) as Record<FitnessTermId, string>;
   const optimizerIn = (input.optimizer ?? {}) as { id?: unknown; params?: unknown };
@@ -271,6 +230,8 @@ export function draftFromConfig(value: unknown): FormDraft {
     generations: pick('generations', defaults.generations),
     episodeSeconds: pick('episodeSeconds', defaults.episodeSeconds),
     initialPopulation: Array.isArray(input.initialPopulation) ? input.initialPopulation.filter((g): g is string => typeof g === 'string') : [],
+    scenarios: Array.isArray(input.scenarios) ? input.scenarios.map(scenarioDraftFromInput) : [],
+    acrossScenarios: text(fitness.acrossScenarios),
   };
 }
 
@@ -288,6 +249,18 @@ export function withOptimizer(draft: FormDraft, optimizer: string): FormDraft {
 export function skeletonTemplate(id: string): string {
   const spec = builtInSkeletons[id] ?? builtInSkeletons['walker-v1']!;
   return JSON.stringify({ ...spec, id: spec.id.replace(/-v\d+$/, '_custom-v1') }, null, 2);
+}
+
+/** The field of an issue's path, and whether its message should say the path (the field shows a group, not that value). */
+function placeOfPath(path: string, draft: FormDraft): { field: FieldKey; withPath: boolean } {
+  const scenario = /^scenarios\[(\d+)\](.*)$/.exec(path);
+  if (scenario) {
+    const index = Number(scenario[1]);
+    const { field, exact } = scenarioFieldOfPath(scenario[2]!, index, draft.scenarios[index]);
+    return { field, withPath: !exact };
+  }
+  const field = fieldOfPath(path, draft);
+  return { field, withPath: path === 'optimizer.params' || field === 'form' };
 }
 
 function fieldOfPath(path: string, draft: FormDraft): FieldKey {
@@ -310,6 +283,8 @@ function fieldOfPath(path: string, draft: FormDraft): FieldKey {
   if (param) return optimizerParams(draft.optimizer).some((p) => p.name === param[1]) ? `param.${param[1]}` : 'optimizer';
   if (path.startsWith('optimizer')) return 'optimizer';
   if (path.startsWith('initialPopulation')) return 'initialPopulation';
+  if (path === 'fitness.acrossScenarios') return 'acrossScenarios';
+  if (path === 'scenarios') return 'scenarios';
   return 'form';
 }
 
@@ -380,6 +355,7 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
   const fitness: Record<string, unknown> = { preset: draft.fitnessPreset, weights };
   if (draft.terminate !== '') fitness.terminate = draft.terminate === 'yes';
   if (draft.critic !== undefined) fitness.critic = draft.critic;
+  if (draft.acrossScenarios !== '') fitness.acrossScenarios = draft.acrossScenarios;
   input.fitness = fitness;
 
   const paramFields = new Map(optimizerParams(draft.optimizer).map((field) => [field.name, field]));
@@ -400,18 +376,28 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
     else input[key] = n;
   }
   input.initialPopulation = draft.initialPopulation;
+  if (draft.scenarios.length > 0) {
+    input.scenarios = draft.scenarios.map((scenario, i) => {
+      const built = scenarioInput(scenario, i);
+      for (const [field, message] of built.errors) add(errors, field, message);
+      return built.input;
+    });
+  }
 
   // Core's own validation, as the server and the workers will apply it.
   let config: ExperimentConfig | null = null;
   const checked = skeletonOk ? input : { ...input, skeleton: 'walker-v1', initialPopulation: [] };
+  // A field whose text is no value at all already says so; core's word on the value left out would only repeat it.
+  const typedWrong = new Set(Object.keys(errors));
   try {
     config = parseExperimentConfig(checked);
   } catch (e) {
     if (!(e instanceof ConfigError)) throw e;
     for (const issue of e.issues) {
-      const field = fieldOfPath(issue.path, draft);
+      const { field, withPath } = placeOfPath(issue.path, draft);
       if (!skeletonOk && (field === 'customSkeleton' || field === 'initialPopulation')) continue;
-      add(errors, field, issue.path === 'optimizer.params' || field === 'form' ? `${issue.path}: ${issue.message}` : issue.message);
+      if (typedWrong.has(field)) continue;
+      add(errors, field, withPath ? `${issue.path}: ${issue.message}` : issue.message);
     }
   }
   const valid = Object.keys(errors).length === 0;
