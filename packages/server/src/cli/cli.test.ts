@@ -1,4 +1,4 @@
-import { mkdtempSync, readFileSync, readdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PassThrough } from 'node:stream';
@@ -8,6 +8,8 @@ import { openDatabase } from '../db/open.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { insertSolution, makeApp, newRater, snapshot } from '../test-support/harness.js';
 import { runAdmin } from './admin.js';
+import { runClipExport } from './clip-export.js';
+import { createRng, encodeGenome, parseExperimentConfig, randomGenome, resolveExperiment } from '@crowdanim/core/sim';
 import { runExport } from './export.js';
 
 /** A database file with two solutions and one vote, made through the app. */
@@ -115,6 +117,50 @@ describe('pnpm crowd:admin retrain', () => {
     ]);
     expect(after.prepare("SELECT count(*) FROM solutions WHERE critic_id = 1").pluck().get()).toBe(12);
     after.close();
+  });
+});
+
+describe('pnpm clip:export', () => {
+  it('writes a stored solution or a batch result as glTF, BVH or JSON, offline; bad input exits 2 and writes nothing', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-clip-'));
+    const file = join(dir, 'crowd.db');
+    const h = makeApp({ db: openDatabase(file) });
+    const { id } = insertEpisodeSolutions(h.app, 1, 3)[0]!;
+    h.db.close();
+    const out = capture();
+    for (const format of ['gltf', 'bvh', 'json']) {
+      expect(await runClipExport(['--db', file, '--id', String(id), '--format', format, '--out', join(dir, `a.${format}`)], out.push)).toBe(0);
+    }
+    expect(JSON.parse(readFileSync(join(dir, 'a.gltf'), 'utf8'))).toMatchObject({ asset: { version: '2.0' }, animations: [{ name: 'motion' }] });
+    expect(readFileSync(join(dir, 'a.bvh'), 'utf8')).toMatch(/^HIERARCHY\nROOT torso/);
+    expect(JSON.parse(readFileSync(join(dir, 'a.json'), 'utf8'))).toMatchObject({ skeleton: 'walker-v1', fps: 30 });
+    expect(out.lines[0]).toMatch(/^clip:export: 31 frames of walker-v1 at 30 fps as gltf to /);
+
+    // A batch result with a stairs scenario: its best is re-simulated, and the JSON clip carries the world.
+    const config = parseExperimentConfig({ episodeSeconds: 1, scenarios: [{ terrain: { kind: 'stairs' } }] });
+    const genome = encodeGenome(randomGenome(resolveExperiment(config).layout, createRng('seeded', 1)));
+    writeFileSync(join(dir, 'result.json'), JSON.stringify({ format: 'crowdanim-batch-result', version: 1, config, history: [], best: { genome, fitness: 0 } }));
+    expect(await runClipExport(['--result', join(dir, 'result.json'), '--format', 'json', '--out', join(dir, 'r.json')], out.push)).toBe(0);
+    expect(JSON.parse(readFileSync(join(dir, 'r.json'), 'utf8'))).toMatchObject({ version: 2, world: { terrain: 'stairs' } });
+
+    writeFileSync(join(dir, 'not-a-result.json'), JSON.stringify({ format: 'something' }));
+    const bad: [string[], string][] = [
+      [['--id', String(id), '--db', file, '--format', 'fbx', '--out', join(dir, 'x')], '--format must be one of gltf, bvh, json, not "fbx"'],
+      [['--id', String(id), '--db', file, '--format', 'gltf'], '--out FILE is missing'],
+      [['--format', 'gltf', '--out', join(dir, 'x')], 'give either --id N'],
+      [['--id', 'x', '--db', file, '--format', 'gltf', '--out', join(dir, 'x')], 'a solution id is a positive integer'],
+      [['--result', join(dir, 'not-a-result.json'), '--format', 'gltf', '--out', join(dir, 'x')], 'not a pnpm batch result file'],
+      [['--result', join(dir, 'missing.json'), '--format', 'gltf', '--out', join(dir, 'x')], 'ENOENT'],
+    ];
+    for (const [args, message] of bad) {
+      const err = capture();
+      expect(await runClipExport(args, () => {}, err.push), args.join(' ')).toBe(2);
+      expect(err.lines.join('\n')).toContain(message);
+    }
+    const unknown = capture();
+    expect(await runClipExport(['--id', '999', '--db', file, '--format', 'gltf', '--out', join(dir, 'x')], () => {}, unknown.push)).toBe(1);
+    expect(unknown.lines[0]).toContain('no solution 999');
+    expect(readdirSync(dir).filter((f) => f.startsWith('x'))).toEqual([]);
   });
 });
 

@@ -1,0 +1,106 @@
+import { writeFile, rename } from 'node:fs/promises';
+import { parseArgs } from 'node:util';
+import { clipToBvh, clipToGltf } from '@crowdanim/core/export';
+import { ConfigError, decodeClip, decodeGenome, parseExperimentConfig, runEpisode, skeletonSpecOf, type DecodedClip, type SkeletonSpec } from '@crowdanim/core/sim';
+import { readFileSync } from 'node:fs';
+import { z } from 'zod';
+import { ApiError } from '../errors.js';
+import { createRepositories } from '../repositories/index.js';
+import { openCommandDatabase, UsageError, userFile } from './database.js';
+
+export const CLIP_EXPORT_FORMATS = ['gltf', 'bvh', 'json'] as const;
+
+export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE] | --result FILE) --format gltf|bvh|json --out FILE
+  --id N         a solution of the server's database (--db FILE, else CROWDANIM_DB): its stored clip
+  --result FILE  a pnpm batch result file: its best genome, re-simulated with its config
+  --format       gltf (glTF 2.0, one file), bvh (Biovision, cm and degrees) or json (the decoded clip)
+  --out FILE     where to write (atomically: a temporary file renamed at the end)
+The same files as GET /api/solutions/:id/animation.gltf and .bvh; works offline.`;
+
+/** What the command reads of a batch result file (pnpm batch --out). */
+const batchResultSchema = z.object({
+  format: z.literal('crowdanim-batch-result', { error: 'not a pnpm batch result file (its "format" is not "crowdanim-batch-result")' }),
+  config: z.unknown(),
+  best: z.object({ genome: z.string() }, { error: 'the result has no best solution' }).loose(),
+}).loose();
+
+/** `pnpm clip:export`: a clip as an animation file. Exit code 0, 2 bad arguments or input, 1 failure. */
+export async function runClipExport(argv: readonly string[], out: (line: string) => void = console.log, err: (line: string) => void = console.error, env = process.env): Promise<number> {
+  let db;
+  try {
+    let values;
+    try {
+      ({ values } = parseArgs({
+        args: [...argv],
+        options: { id: { type: 'string' }, db: { type: 'string' }, result: { type: 'string' }, format: { type: 'string' }, out: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
+        strict: true,
+      }));
+    } catch (error) {
+      throw new UsageError(`${(error as Error).message}\n${CLIP_EXPORT_USAGE}`);
+    }
+    if (values.help) {
+      out(CLIP_EXPORT_USAGE);
+      return 0;
+    }
+    const format = values.format;
+    if (format === undefined || !(CLIP_EXPORT_FORMATS as readonly string[]).includes(format)) {
+      throw new UsageError(`--format must be one of ${CLIP_EXPORT_FORMATS.join(', ')}${format === undefined ? '' : `, not "${format}"`}\n${CLIP_EXPORT_USAGE}`);
+    }
+    if (values.out === undefined) throw new UsageError(`--out FILE is missing\n${CLIP_EXPORT_USAGE}`);
+    if ((values.id === undefined) === (values.result === undefined)) throw new UsageError(`give either --id N (with the database) or --result FILE\n${CLIP_EXPORT_USAGE}`);
+    if (values.result !== undefined && values.db !== undefined) throw new UsageError('--db goes with --id, not with --result');
+
+    let clip: DecodedClip;
+    let spec: SkeletonSpec;
+    let name: string;
+    if (values.id !== undefined) {
+      if (!/^[1-9][0-9]{0,14}$/.test(values.id)) throw new UsageError(`--id "${values.id}": a solution id is a positive integer`);
+      const id = Number(values.id);
+      db = openCommandDatabase(values.db, env);
+      const repos = createRepositories(db);
+      const row = repos.solutions.get(id);
+      const stored = repos.solutions.clip(id);
+      if (!row || !stored) throw new ApiError(404, 'not_found', `no solution ${id}`);
+      clip = decodeClip(new Uint8Array(stored));
+      spec = skeletonSpecOf(parseExperimentConfig(JSON.parse(row.config)));
+      name = `crowdanim solution ${id}`;
+    } else {
+      const file = userFile(values.result!, env);
+      let parsed;
+      try {
+        parsed = batchResultSchema.safeParse(JSON.parse(readFileSync(file, 'utf8')));
+      } catch (error) {
+        throw new UsageError(`--result ${values.result}: ${(error as Error).message}`);
+      }
+      if (!parsed.success) throw new UsageError(`--result ${values.result}: ${parsed.error.issues[0]!.message}`);
+      let config;
+      try {
+        config = parseExperimentConfig(parsed.data.config);
+      } catch (error) {
+        if (error instanceof ConfigError) throw new UsageError(`--result ${values.result}: ${error.message}`);
+        throw error;
+      }
+      clip = decodeClip(runEpisode(config, decodeGenome(parsed.data.best.genome)).clip);
+      spec = skeletonSpecOf(config);
+      name = `crowdanim batch result ${values.result}`;
+    }
+
+    const text =
+      format === 'gltf' ? JSON.stringify(await clipToGltf(clip, spec, { name })) : format === 'bvh' ? clipToBvh(clip, spec) : `${JSON.stringify(clip)}\n`;
+    const target = userFile(values.out, env);
+    const partial = `${target}.partial-${process.pid}`;
+    await writeFile(partial, text);
+    await rename(partial, target);
+    out(`clip:export: ${clip.frames.length} frames of ${spec.id} at ${clip.fps} fps as ${format} to ${values.out} (${text.length} bytes)`);
+    return 0;
+  } catch (error) {
+    if (error instanceof UsageError) {
+      err(`clip:export: ${error.message}`);
+      return 2;
+    }
+    err(`clip:export: ${(error as Error).message}`);
+    return 1;
+  } finally {
+    db?.close();
+  }
+}
