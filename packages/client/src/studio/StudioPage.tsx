@@ -7,7 +7,7 @@ import { makeScene, type Scene } from '../clip/scene';
 import { downloadJson } from '../download';
 import { Link, useLocation } from '../router';
 import { readJson, STORAGE_KEYS, writeJson } from '../storage';
-import { bestEpisodeFacts, bestSummary } from './best-summary';
+import { bestEpisodeFacts, bestSummary, scenarioLines } from './best-summary';
 import { RunCharts as PlainRunCharts } from './Charts';
 import { ConfigForm as PlainConfigForm } from './ConfigForm';
 import { crowdSeededPopulation, fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
@@ -209,6 +209,7 @@ export default function StudioPage() {
 
   const last = snapshot.history[snapshot.history.length - 1];
   const bestInWords = snapshot.best && snapshot.config ? bestSummary(bestEpisodeFacts(snapshot.best, snapshot.bestEpisode, snapshot.config)) : null;
+  const perScenario = snapshot.config ? scenarioLines(snapshot.config, snapshot.best, snapshot.bestScenarios) : null;
   const invalidCount = Object.values(evaluated.errors).reduce((n, list) => n + (list?.length ?? 0), 0);
 
   return (
@@ -261,6 +262,24 @@ export default function StudioPage() {
               <dt>What the best did</dt>
               <dd data-testid="best-summary">{bestInWords ?? '–'}</dd>
             </div>
+            {snapshot.config?.scenarios ? (
+              <div className="fact">
+                <dt>Per scenario</dt>
+                <dd>
+                  {perScenario ? (
+                    <ul className="scenario-results" aria-label="Per-scenario fitness">
+                      {perScenario.map((line, i) => (
+                        <li key={i}>{line}</li>
+                      ))}
+                    </ul>
+                  ) : snapshot.best ? (
+                    'replaying the best in each scenario…'
+                  ) : (
+                    '–'
+                  )}
+                </dd>
+              </div>
+            ) : null}
             <div className="fact">
               <dt>Best fitness</dt>
               <dd>{snapshot.best ? snapshot.best.fitness.toFixed(3) : '–'}</dd>

@@ -1,6 +1,6 @@
 import { FITNESS_TERM_IDS, parseExperimentConfig, PHYSICS, type FitnessTerms } from '@crowdanim/core/schema';
 import { describe, expect, it } from 'vitest';
-import { bestEpisodeFacts, bestSummary, type BestEpisodeFacts } from './best-summary';
+import { bestEpisodeFacts, bestSummary, scenarioLines, type BestEpisodeFacts } from './best-summary';
 
 const walk = (facts: Partial<BestEpisodeFacts>): BestEpisodeFacts => ({
   preset: 'walk',
@@ -74,5 +74,30 @@ describe('bestEpisodeFacts', () => {
     // Without termination the episode always runs its whole length.
     const noTermination = parseExperimentConfig({ episodeSeconds: 10, fitness: { terminate: false } });
     expect(bestEpisodeFacts({ terms: terms({ timeStanding: 2 }) }, null, noTermination)).toMatchObject({ seconds: whole, terminated: false });
+  });
+});
+
+describe('scenarioLines', () => {
+  const config = parseExperimentConfig({
+    scenarios: [{ terrain: { kind: 'stairs' } }, { name: 'shoved', pushes: [{ time: 2, body: 'torso', impulse: { x: 30 } }] }, { terrain: { kind: 'slope', angle: -3 } }],
+  });
+  const results = {
+    genome: 'g',
+    scenarios: [
+      { fitness: 1.23456, terms: terms({ distance: 3.21 }), steps: 600, terminated: false },
+      { fitness: 0.5, terms: terms({ distance: 1.04 }), steps: 252, terminated: true },
+      { fitness: -0.25, terms: terms({ distance: -0.3 }), steps: 600, terminated: false },
+    ],
+  };
+
+  it("says the best's fitness and distance in each scenario, by core's label", () => {
+    expect(scenarioLines(config, { genome: 'g' }, results)).toEqual(['stairs up: fitness 1.235, 3.2 m', 'shoved: fitness 0.500, 1.0 m, fell after 4.2 s', 'slope -3°: fitness -0.250, -0.3 m']);
+  });
+
+  it('says nothing without scenarios, or for results of another genome than the best', () => {
+    expect(scenarioLines(parseExperimentConfig({}), { genome: 'g' }, results)).toBeNull();
+    expect(scenarioLines(config, { genome: 'h' }, results)).toBeNull();
+    expect(scenarioLines(config, null, results)).toBeNull();
+    expect(scenarioLines(config, { genome: 'g' }, null)).toBeNull();
   });
 });

@@ -1,5 +1,5 @@
-import { PHYSICS, resolveExperiment, type ExperimentConfig, type FitnessTerms } from '@crowdanim/core/schema';
-import type { EpisodeOutcome } from './protocol';
+import { PHYSICS, resolveExperiment, scenarioLabel, type ExperimentConfig, type FitnessTerms } from '@crowdanim/core/schema';
+import type { BestScenarios, EpisodeOutcome } from './protocol';
 
 /** What the sentence about the best is made of. */
 export interface BestEpisodeFacts {
@@ -84,4 +84,21 @@ export function bestSummary(facts: BestEpisodeFacts): string {
   if (!aboutStayingUp) return `Walked ${travelled} in ${secondsText(seconds)} without falling.`;
   const stayedUp = `stayed up for the whole ${secondsText(seconds)}. Walked ${travelled}.`;
   return jumped ? `${jumped} and ${stayedUp}` : capitalised(stayedUp);
+}
+
+/**
+ * One line per scenario of the run's config about the best's episode in it:
+ * "stairs up: fitness 1.234, 3.2 m" (", fell after 4.2 s" when it fell), the
+ * label core's scenarioLabel makes. Null without scenarios, or while the
+ * results known are another genome's than the best's.
+ */
+export function scenarioLines(config: ExperimentConfig, best: { genome: string } | null, results: BestScenarios | null): string[] | null {
+  const scenarios = config.scenarios;
+  if (!scenarios || !best || !results || results.genome !== best.genome || results.scenarios.length !== scenarios.length) return null;
+  return scenarios.map((scenario, i) => {
+    const result = results.scenarios[i]!;
+    const distance = result.terms.distance ?? Number.NaN;
+    const fell = result.terminated ? `, fell after ${secondsText(result.steps * STEP)}` : '';
+    return `${scenarioLabel(scenario)}: fitness ${result.fitness.toFixed(3)}, ${Number.isFinite(distance) ? `${distance.toFixed(1)} m` : 'no distance'}${fell}`;
+  });
 }

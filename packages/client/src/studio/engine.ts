@@ -1,4 +1,15 @@
-import { decodeGenome, encodeGenome, ExperimentRun, parseExperimentConfig, PHYSICS, resolveExperiment, type Genome } from '@crowdanim/core/sim';
+import {
+  decodeGenome,
+  encodeGenome,
+  EpisodeRunner,
+  ExperimentRun,
+  parseExperimentConfig,
+  PHYSICS,
+  resolveExperiment,
+  type ExperimentConfig,
+  type Genome,
+  type ScenarioResult,
+} from '@crowdanim/core/sim';
 import type { createBrowserPool } from '@crowdanim/worker/browser';
 import type { EpisodeOutcome, FromRunWorker, ToRunWorker } from './protocol';
 
@@ -28,6 +39,8 @@ export class RunEngine {
   private lastCheckpointAt = -Infinity;
   private checkpointCostMs = 0;
   private warming: Promise<unknown> | undefined;
+  /** The episodes of the best of a config with scenarios, run here (see bestEpisodeHere). */
+  private here: { config: ExperimentConfig; runner: EpisodeRunner } | undefined;
 
   constructor(
     private readonly poolFactory: () => EvaluationPool,
@@ -177,20 +190,28 @@ export class RunEngine {
     this.emit({ type: 'checkpoint', runId, generation: run.generation, text });
   }
 
-  /** Asks an evaluation worker for the best genome's clip when the best has changed (one request at a time). */
+  /**
+   * Asks for the best genome's clip when the best has changed (one request
+   * at a time): from an evaluation worker, or, for a config with
+   * scenarios, from this worker itself (bestEpisodeHere), with the best's
+   * result per scenario.
+   */
   private requestBestClip(runId: number, run: ExperimentRun, signal: AbortSignal): void {
     const best = run.best;
     if (!best || this.clipPending || best.genome === this.clipGenome || !this.pool) return;
     this.clipPending = true;
     const genome = best.genome;
-    this.pool
-      .evaluate([decodeGenome(genome)], { recordClip: true, signal })
+    const episode: Promise<{ clip?: Uint8Array; scenarios?: ScenarioResult[] } | undefined> = run.config.scenarios
+      ? this.bestEpisodeHere(run.config, genome, signal)
+      : this.pool.evaluate([decodeGenome(genome)], { recordClip: true, signal }).then((results) => results[0]);
+    episode
       .then(
-        (results) => {
-          const clip = results[0]?.clip;
+        (result) => {
+          const clip = result?.clip;
           if (!clip || this.run !== run) return;
           this.clipGenome = genome;
-          this.emit({ type: 'clip', runId, genome, clip }, [clip.buffer as ArrayBuffer]);
+          const scenarios = result.scenarios;
+          this.emit({ type: 'clip', runId, genome, clip, ...(scenarios ? { scenarios } : {}) }, [clip.buffer as ArrayBuffer]);
         },
         () => undefined,
       )
@@ -198,5 +219,29 @@ export class RunEngine {
         this.clipPending = false;
         if (this.run === run && !signal.aborted && run.best && run.best.genome !== this.clipGenome) this.requestBestClip(runId, run, signal);
       });
+  }
+
+  /**
+   * The best's episodes of a config with scenarios, run in this (the run)
+   * worker: the evaluation workers report a genome's combined fitness only
+   * (packages/worker's protocol has no per-scenario results), and the
+   * studio shows the best's fitness in each scenario. One episode per
+   * scenario per new best (about 20 ms per 10 s walker episode), on a later
+   * task, so the generation in flight is dispatched first; never on the
+   * page's thread.
+   */
+  private bestEpisodeHere(config: ExperimentConfig, genome: string, signal: AbortSignal): Promise<{ clip: Uint8Array; scenarios?: ScenarioResult[] }> {
+    return new Promise((resolve, reject) => {
+      setTimeout(() => {
+        if (signal.aborted) return reject(Object.assign(new Error('cancelled'), { name: 'AbortError' }));
+        try {
+          if (this.here?.config !== config) this.here = { config, runner: new EpisodeRunner(resolveExperiment(config)) };
+          const result = this.here.runner.run(decodeGenome(genome), { recordClip: true });
+          resolve({ clip: result.clip, ...(result.scenarios ? { scenarios: result.scenarios } : {}) });
+        } catch (e) {
+          reject(e as Error);
+        }
+      }, 0);
+    });
   }
 }

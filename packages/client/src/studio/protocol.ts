@@ -1,5 +1,5 @@
 // Types only: erased from the page's bundle.
-import type { BestSolution, ExperimentConfig, GenerationStats, RunCheckpoint } from '@crowdanim/core/sim';
+import type { BestSolution, ExperimentConfig, GenerationStats, RunCheckpoint, ScenarioResult } from '@crowdanim/core/sim';
 
 /**
  * Messages between the studio page and its run worker. The run worker owns
@@ -30,6 +30,12 @@ export interface EpisodeOutcome {
   terminated: boolean;
 }
 
+/** The best's result in each scenario of its config (core's EpisodeResult.scenarios), for the genome `genome`. */
+export interface BestScenarios {
+  genome: string;
+  scenarios: ScenarioResult[];
+}
+
 export type FromRunWorker =
   | { type: 'started'; runId: number; workers: number }
   | {
@@ -46,7 +52,8 @@ export type FromRunWorker =
     }
   /** ExperimentRun.checkpoint() as JSON text, after `generation` completed generations. */
   | { type: 'checkpoint'; runId: number; generation: number; text: string }
-  | { type: 'clip'; runId: number; genome: string; clip: Uint8Array }
+  /** The best's clip (of its first scenario); with scenarios, its result in each, in config order. */
+  | { type: 'clip'; runId: number; genome: string; clip: Uint8Array; scenarios?: ScenarioResult[] }
   | { type: 'finished'; runId: number }
   | { type: 'failed'; runId: number; message: string };
 

@@ -1,4 +1,4 @@
-import { decodeGenome, ExperimentRun, FITNESS_TERM_IDS, parseExperimentConfig, PHYSICS, type ExperimentConfig, type Genome } from '@crowdanim/core/sim';
+import { decodeClip, decodeGenome, ExperimentRun, FITNESS_TERM_IDS, parseExperimentConfig, PHYSICS, runEpisode, type ExperimentConfig, type Genome } from '@crowdanim/core/sim';
 import { describe, expect, it } from 'vitest';
 import { walkerClip } from '../../test/fixtures';
 import { RunEngine, type EvaluationPool } from './engine';
@@ -170,5 +170,48 @@ describe('StudioRunner with its run engine', () => {
     const done = await until(second, (s) => s.status === 'finished' || s.status === 'failed');
     expect(done.error).toBeNull();
     expect(done.history).toEqual((await reference(long, new FakePool())).history);
+  });
+
+  it("with scenarios, replays the best in each scenario (in the run worker) and reports and keeps its result per scenario", async () => {
+    const pool = new FakePool();
+    const runner = new StudioRunner(inProcess(pool));
+    const withScenarios = parseExperimentConfig({
+      ...config,
+      scenarios: [{ terrain: { kind: 'stairs' } }, { terrain: { kind: 'flat' }, pushes: [{ time: 0.5, body: 'torso', impulse: { x: 20 } }] }],
+    });
+    runner.start(withScenarios);
+    const done = await until(runner, (s) => s.status === 'finished' && s.bestScenarios?.genome === s.best?.genome);
+    const genome = done.best!.genome;
+    // Exactly what core's episode (as the server re-simulates) makes of the best, scenario by scenario.
+    const episode = runEpisode(withScenarios, decodeGenome(genome));
+    expect(done.bestScenarios).toEqual({ genome, scenarios: JSON.parse(JSON.stringify(episode.scenarios)) });
+    expect(done.bestClipGenome).toBe(genome);
+    // The clip is the first scenario's, with its world.
+    const clip = decodeClip(done.bestClip!);
+    expect(clip.version).toBe(2);
+    expect(clip.world?.terrain).toBe('stairs');
+    expect(done.bestClip).toEqual(episode.clip);
+
+    expect(stored().ui.bestScenarios).toEqual(done.bestScenarios);
+    runner.dispose();
+    const reloaded = new StudioRunner(inProcess(new FakePool()));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestScenarios).toEqual(done.bestScenarios);
+    // Results of another genome than the stored clip's, or malformed ones, are not believed.
+    localStorage.setItem('crowdanim.studio.run', JSON.stringify({ ...stored(), ui: { ...stored().ui, bestScenarios: { ...done.bestScenarios, genome: 'other' } } }));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestScenarios).toBeNull();
+    localStorage.setItem('crowdanim.studio.run', JSON.stringify({ ...stored(), ui: { ...stored().ui, bestScenarios: { genome, scenarios: [{ fitness: 'high' }] } } }));
+    reloaded.restore();
+    expect(reloaded.getSnapshot().bestScenarios).toBeNull();
+  });
+
+  it('without scenarios, the best clip still comes from the pool and carries no per-scenario results', async () => {
+    const pool = new FakePool();
+    const runner = new StudioRunner(inProcess(pool));
+    runner.start(config);
+    const done = await until(runner, (s) => s.status === 'finished' && s.bestClipGenome === s.best?.genome);
+    expect(done.bestScenarios).toBeNull();
+    expect(decodeClip(done.bestClip!).world).toBeUndefined();
   });
 });

@@ -1,10 +1,10 @@
 // Types only from core/sim: the page thread never loads the simulation.
 import type { BestSolution, ExperimentConfig, GenerationStats, RunCheckpoint } from '@crowdanim/core/sim';
-import { base64ToBytes, bytesToBase64 } from '@crowdanim/core/schema';
+import { base64ToBytes, bytesToBase64, FITNESS_TERM_IDS, type FitnessTermId } from '@crowdanim/core/schema';
 import { defaultBrowserWorkers } from '@crowdanim/worker/browser';
 import { z } from 'zod';
 import { readJson, removeKey, STORAGE_KEYS, writeText } from '../storage';
-import type { ConnectRunPort, EpisodeOutcome, FromRunWorker, RunPort } from './protocol';
+import type { BestScenarios, ConnectRunPort, EpisodeOutcome, FromRunWorker, RunPort } from './protocol';
 
 export type RunStatus = 'idle' | 'running' | 'paused' | 'stopped' | 'finished' | 'failed';
 
@@ -25,6 +25,8 @@ export interface RunSnapshot {
   /** The best's clip (recorded by an evaluation worker), and which genome it shows. */
   bestClip: Uint8Array | null;
   bestClipGenome: string | null;
+  /** With scenarios: a best's result in each (the best whose clip is shown); check its genome against `best`. */
+  bestScenarios: BestScenarios | null;
   /** The run's own configuration (the form may have changed since). */
   config: ExperimentConfig | null;
   parentId: number | null;
@@ -53,6 +55,8 @@ export interface StoredRun {
     bestClipGenome: string | null;
     /** Absent in records written before it was kept. */
     bestEpisode?: EpisodeOutcome | null;
+    /** Absent in records written before scenarios. */
+    bestScenarios?: BestScenarios | null;
     parentId: number | null;
     savedAt: string;
   };
@@ -80,6 +84,31 @@ export function episodeOutcomeOf(value: unknown, genome: string | undefined): Ep
   return parsed.success && parsed.data.genome === genome ? parsed.data : null;
 }
 
+/**
+ * The best's per-scenario results come from the run worker and from local
+ * storage: checked the same way (a bad one is dropped, and the studio shows
+ * no per-scenario line until the next clip).
+ */
+const bestScenariosSchema = z.object({
+  genome: z.string(),
+  scenarios: z
+    .array(
+      z.object({
+        fitness: z.number(),
+        terms: z.partialRecord(z.enum(FITNESS_TERM_IDS as [FitnessTermId, ...FitnessTermId[]]), z.number()),
+        steps: z.int().nonnegative(),
+        terminated: z.boolean(),
+      }),
+    )
+    .min(1)
+    .max(8),
+});
+
+/** The per-scenario results if they are valid (and, given `genome`, that genome's), else null. */
+export function bestScenariosOf(value: unknown, genome?: string): BestScenarios | null {
+  const parsed = bestScenariosSchema.safeParse(value);
+  return parsed.success && (genome === undefined || parsed.data.genome === genome) ? (parsed.data as BestScenarios) : null;
+}
 
 const EMPTY: RunSnapshot = {
   status: 'idle',
@@ -92,6 +121,7 @@ const EMPTY: RunSnapshot = {
   bestEpisode: null,
   bestClip: null,
   bestClipGenome: null,
+  bestScenarios: null,
   config: null,
   parentId: null,
   workers: 0,
@@ -240,7 +270,11 @@ export class StudioRunner {
         this.store(message.generation >= s.generations);
         return;
       case 'clip':
-        this.update({ bestClip: message.clip, bestClipGenome: message.genome });
+        this.update({
+          bestClip: message.clip,
+          bestClipGenome: message.genome,
+          bestScenarios: message.scenarios ? bestScenariosOf({ genome: message.genome, scenarios: message.scenarios }) : null,
+        });
         this.store();
         return;
       case 'finished':
@@ -267,6 +301,7 @@ export class StudioRunner {
         population: ui.population ?? [],
         bestClip: clip,
         bestClipGenome: ui.bestClipGenome ?? null,
+        bestScenarios: ui.bestClipGenome ? bestScenariosOf(ui.bestScenarios, ui.bestClipGenome) : null,
         parentId: ui.parentId ?? null,
         workers: defaultBrowserWorkers(),
       };
@@ -336,6 +371,7 @@ export class StudioRunner {
       bestClip: s.bestClip ? bytesToBase64(s.bestClip) : null,
       bestClipGenome: s.bestClipGenome,
       bestEpisode: s.bestEpisode,
+      bestScenarios: s.bestScenarios,
       parentId: s.parentId,
       savedAt: new Date().toISOString(),
     } satisfies StoredRun['ui']);
