@@ -54,7 +54,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
   ctx.fillStyle = COLOURS.sky;
   ctx.fillRect(0, 0, width, height);
   let groundDrawn = 0;
-  if (world) groundDrawn = drawGround(ctx, world.ground.pieces, left, right, toX, toY);
+  if (world) groundDrawn = drawGround(ctx, world.ground.pieces, left, right, base - (height - groundY) / scale - 0.1, toX, toY);
   else {
     ctx.fillStyle = COLOURS.ground;
     ctx.fillRect(0, groundY, width, height - groundY);
@@ -117,14 +117,17 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
  * Fills the ground pieces in view, each the polygon (x0, bottom), (x1,
  * bottom), (x1, y1), (x0, y0), in one path (no seams between neighbours),
  * then strokes their tops joined into one line (risers and pit walls are
- * the joins). Pieces reaching far outside the view are cut at its edges.
- * Returns how many pieces it drew.
+ * the joins). Pieces reaching far outside the view are cut at its edges,
+ * and a bottom above the view's bottom (`floor`) is taken down to it: a
+ * piece is 1 m thick, and a tall step seen from below would otherwise
+ * float in the sky. Returns how many pieces it drew.
  */
-function drawGround(
+export function drawGround(
   ctx: CanvasRenderingContext2D,
   pieces: readonly GroundPiece[],
   left: number,
   right: number,
+  floor: number,
   toX: (x: number) => number,
   toY: (y: number) => number,
 ): number {
@@ -140,8 +143,9 @@ function drawGround(
   for (let i = first; i < end; i++) {
     const piece = pieces[i]!;
     const { xa, xb, ya, yb } = cut(piece);
-    ctx.moveTo(toX(xa), toY(piece.bottom));
-    ctx.lineTo(toX(xb), toY(piece.bottom));
+    const bottom = Math.min(piece.bottom, floor);
+    ctx.moveTo(toX(xa), toY(bottom));
+    ctx.lineTo(toX(xb), toY(bottom));
     ctx.lineTo(toX(xb), toY(yb));
     ctx.lineTo(toX(xa), toY(ya));
     ctx.closePath();

@@ -116,9 +116,6 @@ function ScenarioEditor({ index, scenario, errors, spec, seconds, onChange, onRe
             </select>
           )}
         </Field>
-        <button type="button" className="remove-scenario" onClick={onRemove} aria-label={`Remove scenario ${n}`}>
-          Remove
-        </button>
       </div>
       {fields.length > 0 ? (
         <div className="terrain-params">
@@ -167,8 +164,14 @@ function ScenarioEditor({ index, scenario, errors, spec, seconds, onChange, onRe
                     {(c) => <input {...c} type="number" step="1" placeholder="0" value={push.y} onChange={(e) => setPush(p, { y: e.currentTarget.value })} />}
                   </Cell>
                   <td>
-                    <button type="button" onClick={() => onChange({ ...scenario, pushes: scenario.pushes.filter((_, i) => i !== p) })} aria-label={`Remove push ${p + 1}`}>
-                      Remove
+                    <button
+                      type="button"
+                      className="remove-push"
+                      onClick={() => onChange({ ...scenario, pushes: scenario.pushes.filter((_, i) => i !== p) })}
+                      aria-label={`Remove push ${p + 1}`}
+                      title={`Remove push ${p + 1}`}
+                    >
+                      ✕
                     </button>
                   </td>
                 </tr>
@@ -208,6 +211,9 @@ function ScenarioEditor({ index, scenario, errors, spec, seconds, onChange, onRe
         ) : null}
       </div>
       <Messages id={`${groupId}-error`} messages={errors[key]} />
+      <button type="button" className="remove-scenario" onClick={onRemove} aria-label={`Remove scenario ${n}`}>
+        Remove scenario
+      </button>
     </fieldset>
   );
 }

@@ -1,10 +1,10 @@
 import type { SkeletonSpec } from '@crowdanim/core/schema';
 import { useEffect, useMemo, useRef, useState } from 'react';
-import { fitCanvas, observeSize } from '../clip/render';
-import { previewLayout, previewOf, type Preview } from './terrain-preview';
+import { drawGround, fitCanvas, observeSize } from '../clip/render';
+import { previewLayout, previewOf, TIMELINE_PX, type Preview } from './terrain-preview';
 
 const SIZE = { width: 320, height: 120 };
-const COLOURS = { sky: '#eef4fa', ground: '#d9cfbd', line: '#6b5d48', body: '#2f6da3', outline: '#0f2035', push: '#d9480f', text: '#4a4a4a' };
+const COLOURS = { sky: '#eef4fa', line: '#6b5d48', body: '#2f6da3', outline: '#0f2035', push: '#d9480f', text: '#4a4a4a' };
 
 function draw(ctx: CanvasRenderingContext2D, width: number, height: number, preview: Preview): void {
   const layout = previewLayout(preview, width, height);
@@ -14,25 +14,11 @@ function draw(ctx: CanvasRenderingContext2D, width: number, height: number, prev
   ctx.fillStyle = COLOURS.sky;
   ctx.fillRect(0, 0, width, height);
 
-  ctx.fillStyle = COLOURS.ground;
-  ctx.beginPath();
-  for (const p of layout.pieces) {
-    ctx.moveTo(toX(p.x0), toY(p.bottom));
-    ctx.lineTo(toX(p.x1), toY(p.bottom));
-    ctx.lineTo(toX(p.x1), toY(p.y1));
-    ctx.lineTo(toX(p.x0), toY(p.y0));
-    ctx.closePath();
-  }
-  ctx.fill();
-  ctx.strokeStyle = COLOURS.line;
-  ctx.lineWidth = 1.5;
-  ctx.beginPath();
-  layout.pieces.forEach((p, i) => {
-    if (i === 0) ctx.moveTo(toX(p.x0), toY(p.y0));
-    else ctx.lineTo(toX(p.x0), toY(p.y0));
-    ctx.lineTo(toX(p.x1), toY(p.y1));
-  });
-  ctx.stroke();
+  // The ground down to the time line's strip, then the strip itself.
+  const floor = (originY - (height - TIMELINE_PX)) / scale;
+  drawGround(ctx, layout.pieces, layout.xMin, layout.xMax, floor, toX, toY);
+  ctx.fillStyle = COLOURS.sky;
+  ctx.fillRect(0, height - TIMELINE_PX, width, TIMELINE_PX);
 
   // The character at its spawn pose.
   ctx.fillStyle = COLOURS.body;
