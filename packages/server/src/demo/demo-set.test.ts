@@ -28,6 +28,19 @@ describe('the committed demo set', () => {
     for (const s of set.solutions.filter((s) => s.claim)) expect(parseExperimentConfig(s.config).episodeSeconds, s.name).toBe(10);
   });
 
+  it('has motions for the world: a stair climber and a walker that recovers from pushes, each walking 10 m without a fall', () => {
+    const withScenario = (test: (scenario: { terrain?: { kind?: string }; pushes?: unknown[] }) => boolean) =>
+      set.solutions.filter((s) => {
+        const scenarios = (s.config as { scenarios?: { terrain?: { kind?: string }; pushes?: unknown[] }[] }).scenarios ?? [];
+        return s.claim?.noFall === true && s.claim.minDistance >= 10 && scenarios.some(test);
+      });
+    expect(withScenario((scenario) => scenario.terrain?.kind === 'stairs')).toHaveLength(1);
+    const pushed = withScenario((scenario) => (scenario.pushes?.length ?? 0) > 0);
+    expect(pushed).toHaveLength(1);
+    // Judged by its worse episode, so it walks whether or not it is shoved.
+    expect(parseExperimentConfig(pushed[0]!.config).fitness.acrossScenarios).toBe('worst');
+  });
+
   it.each(set.solutions.map((s) => [s.name, s] as const))('%s re-simulates to its stored fitness and keeps its claim', (_name, demo) => {
     const config = parseExperimentConfig(demo.config);
     expect(skeletonIdOf(config)).toBe(demo.skeleton);

@@ -59,6 +59,26 @@ export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: 
   { name: 'walker walks, sep-CMA-ES seed 5', config: { ...GAIT, skeleton: 'walker', seed: 5 }, claim: WALKS },
   { name: 'walker walks, 1 Hz clock, seed 3', config: { ...GAIT, skeleton: 'walker', control: { clockHz: 1 }, seed: 3 }, claim: WALKS },
   { name: 'walker walks, linear network, seed 1', config: { ...GAIT, skeleton: 'walker', network: { hidden: [] }, seed: 1 }, claim: WALKS },
+  {
+    name: 'walker climbs stairs, seed 1',
+    config: { ...GAIT, skeleton: 'walker', seed: 1, scenarios: [{ name: 'stairs up', terrain: { kind: 'stairs', start: 1.5, stepHeight: 0.05, stepDepth: 0.6, count: 12 } }] },
+    claim: WALKS,
+  },
+  {
+    // Judged by its worse episode: it must walk on whether or not it is shoved.
+    name: 'walker recovers from pushes, seed 1',
+    config: {
+      ...GAIT,
+      skeleton: 'walker',
+      seed: 1,
+      fitness: { acrossScenarios: 'worst' },
+      scenarios: [
+        { name: 'shoved', pushes: [{ time: 3, body: 'torso', impulse: { x: 25 } }, { time: 6, body: 'torso', impulse: { x: -25 } }] },
+        { name: 'flat' },
+      ],
+    },
+    claim: WALKS,
+  },
   { name: 'walker, the paper\'s setting, DE seed 1', config: { ...SHORT, version: 1, skeleton: 'walker', seed: 1 } },
   { name: 'walker, stand, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'stand' }, seed: 3 }, gold: 'good' },
   { name: 'walker, jump, sep-CMA-ES seed 4', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'jump' }, seed: 4 } },
