@@ -36,6 +36,7 @@ export function createEvaluatorHandler(post: (message: FromWorker, transfer?: Ar
         const genome = message.genomes.subarray(i * length, (i + 1) * length);
         const episode = runner.run(genome, { recordClip: message.recordClip });
         const result: WorkerEvaluation = { fitness: episode.fitness, terms: episode.terms, steps: episode.steps, terminated: episode.terminated };
+        if (episode.scenarios) result.scenarios = episode.scenarios;
         if (message.recordClip) {
           result.clip = episode.clip as Uint8Array<ArrayBuffer>;
           transfer.push(episode.clip.buffer as ArrayBuffer);

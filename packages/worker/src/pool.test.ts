@@ -41,6 +41,15 @@ describe('evaluation pool (worker_threads)', () => {
     }
   });
 
+  it('carries each scenario\'s result into the hall of fame, as core\'s single thread does', async () => {
+    const input = { ...config, generations: 2, scenarios: [{ terrain: { kind: 'stairs', start: 0.6 } }, { pushes: [{ time: 0.5, body: 'torso', impulse: { x: 20 } }] }] };
+    const reference = runExperiment(input);
+    const run = await runOnPool(track(createNodePool({ workers: 2 })), input);
+    expect(run.hallOfFame).toEqual(reference.hallOfFame);
+    expect(run.best!.scenarios).toHaveLength(2);
+    expect(run.best!.fitness).toBeCloseTo((run.best!.scenarios![0]!.fitness + run.best!.scenarios![1]!.fitness) / 2, 12);
+  });
+
   it('replaces a worker that crashes mid-generation and ends as an undisturbed run', async () => {
     withFault('crash-once');
     const pool = track(createNodePool({ workers: 2, entry: faulty }));

@@ -35,6 +35,8 @@ export const evaluationResultSchema = z.object({
   steps: z.int(),
   terminated: z.boolean(),
   clip: z.instanceof(Uint8Array).optional(),
+  /** Per scenario, when the config lists scenarios (core's EpisodeResult.scenarios). */
+  scenarios: z.array(z.object({ fitness: z.number(), terms: termsSchema, steps: z.int(), terminated: z.boolean() })).optional(),
 });
 export type WorkerEvaluation = z.infer<typeof evaluationResultSchema>;
 

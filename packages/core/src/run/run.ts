@@ -1,3 +1,4 @@
+import type { ScenarioResult } from '../episode/episode.js';
 import { z } from 'zod';
 import { parseExperimentConfig, resolveExperiment, type ExperimentConfig, type ResolvedExperiment } from '../config/experiment.js';
 import { decodeGenome, encodeGenome, randomGenome, type Genome } from '../controller/genome.js';
@@ -26,12 +27,16 @@ export interface BestSolution {
   fitness: number;
   terms: FitnessTerms;
   generation: number;
+  /** Per scenario, in config order, when the config lists scenarios. */
+  scenarios?: ScenarioResult[];
 }
 
 /** What an evaluator returns per candidate. */
 export interface Evaluation {
   fitness: number;
   terms: FitnessTerms;
+  /** Per scenario, when the config lists scenarios (episode.ts). */
+  scenarios?: ScenarioResult[] | undefined;
 }
 
 export const CHECKPOINT_VERSION = 1;
@@ -74,7 +79,17 @@ export const runCheckpointSchema = z
         evaluations: z.int(),
       }),
     ),
-    hallOfFame: z.array(z.object({ genome: z.string(), fitness: z.number(), terms: termsSchema, generation: z.int() })).max(HALL_OF_FAME_SIZE),
+    hallOfFame: z
+      .array(
+        z.object({
+          genome: z.string(),
+          fitness: z.number(),
+          terms: termsSchema,
+          generation: z.int(),
+          scenarios: z.array(z.object({ fitness: z.number(), terms: termsSchema, steps: z.int(), terminated: z.boolean() })).optional(),
+        }),
+      )
+      .max(HALL_OF_FAME_SIZE),
   })
   .strict();
 
@@ -222,7 +237,8 @@ export class ExperimentRun {
     if (fame.some((entry) => entry.genome === encoded)) return;
     let at = fame.findIndex((entry) => evaluation.fitness > entry.fitness);
     if (at < 0) at = fame.length;
-    fame.splice(at, 0, { genome: encoded, fitness: evaluation.fitness, terms: { ...evaluation.terms }, generation: this.generationCount });
+    const scenarios = evaluation.scenarios?.map((s) => ({ fitness: s.fitness, terms: { ...s.terms }, steps: s.steps, terminated: s.terminated }));
+    fame.splice(at, 0, { genome: encoded, fitness: evaluation.fitness, terms: { ...evaluation.terms }, generation: this.generationCount, ...(scenarios ? { scenarios } : {}) });
     if (fame.length > HALL_OF_FAME_SIZE) fame.pop();
   }
 
