@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# The whole test suite: type check, then every package's vitest tests (and,
-# once they exist, the Playwright e2e tests), ending with "N passed, N failed".
+# The whole test suite: type check, lint (eslint.config.js), then every
+# package's vitest tests and the Playwright e2e tests, ending with
+# "N passed, N failed".
 set -u
 cd "$(dirname "$0")/.."
 rm -rf test-results
 if ! pnpm typecheck; then
   echo "typecheck failed"
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+if ! pnpm lint; then
+  echo "lint failed (pnpm lint names each problem)"
   echo "0 passed, 1 failed"
   exit 1
 fi

@@ -90,7 +90,6 @@ export function TerrainPreview({ scenario, spec, seconds, label }: TerrainPrevie
   const [size, setSize] = useState(SIZE);
   // The scenario's input is a new object on every render of the form: its text decides when to redraw.
   const key = JSON.stringify(scenario);
-  // eslint-disable-next-line react-hooks/exhaustive-deps
   const result = useMemo(() => previewOf(JSON.parse(key) as Record<string, unknown>, spec, seconds), [key, spec, seconds]);
 
   useEffect(() => {

@@ -3,7 +3,6 @@ import express, { type NextFunction, type Request, type RequestHandler } from 'e
 /** Content-Type values the fast path reads itself (compared lower-cased); anything else goes to express.json. */
 const PLAIN_JSON = new Set(['application/json', 'application/json; charset=utf-8', 'application/json;charset=utf-8']);
 const DIGITS = /^[0-9]{1,9}$/;
-// eslint-disable-next-line no-control-regex
 const FIRST_NON_WHITESPACE = /^[\x20\x09\x0a\x0d]*([^\x20\x09\x0a\x0d]?)/;
 
 /** An error shaped like body-parser's (errors.ts answers by `type`). */
