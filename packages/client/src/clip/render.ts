@@ -13,6 +13,37 @@ const COLOURS = {
 };
 
 /**
+ * What drawScene uses of a 2D context: a page canvas's
+ * (CanvasRenderingContext2D) or an OffscreenCanvas's (the export worker
+ * draws with the same code, src/export).
+ */
+export type Draw2D = CanvasState &
+  CanvasTransform &
+  CanvasCompositing &
+  CanvasFillStrokeStyles &
+  CanvasRect &
+  CanvasDrawPath &
+  CanvasPath &
+  CanvasPathDrawingStyles &
+  CanvasText &
+  CanvasTextDrawingStyles;
+
+/** How a frame is drawn beyond its scene and frame (the exports' options; the players use the defaults). */
+export interface DrawOptions {
+  /** 'sky' (the default) fills the sky; 'transparent' leaves the canvas as it is there (clear it first). */
+  background?: 'sky' | 'transparent';
+  /**
+   * Earlier frames whose poses are drawn faded behind the frame's own
+   * (onion skin), oldest first: the oldest faintest (trailAlpha). The
+   * camera stays the frame's own.
+   */
+  trail?: readonly number[];
+}
+
+/** The opacity of the k-th of n trail poses, oldest (k = 0) faintest: (k + 1) / (n + 1) * 0.5. */
+export const trailAlpha = (k: number, n: number): number => (0.5 * (k + 1)) / (n + 1);
+
+/**
  * How a drawn frame maps the world to the canvas, and what it showed: a
  * world point (x, y) is at canvas (originX + x * scale, originY - y * scale)
  * in CSS pixels.
@@ -36,7 +67,7 @@ export interface FrameView {
  * on (world.ts, cameraBase), and an arrow at each pushed body for
  * PUSH_SHOW_S after the push.
  */
-export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, scene: Scene, frame: number): FrameView {
+export function drawScene(ctx: Draw2D, width: number, height: number, scene: Scene, frame: number, options: DrawOptions = {}): FrameView {
   const frames = scene.clip.frames;
   const index = Math.max(0, Math.min(frame, frames.length - 1));
   const poses = frames[index];
@@ -51,8 +82,10 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
   const right = cameraX + width / 2 / scale;
   const surface = world ? (x: number) => groundHeightAt(world.ground, x) : () => 0;
 
-  ctx.fillStyle = COLOURS.sky;
-  ctx.fillRect(0, 0, width, height);
+  if (options.background !== 'transparent') {
+    ctx.fillStyle = COLOURS.sky;
+    ctx.fillRect(0, 0, width, height);
+  }
   let groundDrawn = 0;
   if (world) groundDrawn = drawGround(ctx, world.ground.pieces, left, right, base - (height - groundY) / scale - 0.1, toX, toY);
   else {
@@ -87,6 +120,30 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
 
   const view: FrameView = { originX: toX(0), originY: toY(0), scale, groundDrawn, pushesShown: 0 };
   if (!poses) return view;
+  const trail = options.trail ?? [];
+  trail.forEach((f, k) => {
+    const ghost = frames[Math.max(0, Math.min(f, frames.length - 1))];
+    if (!ghost) return;
+    ctx.save();
+    ctx.globalAlpha = trailAlpha(k, trail.length);
+    drawCharacter(ctx, scene, ghost, toX, toY, scale);
+    ctx.restore();
+  });
+  drawCharacter(ctx, scene, poses, toX, toY, scale);
+
+  if (world && world.pushes.length > 0) view.pushesShown = drawPushes(ctx, scene, poses, index / scene.clip.fps, toX, toY, scale);
+  return view;
+}
+
+/** The character in one pose: every body, the far side first. */
+function drawCharacter(
+  ctx: Draw2D,
+  scene: Scene,
+  poses: readonly (readonly [number, number, number])[],
+  toX: (x: number) => number,
+  toY: (y: number) => number,
+  scale: number,
+): void {
   ctx.lineWidth = 1;
   ctx.strokeStyle = COLOURS.outline;
   for (const b of scene.paintOrder) {
@@ -108,9 +165,6 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
     ctx.stroke();
     ctx.restore();
   }
-
-  if (world && world.pushes.length > 0) view.pushesShown = drawPushes(ctx, scene, poses, index / scene.clip.fps, toX, toY, scale);
-  return view;
 }
 
 /**
@@ -123,7 +177,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, width: number, height: 
  * float in the sky. Returns how many pieces it drew.
  */
 export function drawGround(
-  ctx: CanvasRenderingContext2D,
+  ctx: Draw2D,
   pieces: readonly GroundPiece[],
   left: number,
   right: number,
@@ -166,7 +220,7 @@ export function drawGround(
 
 /** An arrow at each body pushed within the last PUSH_SHOW_S, fading as it ages; returns how many it drew. */
 function drawPushes(
-  ctx: CanvasRenderingContext2D,
+  ctx: Draw2D,
   scene: Scene,
   poses: readonly (readonly [number, number, number])[],
   time: number,
@@ -227,7 +281,7 @@ export function markCanvas(canvas: HTMLCanvasElement, scene: Scene, view: FrameV
   data.worldView = `${view.originX.toFixed(2)} ${view.originY.toFixed(2)} ${view.scale.toFixed(4)}`;
 }
 
-function roundedRect(ctx: CanvasRenderingContext2D, x: number, y: number, w: number, h: number, r: number): void {
+function roundedRect(ctx: Draw2D, x: number, y: number, w: number, h: number, r: number): void {
   const radius = Math.min(r, w / 2, h / 2);
   ctx.moveTo(x + radius, y);
   ctx.arcTo(x + w, y, x + w, y + h, radius);
