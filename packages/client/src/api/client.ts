@@ -146,6 +146,12 @@ export const getGenomeBytes = (id: number | string, signal?: AbortSignal): Promi
 
 export const genomeUrl = (id: number | string): string => `${API_BASE}/solutions/${encodeURIComponent(String(id))}/genome`;
 
+/** The stored clip as an animation file (the server's glTF 2.0 or BVH export). */
+export const animationUrl = (id: number | string, format: 'gltf' | 'bvh'): string => `${API_BASE}/solutions/${encodeURIComponent(String(id))}/animation.${format}`;
+
+/** The server's poster of a solution (one frame, 1200 × 630 PNG; the link previews' og:image). */
+export const posterUrl = (id: number | string): string => `${API_BASE}/solutions/${encodeURIComponent(String(id))}/poster.png`;
+
 /** The rater's open task or a new one; null when nothing is left to rate (204). */
 export async function requestTask(): Promise<Task | null> {
   const response = await request('/tasks', { method: 'POST', auth: true });

@@ -1,13 +1,17 @@
 import { bytesToGenome, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, type FitnessTermId } from '@crowdanim/core/schema';
-import { useEffect, useMemo, useState } from 'react';
+import { lazy, Suspense, useEffect, useMemo, useState } from 'react';
 import { ApiError, genomeUrl, getGenomeBytes, getSolution } from '../api/client';
 import type { SolutionCriticScore, SolutionDetail } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
 import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { downloadBlob } from '../download';
+import { SharePanel } from '../export/SharePanel';
 import { Link, navigate } from '../router';
 import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
+
+/** The Export section (its options, plan and the export worker's client) is a chunk of its own: the rating pages never load it. */
+const ExportPanel = lazy(() => import('../export/ExportPanel'));
 
 function describe(error: unknown): string {
   if (error instanceof ApiError) return error.summary;
@@ -217,6 +221,14 @@ export function SolutionPage({ id }: { id: string }) {
           </div>
         ) : null}
       </div>
+      {detail ? (
+        <div className="solution-exports">
+          <Suspense fallback={<p className="hint">Loading the export options…</p>}>
+            <ExportPanel scene={scene} solution={detail.id} />
+          </Suspense>
+          <SharePanel solution={detail.id} />
+        </div>
+      ) : null}
       {detail ? (
         <div className="solution-details">
           <div className="table-scroll">
