@@ -5,7 +5,8 @@
 //   rater  = the entry chunk and its static imports (the /rate route is part of the entry)
 //   studio = that, plus the lazy studio chunk with its static and dynamic
 //            imports, plus the Web Worker chunks it starts
-// Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb.
+//   embed  = the entry and the lazy embedded player's chunk (/embed/:id in an iframe)
+// Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb, embed_js_gzip_kb.
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -22,8 +23,9 @@ const byFile = new Map(Object.values(manifest).map((chunk) => [chunk.file, chunk
 
 const entryKey = Object.keys(manifest).find((k) => manifest[k].isEntry);
 const studioKey = Object.keys(manifest).find((k) => /studio\/StudioPage\.tsx$/.test(k));
-if (!entryKey || !studioKey) {
-  console.error('the manifest has no entry or no studio chunk');
+const embedKey = Object.keys(manifest).find((k) => /embed\/EmbedPage\.tsx$/.test(k));
+if (!entryKey || !studioKey || !embedKey) {
+  console.error('the manifest has no entry, no studio chunk or no embed chunk');
   process.exit(1);
 }
 
@@ -61,6 +63,7 @@ function sizes(file) {
 const rater = [...closure([entryKey])].filter((f) => f.endsWith('.js'));
 // The entry is already loaded when the studio chunk arrives: its own dynamic imports (the on-click tfjs export) are not the studio's.
 const studio = [...closure([studioKey], { dynamic: true }, new Set(rater))].filter((f) => f.endsWith('.js'));
+const embed = [...closure([entryKey, embedKey])].filter((f) => f.endsWith('.js'));
 const kb = (n) => (n / 1024).toFixed(1);
 const total = (files) => files.reduce((n, f) => n + sizes(f).gzip, 0);
 
@@ -72,22 +75,33 @@ function table(title, files) {
 
 table('/rate (and /, /solutions/:id)', rater);
 table('/studio', studio);
+table('/embed/:id', embed);
 
 // The rating pages must not carry tfjs or planck: string literals of both survive minification.
 const markers = { tfjs: 'tfjsflags', planck: 'deterministic trigonometry not installed' };
-let clean = true;
-for (const f of rater) {
-  for (const [name, marker] of Object.entries(markers)) {
-    if (sizes(f).text.includes(marker)) {
-      console.log(`  !! ${f} contains ${name} code`);
-      clean = false;
+// Nor the export's encoders (gifenc's quantiser format names), which load with the solution page's Export section.
+const embedMarkers = { ...markers, gifenc: 'rgba4444' };
+const scan = (files, marks) => {
+  let ok = true;
+  for (const f of files) {
+    for (const [name, marker] of Object.entries(marks)) {
+      if (sizes(f).text.includes(marker)) {
+        console.log(`  !! ${f} contains ${name} code`);
+        ok = false;
+      }
     }
   }
-}
-console.log(clean ? 'rater bundle: no tfjs, no planck' : 'rater bundle: CONTAINS tfjs or planck');
+  return ok;
+};
+const raterClean = scan(rater, markers);
+const embedClean = scan(embed, embedMarkers) && !embed.some((f) => /StudioPage|run-worker|evaluator-worker/.test(f));
+const clean = raterClean && embedClean;
+console.log(raterClean ? 'rater bundle: no tfjs, no planck' : 'rater bundle: CONTAINS tfjs or planck');
+console.log(embedClean ? 'embed bundle: no studio, no tfjs, no planck, no encoders' : 'embed bundle: CONTAINS studio, tfjs, planck or encoder code');
 const raterKb = total(rater) / 1024;
 if (raterKb > 300) console.log(`rater bundle over budget: ${raterKb.toFixed(1)} kB > 300 kB`);
 
 console.log(`rater_js_gzip_kb: ${raterKb.toFixed(1)}`);
 console.log(`studio_js_gzip_kb: ${(total(studio) / 1024).toFixed(1)}`);
+console.log(`embed_js_gzip_kb: ${(total(embed) / 1024).toFixed(1)}`);
 if (!clean) process.exit(1);

@@ -8,6 +8,8 @@ import { Link, matchPath, useLocation } from './router';
 
 /** The studio (core/sim, the worker pool, the charts) is its own chunk, loaded only on /studio. */
 const StudioPage = lazy(() => import('./studio/StudioPage'));
+/** The embedded player (/embed/:id, shown in other sites' iframes) is a chunk of its own, drawn without the header. */
+const EmbedPage = lazy(() => import('./embed/EmbedPage'));
 
 const NAV = [
   { to: '/', label: 'Gallery', active: (p: string) => p === '/' || p.startsWith('/solutions/') },
@@ -54,6 +56,15 @@ export function App() {
     }
     mainRef.current?.focus({ preventScroll: true });
   }, [pathname]);
+
+  const embed = matchPath('/embed/:id', pathname);
+  if (embed) {
+    return (
+      <Suspense fallback={null}>
+        <EmbedPage id={embed.id!} />
+      </Suspense>
+    );
+  }
 
   return (
     <>

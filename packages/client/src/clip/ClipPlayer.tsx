@@ -13,7 +13,8 @@ export interface ClipPlayerProps {
   /** The "t = … s" and "distance … m" read-outs. */
   info?: boolean;
   autoplay?: boolean;
-  size?: 'large' | 'small';
+  /** large: the page's width at 2:1; small: a gallery card's, 16:9; fill: the viewport at 16:9, letterboxed (the embed). */
+  size?: 'large' | 'small' | 'fill';
   /** Shown instead of the canvas content when there is no scene yet. */
   placeholder?: string;
 }

@@ -7,7 +7,7 @@ import { makeScene, skeletonForClip, specMatchesClip, type Scene } from './scene
  * when given; otherwise from the built-ins, and only when the clip's bodies
  * match none of them (a custom skeleton) from the solution's stored config.
  */
-export async function loadSolutionScene(id: number, config?: unknown, signal?: AbortSignal): Promise<Scene> {
+export async function loadSolutionScene(id: number | string, config?: unknown, signal?: AbortSignal): Promise<Scene> {
   const clip = decodeClip(await getClipBytes(id, signal));
   let spec = skeletonForClip(clip, config);
   if (!specMatchesClip(spec, clip) && config === undefined) {
