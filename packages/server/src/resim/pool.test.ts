@@ -11,16 +11,19 @@ function expensiveJob() {
 }
 
 describe('ResimPool', () => {
+  // A short time limit for the test of time limits; the others get the default, so a loaded machine cannot fail them.
   let pool: ResimPool;
+  let relaxed: ResimPool;
   beforeAll(async () => {
     pool = new ResimPool({ size: 1, timeoutMs: 400, maxQueue: 2 });
-    await pool.ready();
+    relaxed = new ResimPool({ size: 1 });
+    await Promise.all([pool.ready(), relaxed.ready()]);
   });
-  afterAll(() => pool.close());
+  afterAll(() => Promise.all([pool.close(), relaxed.close()]));
 
   it('re-simulates off the main thread exactly as core does in this thread', async () => {
     const fixture = uploadFixture(3);
-    const result = await pool.run({ config: fixture.config, genome: genomeToBytes(fixture.genomeValues) });
+    const result = await relaxed.run({ config: fixture.config, genome: genomeToBytes(fixture.genomeValues) });
     const local = runEpisode(fixture.config, fixture.genomeValues);
     expect(result.fitness).toBe(local.fitness);
     expect(result.terms).toEqual({ ...local.terms });
@@ -30,10 +33,10 @@ describe('ResimPool', () => {
 
   it('reports what core refused', async () => {
     const fixture = uploadFixture(3);
-    await expect(pool.run({ config: { ...fixture.config, episodeSeconds: 99 }, genome: genomeToBytes(fixture.genomeValues) })).rejects.toBeInstanceOf(
+    await expect(relaxed.run({ config: { ...fixture.config, episodeSeconds: 99 }, genome: genomeToBytes(fixture.genomeValues) })).rejects.toBeInstanceOf(
       ResimRejectedError,
     );
-    await expect(pool.run({ config: fixture.config, genome: new Uint8Array(8) })).rejects.toThrow(/genome has 2 values/);
+    await expect(relaxed.run({ config: fixture.config, genome: new Uint8Array(8) })).rejects.toThrow(/genome has 2 values/);
   });
 
   it('terminates a job over the time limit, replaces the worker, and refuses jobs beyond the queue', async () => {

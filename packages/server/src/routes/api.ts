@@ -10,6 +10,7 @@ import { getStats } from '../handlers/stats.js';
 import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
 import { rateTask, requestTask } from '../handlers/tasks.js';
 import { requireAdmin } from '../http/admin-auth.js';
+import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
@@ -106,6 +107,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.post('/admin/critic/retrain', admin, validate({}, retrainCritic(services)));
   api.get('/admin/log', admin, validate({ query: adminLogQuerySchema }, adminLog(services)));
 
+  api.use(methodNotAllowed(api));
   api.use(apiNotFound);
   return api;
 }

@@ -139,13 +139,31 @@ describe('unknown API paths', () => {
     const { app } = makeApp();
     for (const [method, path] of [
       ['get', '/api/nothing'],
-      ['post', '/api/health'],
-      ['delete', '/api/solutions/1'],
+      ['post', '/api/nothing'],
       ['get', '/api'],
+      ['get', '/api/solutions/1/nothing'],
     ] as const) {
       const res = await request(app)[method](path);
       expect(res.status, `${method} ${path}`).toBe(404);
       expect(errorCode(res)).toBe('not_found');
+    }
+  });
+
+  it('a method a path does not serve is 405 with an Allow header naming the ones it does', async () => {
+    const { app } = makeApp();
+    for (const [method, path, allow] of [
+      ['post', '/api/health', 'GET, HEAD'],
+      ['delete', '/api/solutions/1', 'GET, HEAD'],
+      ['put', '/api/solutions', 'GET, HEAD, POST'],
+      ['get', '/api/tasks', 'POST'],
+      ['get', '/api/admin/critic/retrain', 'POST'],
+      ['patch', '/api/critic/3', 'GET, HEAD'],
+      ['delete', '/api/raters/me', 'GET, HEAD, PATCH'],
+    ] as const) {
+      const res = await request(app)[method](path);
+      expect(res.status, `${method} ${path}`).toBe(405);
+      expect(res.headers.allow, `${method} ${path}`).toBe(allow);
+      expect(errorCode(res)).toBe('method_not_allowed');
     }
   });
 });
