@@ -7,6 +7,7 @@ import { planExport } from './plan';
 import { fromExportWorkerSchema, sceneFromMessage, toExportWorkerSchema, type FromExportWorker } from './protocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
+const PROGRESS_EVERY_MS = 100;
 const send = (message: FromExportWorker) => scope.postMessage(fromExportWorkerSchema.parse(message));
 
 function surface(width: number, height: number): Surface {
@@ -27,7 +28,15 @@ scope.addEventListener('message', (event: MessageEvent<unknown>) => {
       const scene = sceneFromMessage(sceneData);
       const result = planExport({ frameCount: scene.clip.frames.length, fps: scene.clip.fps }, options);
       if (!result.ok) throw new Error(result.message);
-      const files = await runExport(scene, result.plan, solution, { surface }, (done, total) => send({ type: 'progress', done, total }));
+      // Progress at most every 100 ms (and at the end): each message re-renders the page's progress bar.
+      let last = -Infinity;
+      const progress = (done: number, total: number) => {
+        const now = performance.now();
+        if (done < total && now - last < PROGRESS_EVERY_MS) return;
+        last = now;
+        send({ type: 'progress', done, total });
+      };
+      const files = await runExport(scene, result.plan, solution, { surface }, progress);
       send({ type: 'done', files });
     } catch (error) {
       send({ type: 'error', message: error instanceof Error ? error.message : String(error) });
