@@ -1,4 +1,4 @@
-import { labelFromName, type OptimizerParamField, type OptimizerParamValue } from '@crowdanim/core/schema';
+import { isJsonSchemaNode, paramFieldOfJsonSchema, type JsonSchemaNode, type OptimizerParamField, type OptimizerParamValue } from '@crowdanim/core/schema';
 
 /**
  * A schema's parameter as a form input: core's OptimizerParamField (label,
@@ -58,60 +58,16 @@ export function paramInput(field: OptimizerParamField): ParamInput {
 }
 
 
-/** The subset of a JSON Schema node read here. */
-export interface JsonSchemaNode {
-  type?: unknown;
-  title?: unknown;
-  description?: unknown;
-  minimum?: unknown;
-  maximum?: unknown;
-  exclusiveMinimum?: unknown;
-  exclusiveMaximum?: unknown;
-  default?: unknown;
-  enum?: unknown;
-  const?: unknown;
-  properties?: unknown;
-  oneOf?: unknown;
-  anyOf?: unknown;
-}
-
-export const isSchemaNode = (value: unknown): value is JsonSchemaNode => value !== null && typeof value === 'object' && !Array.isArray(value);
-const isValue = (value: unknown): value is OptimizerParamValue =>
-  typeof value === 'string' || typeof value === 'boolean' || (typeof value === 'number' && Number.isFinite(value));
-const words = (value: unknown): string | undefined => (typeof value === 'string' && value.trim() !== '' ? value.trim() : undefined);
-/** zod writes the safe-integer limits as the bounds of every `.int()`: no bound worth showing. */
-const bound = (value: unknown): number | undefined =>
-  typeof value === 'number' && Number.isFinite(value) && Math.abs(value) < Number.MAX_SAFE_INTEGER ? value : undefined;
+export type { JsonSchemaNode };
+export const isSchemaNode = isJsonSchemaNode;
 
 /**
- * One JSON Schema property as a field (as core's param-fields reads an
- * optimiser's): undefined for a kind a form cannot offer (an object, an
- * array). `label` overrides a missing title.
+ * One JSON Schema property as a field, read by core as it reads an
+ * optimiser's parameters: undefined for a kind a form cannot offer (an
+ * object, an array). `label` stands in for a missing title.
  */
 export function fieldOfJsonSchema(name: string, node: JsonSchemaNode, label?: string): OptimizerParamField | undefined {
-  let kind: OptimizerParamField['kind'];
-  let options: OptimizerParamValue[] | undefined;
-  if (Array.isArray(node.enum) && node.enum.length > 0 && node.enum.every(isValue)) {
-    kind = 'enum';
-    options = node.enum;
-  } else if (node.type === 'integer') kind = 'integer';
-  else if (node.type === 'number') kind = 'number';
-  else if (node.type === 'boolean') kind = 'boolean';
-  else return undefined;
-  const field: OptimizerParamField = { name, label: words(node.title) ?? label ?? labelFromName(name), kind };
-  const description = words(node.description);
-  if (description !== undefined) field.description = description;
-  if (kind === 'number' || kind === 'integer') {
-    const [min, max, exclusiveMin, exclusiveMax] = [node.minimum, node.maximum, node.exclusiveMinimum, node.exclusiveMaximum].map(bound);
-    if (min !== undefined) field.min = min;
-    if (max !== undefined) field.max = max;
-    if (exclusiveMin !== undefined) field.exclusiveMin = exclusiveMin;
-    if (exclusiveMax !== undefined) field.exclusiveMax = exclusiveMax;
-  }
-  if (options) field.options = options;
-  const fallback = node.default;
-  if (isValue(fallback) && (kind !== 'enum' || options!.includes(fallback)) && (kind === 'enum' || typeof fallback === (kind === 'boolean' ? 'boolean' : 'number'))) {
-    field.default = fallback;
-  }
+  const field = paramFieldOfJsonSchema(name, node);
+  if (field && label !== undefined && (typeof node.title !== 'string' || node.title.trim() === '')) field.label = label;
   return field;
 }

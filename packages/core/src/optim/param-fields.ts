@@ -47,7 +47,7 @@ export interface OptimizerSummary {
 }
 
 /** The subset of a JSON Schema node this module reads. */
-interface JsonSchemaNode {
+export interface JsonSchemaNode {
   type?: unknown;
   title?: unknown;
   description?: unknown;
@@ -59,9 +59,11 @@ interface JsonSchemaNode {
   enum?: unknown;
   const?: unknown;
   anyOf?: unknown;
+  oneOf?: unknown;
   properties?: unknown;
 }
 
+export const isJsonSchemaNode = (value: unknown): value is JsonSchemaNode => isNode(value);
 const isNode = (value: unknown): value is JsonSchemaNode => value !== null && typeof value === 'object' && !Array.isArray(value);
 const isParamValue = (value: unknown): value is OptimizerParamValue =>
   typeof value === 'string' || typeof value === 'boolean' || (typeof value === 'number' && Number.isFinite(value));
@@ -149,6 +151,16 @@ function fieldOf(name: string, raw: JsonSchemaNode): OptimizerParamField | undef
   const defaultValue = defaultOf(kind.kind, node.default, kind.options);
   if (defaultValue !== undefined) field.default = defaultValue;
   return field;
+}
+
+/**
+ * One JSON Schema property as a form field, read as an optimiser's
+ * parameters are (title, description, kind, bounds, default): for any zod
+ * schema with `.meta({ title, description })`, such as a scenario's terrain.
+ * Undefined for a kind a form cannot offer (an object, an array).
+ */
+export function paramFieldOfJsonSchema(name: string, node: unknown): OptimizerParamField | undefined {
+  return isNode(node) ? fieldOf(name, node) : undefined;
 }
 
 function jsonSchemaOf(alg: AnyOptimizer): JsonSchemaNode | undefined {
