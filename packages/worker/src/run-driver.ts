@@ -10,12 +10,15 @@ export interface DriveOptions {
   untilGeneration?: number;
 }
 
+/** What driving a run needs of a pool: the local EvaluationPool and the queue's QueuePool alike. */
+export type RunEvaluator = Pick<EvaluationPool, 'configure' | 'evaluate'>;
+
 /**
  * Drives a run's generations on a pool: ask -> evaluate on the workers ->
  * tell. Pause and resume are the pool's (`pool.pause()`, `pool.resume()`);
  * cancel is the signal. The run ends exactly as core's single-thread loop.
  */
-export async function driveRun(run: ExperimentRun, pool: EvaluationPool, options: DriveOptions = {}): Promise<void> {
+export async function driveRun(run: ExperimentRun, pool: RunEvaluator, options: DriveOptions = {}): Promise<void> {
   pool.configure(run.config);
   const until = options.untilGeneration ?? Infinity;
   while (!run.done && run.generation < until) {

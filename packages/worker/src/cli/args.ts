@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { CONFIG_PRESETS, type ConfigPresetId } from '@crowdanim/core/schema';
+import { parseRedisUrl } from '../queue/protocol.js';
 
 /** Bad command-line input: the CLI prints the message and exits with 2. */
 export class UsageError extends Error {
@@ -34,6 +35,9 @@ Experiment (override the --config file field by field):
 
 Execution:
   --workers N            worker threads (default: one per core)
+  --queue URL            evaluate on \`pnpm worker:serve\` processes through a BullMQ
+                         queue on Redis (redis://HOST:PORT) instead of local threads
+  --shard-size N         genomes per queue job with --queue (default 8)
   --out FILE             write the result (config, history, best genome and terms)
   --checkpoint FILE      save everything the run needs after every generation
   --resume FILE          continue from a checkpoint (needs no other flag)
@@ -50,6 +54,10 @@ export interface BatchOptions {
   preset?: ConfigPresetId;
   overrides: Record<string, unknown>;
   workers?: number;
+  /** Evaluate through the BullMQ queue on this Redis (redis://HOST:PORT) instead of local threads. */
+  queue?: string;
+  /** Genomes per queue job (with --queue). */
+  shardSize?: number;
   out?: string;
   checkpoint?: string;
   resume?: string;
@@ -76,6 +84,8 @@ const OPTIONS = {
   hidden: { type: 'string' },
   fitness: { type: 'string' },
   workers: { type: 'string' },
+  queue: { type: 'string' },
+  'shard-size': { type: 'string' },
   out: { type: 'string' },
   checkpoint: { type: 'string' },
   resume: { type: 'string' },
@@ -150,6 +160,18 @@ export function parseBatchArgs(argv: string[]): BatchOptions {
     options.preset = values.preset as ConfigPresetId;
   }
   if (values.workers !== undefined) options.workers = integer('workers', values.workers, 1);
+  if (values.queue !== undefined) {
+    try {
+      options.queue = parseRedisUrl(values.queue).href;
+    } catch (error) {
+      throw new UsageError(`--queue ${(error as Error).message}`);
+    }
+    if (values.workers !== undefined) throw new UsageError('--workers counts local threads; with --queue the threads are the worker:serve processes\' (--concurrency there)');
+  }
+  if (values['shard-size'] !== undefined) {
+    if (values.queue === undefined) throw new UsageError('--shard-size sizes the queue\'s jobs: give --queue too');
+    options.shardSize = integer('shard-size', values['shard-size'], 1);
+  }
   if (values.out !== undefined) options.out = values.out;
   if (values.checkpoint !== undefined) options.checkpoint = values.checkpoint;
   if (values.resume !== undefined) options.resume = values.resume;

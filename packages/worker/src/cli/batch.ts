@@ -9,6 +9,8 @@ import { resolve } from 'node:path';
 import { ConfigError, describeCrowdSeeds, ExperimentRun, parseExperimentConfig, seededPopulation, skeletonIdOf, type RunCheckpoint } from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { createNodePool } from '../node/node-pool.js';
+import type { EvaluationPool } from '../pool.js';
+import { QueuePool } from '../queue/queue-pool.js';
 import { driveRun } from '../run-driver.js';
 import { composeConfig, HELP, parseBatchArgs, UsageError, type BatchOptions } from './args.js';
 import { writeJsonAtomic } from './files.js';
@@ -154,7 +156,18 @@ export async function main(argv: string[]): Promise<number> {
   }
 
   const { run } = job;
-  const pool = createNodePool({ workers: options.workers ?? availableParallelism() });
+  let pool: EvaluationPool | QueuePool;
+  if (options.queue !== undefined) {
+    try {
+      pool = await QueuePool.connect({ url: options.queue, firstGeneration: run.generation, ...(options.shardSize === undefined ? {} : { shardSize: options.shardSize }) });
+    } catch (error) {
+      console.error(`batch: --queue: ${(error as Error).message}`);
+      return 1;
+    }
+  } else {
+    pool = createNodePool({ workers: options.workers ?? availableParallelism() });
+  }
+  const queuePool = pool instanceof QueuePool ? pool : undefined;
   const progress = new Progress(process.stdout, run.config.generations, run.generation);
   const controller = new AbortController();
   let interrupted = false;
@@ -167,17 +180,33 @@ export async function main(argv: string[]): Promise<number> {
   const interruptionCheckpoint = job.options.checkpoint ?? `${job.options.out ?? 'batch'}.checkpoint.json`;
   console.error(
     `batch: ${run.config.skeleton === undefined ? '' : typeof run.config.skeleton === 'string' ? run.config.skeleton : run.config.skeleton.id}, ` +
-      `${run.config.optimizer.id}, population ${run.config.population}, generations ${run.generation}..${run.config.generations}, ${pool.size} workers`,
+      `${run.config.optimizer.id}, population ${run.config.population}, generations ${run.generation}..${run.config.generations}, ` +
+      (queuePool ? `queue ${queuePool.url} (run ${queuePool.runId}, ${queuePool.shardSize} genomes a job)` : `${(pool as EvaluationPool).size} workers`),
   );
+  // The queue's progress line: how many worker:serve processes are connected, at the start and whenever it changes.
+  let serving = -1;
+  const reportServing = async () => {
+    if (!queuePool) return;
+    const now = await queuePool.workersServing().catch(() => serving);
+    if (now === serving) return;
+    console.error(
+      now === 0
+        ? `batch: queue: no worker serving ${queuePool.url}; start one with pnpm worker:serve --queue ${queuePool.url}`
+        : `batch: queue: ${now} worker${now === 1 ? '' : 's'} serving${serving >= 0 ? ` (was ${serving})` : ''}`,
+    );
+    serving = now;
+  };
+  await reportServing();
   // The state at the last generation boundary: an interruption mid-generation resumes from there.
   let lastCheckpoint = run.checkpoint();
   try {
     await driveRun(run, pool, {
       signal: controller.signal,
-      onGeneration: (stats) => {
+      onGeneration: async (stats) => {
         lastCheckpoint = run.checkpoint();
         if (job.options.checkpoint !== undefined) saveCheckpoint(job, lastCheckpoint, job.options.checkpoint);
         progress.generation(stats, run.config.population);
+        await reportServing();
       },
     });
   } catch (error) {
