@@ -15,10 +15,15 @@
  * 3. The best non-falling 10 s distance of the hopper and of the dinosaur
  *    after 5,000 evaluations of the default config, median of 3 seeds.
  *
+ * 1b. The same generation through the BullMQ queue on a Redis of its own,
+ *    two `worker:serve` processes of one thread each (bench/queue.bench.ts),
+ *    and the shard round trip's overhead.
+ *
  * Prints tables, then the benchmark keys (docs/benchmarks.md) as `key: value` lines.
  */
 import { parseExperimentConfig, randomGenome, resolveExperiment, createRng } from '@crowdanim/core/sim';
 import { createNodePool } from '../src/node/node-pool.js';
+import { queueFigures } from './queue.bench.js';
 import { CAP_SECONDS, search, type Search } from './search.js';
 
 const POPULATION = 64;
@@ -59,6 +64,9 @@ console.log('| workers | evaluations/s |');
 console.log('| ---: | ---: |');
 console.log(`| 1 | ${one.toFixed(1)} |`);
 console.log(`| 2 | ${two.toFixed(1)} |`);
+// The same generation through the BullMQ queue: two worker:serve processes of one thread (bench/queue.bench.ts).
+const queue = await queueFigures();
+console.log(`| queue, 2 worker:serve of 1 thread | ${queue.evaluationsPerSecond.toFixed(1)} (2 local threads alternately: ${queue.localEvaluationsPerSecond.toFixed(1)}) |`);
 
 const outcomes: Search[] = [];
 console.log(`\nevaluations until the default config first walks ${TARGET_METRES} m in a 10 s episode without falling (2 workers, cap ${EVALUATION_CAP} evaluations or ${CAP_SECONDS} s)`);
@@ -88,6 +96,9 @@ for (const skeleton of ['hopper', 'dinosaur']) {
 console.log(`eval_per_s_1_worker: ${one.toFixed(2)}`);
 console.log(`eval_per_s_2_workers: ${two.toFixed(2)}`);
 console.log(`ratio_2_workers: ${(two / one).toFixed(3)}`);
+console.log(`queue_eval_per_s_2_workers: ${queue.evaluationsPerSecond.toFixed(2)}`);
+console.log(`queue_ratio_2_workers: ${(queue.evaluationsPerSecond / queue.localEvaluationsPerSecond).toFixed(3)}`);
+console.log(`queue_shard_round_trip_overhead_ms: ${queue.roundTripOverheadMs.toFixed(2)}`);
 console.log(`evaluations_to_10m_median: ${median(outcomes.map((o) => (o.capped ? EVALUATION_CAP : o.evaluations)))}`);
 console.log(`seconds_to_10m_median: ${median(outcomes.map((o) => o.seconds)).toFixed(1)}`);
 console.log(`hopper_distance_5k: ${median(distances.hopper!).toFixed(2)}`);
