@@ -108,6 +108,33 @@ test('the Export section makes a GIF and a sprite sheet in the browser that deco
   await expect(page.getByLabel('Embed code')).toHaveValue(`<iframe src="${BASE_URL}/embed/${walker.id}" width="480" height="270" title="crowdanim solution ${walker.id}" style="border:0" loading="lazy" allowfullscreen></iframe>`);
 });
 
+test('WebM, where the browser records it, is the clip in real time at the chosen size', async ({ page, request }) => {
+  const walker = await demoWalker(request);
+  await page.goto(`/solutions/${walker.id}`);
+  const section = page.getByRole('region', { name: 'Export' });
+  await section.getByLabel('Format').selectOption('webm');
+  await section.getByLabel('Size').selectOption('320x180');
+  await section.getByLabel('Frame rate').selectOption('15');
+  await section.getByRole('button', { name: 'Export' }).click();
+  // MediaRecorder takes the clip's own duration (10 s) to record.
+  await expect(section.getByRole('status', { name: 'Export status' })).toHaveText(new RegExp(`^Exported crowdanim-${walker.id}\\.webm `), { timeout: 60_000 });
+  const link = section.getByRole('link', { name: `Download crowdanim-${walker.id}.webm` });
+  const video = await download(page, `Download crowdanim-${walker.id}.webm`);
+  // The EBML header of a Matroska/WebM file.
+  expect(video.bytes.subarray(0, 4).toString('hex')).toBe('1a45dfa3');
+  const metadata = await page.evaluate(async (url) => {
+    const element = document.createElement('video');
+    element.muted = true;
+    element.src = url;
+    await new Promise((resolve, reject) => {
+      element.onloadedmetadata = resolve;
+      element.onerror = () => reject(new Error('the browser cannot read the WebM'));
+    });
+    return { width: element.videoWidth, height: element.videoHeight };
+  }, (await link.getAttribute('href'))!);
+  expect(metadata).toEqual({ width: 320, height: 180 });
+});
+
 test('a refused export says why before any work', async ({ page, request }) => {
   const walker = await demoWalker(request);
   await page.goto(`/solutions/${walker.id}`);

@@ -107,7 +107,7 @@ function describePlan(result: PlanResult): string {
   const { plan } = result;
   const { width, height, fps, format } = plan.options;
   if (format === 'poster') return `One frame of ${width} × ${height} (clip frame ${plan.frames[0]!.source}, t = ${plan.frames[0]!.time} s).`;
-  const base = `${plan.frames.length} frames of ${width} × ${height} at ${fps} fps (${plan.duration} s)`;
+  const base = `${plan.frames.length} frames of ${width} × ${height} at ${fps} fps (${Number(plan.duration.toFixed(2))} s)`;
   if (format === 'sprites' && plan.sheet) return `${base} on a ${plan.sheet.columns} × ${plan.sheet.rows} sheet of ${plan.sheet.width} × ${plan.sheet.height} px.`;
   if (format === 'webm') return `${base}; recording takes as long as the clip: keep this tab in front.`;
   return `${base}.`;

@@ -1,4 +1,5 @@
 import type { Scene } from '../clip/scene';
+import { ExportCancelled } from './cancel';
 import type { ExportEnvironment, ExportFile, ExportProgress, Surface, SurfaceContext } from './job';
 import type { ExportOptions, ExportPlan } from './plan';
 import { fromExportWorkerSchema, sceneMessage, type ToExportWorker } from './protocol';
@@ -18,12 +19,7 @@ export interface RunningExport {
   cancel(): void;
 }
 
-export class ExportCancelled extends Error {
-  override readonly name = 'ExportCancelled';
-  constructor() {
-    super('Export cancelled.');
-  }
-}
+export { ExportCancelled };
 
 /** Whether this page can run the job in a worker (module workers and OffscreenCanvas). */
 export const canExportInWorker = (): boolean => typeof Worker !== 'undefined' && typeof OffscreenCanvas !== 'undefined';

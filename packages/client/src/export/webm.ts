@@ -1,5 +1,6 @@
 import { drawScene } from '../clip/render';
 import type { Scene } from '../clip/scene';
+import { ExportCancelled } from './cancel';
 import type { ExportFile, ExportProgress } from './job';
 import { exportFileNames, type ExportPlan } from './plan';
 import type { RunningExport } from './exporter';
@@ -47,10 +48,10 @@ export function recordWebm(scene: Scene, plan: ExportPlan, solution: number | st
     recorder.addEventListener('error', () => reject(new Error('WebM: the recorder failed')));
     recorder.addEventListener('stop', () => {
       track.stop();
-      if (cancelled) reject(new Error('Export cancelled.'));
+      if (cancelled) reject(new ExportCancelled());
       else resolve([{ name: exportFileNames(solution, 'webm')[0]!, type: 'video/webm', blob: new Blob(chunks, { type: 'video/webm' }) }]);
     });
-    let start = 0;
+    let start: number;
     const step = (i: number) => {
       if (cancelled) return;
       if (i === total) {
@@ -64,11 +65,10 @@ export function recordWebm(scene: Scene, plan: ExportPlan, solution: number | st
       // Against the start, so late timers do not add up.
       timer = setTimeout(() => step(i + 1), Math.max(0, start + ((i + 1) * 1000) / fps - performance.now()));
     };
-    recorder.addEventListener('start', () => {
-      start = performance.now();
-      step(0);
-    });
+    // The first frame right away: a recorder on a captureStream(0) starts (and fires 'start') only once a frame arrives.
     recorder.start();
+    start = performance.now();
+    step(0);
   });
   return {
     done,
