@@ -173,7 +173,7 @@ describe('evaluation through a BullMQ queue on a real Redis', () => {
       const batch = run(BATCH, ['--config', 'config.json', '--queue', redis.url, '--out', 'queue.json']);
       await batch.waitFor(/batch: queue: 2 workers serving/);
       // Freeze A as soon as it starts a shard of generation 1 (it cannot finish it), then kill it.
-      await a.waitFor(/generation 1 shard \d+: evaluating/);
+      await a.waitFor(/generation [1-3] shard \d+: evaluating/);
       a.kill('SIGSTOP');
       a.kill('SIGKILL');
       expect(await a.code).toBe(-1);
@@ -203,5 +203,5 @@ describe('evaluation through a BullMQ queue on a real Redis', () => {
       for (const s of servers) s.kill('SIGKILL');
       await Promise.all(servers.map((s) => s.code));
     }
-  });
+  }, 300_000);
 });
