@@ -2,7 +2,8 @@
  * `pnpm experiment:crowd-loop`: does the crowd make motions more natural?
  *
  * Starts its own simulated-crowd server on a temporary database (the only
- * place simulated raters exist), with an admin token, then for each seed
+ * place simulated raters exist), with an admin token (a critic needs 8
+ * labelled solutions of 3 votes, the server's minimum), then for each seed
  * runs, with equal evaluation budgets, on the project's default config
  * (version 2: gait observation, servo, sep-CMA-ES, 21:8:4):
  *   A  fitness only: one run of rounds x generations-per-round;
@@ -252,6 +253,8 @@ async function main(argv: string[]): Promise<number> {
           // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
           crowdScope: 'loop',
           pollSeconds: 0.2,
+          // The newest critic whatever its AUC, as the loop's default: runs that skipped critics below 0.5 came out less natural (docs/crowd-loop.md).
+          minCriticAuc: 0,
         },
         base,
       );

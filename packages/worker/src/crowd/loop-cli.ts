@@ -41,6 +41,8 @@ losing a round or publishing a genome twice.
   --crowd-seeds N        compatible top-rated genomes from the server per round
                          (default a quarter of the population)
   --carry N              the previous round's best genomes carried on (default a quarter)
+  --min-critic-auc A     a critic whose 5-fold AUC is below A (or unknown, with A > 0)
+                         is not used (default 0: the newest, whatever its AUC)
   --crowd-scope S        server (the crowd's best of the whole server, the default) or
                          loop (only of this loop's own publications)
   --admin-token TOKEN    POST /api/admin/critic/retrain after each round's votes
@@ -73,6 +75,7 @@ const OPTIONS = {
   'crowd-seeds': { type: 'string' },
   carry: { type: 'string' },
   'crowd-scope': { type: 'string' },
+  'min-critic-auc': { type: 'string' },
   'admin-token': { type: 'string' },
   checkpoint: { type: 'string' },
   resume: { type: 'string' },
@@ -84,6 +87,12 @@ function integer(flag: string, text: string, min: number, max = Number.MAX_SAFE_
   if (!/^\d+$/.test(text.trim())) throw new UsageError(`--${flag} must be a whole number, got "${text}"`);
   const value = Number(text);
   if (value < min || value > max) throw new UsageError(`--${flag} must be from ${min} to ${max}, got ${value}`);
+  return value;
+}
+
+function fraction(flag: string, text: string): number {
+  const value = Number(text.trim());
+  if (text.trim() === '' || !(value >= 0 && value <= 1)) throw new UsageError(`--${flag} must be a number from 0 to 1, got "${text}"`);
   return value;
 }
 
@@ -170,6 +179,7 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
       crowdSeeds: values['crowd-seeds'] === undefined ? quarter : integer('crowd-seeds', values['crowd-seeds'], 0),
       carry: values.carry === undefined ? quarter : integer('carry', values.carry, 0),
       crowdScope: scope,
+      minCriticAuc: fraction('min-critic-auc', values['min-critic-auc'] ?? '0'),
     },
     config,
   );

@@ -1,13 +1,14 @@
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { createServer as createHttpServer } from 'node:http';
 import { createServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { bytesToBase64 } from '@crowdanim/core/sim';
+import { bytesToBase64, encodeGenome, FEATURE_COUNT } from '@crowdanim/core/sim';
 import { afterAll, afterEach, describe, expect, it } from 'vitest';
 import { judge as coinJudge } from '../../test/fixtures/coin-judge.js';
 import { createPublisher } from '../cli/server-api.js';
-import { loadCrowdLoop, newCrowdLoop, runCrowdLoop, type CrowdLoopSettings, type CrowdLoopState } from './loop.js';
+import { loadCrowdLoop, newCrowdLoop, runCrowdLoop, takeCritic, type CrowdLoopSettings, type CrowdLoopState } from './loop.js';
 import { startCrowdServer, type CrowdServer } from './server-process.js';
 import { simulateCrowd } from './simulate.js';
 
@@ -18,6 +19,9 @@ const COIN_JUDGE = new URL('../../test/fixtures/coin-judge.ts', import.meta.url)
 const TOKEN = 'loop-test-admin-token-0123';
 const dir = mkdtempSync(join(tmpdir(), 'crowdanim-loop-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+/** The loops below take some 30 s on an idle 2-core machine; several times that when it is shared. */
+const HEAVY = { timeout: 300_000 };
 
 const servers: CrowdServer[] = [];
 afterEach(async () => {
@@ -48,6 +52,8 @@ const settings = (url: string, rounds: number): CrowdLoopSettings => ({
   carry: 2,
   crowdScope: 'server',
   pollSeconds: 0.1,
+  // The coin judge's critic ranks at chance: the newest, whatever its AUC.
+  minCriticAuc: 0,
 });
 const tinyConfig = { population: 8, episodeSeconds: 1.5 };
 
@@ -73,8 +79,37 @@ function expectNothingTwice(state: CrowdLoopState, onServer: { id: number; genom
   for (const p of accepted) expect(onServer.find((s) => s.id === p.id)?.genome).toBe(p.genome);
 }
 
+describe('takeCritic', () => {
+  it('takes the newest critic only when its 5-fold AUC is known and not below the minimum, and says why not', async () => {
+    let auc: number | null = 0.7;
+    const model = { format: 1, featureVersion: 1, id: 'critic-4', hidden: [], mean: Array<number>(FEATURE_COUNT).fill(0), scale: Array<number>(FEATURE_COUNT).fill(1), weights: encodeGenome(new Float32Array(FEATURE_COUNT + 1)) };
+    const stub = createHttpServer((_req, res) => {
+      const body = { id: 4, createdAt: '2026-12-17T00:00:00Z', ratings: 90, solutions: 30, metrics: { auc, accuracy: 0.7, trainSamples: 30, heldOutSamples: 30, folds: 5 }, model };
+      res.writeHead(200, { 'content-type': 'application/json' }).end(JSON.stringify(body));
+    });
+    await new Promise<void>((resolve) => stub.listen(0, '127.0.0.1', resolve));
+    const url = `http://127.0.0.1:${(stub.address() as AddressInfo).port}`;
+    try {
+      const logs: string[] = [];
+      expect(await takeCritic(url, 0.5, (line) => logs.push(line))).toMatchObject({ criticId: 4, auc: 0.7, model: { id: 'critic-4' } });
+      auc = 0.45;
+      expect(await takeCritic(url, 0.5, (line) => logs.push(line))).toBeNull();
+      auc = null;
+      expect(await takeCritic(url, 0.5, (line) => logs.push(line))).toBeNull();
+      // 0 takes the newest whatever its AUC.
+      expect(await takeCritic(url, 0, (line) => logs.push(line))).toMatchObject({ criticId: 4, auc: null });
+      expect(logs).toEqual([
+        "crowd-loop: critic-4's 5-fold AUC is 0.450, below 0.5; the next round goes on without naturalness",
+        "crowd-loop: critic-4's 5-fold AUC is unknown (one class only), below 0.5; the next round goes on without naturalness",
+      ]);
+    } finally {
+      stub.close();
+    }
+  });
+});
+
 describe('runCrowdLoop', () => {
-  it('optimises, publishes, waits for the votes, retrains, and optimises again with the critic, seeded from the crowd', async () => {
+  it('optimises, publishes, waits for the votes, retrains, and optimises again with the critic, seeded from the crowd', HEAVY, async () => {
     const s = await server('full');
     const checkpoint = join(dir, 'full.json');
     const published: number[][] = [];
@@ -131,7 +166,7 @@ describe('runCrowdLoop', () => {
     expectNothingTwice(state, onServer);
   });
 
-  it('after dying between a POST and its answer, finds the solution on the server instead of posting it again', async () => {
+  it('after dying between a POST and its answer, finds the solution on the server instead of posting it again', HEAVY, async () => {
     const s = await server('posting');
     const checkpoint = join(dir, 'posting.json');
     const stop = new AbortController();
@@ -220,6 +255,7 @@ describe('pnpm crowd:loop', () => {
     [['--server', 'http://127.0.0.1:1', '--rounds', '0'], /--rounds must be from 1 to 1000, got 0/],
     [['--server', 'http://127.0.0.1:1', '--naturalness-weight', '0'], /--naturalness-weight must be a finite number above 0/],
     [['--server', 'http://127.0.0.1:1', '--crowd-scope', 'all'], /--crowd-scope must be server or loop/],
+    [['--server', 'http://127.0.0.1:1', '--min-critic-auc', '1.5'], /--min-critic-auc must be a number from 0 to 1/],
     [['--server', 'http://127.0.0.1:1', '--population', '2'], /population: Too small/],
     [['--server', 'http://127.0.0.1:1', '--admin-token', 'short'], /--admin-token .* at least 16 characters/],
     [['--resume', 'missing.json'], /missing\.json: no such file/],
@@ -238,7 +274,7 @@ describe('pnpm crowd:loop', () => {
     expect(child.stderr()).toContain(`could not reach the server at http://127.0.0.1:${port} (ECONNREFUSED)`);
   });
 
-  it('killed mid-round (SIGKILL) or stopped (SIGINT), --resume keeps the rounds before, loses none and publishes nothing twice', async () => {
+  it('killed mid-round (SIGKILL) or stopped (SIGINT), --resume keeps the rounds before, loses none and publishes nothing twice', HEAVY, async () => {
     const s = await server('cli');
     const crowd = spawnTs(CROWD_CLI, ['--server', s.url, '--follow', '--judge', COIN_JUDGE, '--raters', '3', '--noise', '0', '--poll-ms', '100']);
     await crowd.waitFor(/following/);

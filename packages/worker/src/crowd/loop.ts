@@ -76,6 +76,8 @@ export const crowdLoopSettingsSchema = z
     crowdScope: z.enum(['server', 'loop']),
     /** Between two looks at the votes. */
     pollSeconds: z.number().positive().max(3600),
+    /** A critic whose 5-fold AUC is below this (or unknown, when this is above 0) is not used; 0 takes the newest whatever its AUC. */
+    minCriticAuc: z.number().min(0).max(1),
   })
   .strict();
 export type CrowdLoopSettings = z.infer<typeof crowdLoopSettingsSchema>;
@@ -303,7 +305,7 @@ function naturalnessOf(config: ExperimentConfig, genome: string, model: CriticMo
 }
 
 /** The server's newest critic as a reference the loop can use, or null (said why in the log). */
-async function takeCritic(server: string, log: (line: string) => void): Promise<CriticRef | null> {
+export async function takeCritic(server: string, minAuc: number, log: (line: string) => void): Promise<CriticRef | null> {
   const report = await newestCritic(server);
   if (report === null) {
     let missing = '';
@@ -313,6 +315,11 @@ async function takeCritic(server: string, log: (line: string) => void): Promise<
       // An older server without /api/critic/status.
     }
     log(`crowd-loop: the server has no critic yet${missing}; the next round goes on without naturalness`);
+    return null;
+  }
+  if (minAuc > 0 && (report.metrics.auc === null || report.metrics.auc < minAuc)) {
+    const auc = report.metrics.auc === null ? 'unknown (one class only)' : report.metrics.auc.toFixed(3);
+    log(`crowd-loop: critic-${report.id}'s 5-fold AUC is ${auc}, below ${minAuc}; the next round goes on without naturalness`);
     return null;
   }
   try {
@@ -449,7 +456,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
           await settleRetraining(server, signal);
         }
         if (aborted()) return { state, interrupted: true };
-        const criticAfter = await takeCritic(server, log);
+        const criticAfter = await takeCritic(server, settings.minCriticAuc, log);
         const experiment = ExperimentRun.restore(current.run);
         const best = experiment.best!;
         const naturalnessBy = current.critic?.criticId ?? criticAfter?.criticId ?? null;
@@ -490,7 +497,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
   async function startRound(s: CrowdLoopState, say: (line: string) => void): Promise<CurrentRound> {
     const round = s.rounds.length;
     const previous = s.rounds.at(-1);
-    const critic = previous ? previous.criticAfter : await takeCritic(server, say);
+    const critic = previous ? previous.criticAfter : await takeCritic(server, settings.minCriticAuc, say);
     const plain = { ...s.config, seed: roundSeed(settings, round), generations: settings.generations };
     const config = parseExperimentConfig(critic ? withCritic(plain, critic.model, settings.naturalnessWeight) : plain);
     const carried = previous ? distinct(previous.hallOfFame).slice(0, settings.carry).map((b) => b.genome) : [];
