@@ -4,11 +4,24 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { FITNESS_TERM_IDS } from '@crowdanim/core/schema';
 import { createRng, parseExperimentConfig, randomGenome, resolveExperiment, type ExperimentConfig } from '@crowdanim/core/sim';
+import { Queue, QueueEvents } from 'bullmq';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createNodePool } from '../node/node-pool.js';
 import { PoolFailure } from '../pool.js';
 import type { WorkerEvaluation } from '../protocol.js';
-import { decodeGenomes, decodeResults, encodeGenomes, encodeResults, parseRedisUrl } from './protocol.js';
+import { redisClient } from './connection.js';
+import {
+  decodeGenomes,
+  decodeResults,
+  DEFAULT_QUEUE_NAME,
+  encodeGenomes,
+  encodeResults,
+  hashConfig,
+  parseRedisUrl,
+  QUEUE_PROTOCOL_VERSION,
+  SHARD_JOB_NAME,
+  type ShardJob,
+} from './protocol.js';
 import { QueuePool } from './queue-pool.js';
 import { startRedis, type RedisProcess } from './redis-server.js';
 import { serveQueue } from './serve.js';
@@ -150,6 +163,33 @@ describe('evaluation through a BullMQ queue on a real Redis', () => {
       expect(logs.join('\n')).toMatch(/failed \(attempt 1 of 2\)/);
     } finally {
       await Promise.all([pool.close(), server.close()]);
+    }
+  });
+
+  it('a worker refuses a config that does not match its hash, and drops jobs of a run no batch waits for, without retries', async () => {
+    const logs: string[] = [];
+    const server = await serveQueue({ url: redis.url, concurrency: 1, log: (line) => logs.push(line) });
+    await server.ready;
+    const clients = [redisClient(redis.url), redisClient(redis.url)] as const;
+    const queue = new Queue(DEFAULT_QUEUE_NAME, { connection: clients[0] });
+    const events = new QueueEvents(DEFAULT_QUEUE_NAME, { connection: clients[1] });
+    const live = await QueuePool.connect({ url: redis.url }); // its run id has a liveness key
+    try {
+      await events.waitUntilReady();
+      const configJson = JSON.stringify(config);
+      const job = (runId: string, hash: string): ShardJob => ({
+        v: QUEUE_PROTOCOL_VERSION, runId, generation: 0, shard: 0, start: 0, count: 1, config: configJson, configHash: hash, genomes: encodeGenomes(genomes, 0, 1), recordClip: false,
+      });
+      const tampered = await queue.add(SHARD_JOB_NAME, job(live.runId, hashConfig(configJson.replace('"seed":3', '"seed":4'))), { attempts: 3 });
+      await expect(tampered.waitUntilFinished(events)).rejects.toThrow(/generation 0 shard 0: the config does not match its hash; refused/);
+      const gone = await queue.add(SHARD_JOB_NAME, job('rgone', hashConfig(configJson)), { attempts: 3 });
+      await expect(gone.waitUntilFinished(events)).rejects.toThrow(/the run is gone \(no batch waits for it\); dropped/);
+      expect((await queue.getJob(tampered.id!))?.attemptsMade).toBe(1);
+      expect((await queue.getJob(gone.id!))?.attemptsMade).toBe(1);
+      expect(logs.join('\n')).toMatch(/run rgone generation 0 shard 0: no batch waits for this run any more; dropped/);
+    } finally {
+      await Promise.all([live.close(), events.close(), queue.close(), server.close()]);
+      for (const client of clients) client.disconnect();
     }
   });
 

@@ -110,8 +110,9 @@ export async function serveQueue(options: ServeOptions): Promise<QueueServer> {
     }
   };
 
+  const workerConnection = redisClient(options.url);
   const worker = new Worker(queueName, processor, {
-    connection: redisClient(options.url),
+    connection: workerConnection,
     concurrency,
     name,
     lockDuration: lockMs,
@@ -140,6 +141,8 @@ export async function serveQueue(options: ServeOptions): Promise<QueueServer> {
         await worker.close(force);
         await Promise.all(slots.map((s) => s.pool.close()));
         connection.disconnect();
+        // BullMQ leaves a connection it was given open.
+        workerConnection.disconnect();
       })()),
   };
 }
