@@ -131,14 +131,14 @@ export function ExportPanel({ scene, solution }: { scene: Scene | null; solution
     for (const url of urls.current) URL.revokeObjectURL(url);
     urls.current = [];
   };
-  // Leaving the page (or another solution) stops an export and frees its files.
+  // Leaving the page stops an export and frees its files (the solution page keys the panel by solution).
   useEffect(
     () => () => {
       running.current?.cancel();
       running.current = null;
       revoke();
     },
-    [solution],
+    [],
   );
 
   const parsed = useMemo(() => draftOptions(draft), [draft]);

@@ -224,7 +224,7 @@ export function SolutionPage({ id }: { id: string }) {
       {detail ? (
         <div className="solution-exports">
           <Suspense fallback={<p className="hint">Loading the export options…</p>}>
-            <ExportPanel scene={scene} solution={detail.id} />
+            <ExportPanel key={detail.id} scene={scene} solution={detail.id} />
           </Suspense>
           <SharePanel solution={detail.id} />
         </div>
