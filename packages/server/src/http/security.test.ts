@@ -26,6 +26,21 @@ describe('security headers', () => {
   });
 });
 
+describe('framing', () => {
+  it('only the embeddable player may be framed, by any site; every other page and the API by none', async () => {
+    const { app } = makeApp();
+    const embed = await request(app).get('/embed/3');
+    expect(embed.headers['content-security-policy']).toContain('frame-ancestors *');
+    expect(embed.headers['content-security-policy']).toContain("script-src 'self'");
+    expect(embed.headers['x-frame-options']).toBeUndefined();
+    for (const path of ['/solutions/3', '/', '/embed/3/more', '/api/solutions/3']) {
+      const res = await request(app).get(path);
+      expect(res.headers['content-security-policy'], path).toContain("frame-ancestors 'none'");
+      expect(res.headers['x-frame-options'], path).toBe('SAMEORIGIN');
+    }
+  });
+});
+
 describe('CORS', () => {
   it('is off unless configured', async () => {
     const { app } = makeApp();

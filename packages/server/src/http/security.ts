@@ -6,7 +6,7 @@ import helmet from 'helmet';
  * a Vite-built React SPA (scripts from 'self', inline styles allowed),
  * module Web Workers (including blob: workers), canvas, fetch to its own
  * origin, WebAssembly compilation allowed (tfjs's wasm backend), nothing
- * framed, no plugins. No upgrade-insecure-requests: the server often runs on
+ * framed but the embeddable player, no plugins. No upgrade-insecure-requests: the server often runs on
  * plain http on a LAN address, where upgraded asset URLs would fail.
  */
 export const CONTENT_SECURITY_POLICY = {
@@ -25,13 +25,15 @@ export const CONTENT_SECURITY_POLICY = {
   'frame-ancestors': ["'none'"],
 } as const;
 
+/** The embeddable player's page, which any site may frame (and only it). */
+export const EMBED_PAGE = /^\/embed\/[^/]+\/?$/;
+
 export function securityHeaders(): RequestHandler {
-  return helmet({
-    contentSecurityPolicy: {
-      useDefaults: false,
-      directives: Object.fromEntries(Object.entries(CONTENT_SECURITY_POLICY).map(([k, v]) => [k, [...v]])),
-    },
-  });
+  const directives = Object.fromEntries(Object.entries(CONTENT_SECURITY_POLICY).map(([k, v]) => [k, [...v]]));
+  const everywhere = helmet({ contentSecurityPolicy: { useDefaults: false, directives } });
+  // /embed/:id exists to be put in an <iframe> on other sites: frame-ancestors * and no X-Frame-Options there.
+  const embed = helmet({ contentSecurityPolicy: { useDefaults: false, directives: { ...directives, 'frame-ancestors': ['*'] } }, frameguard: false });
+  return (req, res, next) => (EMBED_PAGE.test(req.path) ? embed : everywhere)(req, res, next);
 }
 
 /**
