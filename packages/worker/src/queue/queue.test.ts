@@ -231,6 +231,14 @@ describe('evaluation through a BullMQ queue on a real Redis', () => {
       first.kill('SIGKILL');
       expect(await first.code).toBe(-1);
       const resumed = run(BATCH, ['--resume', 'resumed.checkpoint.json', '--queue', redis.url]);
+      // SIGTERM to a worker while it evaluates one of the resumed run's shards: it finishes and returns it, then exits 0.
+      await resumed.waitFor(/\(run r[0-9a-f]+,/);
+      const runId = /\(run (r[0-9a-f]+),/.exec(resumed.output())![1]!;
+      await c.waitFor(new RegExp(`run ${runId} generation \\d+ shard \\d+: evaluating`));
+      c.kill('SIGTERM');
+      expect(await c.code, c.output()).toBe(0);
+      // A shard takes a few hundred ms here: the signal arrives while it runs, and its result still goes back.
+      expect(c.output()).toMatch(new RegExp(`worker:serve: SIGTERM: finishing 1 running shard[^]*run ${runId} generation \\d+ shard \\d+: 8 genomes in[^]*worker:serve: stopped`));
       expect(await resumed.code, resumed.output()).toBe(0);
       expect(readFileSync(join(dir, 'resumed.json'), 'utf8')).toBe(reference);
 
