@@ -3,6 +3,8 @@ import { decodeClip } from '@crowdanim/core/clip';
 import { expect, test, type APIRequestContext, type Download, type Page } from '@playwright/test';
 import { GifReader } from 'omggif';
 import { longTasksSince, observeLongTasks, pageNow, screenshot } from '../support/app.js';
+import { createServer } from 'node:http';
+import type { AddressInfo } from 'node:net';
 import { BASE_URL } from '../support/servers.js';
 
 /**
@@ -15,8 +17,6 @@ import { BASE_URL } from '../support/servers.js';
  * poster as its og:image.
  */
 
-/** Another site, for the embed: its pages are answered by the test (page.route), never fetched. */
-const BLOG = 'http://blog.example';
 
 /** The demo set's best walker: its id and its clip's frame count and rate. */
 async function demoWalker(request: APIRequestContext): Promise<{ id: number; frames: number; fps: number }> {
@@ -157,13 +157,15 @@ test('/embed/:id plays inside an iframe on another page and links back to the so
   expect(headers['content-security-policy'] ?? '', `the server forbids framing /embed/:id (${framing})`).not.toContain("frame-ancestors 'none'");
   expect(headers['x-frame-options'], `the server forbids framing /embed/:id (${framing})`).toBeUndefined();
 
-  // Another site's page (served by the test itself), embedding the player as the solution page's code says.
-  await page.route(`${BLOG}/**`, (route) =>
-    route.fulfill({
-      contentType: 'text/html',
-      body: `<!doctype html><title>a blog</title><p>Look at this walker:</p><iframe src="${BASE_URL}/embed/${walker.id}" width="480" height="270" title="crowdanim solution ${walker.id}" style="border:0"></iframe>`,
-    }),
-  );
+  // Another site's page, embedding the player as the solution page's code says: a real server of the test's own on
+  // another port (another origin). A page answered by page.route counts as public to Chromium, whose local network
+  // access checks then refuse it a frame from this loopback server.
+  const blogServer = createServer((_req, res) => {
+    res.writeHead(200, { 'Content-Type': 'text/html' });
+    res.end(`<!doctype html><title>a blog</title><p>Look at this walker:</p><iframe src="${BASE_URL}/embed/${walker.id}" width="480" height="270" title="crowdanim solution ${walker.id}" style="border:0"></iframe>`);
+  });
+  await new Promise<void>((resolve) => blogServer.listen(0, '127.0.0.1', resolve));
+  const BLOG = `http://127.0.0.1:${(blogServer.address() as AddressInfo).port}`;
   await page.goto(`${BLOG}/post`);
   const frame = page.frameLocator('iframe');
   const canvas = frame.getByRole('img', { name: `Animation of solution ${walker.id}` });
@@ -197,6 +199,7 @@ test('/embed/:id plays inside an iframe on another page and links back to the so
   expect(scripts.length).toBeGreaterThan(0);
   for (const script of scripts) expect(script).not.toMatch(/StudioPage|ExportPanel|job-|worker/);
   await screenshot(page, 'embed-iframe');
+  await new Promise((resolve) => blogServer.close(resolve));
 });
 
 test("the solution page's HTML names the poster as its og:image", async ({ request }) => {
