@@ -6,3 +6,5 @@ onlyBuiltDependencies:
   - esbuild
 ignoredBuiltDependencies:
   - core-js
+  # bullmq's optional native msgpack speed-up; the plain JS fallback is enough for shard messages.
+  - msgpackr-extract
