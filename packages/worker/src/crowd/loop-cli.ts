@@ -5,6 +5,8 @@
  * or checkpoint, 1 failure (the checkpoint continues it), 130 interrupted
  * by SIGINT or SIGTERM (likewise).
  */
+import { parseRedisUrl } from '../queue/protocol.js';
+import { QueuePool } from '../queue/queue-pool.js';
 import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
@@ -50,9 +52,12 @@ losing a round or publishing a genome twice.
                          without one the server's own retraining is awaited)
   --checkpoint FILE      where the state goes (default crowd-loop.checkpoint.json;
                          refused if it exists: continue it with --resume)
-  --resume FILE          continue a checkpoint (its settings; --workers and
+  --resume FILE          continue a checkpoint (its settings; --workers, --queue and
                          --admin-token may be given)
   --workers N            worker threads (default: one per core)
+  --queue URL            evaluate on pnpm worker:serve processes through the BullMQ
+                         queue on Redis (redis://HOST:PORT) instead of local threads
+                         (the same results; may be given with --resume)
   --help                 this text
 
 On a simulated-crowd server (CROWDANIM_SIMULATION=1) a crowd must rate
@@ -80,6 +85,7 @@ const OPTIONS = {
   checkpoint: { type: 'string' },
   resume: { type: 'string' },
   workers: { type: 'string' },
+  queue: { type: 'string' },
   help: { type: 'boolean' },
 } as const;
 
@@ -101,6 +107,8 @@ export interface LoopCommand {
   state?: CrowdLoopState;
   checkpoint: string;
   workers: number;
+  /** Evaluate through the BullMQ queue on this Redis instead of local threads. */
+  queue?: string;
   adminToken?: string;
 }
 
@@ -113,19 +121,29 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
     throw new UsageError(`${(error as Error).message} (see --help)`);
   }
   const workers = values.workers === undefined ? availableParallelism() : integer('workers', values.workers, 1, 64);
+  let queue: string | undefined;
+  if (values.queue !== undefined) {
+    try {
+      queue = parseRedisUrl(values.queue).href;
+    } catch (error) {
+      throw new UsageError(`--queue ${(error as Error).message}`);
+    }
+    if (values.workers !== undefined) throw new UsageError("--workers counts local threads; with --queue the threads are the worker:serve processes' (--concurrency there)");
+  }
   const adminToken = values['admin-token'] ?? (env.CROWDANIM_ADMIN_TOKEN?.trim() || undefined);
   if (adminToken !== undefined && !/^\S{16,}$/.test(adminToken)) throw new UsageError('--admin-token (or CROWDANIM_ADMIN_TOKEN) must be at least 16 characters without spaces');
   const command = (state: CrowdLoopState | undefined, checkpoint: string): LoopCommand => ({
     help: false,
     checkpoint,
     workers,
+    ...(queue !== undefined ? { queue } : {}),
     ...(state ? { state } : {}),
     ...(adminToken !== undefined ? { adminToken } : {}),
   });
   if (values.help) return { help: true, checkpoint: '', workers };
 
   if (values.resume !== undefined) {
-    const others = Object.keys(values).filter((key) => !['resume', 'workers', 'admin-token'].includes(key));
+    const others = Object.keys(values).filter((key) => !['resume', 'workers', 'queue', 'admin-token'].includes(key));
     if (others.length > 0) throw new UsageError(`--resume continues the checkpoint's own loop; drop ${others.map((k) => `--${k}`).join(', ')}`);
     const file = resolve(cwd, values.resume);
     return command(loadCrowdLoop(file), file);
@@ -235,12 +253,19 @@ export async function main(argv: string[]): Promise<number> {
   const s = state.settings;
   console.error(
     `crowd:loop: ${s.server}, rounds ${state.rounds.length}..${s.rounds} of ${s.generations} generations, publish ${s.publishTop}, ${s.votes} votes each, ` +
-      `${command.workers} workers, ${command.adminToken ? 'retraining with the admin token' : 'no admin token (the server retrains by itself)'}; checkpoint ${command.checkpoint}`,
+      `${command.queue ? `queue ${command.queue}` : `${command.workers} workers`}, ${command.adminToken ? 'retraining with the admin token' : 'no admin token (the server retrains by itself)'}; checkpoint ${command.checkpoint}`,
   );
+  let queuePool: QueuePool | undefined;
   try {
+    if (command.queue !== undefined) queuePool = await QueuePool.connect({ url: command.queue });
     const outcome = await runCrowdLoop(
       state,
-      { checkpoint: command.checkpoint, workers: command.workers, ...(command.adminToken ? { adminToken: command.adminToken } : {}) },
+      {
+        checkpoint: command.checkpoint,
+        workers: command.workers,
+        ...(queuePool ? { pool: queuePool } : {}),
+        ...(command.adminToken ? { adminToken: command.adminToken } : {}),
+      },
       {
         signal: controller.signal,
         log: (line) => console.error(line),
@@ -266,6 +291,7 @@ export async function main(argv: string[]): Promise<number> {
   } finally {
     process.off('SIGINT', onSignal);
     process.off('SIGTERM', onSignal);
+    await queuePool?.close();
   }
 }
 

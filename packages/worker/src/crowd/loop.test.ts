@@ -261,10 +261,20 @@ describe('pnpm crowd:loop', () => {
     [['--resume', 'missing.json'], /missing\.json: no such file/],
     [['--resume', 'x.json', '--rounds', '4'], /--resume continues the checkpoint's own loop; drop --rounds/],
     [['--bogus'], /Unknown option '--bogus'/],
+    [['--server', 'http://127.0.0.1:1', '--queue', 'http://127.0.0.1:6379'], /--queue .*redis:\/\//],
+    [['--server', 'http://127.0.0.1:1', '--queue', 'redis://127.0.0.1:6379', '--workers', '2'], /--workers counts local threads; with --queue/],
   ])('refuses %j with exit 2 and a message', async (args, message) => {
     const child = spawnTs(LOOP_CLI, args);
     expect(await child.code, child.stderr()).toBe(2);
     expect(child.stderr()).toMatch(message);
+  });
+
+  it('exits 1 with a message when the queue\'s Redis is down, before touching the server', async () => {
+    const redis = await closedPort();
+    const server = await closedPort();
+    const child = spawnTs(LOOP_CLI, ['--server', `http://127.0.0.1:${server}`, '--checkpoint', 'queue-down.json', '--queue', `redis://127.0.0.1:${redis}`]);
+    expect(await child.code).toBe(1);
+    expect(child.stderr()).toContain(`cannot reach Redis at redis://127.0.0.1:${redis}`);
   });
 
   it('exits 1 with a message when the server is down', async () => {

@@ -30,8 +30,7 @@ import {
 } from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { createNodePool } from '../node/node-pool.js';
-import type { EvaluationPool } from '../pool.js';
-import { driveRun } from '../run-driver.js';
+import { driveRun, type RunEvaluator } from '../run-driver.js';
 import { CriticInputError, missingCriticText, parseCriticModel, withCritic } from '../cli/critic-source.js';
 import { writeJsonAtomic } from '../cli/files.js';
 import {
@@ -266,8 +265,8 @@ export interface CrowdLoopRun {
   checkpoint: string;
   /** For POST /api/admin/critic/retrain after each round's votes; never written to the checkpoint. */
   adminToken?: string;
-  /** A pool to evaluate on (left open); otherwise one of `workers` threads is made and closed. */
-  pool?: EvaluationPool;
+  /** A pool to evaluate on, local or the queue's (left open); otherwise one of `workers` threads is made and closed. */
+  pool?: RunEvaluator;
   workers?: number;
 }
 
@@ -344,8 +343,8 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
   const log = hooks.log ?? (() => {});
   const signal = hooks.signal;
   const save = () => writeJsonAtomic(run.checkpoint, state);
-  const ownPool = run.pool === undefined;
-  const pool = run.pool ?? createNodePool(run.workers === undefined ? {} : { workers: run.workers });
+  const own = run.pool === undefined ? createNodePool(run.workers === undefined ? {} : { workers: run.workers }) : undefined;
+  const pool: RunEvaluator = run.pool ?? own!;
   let simulated: boolean | undefined;
   let publisher: Publisher | undefined;
   const aborted = () => signal?.aborted === true;
@@ -491,7 +490,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
     }
     return { state, interrupted: false };
   } finally {
-    if (ownPool) await pool.close();
+    await own?.close();
   }
 
   async function startRound(s: CrowdLoopState, say: (line: string) => void): Promise<CurrentRound> {
