@@ -274,11 +274,15 @@ function drawPushes(
  */
 export function markCanvas(canvas: HTMLCanvasElement, scene: Scene, view: FrameView): void {
   const data = canvas.dataset;
-  data.terrain = scene.world?.terrain ?? 'flat';
-  data.groundPieces = String(scene.world?.ground.pieces.length ?? 0);
-  data.groundDrawn = String(view.groundDrawn);
-  data.pushesShown = String(view.pushesShown);
-  data.worldView = `${view.originX.toFixed(2)} ${view.originY.toFixed(2)} ${view.scale.toFixed(4)}`;
+  // Written only when they change: an attribute write, even of the same value, makes the page recompute style, and this runs every frame.
+  const set = (key: 'terrain' | 'groundPieces' | 'groundDrawn' | 'pushesShown' | 'worldView', value: string) => {
+    if (data[key] !== value) data[key] = value;
+  };
+  set('terrain', scene.world?.terrain ?? 'flat');
+  set('groundPieces', String(scene.world?.ground.pieces.length ?? 0));
+  set('groundDrawn', String(view.groundDrawn));
+  set('pushesShown', String(view.pushesShown));
+  set('worldView', `${view.originX.toFixed(2)} ${view.originY.toFixed(2)} ${view.scale.toFixed(4)}`);
 }
 
 function roundedRect(ctx: Draw2D, x: number, y: number, w: number, h: number, r: number): void {

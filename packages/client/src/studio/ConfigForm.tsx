@@ -1,5 +1,5 @@
 import { CONFIG_PRESETS, parseSkeletonSpec } from '@crowdanim/core/schema';
-import { useId, useMemo, type ChangeEvent } from 'react';
+import { memo, useId, useMemo, type ChangeEvent } from 'react';
 import { Field, ParamControl } from './fields';
 import {
   ACTUATION_CHOICES,
@@ -64,7 +64,8 @@ function StartFrom({ version, disabled, onPick }: { version: unknown; disabled: 
 }
 
 /** The ExperimentConfig form: every field of the config, validated as the user types. */
-export function ConfigForm({ draft, errors, onChange, disabled = false, crowdCritic }: ConfigFormProps) {
+/** Memoised: its props stay the same while a run reports generation after generation, so the long form is not re-rendered each time. */
+export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, disabled = false, crowdCritic }: ConfigFormProps) {
   const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
   const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
     set(key, e.currentTarget.value);
@@ -313,4 +314,4 @@ export function ConfigForm({ draft, errors, onChange, disabled = false, crowdCri
       ) : null}
     </form>
   );
-}
+});
