@@ -2,10 +2,12 @@
  * `pnpm experiment:crowd-loop`: does the crowd make motions more natural?
  *
  * Starts its own simulated-crowd server on a temporary database (the only
- * place simulated raters exist), with an admin token (a critic needs 8
- * labelled solutions of 3 votes, the server's minimum), then for each seed
+ * place simulated raters exist), with an admin token (a critic needs 16
+ * labelled solutions of 3 votes: with 8, a first critic's 5-fold AUC of
+ * 1.000 on 8 solutions kept every later one out under the server's
+ * replacement rule), then for each seed
  * runs, with equal evaluation budgets, on the project's default config
- * (version 2: gait observation, servo, sep-CMA-ES, 21:8:4):
+ * (version 2: gait observation, servo, sep-CMA-ES, 21:8:4; 6400 evaluations per arm):
  *   A  fitness only: one run of rounds x generations-per-round;
  *   B  the crowd loop (runCrowdLoop, `pnpm crowd:loop`'s library): rounds of
  *      optimise -> publish the best -> the simulated crowd rates (the
@@ -186,7 +188,7 @@ async function main(argv: string[]): Promise<number> {
       votes: { type: 'string', default: '10' },
       seeds: { type: 'string', default: '3' },
       workers: { type: 'string', default: '2' },
-      generations: { type: 'string', default: '160' },
+      generations: { type: 'string', default: '200' },
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
@@ -215,7 +217,7 @@ async function main(argv: string[]): Promise<number> {
   const server = await startCrowdServer({
     db,
     votes,
-    env: { CROWDANIM_ADMIN_TOKEN: adminToken, CROWDANIM_CRITIC_RETRAIN_RATINGS: '0', CROWDANIM_CRITIC_MIN_SOLUTIONS: '8', CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)) },
+    env: { CROWDANIM_ADMIN_TOKEN: adminToken, CROWDANIM_CRITIC_RETRAIN_RATINGS: '0', CROWDANIM_CRITIC_MIN_SOLUTIONS: '16', CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)) },
   });
   const url = server.url;
   const pool = createNodePool({ workers: Number(values.workers) });
@@ -253,7 +255,7 @@ async function main(argv: string[]): Promise<number> {
           // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
           crowdScope: 'loop',
           pollSeconds: 0.2,
-          // The newest critic whatever its AUC, as the loop's default: runs that skipped critics below 0.5 came out less natural (docs/crowd-loop.md).
+          // The newest critic whatever its AUC, the loop's default (docs/crowd-loop.md has runs that left critics below 0.5 out).
           minCriticAuc: 0,
         },
         base,
