@@ -21,7 +21,8 @@ export const trainingResultSchema = z.discriminatedUnion('type', [
     .object({
       type: z.literal('trained'),
       model: criticModelSchema,
-      metrics: z.object({ auc: z.number(), accuracy: z.number(), trainSamples: z.int(), heldOutSamples: z.int(), folds: z.int() }).strict(),
+      // NaN when every labelled solution is in one class: the retrainer rejects that critic, with the reason.
+      metrics: z.object({ auc: z.union([z.number(), z.nan()]), accuracy: z.number(), trainSamples: z.int(), heldOutSamples: z.int(), folds: z.int() }).strict(),
       modelJson: z.record(z.string(), z.unknown()),
       weights: bytes,
       views: z.array(z.tuple([z.int().positive(), z.number(), z.number()])),

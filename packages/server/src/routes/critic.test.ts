@@ -133,6 +133,23 @@ describe('the critic retrains by itself', () => {
     expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2 });
   });
 
+  it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {
+    const h = crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+    insertEpisodeSolutions(h.app, 12, 7);
+    for (let r = 0; r < 2; r++) {
+      const { auth } = await newRater(h.app);
+      for (let i = 0; i < 12; i++) {
+        const task = (await request(h.app).post('/api/tasks').set('Authorization', auth).expect(201)).body as { taskId: number };
+        await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', auth).send({ value: 1 }).expect(201);
+      }
+    }
+    // Trained on the worker thread, whose answer carries the NaN AUC back.
+    const training = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+    expect(training).toMatchObject({ outcome: 'rejected', criticId: null, auc: null });
+    expect(training.reason).toMatch(/every labelled solution is in one class/);
+    expect((await status(h)).critic).toBeNull();
+  });
+
   it('records a training that fails, and keeps the critic', async () => {
     const failing: CriticComputer = { compute: () => Promise.reject(new Error('out of memory in the training thread')), close: () => Promise.resolve() };
     const h = crowdApp({ criticComputer: failing });
