@@ -2,6 +2,7 @@
 // skeletons, without tfjs or planck, for code that must stay small.
 export * from './skeleton/spec.js';
 export * from './skeleton/registry.js';
+export * from './skeleton/outline.js';
 export * from './config/experiment.js';
 // The optimiser registry (already a dependency of the config's validation) and its parameters as form fields.
 export { optimizers } from './optim/registry.js';

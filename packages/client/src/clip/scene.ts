@@ -1,5 +1,5 @@
 import type { DecodedClip } from '@crowdanim/core/clip';
-import { builtInSkeletons, parseSkeletonSpec, resolveSkeletonId, type SkeletonSpec } from '@crowdanim/core/schema';
+import { bodySide, builtInSkeletons, parseSkeletonSpec, resolveSkeletonId, type SkeletonSpec } from '@crowdanim/core/schema';
 import { sceneWorld, type SceneWorld } from './world';
 
 /** How one clip body is drawn. */
@@ -53,20 +53,14 @@ export function skeletonForClip(clip: DecodedClip, config?: unknown): SkeletonSp
   return candidates.find((spec) => spec.bodies.map((b) => b.name).join('\n') === names) ?? candidates[0] ?? null;
 }
 
-function sideOf(name: string): BodyView['side'] {
-  if (/(^|_)(left|l)($|_)/.test(name)) return 'left';
-  if (/(^|_)(right|r)($|_)/.test(name)) return 'right';
-  return 'centre';
-}
-
 export function makeScene(clip: DecodedClip, spec: SkeletonSpec | null): Scene {
   const byName = new Map(spec?.bodies.map((b) => [b.name, b]) ?? []);
   const bodies: BodyView[] = clip.bodyNames.map((name) => {
     const body = byName.get(name);
-    if (!body) return { name, shape: 'box', width: 0.12, height: 0.12, radius: 0, spawnAngle: 0, side: sideOf(name) };
+    if (!body) return { name, shape: 'box', width: 0.12, height: 0.12, radius: 0, spawnAngle: 0, side: bodySide(name) };
     return body.shape === 'box'
-      ? { name, shape: 'box', width: body.width, height: body.height, radius: 0, spawnAngle: body.angle, side: sideOf(name) }
-      : { name, shape: 'capsule', width: 2 * body.radius, height: body.length + 2 * body.radius, radius: body.radius, spawnAngle: body.angle, side: sideOf(name) };
+      ? { name, shape: 'box', width: body.width, height: body.height, radius: 0, spawnAngle: body.angle, side: bodySide(name) }
+      : { name, shape: 'capsule', width: 2 * body.radius, height: body.length + 2 * body.radius, radius: body.radius, spawnAngle: body.angle, side: bodySide(name) };
   });
   const pelvisName = spec?.pelvis;
   const pelvis = Math.max(0, pelvisName ? clip.bodyNames.indexOf(pelvisName) : 0);

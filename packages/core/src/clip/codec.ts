@@ -25,6 +25,8 @@
  * still written as version 1, so those clips stay byte for byte the same;
  * both versions decode.
  */
+import type { GroundPiece } from '../scenario/terrain.js';
+
 export const CLIP_MAGIC = 'CACL';
 export const CLIP_VERSION = 2;
 export const CLIP_VERSIONS = [1, 2] as const;
@@ -32,7 +34,7 @@ export const CLIP_VERSIONS = [1, 2] as const;
 /** The world of a version 2 clip: the ground and the pushes, to draw them. */
 export interface ClipWorld {
   terrain: string;
-  ground: { x0: number; y0: number; x1: number; y1: number; bottom: number }[];
+  ground: GroundPiece[];
   pushes: { time: number; body: number; x: number; y: number }[];
 }
 /** Clips are recorded at 30 frames per second (every second 60 Hz physics step). */

@@ -1,5 +1,5 @@
 import type { DecodedClip } from '../clip/codec.js';
-import { bodyOutline } from '../skeleton/outline.js';
+import { bodyOutline, bodySide as side } from '../skeleton/outline.js';
 import type { SkeletonSpec } from '../skeleton/spec.js';
 import { checkClipSkeleton } from './hierarchy.js';
 
@@ -12,13 +12,6 @@ export interface FrameSvgOptions {
 }
 
 const COLOURS = { sky: '#eef4fa', ground: '#d9cfbd', groundLine: '#6b5d48', left: '#9bbbe0', centre: '#1f3a5f', right: '#2f6da3', outline: '#0f2035' };
-
-/** Which side a body is on, by its name (as the gallery's player paints them: the far side first and lighter). */
-function side(name: string): 'left' | 'right' | 'centre' {
-  if (/(^|_)(left|l)($|_)/.test(name)) return 'left';
-  if (/(^|_)(right|r)($|_)/.test(name)) return 'right';
-  return 'centre';
-}
 
 const n = (value: number) => (Math.round(value * 100) / 100).toString();
 

@@ -36,3 +36,10 @@ export function bodyOutline(spec: BodySpec): [number, number][] {
     [capX, -top - capY],
   ];
 }
+
+/** Which side a body is on, by its name ("thigh_left", "shin_r"): players and posters paint the far (left) side first and lighter. */
+export function bodySide(name: string): 'left' | 'right' | 'centre' {
+  if (/(^|_)(left|l)($|_)/.test(name)) return 'left';
+  if (/(^|_)(right|r)($|_)/.test(name)) return 'right';
+  return 'centre';
+}
