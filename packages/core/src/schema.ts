@@ -22,3 +22,4 @@ export * from './critic/features.js';
 export * from './critic/model.js';
 export type * from './api/contract.js';
 export * from './api/seeds.js';
+export * from './validation/format-issues.js';

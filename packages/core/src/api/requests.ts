@@ -1,0 +1,128 @@
+import { z } from 'zod';
+import { documented } from './documented.js';
+
+/**
+ * The HTTP API's requests: bodies, query strings and path parameters as zod
+ * schemas. The server validates every request with these (a bad body or
+ * query is 400 `invalid_request` naming the field; a path parameter that
+ * cannot name anything is 404), and openapi.ts documents them.
+ */
+
+/** The gallery's orders: Wilson lower bound of the crowd's average, the optimiser's fitness, newest first. */
+export const SOLUTION_SORTS = ['rating', 'fitness', 'recent'] as const;
+export type SolutionSort = (typeof SOLUTION_SORTS)[number];
+
+/** Where an uploaded solution comes from; `demo` is the server's own seeded set. */
+export const UPLOAD_SOURCES = ['browser', 'batch', 'api'] as const;
+export const SOLUTION_SOURCES = [...UPLOAD_SOURCES, 'demo'] as const;
+export type SolutionSource = (typeof SOLUTION_SOURCES)[number];
+
+export const GOLD_LABELS = ['good', 'poor'] as const;
+
+/** The largest id a path takes: 15 digits, exact as a double. */
+export const MAX_ID = 999_999_999_999_999;
+const ID_TEXT = /^[1-9][0-9]{0,14}$/;
+
+/** A positive integer id in a path (text there; anything else is 404). */
+const pathId = (what: string) =>
+  documented(z.string().regex(ID_TEXT, `not a ${what} id`).transform(Number), {
+    type: 'integer',
+    minimum: 1,
+    maximum: MAX_ID,
+    description: `the ${what}'s id`,
+  });
+
+/** A whole number in a query string, in [1, max]; absent means `fallback`. */
+const limitQuery = (fallback: number, max = 100) =>
+  documented(
+    z
+      .string()
+      .regex(/^[0-9]{1,4}$/, 'expected a whole number')
+      .transform(Number)
+      .pipe(z.int().min(1).max(max))
+      .default(fallback),
+    { type: 'integer', minimum: 1, maximum: max, default: fallback },
+  );
+
+export const solutionIdParams = z.object({ id: pathId('solution') });
+/** GET /api/critic/:id: the id GET /api/critic gives (its model is named "critic-<id>"). */
+export const criticIdParams = z.object({ id: pathId('critic') });
+export const taskIdParams = z.object({ taskId: pathId('task') });
+export const raterIdParams = z.object({ raterId: z.uuid() });
+
+export const ANIMATION_FORMATS = ['gltf', 'bvh'] as const;
+/** GET /api/solutions/:id/animation.:format: any other format is 400 naming the two (the export decides, so its message lists what it writes). */
+export const animationParams = z.object({
+  id: pathId('solution'),
+  format: documented(z.string(), { type: 'string', enum: [...ANIMATION_FORMATS] }),
+});
+
+/** Base64 with its padding: A-Z a-z 0-9 + /, then at most two =. */
+export const BASE64_PATTERN = /^[A-Za-z0-9+/]*={0,2}$/;
+
+/** POST /api/solutions. */
+export const uploadBodySchema = z
+  .object({
+    /** An ExperimentConfig; core's schema validates it (422 invalid_config when it is invalid). */
+    config: documented(z.record(z.string(), z.unknown(), 'expected an ExperimentConfig object'), { $ref: '#/components/schemas/ExperimentConfig' }),
+    /** Base64 of the little-endian float32 genome (422 invalid_genome when its length does not fit the network). */
+    genome: z.string('expected a base64 string').min(1).regex(BASE64_PATTERN, 'expected base64 (A-Z a-z 0-9 + /, = padding)'),
+    /** What the client's own simulation scored; the server re-simulates and requires it exactly (422 fitness_mismatch). */
+    fitness: z.number('expected a number'),
+    parentId: z.int().min(1).max(MAX_ID).optional(),
+    generation: z.int().nonnegative().max(1_000_000).optional(),
+    source: z.enum(UPLOAD_SOURCES).optional(),
+  })
+  .meta({ id: 'Upload' });
+
+export const listQuerySchema = z.object({
+  /** A skeleton id or its short name (walker). */
+  skeleton: z.string().min(1).max(100).optional(),
+  sort: z.enum(SOLUTION_SORTS).default('rating'),
+  limit: limitQuery(20),
+  /** nextCursor of the previous page. */
+  cursor: z.string().min(1).max(400).optional(),
+  /** `include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed). */
+  flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude'),
+});
+
+/** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
+export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).strict().optional();
+
+/** POST /api/tasks/:taskId/rating: 1 natural and life-like, 0 not. */
+export const voteBodySchema = z
+  .object({
+    value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1'),
+    /** The motion exploits the physics (flying, jittering through the ground). */
+    glitch: z.boolean('expected true or false').optional(),
+  })
+  .meta({ id: 'Vote' });
+
+/** 2-32 characters: letters, digits, spaces and . _ - (no markup, no control characters), starting with a letter or digit. */
+export const DISPLAY_NAME = /^[\p{L}\p{N}](?:[\p{L}\p{N} ._-]*[\p{L}\p{N}._-])?$/u;
+
+/** PATCH /api/raters/me. */
+export const raterUpdateSchema = z
+  .object({
+    /** null removes the name (and the rater from named leaderboard rows). Names starting with "anonymous" are reserved. */
+    displayName: z
+      .string('expected a string or null')
+      .trim()
+      .min(2, 'a display name has 2 to 32 characters')
+      .max(32, 'a display name has 2 to 32 characters')
+      .regex(DISPLAY_NAME, 'a display name may hold letters, digits, spaces and . _ - only, starting with a letter or digit')
+      .refine((name) => !/^anonymous\b/i.test(name), 'names starting with "anonymous" are reserved for raters without a name')
+      .nullable(),
+  })
+  .strict()
+  .meta({ id: 'RaterUpdate' });
+
+export const leaderboardQuerySchema = z.object({ limit: limitQuery(10) });
+
+export const goldBodySchema = z.object({ label: z.enum(GOLD_LABELS, 'expected "good", "poor" or null').nullable() }).strict();
+export const hiddenBodySchema = z.object({ hidden: z.boolean('expected true or false') }).strict();
+export const banBodySchema = z.object({ banned: z.boolean('expected true or false') }).strict();
+export const adminLogQuerySchema = z.object({ limit: limitQuery(50) });
+
+export const EXPORT_FORMATS = ['json', 'csv'] as const;
+export const exportQuerySchema = z.object({ format: z.enum(EXPORT_FORMATS).default('json') });
