@@ -11,7 +11,7 @@ import { trainCriticFromDatabase } from '../src/critic/train.js';
 import { loadSettings, SettingsError } from '../src/config/env.js';
 import { migrate } from '../src/db/migrate.js';
 import { openDatabase } from '../src/db/open.js';
-import { createRepositories } from '../src/repositories/index.js';
+import { SqliteStore } from '../src/repositories/sqlite-store.js';
 
 async function main(argv: string[]): Promise<number> {
   let values: { db?: string; seed: string; 'min-votes': string; epochs?: string };
@@ -45,7 +45,7 @@ async function main(argv: string[]): Promise<number> {
   const db = openDatabase(dbFile);
   try {
     migrate(db);
-    const trained = await trainCriticFromDatabase(createRepositories(db), {
+    const trained = await trainCriticFromDatabase(new SqliteStore(db), {
       seed: numbers.seed,
       minVotes: numbers.minVotes,
       ...(numbers.epochs !== undefined ? { epochs: numbers.epochs } : {}),

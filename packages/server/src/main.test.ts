@@ -5,7 +5,7 @@ import { join } from 'node:path';
 import Database from 'better-sqlite3';
 import { afterEach, describe, expect, it } from 'vitest';
 import { readDemoSet } from './demo/load.js';
-import { recount } from './test-support/harness.js';
+import { recount, sqliteSql } from './test-support/harness.js';
 import { runServer, startServerProcess, type ServerProcess } from './test-support/spawn.js';
 import { uploadFixture } from './test-support/upload-fixture.js';
 
@@ -132,7 +132,7 @@ describe('the server command', () => {
     for (const vote of acknowledged) {
       expect(stored.get(vote.taskId)).toEqual({ solution_id: vote.solutionId, value: vote.value });
     }
-    for (const row of recount(check)) expect(row.stored).toEqual(row.counted);
+    for (const row of await recount(sqliteSql(check))) expect(row.stored).toEqual(row.counted);
     // The demo set is not loaded twice.
     expect(check.prepare("SELECT count(*) FROM solutions WHERE source = 'demo'").pluck().get()).toBe(readDemoSet().solutions.length);
     check.close();

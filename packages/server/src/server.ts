@@ -60,6 +60,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
       logger,
     });
     createdApp = app;
+    await app.locals.services.ready();
     await pool.ready();
     const demo = settings.loadDemo
       ? await loadDemoSet(app.locals.repos, app.locals.services.solutions, logger)

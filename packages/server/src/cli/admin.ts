@@ -1,7 +1,7 @@
 import { parseArgs } from 'node:util';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
-import { createRepositories } from '../repositories/index.js';
+import { SqliteStore } from '../repositories/sqlite-store.js';
 import { computeCritic } from '../critic/train.js';
 import { AdminService } from '../services/admin.js';
 import { CriticRetrainer } from '../services/critic-retrainer.js';
@@ -89,14 +89,14 @@ export async function runAdmin(
     })();
 
     db = openCommandDatabase(values.db, env);
-    const repos = createRepositories(db);
+    const repos = new SqliteStore(db);
     // The same threshold as the server's (CROWDANIM_RELIABILITY_THRESHOLD).
     const reliability = new ReliabilityService(repos, { threshold: commandSettings(values.db, env).reliabilityThreshold, refitMs: 0 });
     const admin = new AdminService(repos, reliability, Date.now);
     if (action) {
-      const entry = action(admin);
+      const entry = await action(admin);
       out(`${entry.action} ${entry.target}${Object.keys(entry.detail).length > 0 ? ` ${JSON.stringify(entry.detail)}` : ''} (admin log ${entry.id})`);
-      reliability.refit();
+      await reliability.refit();
     } else if (command === 'retrain') {
       // This process is the command's own: the training runs in it, not on a server's thread.
       const settings = commandSettings(values.db, env).criticRetrain;
@@ -109,10 +109,10 @@ export async function runAdmin(
         return 1;
       }
     } else if (command === 'refit') {
-      const summary = reliability.refit();
+      const summary = await reliability.refit();
       out(`refit: ${summary.votes} votes, ${summary.raters} raters, ${summary.solutions} solutions (${summary.goldSolutions} gold), ${summary.downWeighted} raters down-weighted, ${summary.iterations} EM iterations, ${summary.ms.toFixed(1)} ms`);
     } else {
-      for (const entry of admin.log(limit)) out(`${entry.at}  ${entry.via.padEnd(3)}  ${entry.action.padEnd(6)}  ${entry.target}  ${JSON.stringify(entry.detail)}`);
+      for (const entry of await admin.log(limit)) out(`${entry.at}  ${entry.via.padEnd(3)}  ${entry.action.padEnd(6)}  ${entry.target}  ${JSON.stringify(entry.detail)}`);
     }
     return 0;
   } catch (error) {

@@ -6,7 +6,7 @@ import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { openDatabase } from '../db/open.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
-import { insertSolution, makeApp, newRater, snapshot } from '../test-support/harness.js';
+import { insertSolution, makeSqliteApp, newRater, snapshot, sqliteSql } from '../test-support/harness.js';
 import { runAdmin } from './admin.js';
 import { runClipExport } from './clip-export.js';
 import { createRng, encodeGenome, parseExperimentConfig, randomGenome, resolveExperiment } from '@crowdanim/core/sim';
@@ -16,12 +16,12 @@ import { runExport } from './export.js';
 async function fixture() {
   const dir = mkdtempSync(join(tmpdir(), 'crowdanim-cli-'));
   const file = join(dir, 'crowd.db');
-  const h = makeApp({ db: openDatabase(file), goldRate: 0 });
-  const first = insertSolution(h.app);
+  const h = await makeSqliteApp({ db: openDatabase(file), goldRate: 0 });
+  const first = await insertSolution(h.app);
   const rater = await newRater(h.app);
   const task = (await request(h.app).post('/api/tasks').set('Authorization', rater.auth)).body as { taskId: number };
   await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', rater.auth).send({ value: 1, glitch: true }).expect(201);
-  insertSolution(h.app, { fitness: 2 });
+  await insertSolution(h.app, { fitness: 2 });
   h.db.close();
   return { dir, file, first, raterId: rater.raterId };
 }
@@ -58,9 +58,9 @@ describe('pnpm crowd:admin', () => {
 
   it('exits 2 on bad arguments and 1 on an unknown target, changing nothing', async () => {
     const { file, first } = await fixture();
-    const before = (() => {
+    const before = await (async () => {
       const db = openDatabase(file);
-      const s = snapshot(db);
+      const s = await snapshot(sqliteSql(db));
       db.close();
       return s;
     })();
@@ -82,7 +82,7 @@ describe('pnpm crowd:admin', () => {
       expect(err.lines.join('\n')).toContain(message);
     }
     const db = openDatabase(file);
-    expect(snapshot(db)).toEqual(before);
+    expect(await snapshot(sqliteSql(db))).toEqual(before);
     db.close();
   });
 });
@@ -92,8 +92,8 @@ describe('pnpm crowd:admin retrain', () => {
     const dir = mkdtempSync(join(tmpdir(), 'crowdanim-cli-'));
     const file = join(dir, 'crowd.db');
     const env = { CROWDANIM_CRITIC_MIN_SOLUTIONS: '10', CROWDANIM_CRITIC_MIN_VOTES: '4' };
-    const h = makeApp({ db: openDatabase(file) });
-    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    const h = await makeSqliteApp({ db: openDatabase(file) });
+    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
     h.db.close();
 
     const err = capture();
@@ -124,8 +124,8 @@ describe('pnpm clip:export', () => {
   it('writes a stored solution or a batch result as glTF, BVH or JSON, offline; bad input exits 2 and writes nothing', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'crowdanim-clip-'));
     const file = join(dir, 'crowd.db');
-    const h = makeApp({ db: openDatabase(file) });
-    const { id } = insertEpisodeSolutions(h.app, 1, 3)[0]!;
+    const h = await makeSqliteApp({ db: openDatabase(file) });
+    const { id } = (await insertEpisodeSolutions(h.app, 1, 3))[0]!;
     h.db.close();
     const out = capture();
     for (const format of ['gltf', 'bvh', 'json']) {

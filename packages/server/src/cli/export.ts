@@ -3,7 +3,7 @@ import { rename, rm } from 'node:fs/promises';
 import { finished } from 'node:stream/promises';
 import type { Writable } from 'node:stream';
 import { parseArgs } from 'node:util';
-import { createRepositories } from '../repositories/index.js';
+import { SqliteStore } from '../repositories/sqlite-store.js';
 import { ExportService, GOLD_SOLUTION_COLUMNS, GOLD_VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
 import { writeExport } from '../services/export-stream.js';
 import { openCommandDatabase, UsageError, userFile } from './database.js';
@@ -46,7 +46,7 @@ export async function runExport(
     if (values.format !== 'json' && values.format !== 'csv') throw new UsageError(`--format must be json or csv, not "${values.format}"`);
     const format: ExportFormat = values.format;
     db = openCommandDatabase(values.db, env);
-    const exports = new ExportService(createRepositories(db));
+    const exports = new ExportService(new SqliteStore(db));
     // The operator's export: gold checks included and marked (the API's leaves them out).
     const columns = what === 'solutions' ? GOLD_SOLUTION_COLUMNS : GOLD_VOTE_COLUMNS;
     const scope = { gold: true };

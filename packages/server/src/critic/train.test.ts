@@ -10,16 +10,16 @@ import {
 } from '@crowdanim/core';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
-import { binaryParser, errorCode, makeApp } from '../test-support/harness.js';
+import { binaryParser, errorCode, makeSqliteApp } from '../test-support/harness.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { trainCriticFromDatabase } from './train.js';
 
 describe('naturalness critic from the database', () => {
   it('GET /api/critic is 404 until pnpm critic:train has run, then serves the newest critic', async () => {
-    const { app, db } = makeApp();
+    const { app, db } = await makeSqliteApp();
     expect(errorCode(await request(app).get('/api/critic').expect(404))).toBe('not_found');
 
-    for (const { id, distance } of insertEpisodeSolutions(app, 12, 5)) {
+    for (const { id, distance } of await insertEpisodeSolutions(app, 12, 5)) {
       // Votes as a crowd would have left them: a share that follows the distance.
       const yes = distance > 0 ? 8 : 2;
       db.prepare('UPDATE solutions SET vote_sum = ?, vote_count = 10, load = 10 WHERE id = ?').run(yes, id);
@@ -75,7 +75,7 @@ describe('naturalness critic from the database', () => {
   });
 
   it('needs enough rated solutions, and says so', async () => {
-    const { app } = makeApp();
+    const { app } = await makeSqliteApp();
     await expect(trainCriticFromDatabase(app.locals.repos, { seed: 1, minVotes: 1, now: Date.now })).rejects.toThrow(/at least 8 rated solutions, got 0/);
   });
 });

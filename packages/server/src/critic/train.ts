@@ -10,7 +10,7 @@ import {
   type CriticModel,
   type CriticSample,
 } from '@crowdanim/core';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 import { clipFeatures, criticView, storedConfig } from './margin.js';
 
 /** What the tfjs artefacts say about using them (model.json's userDefinedMetadata). */
@@ -52,10 +52,13 @@ export interface TrainedCritic {
 }
 
 /** Reads a training job: the labelled solutions (at least `minVotes` votes) and every solution to rescore, and the newest rating's id. */
-export function readTrainingJob(repos: Repositories, options: { seed: number; minVotes: number; epochs?: number | undefined }): { job: CriticTrainingJob; watermark: number } {
-  const watermark = repos.critics.ratingWatermark();
-  const rated = [...repos.critics.rated(options.minVotes)].map((row) => ({ config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
-  const solutions = [...repos.critics.all()].map((row) => ({ id: row.id, config: row.config, clip: row.clip }));
+export async function readTrainingJob(
+  repos: Store,
+  options: { seed: number; minVotes: number; epochs?: number | undefined },
+): Promise<{ job: CriticTrainingJob; watermark: number }> {
+  const watermark = await repos.critics.ratingWatermark();
+  const rated = (await repos.critics.rated(options.minVotes)).map((row) => ({ config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
+  const solutions = (await repos.critics.all()).map((row) => ({ id: row.id, config: row.config, clip: row.clip }));
   return { job: { seed: options.seed, epochs: options.epochs, rated, solutions }, watermark };
 }
 
@@ -100,27 +103,25 @@ function tfjsModelJson(computed: ComputedCritic, model: CriticModel): string {
  * config's fitness.critic then carries), and every solution's view under it,
  * in one transaction. Returns the stored model with its final id.
  */
-export function storeCritic(repos: Repositories, computed: ComputedCritic, options: { now: number; watermark: number }): { id: number; model: CriticModel } {
-  return repos.db
-    .transaction(() => {
-      const { metrics } = computed;
-      const id = repos.critics.insert({
-        createdAt: options.now,
-        ratings: computed.ratings,
-        solutions: computed.solutions,
-        auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
-        accuracy: metrics.accuracy,
-        metrics: JSON.stringify(metrics),
-        model: '{}',
-        tfjsWeights: computed.weights,
-        ratingWatermark: options.watermark,
-      });
-      const model: CriticModel = { ...computed.model, id: `critic-${id}` };
-      repos.critics.rename(id, JSON.stringify(model), tfjsModelJson(computed, model));
-      for (const [solutionId, score, margin] of computed.views) repos.critics.setView(solutionId, id, { score, margin });
-      return { id, model };
-    })
-    .immediate();
+export async function storeCritic(repos: Store, computed: ComputedCritic, options: { now: number; watermark: number }): Promise<{ id: number; model: CriticModel }> {
+  const { metrics } = computed;
+  const named = (id: number): CriticModel => ({ ...computed.model, id: `critic-${id}` });
+  const id = await repos.storeCritic({
+    createdAt: options.now,
+    ratings: computed.ratings,
+    solutions: computed.solutions,
+    auc: Number.isFinite(metrics.auc) ? metrics.auc : null,
+    accuracy: metrics.accuracy,
+    metrics: JSON.stringify(metrics),
+    tfjsWeights: computed.weights,
+    ratingWatermark: options.watermark,
+    named: (criticId) => {
+      const model = named(criticId);
+      return { model: JSON.stringify(model), tfjsModel: tfjsModelJson(computed, model) };
+    },
+    views: computed.views,
+  });
+  return { id, model: named(id) };
 }
 
 /**
@@ -130,11 +131,11 @@ export function storeCritic(repos: Repositories, computed: ComputedCritic, optio
  * thread). Deterministic for a seed.
  */
 export async function trainCriticFromDatabase(
-  repos: Repositories,
+  repos: Store,
   options: { seed: number; minVotes: number; epochs?: number; now: () => number },
 ): Promise<TrainedCritic> {
-  const { job, watermark } = readTrainingJob(repos, options);
+  const { job, watermark } = await readTrainingJob(repos, options);
   const computed = await computeCritic(job);
-  const { id, model } = storeCritic(repos, computed, { now: options.now(), watermark });
+  const { id, model } = await storeCritic(repos, computed, { now: options.now(), watermark });
   return { id, model, metrics: computed.metrics, ratings: computed.ratings, solutions: computed.solutions };
 }

@@ -3,7 +3,7 @@ import { pino } from 'pino';
 import request from 'supertest';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ResimPool } from '../resim/pool.js';
-import { makeApp } from '../test-support/harness.js';
+import { makeSqliteApp } from '../test-support/harness.js';
 import { loadDemoSet, readDemoSet } from './load.js';
 
 const set = readDemoSet();
@@ -62,7 +62,7 @@ describe('loadDemoSet', () => {
   afterAll(() => pool.close());
 
   it('loads a fresh database once, verifying each solution, and skips one that does not re-simulate', async () => {
-    const h = makeApp({ resim: pool });
+    const h = await makeSqliteApp({ resim: pool });
     const tampered = structuredClone(set);
     tampered.solutions[0]!.fitness += 1;
     const logger = pino({ level: 'silent' });

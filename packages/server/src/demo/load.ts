@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import type { Logger } from 'pino';
 import { DEMO_SET_FILE } from '../config/paths.js';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 import type { SolutionService, VerifiedSolution } from '../services/solutions.js';
 import { demoSetSchema, type DemoSet } from './schema.js';
 
@@ -27,13 +27,13 @@ export interface DemoLoadResult {
  * half-way leaves nothing to duplicate on the next start.
  */
 export async function loadDemoSet(
-  repos: Repositories,
+  repos: Store,
   solutions: SolutionService,
   logger: Logger,
   set: DemoSet = readDemoSet(),
   now: () => number = Date.now,
 ): Promise<DemoLoadResult> {
-  if (repos.meta.get(DEMO_META_KEY) !== undefined) return { ran: false, loaded: 0, skipped: [] };
+  if ((await repos.meta.get(DEMO_META_KEY)) !== undefined) return { ran: false, loaded: 0, skipped: [] };
   const skipped: DemoLoadResult['skipped'] = [];
   const verified: { solution: VerifiedSolution; gold: 'good' | 'poor' | undefined }[] = [];
   const results = await Promise.allSettled(
@@ -50,15 +50,14 @@ export async function loadDemoSet(
       logger.warn({ demo: demo.name, reason }, 'demo solution skipped: it does not re-simulate to its stored fitness or is invalid');
     }
   });
-  const stored = repos.db.transaction(() => {
-    if (repos.meta.get(DEMO_META_KEY) !== undefined) return 0;
-    for (const { solution, gold } of verified) {
-      const { id } = solutions.store(null, solution);
-      if (gold !== undefined) repos.solutions.setGold(id, gold === 'good' ? 1 : 0);
-    }
-    repos.meta.set(DEMO_META_KEY, JSON.stringify({ loadedAt: new Date(now()).toISOString(), loaded: verified.length, skipped: skipped.length }));
-    return verified.length;
-  }).immediate();
+  const rows = await Promise.all(
+    verified.map(async ({ solution, gold }) => ({ row: await solutions.row(null, solution), gold: gold === undefined ? undefined : gold === 'good' ? (1 as const) : (0 as const) })),
+  );
+  // Another instance starting on the same database may have stored it meanwhile: the marker is checked again in the transaction.
+  const stored = await repos.storeDemo(rows, {
+    key: DEMO_META_KEY,
+    value: JSON.stringify({ loadedAt: new Date(now()).toISOString(), loaded: verified.length, skipped: skipped.length }),
+  });
   logger.info({ loaded: stored, skipped: skipped.length }, 'demo set loaded');
   return { ran: true, loaded: stored, skipped };
 }

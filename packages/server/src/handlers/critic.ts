@@ -6,22 +6,23 @@ import type { Services } from '../services/index.js';
 type CriticIdInput = Input<{ params: typeof criticIdParams }>;
 
 /** GET /api/critic: the newest trained naturalness critic, its held-out metrics and the ratings behind it. */
-export const getCritic = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
-  res.json(services.critics.newest());
+export const getCritic = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  res.json(await services.critics.newest());
 };
 
 /** GET /api/critic/:id: any stored critic (a config's fitness.critic names it "critic-<id>"). */
-export const getCriticById = (services: Services) => (input: CriticIdInput, _req: Request, res: Response) => {
-  const critic = services.critics.byId(input.params.id);
+export const getCriticById = (services: Services) => async (input: CriticIdInput, _req: Request, res: Response) => {
+  const critic = await services.critics.byId(input.params.id);
   // A stored critic never changes.
   res.setHeader('Cache-Control', 'public, max-age=31536000, immutable');
   res.json(critic);
 };
 
 /** GET /api/critic/status: the newest critic's summary, what the next automatic retraining waits for, the last attempt. */
-export const getCriticStatus = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
+export const getCriticStatus = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  const status = await services.criticRetrainer.status();
   res.setHeader('Cache-Control', 'no-cache');
-  res.json(services.criticRetrainer.status());
+  res.json(status);
 };
 
 /** POST /api/admin/critic/retrain: trains a critic now (after any training under way) and answers with the attempt once it has finished. */
@@ -30,16 +31,16 @@ export const retrainCritic = (services: Services) => async (_input: unknown, _re
 };
 
 /** GET /api/critic/model.json: the newest critic as a tfjs LayersModel (tf.loadLayersModel('/api/critic/model.json')). */
-export const getCriticModelJson = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
-  const { id, modelJson } = services.critics.tfjs();
+export const getCriticModelJson = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  const { id, modelJson } = await services.critics.tfjs();
   res.setHeader('Cache-Control', 'no-cache');
   res.setHeader('X-Critic-Id', String(id));
   res.type('application/json').send(modelJson);
 };
 
 /** GET /api/critic/weights.bin: its weights (the path model.json's weightsManifest names). */
-export const getCriticWeights = (services: Services) => (_input: unknown, _req: Request, res: Response) => {
-  const { id, weights } = services.critics.tfjs();
+export const getCriticWeights = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  const { id, weights } = await services.critics.tfjs();
   res.setHeader('Cache-Control', 'no-cache');
   res.setHeader('X-Critic-Id', String(id));
   res.type('application/octet-stream').send(weights);

@@ -1,12 +1,10 @@
 import type { Request, Response } from 'express';
-import type { Db } from '../db/open.js';
+import type { Store } from '../repositories/store.js';
 import { SERVER_VERSION } from '../version.js';
 
-export const getHealth = (db: Db) => {
-  const ping = db.prepare('SELECT 1');
-  return (_input: unknown, _req: Request, res: Response) => {
-    ping.get();
-    res.setHeader('Cache-Control', 'no-store');
-    res.json({ ok: true, version: SERVER_VERSION });
-  };
+/** 200 once the database answers (a load balancer's health check: an instance whose database is gone answers 500). */
+export const getHealth = (store: Store) => async (_input: unknown, _req: Request, res: Response) => {
+  await store.ping();
+  res.setHeader('Cache-Control', 'no-store');
+  res.json({ ok: true, version: SERVER_VERSION });
 };

@@ -13,25 +13,25 @@ export const uploadSolution = (services: Services) => async (input: UploadInput,
   res.status(201).location(`/api/solutions/${result.id}`).json(result);
 };
 
-export const listSolutions = (services: Services) => (input: ListInput, _req: Request, res: Response) => {
-  res.json(services.solutions.list({ ...input.query, flagged: input.query.flagged === 'include' }));
+export const listSolutions = (services: Services) => async (input: ListInput, _req: Request, res: Response) => {
+  res.json(await services.solutions.list({ ...input.query, flagged: input.query.flagged === 'include' }));
 };
 
-export const getSolution = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
-  res.json(services.solutions.get(input.params.id));
+export const getSolution = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
+  res.json(await services.solutions.get(input.params.id));
 };
 
 /** Solutions never change, so their binaries may be cached for good. */
 const IMMUTABLE = 'public, max-age=31536000, immutable';
 
-export const getClip = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
-  const clip = services.solutions.clip(input.params.id);
+export const getClip = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
+  const clip = await services.solutions.clip(input.params.id);
   res.setHeader('Cache-Control', IMMUTABLE);
   res.type('application/octet-stream').send(clip);
 };
 
-export const getGenome = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
-  const genome = services.solutions.genome(input.params.id);
+export const getGenome = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
+  const genome = await services.solutions.genome(input.params.id);
   res.setHeader('Cache-Control', IMMUTABLE);
   res.type('application/octet-stream').send(genome);
 };
@@ -47,8 +47,8 @@ export const getAnimation = (services: Services) => async (input: AnimationInput
 };
 
 /** GET /api/solutions/:id/poster.png: one frame of the motion (1200 × 630), for link previews; never changes. */
-export const getPoster = (services: Services) => (input: IdInput, _req: Request, res: Response) => {
-  const png = services.posters.png(input.params.id);
+export const getPoster = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
+  const png = await services.posters.png(input.params.id);
   res.setHeader('Cache-Control', IMMUTABLE);
   res.type('image/png').send(png);
 };

@@ -14,7 +14,7 @@ const digest = (text: string) => createHash('sha256').update(text).digest();
  */
 export function requireAdmin(adminToken: string | undefined, raters: RaterService): RequestHandler {
   const expected = adminToken === undefined ? undefined : digest(adminToken);
-  return (req, _res, next) => {
+  return async (req, _res, next) => {
     const header = req.headers.authorization;
     if (header === undefined) throw unauthorized('admin routes need "Authorization: Bearer <admin token>"');
     const match = BEARER.exec(header);
@@ -27,7 +27,7 @@ export function requireAdmin(adminToken: string | undefined, raters: RaterServic
       next();
       return;
     }
-    if (raters.authenticate(token) !== undefined) throw forbidden('this needs the admin token (CROWDANIM_ADMIN_TOKEN); a rater token is not enough');
+    if ((await raters.authenticate(token)) !== undefined) throw forbidden('this needs the admin token (CROWDANIM_ADMIN_TOKEN); a rater token is not enough');
     throw unauthorized('unknown or invalid token');
   };
 }

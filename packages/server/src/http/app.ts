@@ -3,7 +3,8 @@ import type { Logger } from 'pino';
 import { DEFAULT_CLIENT_DIR } from '../config/paths.js';
 import type { Db } from '../db/open.js';
 import { migrate } from '../db/migrate.js';
-import { createRepositories, type Repositories } from '../repositories/index.js';
+import { SqliteStore } from '../repositories/sqlite-store.js';
+import type { Store } from '../repositories/store.js';
 import { ThreadCriticComputer, type CriticComputer } from '../critic/thread-trainer.js';
 import { ResimFailedError } from '../resim/errors.js';
 import type { CriticRetrainSettings } from '../services/critic-retrainer.js';
@@ -27,8 +28,10 @@ export interface RateLimitSettings {
 }
 
 export interface AppOptions {
-  /** An open database; createApp applies the migrations it lacks. */
-  db: Db;
+  /** An open SQLite database; createApp applies the migrations it lacks. Either this or `store`. */
+  db?: Db;
+  /** A migrated store of either engine (startServer opens PostgreSQL's: its migrations are async). */
+  store?: Store;
   /** Re-simulates uploads (main.ts passes its worker pool). Without one, uploads answer 503. */
   resim?: Resimulator;
   targetVotes?: number;
@@ -69,12 +72,18 @@ export const DEFAULT_RATE_LIMITS: RateLimitSettings = { windowMs: 60_000, perIp:
 export const DEFAULT_BODY_LIMIT_BYTES = 3072 * 1024;
 
 export interface CrowdApp extends Express {
-  locals: Express['locals'] & { services: Services; repos: Repositories; logger: Logger };
+  locals: Express['locals'] & { services: Services; repos: Store; logger: Logger };
 }
 
 const noResim: Resimulator = {
   run: () => Promise.reject(new ResimFailedError('this server was started without re-simulation workers')),
 };
+
+function sqliteStore(db: Db | undefined): SqliteStore {
+  if (!db) throw new Error('createApp needs a database (db) or a store');
+  migrate(db);
+  return new SqliteStore(db);
+}
 
 /**
  * The crowd server as an Express app, without listening: security headers,
@@ -83,8 +92,7 @@ const noResim: Resimulator = {
 export function createApp(options: AppOptions): CrowdApp {
   const now = options.now ?? Date.now;
   const logger = options.logger ?? createLogger(process.env.NODE_ENV === 'test' ? 'silent' : 'info');
-  migrate(options.db);
-  const repos = createRepositories(options.db);
+  const repos = options.store ?? sqliteStore(options.db);
   const services = createServices(
     repos,
     options.resim ?? noResim,
@@ -103,9 +111,8 @@ export function createApp(options: AppOptions): CrowdApp {
     now,
     logger,
   );
-  services.reliability.start();
-  services.raters.start();
-  services.criticRetrainer.start();
+  // A failed first read is logged here; whoever awaits services.ready() (startServer, the tests) sees it too.
+  services.start().catch((error: unknown) => logger.error({ err: error }, 'the services could not start'));
   const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
   const limiters: ApiLimiters = {
     perIp: new RateLimiter(rates.perIp, rates.windowMs, now),
@@ -128,7 +135,6 @@ export function createApp(options: AppOptions): CrowdApp {
   app.use(
     '/api',
     apiRouter({
-      db: options.db,
       services,
       limiters,
       bodyLimitBytes: options.bodyLimitBytes ?? DEFAULT_BODY_LIMIT_BYTES,

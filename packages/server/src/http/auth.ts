@@ -10,12 +10,12 @@ const BEARER = /^Bearer[ ]+(\S+)\s*$/i;
  */
 export function requireRater(raters: RaterService, options: { active?: boolean } = {}): RequestHandler {
   const active = options.active ?? false;
-  return (req, res, next) => {
+  return async (req, res, next) => {
     const header = req.headers.authorization;
     if (header === undefined) throw unauthorized();
     const match = BEARER.exec(header);
     if (!match) throw unauthorized('the Authorization header must be "Bearer <token>"');
-    const raterId = raters.authenticate(match[1]!);
+    const raterId = await raters.authenticate(match[1]!);
     if (raterId === undefined) throw unauthorized('unknown or invalid token');
     if (active) raters.assertActive(raterId);
     res.locals.raterId = raterId;
@@ -25,9 +25,9 @@ export function requireRater(raters: RaterService, options: { active?: boolean }
 
 /** The rater of a valid bearer token when there is one (for pages that mark "you"); never rejects. */
 export function optionalRater(raters: RaterService): RequestHandler {
-  return (req, res, next) => {
+  return async (req, res, next) => {
     const match = BEARER.exec(req.headers.authorization ?? '');
-    const raterId = match ? raters.authenticate(match[1]!) : undefined;
+    const raterId = match ? await raters.authenticate(match[1]!) : undefined;
     if (raterId !== undefined) res.locals.raterId = raterId;
     next();
   };

@@ -23,7 +23,7 @@ export const NOT_BUILT_PAGE = `<!doctype html>
  * clear page says so. The folder is looked at per request, so a build made while the
  * server runs is picked up.
  */
-export function clientRouter(dir: string, options: { headFor?: (path: string, origin: string) => string | undefined } = {}): Router {
+export function clientRouter(dir: string, options: { headFor?: (path: string, origin: string) => Promise<string | undefined> } = {}): Router {
   const router = express.Router();
   const index = join(dir, 'index.html');
   router.use(
@@ -35,7 +35,7 @@ export function clientRouter(dir: string, options: { headFor?: (path: string, or
       },
     }),
   );
-  const fallback: RequestHandler = (req, res, next) => {
+  const fallback: RequestHandler = async (req, res, next) => {
     if ((req.method !== 'GET' && req.method !== 'HEAD') || req.path.startsWith('/api/') || req.path === '/api') {
       next();
       return;
@@ -51,7 +51,7 @@ export function clientRouter(dir: string, options: { headFor?: (path: string, or
       return;
     }
     // Link previews: crawlers read the page's head without running the client.
-    const head = options.headFor?.(req.path, `${req.protocol}://${req.get('host') ?? 'localhost'}`);
+    const head = await options.headFor?.(req.path, `${req.protocol}://${req.get('host') ?? 'localhost'}`);
     if (head === undefined) res.sendFile(index);
     else res.type('html').send(readFileSync(index, 'utf8').replace('</head>', `  ${head}\n  </head>`));
   };

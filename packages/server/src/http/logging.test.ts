@@ -2,7 +2,7 @@ import { Writable } from 'node:stream';
 import { pino } from 'pino';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
-import { makeApp } from '../test-support/harness.js';
+import { makeSqliteApp } from '../test-support/harness.js';
 
 describe('request logs', () => {
   it('write one JSON line per request with method, path, status and time, never the token', async () => {
@@ -13,7 +13,7 @@ describe('request logs', () => {
         done();
       },
     });
-    const { app } = makeApp({ logger: pino({ level: 'info' }, sink) });
+    const { app } = await makeSqliteApp({ logger: pino({ level: 'info' }, sink) });
     const { token } = (await request(app).post('/api/raters').expect(201)).body as { token: string };
     await request(app).post('/api/tasks?x=secret').set('Authorization', `Bearer ${token}`).expect(204);
     await request(app).get('/api/nothing').expect(404);

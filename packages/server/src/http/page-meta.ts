@@ -10,13 +10,13 @@ const escape = (text: string) => text.replace(/&/g, '&amp;').replace(/"/g, '&quo
  * its poster. Undefined for any other page or an unknown solution (the
  * client then says "not found" itself).
  */
-export function solutionPageMeta(solutions: SolutionService, path: string, origin: string): string | undefined {
+export async function solutionPageMeta(solutions: SolutionService, path: string, origin: string): Promise<string | undefined> {
   const match = /^\/(solutions|embed)\/([1-9][0-9]{0,14})\/?$/.exec(path);
   if (!match) return undefined;
   const id = Number(match[2]);
   let detail;
   try {
-    detail = solutions.get(id);
+    detail = await solutions.get(id);
   } catch (error) {
     if (error instanceof ApiError && error.status === 404) return undefined;
     throw error;

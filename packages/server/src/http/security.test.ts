@@ -4,11 +4,11 @@ import { join } from 'node:path';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { openDatabase } from '../db/open.js';
-import { errorCode, makeApp } from '../test-support/harness.js';
+import { errorCode, makeSqliteApp } from '../test-support/harness.js';
 
 describe('security headers', () => {
   it('sends helmet\'s headers with a CSP the client works under, and no X-Powered-By', async () => {
-    const { app } = makeApp();
+    const { app } = await makeSqliteApp();
     const res = await request(app).get('/api/health');
     const csp = res.headers['content-security-policy'] as string;
     expect(csp).toContain("default-src 'self'");
@@ -28,7 +28,7 @@ describe('security headers', () => {
 
 describe('framing', () => {
   it('only the embeddable player may be framed, by any site; every other page and the API by none', async () => {
-    const { app } = makeApp();
+    const { app } = await makeSqliteApp();
     const embed = await request(app).get('/embed/3');
     expect(embed.headers['content-security-policy']).toContain('frame-ancestors *');
     expect(embed.headers['content-security-policy']).toContain("script-src 'self'");
@@ -43,7 +43,7 @@ describe('framing', () => {
 
 describe('CORS', () => {
   it('is off unless configured', async () => {
-    const { app } = makeApp();
+    const { app } = await makeSqliteApp();
     const res = await request(app).get('/api/health').set('Origin', 'https://elsewhere.example');
     expect(res.headers['access-control-allow-origin']).toBeUndefined();
     const preflight = await request(app).options('/api/tasks').set('Origin', 'https://elsewhere.example').set('Access-Control-Request-Method', 'POST');
@@ -51,7 +51,7 @@ describe('CORS', () => {
   });
 
   it('allows the configured origins only', async () => {
-    const { app } = makeApp({ corsOrigins: ['https://studio.example'] });
+    const { app } = await makeSqliteApp({ corsOrigins: ['https://studio.example'] });
     const ok = await request(app).get('/api/health').set('Origin', 'https://studio.example');
     expect(ok.headers['access-control-allow-origin']).toBe('https://studio.example');
     const preflight = await request(app)
@@ -67,7 +67,7 @@ describe('CORS', () => {
 
 describe('rate limits', () => {
   it('limits requests per IP address (429 rate_limited)', async () => {
-    const { app, clock } = makeApp({ rateLimits: { perIp: 5, windowMs: 10_000 } });
+    const { app, clock } = await makeSqliteApp({ rateLimits: { perIp: 5, windowMs: 10_000 } });
     for (let i = 0; i < 5; i++) await request(app).get('/api/health').expect(200);
     const res = await request(app).get('/api/stats').expect(429);
     expect(errorCode(res)).toBe('rate_limited');
@@ -77,7 +77,7 @@ describe('rate limits', () => {
   });
 
   it('limits requests per rater', async () => {
-    const { app } = makeApp({ rateLimits: { perRater: 3 } });
+    const { app } = await makeSqliteApp({ rateLimits: { perRater: 3 } });
     const { token } = (await request(app).post('/api/raters').expect(201)).body as { token: string };
     for (let i = 0; i < 3; i++) await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(204);
     const res = await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(429);
@@ -88,7 +88,7 @@ describe('rate limits', () => {
 describe('unexpected errors', () => {
   it('are a plain 500 internal, without stack trace or SQL', async () => {
     const db = openDatabase(':memory:');
-    const { app } = makeApp({ db });
+    const { app } = await makeSqliteApp({ db });
     db.close();
     const res = await request(app).get('/api/stats').expect(500);
     expect(res.body).toEqual({ error: { code: 'internal', message: 'internal server error' } });
@@ -97,7 +97,7 @@ describe('unexpected errors', () => {
 
 describe('the client', () => {
   it('without a build, serves a page saying the client is not built yet (and never for /api)', async () => {
-    const { app } = makeApp();
+    const { app } = await makeSqliteApp();
     for (const path of ['/', '/gallery/12']) {
       const res = await request(app).get(path).expect(200).expect('Content-Type', /html/);
       expect(res.text).toContain('not built yet');
@@ -111,7 +111,7 @@ describe('the client', () => {
     mkdirSync(join(dir, 'assets'));
     writeFileSync(join(dir, 'index.html'), '<!doctype html><title>studio</title><div id="root"></div>');
     writeFileSync(join(dir, 'assets', 'app-1234.js'), 'console.log(1)');
-    const { app } = makeApp({ clientDir: dir });
+    const { app } = await makeSqliteApp({ clientDir: dir });
     const index = await request(app).get('/').expect(200).expect('Content-Type', /html/);
     expect(index.text).toContain('<title>studio</title>');
     expect(index.headers['cache-control']).toBe('no-cache');

@@ -139,8 +139,8 @@ export class CriticsRepository {
   }
 
   /** Every solution with what the critic needs to score it. */
-  all(): IterableIterator<ScorableSolutionRow> {
-    return this.allStmt.iterate();
+  all(): ScorableSolutionRow[] {
+    return this.allStmt.all();
   }
 
   /** Records what critic `criticId` predicts for a solution. */
@@ -157,8 +157,8 @@ export class CriticsRepository {
   }
 
   /** Solutions with at least `minVotes` votes, with what a critic learns from. */
-  rated(minVotes: number): IterableIterator<RatedSolutionRow> {
-    return this.ratedStmt.iterate(minVotes);
+  rated(minVotes: number): RatedSolutionRow[] {
+    return this.ratedStmt.all(minVotes);
   }
 
   /** How many solutions have at least `minVotes` votes. */

@@ -104,8 +104,9 @@ export class RatingsRepository {
     return this.countSimulatedStmt.get()!;
   }
 
-  iterateForExport(afterId: number, limit: number): IterableIterator<ExportRatingRow> {
-    return this.exportStmt.iterate(afterId, limit);
+  /** At most `limit` votes with id > afterId, in id order. */
+  exportChunk(afterId: number, limit: number): ExportRatingRow[] {
+    return this.exportStmt.all(afterId, limit);
   }
 
   /** Every vote, for the reliability fit (read in one statement, so one consistent snapshot). */

@@ -435,9 +435,9 @@ export class SolutionsRepository {
     return this.completeStmt.get(target)!;
   }
 
-  /** Rows with id > afterId, in id order; iterated, never loaded whole. */
-  iterateForExport(afterId: number, limit: number): IterableIterator<ExportSolutionRow> {
-    return this.exportStmt.iterate(afterId, limit);
+  /** At most `limit` rows with id > afterId, in id order (the export reads the table in such chunks). */
+  exportChunk(afterId: number, limit: number): ExportSolutionRow[] {
+    return this.exportStmt.all(afterId, limit);
   }
 
   private listStatement(sort: SolutionSort, bySkeleton: boolean, unflagged: boolean, paged: boolean): Statement<unknown[], SolutionListRow> {

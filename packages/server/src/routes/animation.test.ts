@@ -34,10 +34,10 @@ let h: Harness;
 let ids: number[];
 
 beforeAll(async () => {
-  h = makeApp({ resim: inlineResim });
+  h = await makeApp({ resim: inlineResim });
   const loaded = await loadDemoSet(h.app.locals.repos, h.app.locals.services.solutions, pino({ level: 'silent' }));
   expect(loaded.loaded).toBeGreaterThan(10);
-  ids = (h.db.prepare('SELECT id FROM solutions ORDER BY id').pluck().all() as number[]);
+  ids = ((await h.column('SELECT id FROM solutions ORDER BY id')) as number[]);
 });
 
 async function stored(id: number) {
@@ -110,7 +110,7 @@ describe('link previews', () => {
   it("a solution's page and its embed carry Open Graph and Twitter card tags with the poster; other pages do not", async () => {
     const dir = mkdtempSync(join(tmpdir(), 'crowdanim-client-'));
     writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><title>crowdanim</title></head><body></body></html>');
-    const site = makeApp({ db: h.db, clientDir: dir });
+    const site = await h.another({ clientDir: dir });
     const id = ids[0]!;
     for (const path of [`/solutions/${id}`, `/embed/${id}`]) {
       const page = await request(site.app).get(path).set('Host', 'crowd.example').expect(200);
@@ -125,12 +125,12 @@ describe('link previews', () => {
 
 describe('animation export errors', () => {
   it('an unknown solution is 404, an unsupported format 400 naming the formats; nothing changes', async () => {
-    const before = snapshot(h.db);
+    const before = await snapshot(h);
     expect(errorCode(await request(h.app).get('/api/solutions/9999/animation.gltf').expect(404))).toBe('not_found');
     expect(errorCode(await request(h.app).get('/api/solutions/abc/animation.bvh').expect(404))).toBe('not_found');
     const fbx = await request(h.app).get(`/api/solutions/${ids[0]}/animation.fbx`).expect(400);
     expect(errorCode(fbx)).toBe('invalid_request');
     expect((fbx.body as { error: { message: string } }).error.message).toMatch(/use one of animation.gltf, animation.bvh/);
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 });

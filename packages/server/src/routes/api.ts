@@ -1,5 +1,4 @@
 import express, { type Router } from 'express';
-import type { Db } from '../db/open.js';
 import { exportSolutions, exportVotes } from '../handlers/export.js';
 import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
@@ -44,7 +43,6 @@ export interface ApiLimiters {
 }
 
 export interface ApiRouterOptions {
-  db: Db;
   services: Services;
   limiters: ApiLimiters;
   bodyLimitBytes: number;
@@ -54,7 +52,7 @@ export interface ApiRouterOptions {
 }
 
 /** Every /api route: path -> rate limits, authentication -> validation -> handler. */
-export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
+export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
   const api = express.Router();
   const json = jsonBody(bodyLimitBytes);
   const perRater = rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
@@ -69,7 +67,7 @@ export function apiRouter({ db, services, limiters, bodyLimitBytes, clientIp, ad
   api.post('/tasks', ...rater, validate({}, requestTask(services)));
   api.post('/tasks/:taskId/rating', ...rater, json, validate({ params: taskIdParams, body: voteBodySchema }, rateTask(services)));
 
-  api.get('/health', validate({}, getHealth(db)));
+  api.get('/health', validate({}, getHealth(services.store)));
   api.get('/openapi.json', validate({}, getOpenApi()));
   api.get('/stats', validate({}, getStats(services)));
   api.get('/critic', validate({}, getCritic(services)));

@@ -32,8 +32,8 @@ async function crowdRates(h: Harness, solutions: { id: number; distance: number 
   return votes;
 }
 
-function crowdApp(options: Partial<AppOptions> = {}): Harness {
-  return makeApp({
+function crowdApp(options: Partial<AppOptions> = {}, on?: Harness): Promise<Harness> {
+  return (on ? on.another.bind(on) : makeApp)({
     goldRate: 0,
     targetVotes: 5,
     adminToken: ADMIN,
@@ -57,8 +57,8 @@ function computerWithAuc(auc: number): CriticComputer {
 
 describe('the critic retrains by itself', () => {
   it('after enough new ratings once enough solutions are labelled, on a worker thread; every critic stays served by id', async () => {
-    const h = crowdApp();
-    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp();
+    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
     const before = await status(h);
     expect(before.critic).toBeNull();
     expect(before.retrain).toMatchObject({ enabled: true, everyRatings: 24, minSolutions: 10, minVotes: 2, labelledSolutions: 0, solutionsNeeded: 10, ratingsNeeded: 24, running: false });
@@ -112,13 +112,13 @@ describe('the critic retrains by itself', () => {
   });
 
   it('keeps the current critic when a new one is worse by more than the tolerance, and says why', async () => {
-    const h = crowdApp({ criticComputer: computerWithAuc(0.9) });
-    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp({ criticComputer: computerWithAuc(0.9) });
+    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
     let next = h.app.locals.services.criticRetrainer.nextTraining();
     await crowdRates(h, solutions, 2);
     expect(await next).toMatchObject({ outcome: 'accepted', criticId: 1, auc: 0.9 });
 
-    const worse = crowdApp({ db: h.db, criticComputer: computerWithAuc(0.8) });
+    const worse = await crowdApp({ criticComputer: computerWithAuc(0.8) }, h);
     next = worse.app.locals.services.criticRetrainer.nextTraining();
     const training = (await request(worse.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
     expect(await next).toEqual(training);
@@ -128,14 +128,14 @@ describe('the critic retrains by itself', () => {
     expect((await status(worse)).lastTraining).toEqual(training);
 
     // Within the tolerance it replaces the critic.
-    const close = crowdApp({ db: h.db, criticComputer: computerWithAuc(0.86) });
+    const close = await crowdApp({ criticComputer: computerWithAuc(0.86) }, h);
     const accepted = (await request(close.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
     expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2 });
   });
 
   it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {
-    const h = crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
-    insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+    await insertEpisodeSolutions(h.app, 12, 7);
     for (let r = 0; r < 2; r++) {
       const { auth } = await newRater(h.app);
       for (let i = 0; i < 12; i++) {
@@ -152,8 +152,8 @@ describe('the critic retrains by itself', () => {
 
   it('records a training that fails, and keeps the critic', async () => {
     const failing: CriticComputer = { compute: () => Promise.reject(new Error('out of memory in the training thread')), close: () => Promise.resolve() };
-    const h = crowdApp({ criticComputer: failing });
-    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp({ criticComputer: failing });
+    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
     const next = h.app.locals.services.criticRetrainer.nextTraining();
     await crowdRates(h, solutions, 2);
     expect(await next).toMatchObject({ trigger: 'ratings', outcome: 'failed', reason: 'out of memory in the training thread', criticId: null });
@@ -163,8 +163,8 @@ describe('the critic retrains by itself', () => {
   });
 
   it('on the admin action, after too few labelled solutions a rejection that says how many; recorded in the admin log', async () => {
-    const h = crowdApp();
-    insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp();
+    await insertEpisodeSolutions(h.app, 12, 7);
     expect((await request(h.app).post('/api/admin/critic/retrain').expect(401)).status).toBe(401);
     const rater = await newRater(h.app);
     expect(errorCode(await request(h.app).post('/api/admin/critic/retrain').set('Authorization', rater.auth).expect(403))).toBe('forbidden');
@@ -178,8 +178,8 @@ describe('the critic retrains by itself', () => {
   });
 
   it('is off with CROWDANIM_CRITIC_RETRAIN_RATINGS=0; the admin action still trains', async () => {
-    const h = crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
-    const solutions = insertEpisodeSolutions(h.app, 12, 7);
+    const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
     await crowdRates(h, solutions, 3);
     const off = await status(h);
     expect(off.retrain).toMatchObject({ enabled: false, labelledSolutions: 12, ratingsNeeded: 0, running: false });
@@ -190,12 +190,12 @@ describe('the critic retrains by itself', () => {
   });
 
   it('answers 404 for a critic id that does not exist or is not an id, changing nothing', async () => {
-    const h = crowdApp();
-    const before = snapshot(h.db);
+    const h = await crowdApp();
+    const before = await snapshot(h);
     for (const path of ['/api/critic/1', '/api/critic/0', '/api/critic/abc', '/api/critic/1.5', '/api/critic/-1']) {
       const res = await request(h.app).get(path).expect(404);
       expect(errorCode(res)).toBe('not_found');
     }
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 });

@@ -5,7 +5,7 @@ import { errorCode, insertSolution, makeApp, newRater } from '../test-support/ha
 
 describe('GET /api/health', () => {
   it('is ok with the version', async () => {
-    const { app } = makeApp();
+    const { app } = await makeApp();
     const res = await request(app).get('/api/health').expect(200);
     expect(res.body).toEqual({ ok: true, version: '0.1.0' });
   });
@@ -13,9 +13,9 @@ describe('GET /api/health', () => {
 
 describe('GET /api/stats', () => {
   it('counts solutions, raters, ratings, complete solutions and open tasks', async () => {
-    const h = makeApp({ targetVotes: 1 });
-    insertSolution(h.app);
-    insertSolution(h.app);
+    const h = await makeApp({ targetVotes: 1 });
+    await insertSolution(h.app);
+    await insertSolution(h.app);
     const a = await newRater(h.app);
     await newRater(h.app);
     const task = (await request(h.app).post('/api/tasks').set('Authorization', a.auth)).body as { taskId: number };
@@ -50,7 +50,7 @@ function expressRoutes(app: CrowdApp): string[] {
 
 describe('GET /api/openapi.json', () => {
   it('describes exactly the routes Express serves, as OpenAPI 3', async () => {
-    const { app } = makeApp();
+    const { app } = await makeApp();
     const doc = (await request(app).get('/api/openapi.json').expect(200).expect('Content-Type', /json/)).body as {
       openapi: string;
       paths: Record<string, Record<string, { responses?: Record<string, unknown> }>>;
@@ -76,9 +76,9 @@ describe('GET /api/openapi.json', () => {
 
 describe('GET /api/export/*', () => {
   async function withVotes() {
-    const h = makeApp();
-    const s1 = insertSolution(h.app, { fitness: 1.5 });
-    insertSolution(h.app, { fitness: 2 });
+    const h = await makeApp();
+    const s1 = await insertSolution(h.app, { fitness: 1.5 });
+    await insertSolution(h.app, { fitness: 2 });
     const raters = [await newRater(h.app), await newRater(h.app)];
     for (const [i, rater] of raters.entries()) {
       const task = (await request(h.app).post('/api/tasks').set('Authorization', rater.auth)).body as { taskId: number };
@@ -121,12 +121,10 @@ describe('GET /api/export/*', () => {
   });
 
   it('streams more rows than one chunk, and an empty export is an empty array', async () => {
-    const h = makeApp();
+    const h = await makeApp();
     expect((await request(h.app).get('/api/export/solutions')).body).toEqual([]);
     expect((await request(h.app).get('/api/export/votes?format=csv')).text).toBe('id,rater,solutionId,value,createdAt,simulated,glitch\r\n');
-    h.db.transaction(() => {
-      for (let i = 0; i < 1234; i++) insertSolution(h.app);
-    })();
+    for (let i = 0; i < 1234; i++) await insertSolution(h.app);
     const rows = (await request(h.app).get('/api/export/solutions')).body as { id: number }[];
     expect(rows).toHaveLength(1234);
     expect(rows[1233]!.id).toBe(1234);
@@ -136,7 +134,7 @@ describe('GET /api/export/*', () => {
 
 describe('unknown API paths', () => {
   it('are 404 not_found in JSON', async () => {
-    const { app } = makeApp();
+    const { app } = await makeApp();
     for (const [method, path] of [
       ['get', '/api/nothing'],
       ['post', '/api/nothing'],
@@ -150,7 +148,7 @@ describe('unknown API paths', () => {
   });
 
   it('a method a path does not serve is 405 with an Allow header naming the ones it does', async () => {
-    const { app } = makeApp();
+    const { app } = await makeApp();
     for (const [method, path, allow] of [
       ['post', '/api/health', 'GET, HEAD'],
       ['delete', '/api/solutions/1', 'GET, HEAD'],

@@ -13,20 +13,20 @@ async function taskFor(h: Harness, auth: string): Promise<TaskBody> {
 }
 
 async function rejectedVote(h: Harness, auth: string | undefined, taskId: number | string, payload: unknown, status: number, code: string, raw?: string) {
-  const before = snapshot(h.db);
+  const before = await snapshot(h);
   let req = request(h.app).post(`/api/tasks/${taskId}/rating`);
   if (auth) req = req.set('Authorization', auth);
   const res = raw !== undefined ? await req.set('Content-Type', 'application/json').send(raw) : await req.send(payload as object);
   expect(res.status).toBe(status);
   expect(errorCode(res)).toBe(code);
-  expect(snapshot(h.db)).toEqual(before);
+  expect(await snapshot(h)).toEqual(before);
   return res;
 }
 
 describe('POST /api/tasks/:taskId/rating', () => {
   it('records a vote and answers with the new aggregate', async () => {
-    const h = makeApp();
-    const id = insertSolution(h.app);
+    const h = await makeApp();
+    const id = await insertSolution(h.app);
     const a = await newRater(h.app);
     const b = await newRater(h.app);
     const c = await newRater(h.app);
@@ -41,13 +41,13 @@ describe('POST /api/tasks/:taskId/rating', () => {
     const third = await request(h.app).post(`/api/tasks/${tc.taskId}/rating`).set('Authorization', c.auth).send({ value: 0 }).expect(201);
     expect(third.body).toEqual({ solutionId: id, average: 1 / 3, votes: 3, good: false });
     expect((await request(h.app).get(`/api/solutions/${id}`)).body).toMatchObject({ average: 1 / 3, votes: 3, good: false });
-    expect(recount(h.db)).toEqual([{ id, stored: [1, 3], counted: [1, 3] }]);
+    expect(await recount(h)).toEqual([{ id, stored: [1, 3], counted: [1, 3] }]);
   });
 
   describe('rejects, changing nothing', () => {
     it('a value other than 0 or 1, or no value (400 invalid_request)', async () => {
-      const h = makeApp();
-      insertSolution(h.app);
+      const h = await makeApp();
+      await insertSolution(h.app);
       const a = await newRater(h.app);
       const task = await taskFor(h, a.auth);
       for (const value of [2, -1, 0.5, '1', true, null]) await rejectedVote(h, a.auth, task.taskId, { value }, 400, 'invalid_request');
@@ -57,8 +57,8 @@ describe('POST /api/tasks/:taskId/rating', () => {
     });
 
     it('a second vote on the same task (409 task_used)', async () => {
-      const h = makeApp();
-      insertSolution(h.app);
+      const h = await makeApp();
+      await insertSolution(h.app);
       const a = await newRater(h.app);
       const task = await taskFor(h, a.auth);
       await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', a.auth).send({ value: 1 }).expect(201);
@@ -67,8 +67,8 @@ describe('POST /api/tasks/:taskId/rating', () => {
     });
 
     it('a task issued to another rater (403 forbidden)', async () => {
-      const h = makeApp();
-      insertSolution(h.app);
+      const h = await makeApp();
+      await insertSolution(h.app);
       const owner = await newRater(h.app);
       const thief = await newRater(h.app);
       const task = await taskFor(h, owner.auth);
@@ -76,8 +76,8 @@ describe('POST /api/tasks/:taskId/rating', () => {
     });
 
     it('an expired lease (409 task_expired)', async () => {
-      const h = makeApp({ leaseSeconds: 5 });
-      insertSolution(h.app);
+      const h = await makeApp({ leaseSeconds: 5 });
+      await insertSolution(h.app);
       const a = await newRater(h.app);
       const task = await taskFor(h, a.auth);
       h.clock.advance(5_000);
@@ -85,8 +85,8 @@ describe('POST /api/tasks/:taskId/rating', () => {
     });
 
     it('no token or a forged one (401), an unknown task (404)', async () => {
-      const h = makeApp();
-      insertSolution(h.app);
+      const h = await makeApp();
+      await insertSolution(h.app);
       const a = await newRater(h.app);
       const task = await taskFor(h, a.auth);
       await rejectedVote(h, undefined, task.taskId, { value: 1 }, 401, 'unauthorized');
@@ -98,8 +98,8 @@ describe('POST /api/tasks/:taskId/rating', () => {
   });
 
   it('many raters voting at once end with aggregates equal to a recount of the ratings table', async () => {
-    const h = makeApp({ targetVotes: 10, rateLimits: { perIp: 0, raterCreation: 0 } });
-    for (let i = 0; i < 12; i++) insertSolution(h.app);
+    const h = await makeApp({ targetVotes: 10, rateLimits: { perIp: 0, raterCreation: 0 } });
+    for (let i = 0; i < 12; i++) await insertSolution(h.app);
     const server = createServer(h.app);
     await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
     const base = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
@@ -124,12 +124,12 @@ describe('POST /api/tasks/:taskId/rating', () => {
         }),
       );
       expect(acknowledged).toBe(120);
-      for (const row of recount(h.db)) {
+      for (const row of await recount(h)) {
         expect(row.stored).toEqual(row.counted);
         expect(row.stored[1]).toBe(10);
       }
-      expect(h.db.prepare('SELECT count(*) AS n FROM ratings').get()).toEqual({ n: 120 });
-      expect(h.db.prepare('SELECT sum(open_leases) AS n FROM solutions').get()).toEqual({ n: 0 });
+      expect((await h.one('SELECT count(*) AS n FROM ratings'))).toEqual({ n: 120 });
+      expect((await h.one('SELECT sum(open_leases) AS n FROM solutions'))).toEqual({ n: 0 });
     } finally {
       await new Promise((resolve) => server.close(resolve));
     }

@@ -7,10 +7,8 @@ type Item = { id: number; skeleton: string; fitness: number; average: number | n
 type Page = { items: Item[]; nextCursor: string | null };
 
 /** Sets a solution's votes directly (with its Wilson bound), as if rated. */
-function setVotes(h: Harness, id: number, sum: number, count: number): void {
-  h.db
-    .prepare('UPDATE solutions SET vote_sum = ?, vote_count = ?, load = ? + open_leases, wilson_lower = ? WHERE id = ?')
-    .run(sum, count, count, voteStanding(sum, count).wilsonLower, id);
+async function setVotes(h: Harness, id: number, sum: number, count: number): Promise<void> {
+  await h.run('UPDATE solutions SET vote_sum = ?, vote_count = ?, load = ? + open_leases, wilson_lower = ? WHERE id = ?', sum, count, count, voteStanding(sum, count).wilsonLower, id);
 }
 
 async function allPages(h: Harness, query: string, limit: number): Promise<Item[]> {
@@ -29,14 +27,14 @@ async function allPages(h: Harness, query: string, limit: number): Promise<Item[
 
 describe('GET /api/solutions', () => {
   it('ranks by the Wilson lower bound: many good votes beat one', async () => {
-    const h = makeApp();
-    const one = insertSolution(h.app);
-    const many = insertSolution(h.app);
-    const none = insertSolution(h.app);
-    const bad = insertSolution(h.app);
-    setVotes(h, one, 1, 1);
-    setVotes(h, many, 9, 10);
-    setVotes(h, bad, 0, 10);
+    const h = await makeApp();
+    const one = await insertSolution(h.app);
+    const many = await insertSolution(h.app);
+    const none = await insertSolution(h.app);
+    const bad = await insertSolution(h.app);
+    await setVotes(h, one, 1, 1);
+    await setVotes(h, many, 9, 10);
+    await setVotes(h, bad, 0, 10);
     const page = (await request(h.app).get('/api/solutions?sort=rating').expect(200)).body as Page;
     expect(page.items.map((i) => i.id)).toEqual([many, one, bad, none]);
     expect(page.items[0]).toMatchObject({ average: 0.9, votes: 10, good: true });
@@ -45,10 +43,10 @@ describe('GET /api/solutions', () => {
   });
 
   it('sorts by fitness and by recency, and filters by skeleton (id or short name)', async () => {
-    const h = makeApp();
-    const a = insertSolution(h.app, { fitness: 2 });
-    const b = insertSolution(h.app, { fitness: 5, skeleton: 'hopper-v1' });
-    const c = insertSolution(h.app, { fitness: 3 });
+    const h = await makeApp();
+    const a = await insertSolution(h.app, { fitness: 2 });
+    const b = await insertSolution(h.app, { fitness: 5, skeleton: 'hopper-v1' });
+    const c = await insertSolution(h.app, { fitness: 3 });
     expect(((await request(h.app).get('/api/solutions?sort=fitness')).body as Page).items.map((i) => i.id)).toEqual([b, c, a]);
     expect(((await request(h.app).get('/api/solutions?sort=recent')).body as Page).items.map((i) => i.id)).toEqual([c, b, a]);
     expect(((await request(h.app).get('/api/solutions?sort=fitness&skeleton=walker')).body as Page).items.map((i) => i.id)).toEqual([c, a]);
@@ -57,10 +55,10 @@ describe('GET /api/solutions', () => {
   });
 
   it('pages with a cursor through every solution exactly once, ties included', async () => {
-    const h = makeApp();
+    const h = await makeApp();
     const ids: number[] = [];
-    for (let i = 0; i < 23; i++) ids.push(insertSolution(h.app, { fitness: i % 4 }));
-    ids.forEach((id, i) => setVotes(h, id, Math.min(i % 3, i % 5), i % 5));
+    for (let i = 0; i < 23; i++) ids.push(await insertSolution(h.app, { fitness: i % 4 }));
+    for (const [i, id] of ids.entries()) await setVotes(h, id, Math.min(i % 3, i % 5), i % 5);
     for (const sort of ['rating', 'fitness', 'recent']) {
       const items = await allPages(h, `sort=${sort}`, 5);
       expect(items.map((i) => i.id).sort((x, y) => x - y)).toEqual(ids);
@@ -73,15 +71,15 @@ describe('GET /api/solutions', () => {
   });
 
   it('rejects a bad query (400 invalid_request)', async () => {
-    const h = makeApp();
-    insertSolution(h.app);
+    const h = await makeApp();
+    await insertSolution(h.app);
     for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'limit=1&limit=2']) {
       const res = await request(h.app).get(`/api/solutions?${query}`);
       expect(res.status, query).toBe(400);
       expect(errorCode(res)).toBe('invalid_request');
     }
     const page = (await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page;
-    insertSolution(h.app);
+    await insertSolution(h.app);
     const cursor = ((await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page).nextCursor!;
     expect(page.nextCursor).toBeNull();
     const wrong = await request(h.app).get(`/api/solutions?sort=fitness&cursor=${cursor}`);
@@ -92,7 +90,7 @@ describe('GET /api/solutions', () => {
 
 describe('GET /api/solutions/:id and its binaries', () => {
   it('is 404 not_found for an unknown or malformed id', async () => {
-    const h = makeApp();
+    const h = await makeApp();
     for (const path of ['/api/solutions/9', '/api/solutions/abc', '/api/solutions/0', '/api/solutions/9/clip', '/api/solutions/-1/genome']) {
       const res = await request(h.app).get(path);
       expect(res.status, path).toBe(404);

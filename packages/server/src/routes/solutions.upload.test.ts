@@ -17,7 +17,7 @@ beforeAll(async () => {
 });
 afterAll(() => pool.close());
 
-function harness(options: Parameters<typeof makeApp>[0] = {}): Harness {
+function harness(options: Parameters<typeof makeApp>[0] = {}): Promise<Harness> {
   return makeApp({ resim: pool, ...options });
 }
 
@@ -32,7 +32,7 @@ function base64Of(values: number[]): string {
 
 /** Sends a rejected upload and checks its status, code, and that the database did not change. */
 async function rejected(h: Harness, auth: string | undefined, payload: unknown, status: number, code: string, raw?: string) {
-  const before = snapshot(h.db);
+  const before = await snapshot(h);
   let req = request(h.app).post('/api/solutions');
   if (auth) req = req.set('Authorization', auth);
   const res = raw !== undefined ? await req.set('Content-Type', 'application/json').send(raw) : await req.send(payload as object);
@@ -41,13 +41,13 @@ async function rejected(h: Harness, auth: string | undefined, payload: unknown, 
   expect(errorCode(res)).toBe(code);
   expect(typeof (res.body as { error: { message: unknown } }).error.message).toBe('string');
   expect(JSON.stringify(res.body)).not.toMatch(/at .*\.ts:\d+|SELECT|INSERT/);
-  expect(snapshot(h.db)).toEqual(before);
+  expect(await snapshot(h)).toEqual(before);
   return res;
 }
 
 describe('POST /api/solutions', () => {
   it('re-simulates scenarios (terrain and pushes) exactly, and stores the clip with its world', async () => {
-    const h = harness();
+    const h = await harness();
     const { auth } = await newRater(h.app);
     const scenarios = [{ terrain: { kind: 'stairs', start: 0.6 } }, { pushes: [{ time: 0.2, body: 'torso', impulse: { x: 20 } }] }];
     const withWorld = uploadFixture(2, { ...FIXTURE_CONFIG, scenarios, fitness: { terminate: false, acrossScenarios: 'worst' } });
@@ -64,7 +64,7 @@ describe('POST /api/solutions', () => {
   });
 
   it('stores a verified upload with the server\'s own fitness, terms and clip', async () => {
-    const h = harness();
+    const h = await harness();
     const { auth, raterId } = await newRater(h.app);
     const res = await request(h.app).post('/api/solutions').set('Authorization', auth).send(body({ generation: 7, source: 'browser' })).expect(201);
     const { id, fitness, terms } = res.body as { id: number; fitness: number; terms: Record<string, number> };
@@ -100,14 +100,12 @@ describe('POST /api/solutions', () => {
     expect(genome.headers['content-type']).toBe('application/octet-stream');
     expect((genome.body as Buffer).toString('base64')).toBe(fixture.genome);
 
-    const row = h.db
-      .prepare("SELECT s.contributor_id, json_extract(p.config, '$.initialPopulation') AS initial FROM solutions s JOIN solution_payloads p ON p.solution_id = s.id")
-      .get() as Record<string, unknown>;
+    const row = (await h.one("SELECT s.contributor_id, json_extract(p.config, '$.initialPopulation') AS initial FROM solutions s JOIN solution_payloads p ON p.solution_id = s.id")) as Record<string, unknown>;
     expect(row).toEqual({ contributor_id: raterId, initial: '[]' });
   });
 
   it('links a child to an existing parent', async () => {
-    const h = harness();
+    const h = await harness();
     const { auth } = await newRater(h.app);
     const parent = (await request(h.app).post('/api/solutions').set('Authorization', auth).send(body()).expect(201)).body as { id: number };
     const child = (await request(h.app).post('/api/solutions').set('Authorization', auth).send(body({ parentId: parent.id })).expect(201)).body as { id: number };
@@ -117,7 +115,7 @@ describe('POST /api/solutions', () => {
 
   it('accepts a whole SkeletonSpec equal to a built-in and stores it by id', async () => {
     const { builtInSkeletons } = await import('@crowdanim/core/schema');
-    const h = harness();
+    const h = await harness();
     const { auth } = await newRater(h.app);
     const config = { ...FIXTURE_CONFIG, skeleton: structuredClone(builtInSkeletons['walker-v1']) };
     const res = await request(h.app).post('/api/solutions').set('Authorization', auth).send(body({ config })).expect(201);
@@ -126,7 +124,7 @@ describe('POST /api/solutions', () => {
 
   describe('rejects, changing nothing', () => {
     it('without a token, or with a forged or malformed one (401)', async () => {
-      const h = harness();
+      const h = await harness();
       await newRater(h.app);
       await rejected(h, undefined, body(), 401, 'unauthorized');
       await rejected(h, `Bearer ${newToken()}`, body(), 401, 'unauthorized');
@@ -135,26 +133,26 @@ describe('POST /api/solutions', () => {
     });
 
     it('malformed JSON (400 invalid_json)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       await rejected(h, auth, undefined, 400, 'invalid_json', '{"config": {}, "genome": ');
       await rejected(h, auth, undefined, 400, 'invalid_json', '{"fitness": NaN}');
     });
 
     it('a body over the limit (413 payload_too_large)', async () => {
-      const h = harness({ bodyLimitBytes: 64 * 1024 });
+      const h = await harness({ bodyLimitBytes: 64 * 1024 });
       const { auth } = await newRater(h.app);
       await rejected(h, auth, body({ genome: 'A'.repeat(70 * 1024) }), 413, 'payload_too_large');
     });
 
     it('a body over the default limit of 3 MB', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       await rejected(h, auth, body({ genome: 'A'.repeat(3 * 1024 * 1024 + 10) }), 413, 'payload_too_large');
     });
 
     it('missing or mistyped fields (400 invalid_request naming the field)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       const noFitness = await rejected(h, auth, { config: fixture.config, genome: fixture.genome }, 400, 'invalid_request');
       expect((noFitness.body as { error: { message: string } }).error.message).toContain('fitness');
@@ -170,7 +168,7 @@ describe('POST /api/solutions', () => {
     });
 
     it('a genome of the wrong length for the network (422 invalid_genome)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       const short = await rejected(h, auth, body({ genome: base64Of(Array.from(fixture.genomeValues).slice(1)) }), 422, 'invalid_genome');
       expect((short.body as { error: { message: string } }).error.message).toContain(`needs ${fixture.genomeLength}`);
@@ -180,7 +178,7 @@ describe('POST /api/solutions', () => {
     });
 
     it('NaN or an infinity in the genome (422 invalid_genome)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       for (const bad of [NaN, Infinity, -Infinity]) {
         const values = Array.from(fixture.genomeValues);
@@ -191,14 +189,14 @@ describe('POST /api/solutions', () => {
     });
 
     it('an unknown skeleton (422 unknown_skeleton)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       const res = await rejected(h, auth, body({ config: { ...FIXTURE_CONFIG, skeleton: 'centipede-v1' } }), 422, 'unknown_skeleton');
       expect((res.body as { error: { message: string } }).error.message).toContain('centipede-v1');
     });
 
     it('a config out of bounds or with unknown fields (422 invalid_config naming the field)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       const long = await rejected(h, auth, body({ config: { ...FIXTURE_CONFIG, episodeSeconds: 61 } }), 422, 'invalid_config');
       expect((long.body as { error: { message: string } }).error.message).toContain('config.episodeSeconds');
@@ -209,7 +207,7 @@ describe('POST /api/solutions', () => {
 
     it('a changed spec under a built-in skeleton id (422 invalid_config)', async () => {
       const { builtInSkeletons } = await import('@crowdanim/core/schema');
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       const spec = structuredClone(builtInSkeletons['walker-v1']!) as { bodies: { density: number }[] };
       spec.bodies[0]!.density *= 2;
@@ -218,13 +216,13 @@ describe('POST /api/solutions', () => {
     });
 
     it('a parent that does not exist (422 unknown_parent)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       await rejected(h, auth, body({ parentId: 999 }), 422, 'unknown_parent');
     });
 
     it('a fitness claim that is not exactly the re-simulated one (422 fitness_mismatch)', async () => {
-      const h = harness();
+      const h = await harness();
       const { auth } = await newRater(h.app);
       // The nearest double above the true fitness: off by one unit in the last place.
       const view = new DataView(new ArrayBuffer(8));
@@ -238,14 +236,14 @@ describe('POST /api/solutions', () => {
     });
 
     it('when re-simulation times out (503 resimulation_timeout with Retry-After)', async () => {
-      const h = makeApp({ resim: { run: () => Promise.reject(new ResimTimeoutError('re-simulation took longer than 10 ms')) } });
+      const h = await makeApp({ resim: { run: () => Promise.reject(new ResimTimeoutError('re-simulation took longer than 10 ms')) } });
       const { auth } = await newRater(h.app);
       const res = await rejected(h, auth, body(), 503, 'resimulation_timeout');
       expect(res.headers['retry-after']).toBeDefined();
     });
 
     it('past the per-rater upload limit (429 rate_limited)', async () => {
-      const h = harness({ rateLimits: { upload: 2 } });
+      const h = await harness({ rateLimits: { upload: 2 } });
       const { auth } = await newRater(h.app);
       await request(h.app).post('/api/solutions').set('Authorization', auth).send(body()).expect(201);
       await request(h.app).post('/api/solutions').set('Authorization', auth).send(body()).expect(201);

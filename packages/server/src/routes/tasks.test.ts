@@ -14,29 +14,27 @@ async function vote(h: Harness, auth: string, taskId: number, value: 0 | 1) {
 }
 
 /** Per solution: votes, the stored open-lease count, and the open tasks actually in the table. */
-function loads(h: Harness) {
-  return h.db
-    .prepare(
+async function loads(h: Harness) {
+  return (await h.all(
       `SELECT s.id, s.vote_count AS votes, s.open_leases AS leases,
-        (SELECT count(*) FROM tasks t WHERE t.solution_id = s.id AND t.used = 0 AND t.released = 0) AS openTasks
+        (SELECT count(*) FROM tasks t WHERE t.solution_id = s.id AND t.used = 0 AND t.released = 0) AS "openTasks"
        FROM solutions s ORDER BY s.id`,
-    )
-    .all() as { id: number; votes: number; leases: number; openTasks: number }[];
+    )) as { id: number; votes: number; leases: number; openTasks: number }[];
 }
 
 describe('POST /api/tasks', () => {
   it('needs a rater (401)', async () => {
-    const h = makeApp();
-    insertSolution(h.app);
-    const before = snapshot(h.db);
+    const h = await makeApp();
+    await insertSolution(h.app);
+    const before = await snapshot(h);
     expect(errorCode(await request(h.app).post('/api/tasks'))).toBe('unauthorized');
     expect((await request(h.app).post('/api/tasks').set('Authorization', `Bearer ${newToken()}`)).status).toBe(401);
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 
   it('issues a lease, and asking again returns the same open task', async () => {
-    const h = makeApp({ leaseSeconds: 600 });
-    const id = insertSolution(h.app);
+    const h = await makeApp({ leaseSeconds: 600 });
+    const id = await insertSolution(h.app);
     const { auth } = await newRater(h.app);
     const first = await ask(h, auth);
     expect(first.status).toBe(201);
@@ -47,16 +45,16 @@ describe('POST /api/tasks', () => {
     const again = await ask(h, auth);
     expect(again.status).toBe(201);
     expect(again.body).toEqual(task);
-    expect(loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
+    expect(await loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
   });
 
   it('answers 204 when nothing is left: no solutions, only the rater\'s own, or all rated', async () => {
-    const h = makeApp();
+    const h = await makeApp();
     const a = await newRater(h.app);
     expect((await ask(h, a.auth)).status).toBe(204);
-    insertSolution(h.app, { contributorId: a.raterId });
+    await insertSolution(h.app, { contributorId: a.raterId });
     expect((await ask(h, a.auth)).status).toBe(204);
-    const other = insertSolution(h.app);
+    const other = await insertSolution(h.app);
     const task = (await ask(h, a.auth)).body as TaskBody;
     expect(task.solutionId).toBe(other);
     await vote(h, a.auth, task.taskId, 1);
@@ -64,10 +62,10 @@ describe('POST /api/tasks', () => {
   });
 
   it('gives the solution with the fewest votes plus open leases first', async () => {
-    const h = makeApp();
-    const s1 = insertSolution(h.app);
-    const s2 = insertSolution(h.app);
-    const s3 = insertSolution(h.app);
+    const h = await makeApp();
+    const s1 = await insertSolution(h.app);
+    const s2 = await insertSolution(h.app);
+    const s3 = await insertSolution(h.app);
     const r1 = await newRater(h.app);
     const r2 = await newRater(h.app);
     const r3 = await newRater(h.app);
@@ -81,12 +79,12 @@ describe('POST /api/tasks', () => {
     // r1 has rated t1's solution; of the two left at load 1 it gets one it has not rated.
     const next = (await ask(h, r1.auth)).body as TaskBody;
     expect(next.solutionId).not.toBe(t1.solutionId);
-    expect(loads(h).every((l) => l.leases === l.openTasks)).toBe(true);
+    expect((await loads(h)).every((l) => l.leases === l.openTasks)).toBe(true);
   });
 
   it('breaks ties at random', async () => {
-    const h = makeApp({ leaseSeconds: 1 });
-    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    const h = await makeApp({ leaseSeconds: 1 });
+    const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];
     const counts = new Map(ids.map((id) => [id, 0]));
     const { auth } = await newRater(h.app);
     for (let i = 0; i < 200; i++) {
@@ -99,8 +97,8 @@ describe('POST /api/tasks', () => {
   });
 
   it('never lets votes plus open leases exceed the target', async () => {
-    const h = makeApp({ targetVotes: 2 });
-    const id = insertSolution(h.app);
+    const h = await makeApp({ targetVotes: 2 });
+    const id = await insertSolution(h.app);
     const raters = [await newRater(h.app), await newRater(h.app), await newRater(h.app)];
     const t0 = (await ask(h, raters[0]!.auth)).body as TaskBody;
     const t1 = (await ask(h, raters[1]!.auth)).body as TaskBody;
@@ -109,13 +107,13 @@ describe('POST /api/tasks', () => {
     await vote(h, raters[0]!.auth, t0.taskId, 1);
     await vote(h, raters[1]!.auth, t1.taskId, 0);
     expect((await ask(h, raters[2]!.auth)).status).toBe(204);
-    expect(loads(h)).toEqual([{ id, votes: 2, leases: 0, openTasks: 0 }]);
+    expect(await loads(h)).toEqual([{ id, votes: 2, leases: 0, openTasks: 0 }]);
     expect((await request(h.app).get('/api/stats')).body).toMatchObject({ solutions: 1, ratings: 2, complete: 1, openTasks: 0 });
   });
 
   it('hands an expired lease back: the slot goes to another rater, and the old task is 409 task_expired', async () => {
-    const h = makeApp({ targetVotes: 1, leaseSeconds: 60 });
-    const id = insertSolution(h.app);
+    const h = await makeApp({ targetVotes: 1, leaseSeconds: 60 });
+    const id = await insertSolution(h.app);
     const slow = await newRater(h.app);
     const quick = await newRater(h.app);
     const stale = (await ask(h, slow.auth)).body as TaskBody;
@@ -123,20 +121,20 @@ describe('POST /api/tasks', () => {
     h.clock.advance(60_000);
     const fresh = (await ask(h, quick.auth)).body as TaskBody;
     expect(fresh.solutionId).toBe(id);
-    expect(loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
+    expect(await loads(h)).toEqual([{ id, votes: 0, leases: 1, openTasks: 1 }]);
 
-    const before = snapshot(h.db);
+    const before = await snapshot(h);
     const late = await vote(h, slow.auth, stale.taskId, 1);
     expect(late.status).toBe(409);
     expect(errorCode(late)).toBe('task_expired');
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
     expect((await vote(h, quick.auth, fresh.taskId, 1)).status).toBe(201);
   });
 
   it('keeps the invariants through a random mix of asking, voting and expiring', async () => {
     const target = 3;
-    const h = makeApp({ targetVotes: target, leaseSeconds: 30 });
-    for (let i = 0; i < 5; i++) insertSolution(h.app);
+    const h = await makeApp({ targetVotes: target, leaseSeconds: 30 });
+    for (let i = 0; i < 5; i++) await insertSolution(h.app);
     const raters = await Promise.all(Array.from({ length: 8 }, () => newRater(h.app)));
     const open = new Map<string, TaskBody>();
     let seed = 12345;
@@ -158,23 +156,23 @@ describe('POST /api/tasks', () => {
         h.clock.advance(31_000);
       }
       // The sweep runs on the next assignment; expired-but-unswept leases may still be counted, never fewer.
-      for (const l of loads(h)) {
+      for (const l of await loads(h)) {
         expect(l.votes + l.leases).toBeLessThanOrEqual(target);
         expect(l.leases).toBe(l.openTasks);
       }
     }
-    const perRater = h.db.prepare('SELECT rater_id, solution_id, count(*) AS n FROM ratings GROUP BY 1, 2 HAVING n > 1').all();
+    const perRater = (await h.all('SELECT rater_id, solution_id, count(*) AS n FROM ratings GROUP BY 1, 2 HAVING count(*) > 1'));
     expect(perRater).toEqual([]);
   });
 });
 
 describe('policy active', () => {
   it("asks first about the solution the critic is least sure of, among equally loaded uncertain ones", async () => {
-    const h = makeApp({ assignment: 'active', targetVotes: 10 });
-    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    const h = await makeApp({ assignment: 'active', targetVotes: 10 });
+    const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];
     // Margins |score - 0.5| as pnpm critic:train stores them.
     const margins = [0.4, 0.05, 0.2];
-    ids.forEach((id, i) => h.db.prepare('UPDATE solutions SET critic_margin = ? WHERE id = ?').run(margins[i], id));
+    for (const [i, id] of ids.entries()) await h.run('UPDATE solutions SET critic_margin = ? WHERE id = ?', margins[i], id);
     const order: number[] = [];
     for (let i = 0; i < 3; i++) {
       const rater = await newRater(h.app);
@@ -184,8 +182,8 @@ describe('policy active', () => {
   });
 
   it('prefers uncertain solutions and retires one once its interval excludes 0.5 after 5 votes', async () => {
-    const h = makeApp({ assignment: 'active', targetVotes: 10 });
-    const clear = insertSolution(h.app);
+    const h = await makeApp({ assignment: 'active', targetVotes: 10 });
+    const clear = await insertSolution(h.app);
     const raters = await Promise.all(Array.from({ length: 8 }, () => newRater(h.app)));
     // Five votes of 1 on the only solution: the 95% interval is [0.57, 1].
     for (const rater of raters.slice(0, 5)) {
@@ -195,17 +193,17 @@ describe('policy active', () => {
     }
     expect((await ask(h, raters[5]!.auth)).status).toBe(204);
     // A new solution (uncertain: no votes) is served.
-    const fresh = insertSolution(h.app);
+    const fresh = await insertSolution(h.app);
     expect(((await ask(h, raters[5]!.auth)).body as TaskBody).solutionId).toBe(fresh);
   });
 
   it('asks about a split solution before a clear one with fewer votes', async () => {
-    const h = makeApp({ assignment: 'active', targetVotes: 10 });
-    const split = insertSolution(h.app);
-    const clear = insertSolution(h.app);
-    const set = h.db.prepare('UPDATE solutions SET vote_sum = ?, vote_count = ?, load = ?, wilson_lower = ?, uncertain = ?, settled = 0 WHERE id = ?');
-    set.run(3, 6, 6, 0.19, 1, split); // 3 of 6: interval spans 0.5
-    set.run(4, 4, 4, 0.51, 0, clear); // 4 of 4: excludes 0.5 but fewer than 5 votes, so not settled
+    const h = await makeApp({ assignment: 'active', targetVotes: 10 });
+    const split = await insertSolution(h.app);
+    const clear = await insertSolution(h.app);
+    const set = 'UPDATE solutions SET vote_sum = ?, vote_count = ?, load = ?, wilson_lower = ?, uncertain = ?, settled = 0 WHERE id = ?';
+    await h.run(set, 3, 6, 6, 0.19, 1, split); // 3 of 6: interval spans 0.5
+    await h.run(set, 4, 4, 4, 0.51, 0, clear); // 4 of 4: excludes 0.5 but fewer than 5 votes, so not settled
     const rater = await newRater(h.app);
     expect(((await ask(h, rater.auth)).body as TaskBody).solutionId).toBe(split);
   });

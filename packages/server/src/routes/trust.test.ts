@@ -27,9 +27,9 @@ const markGold = (h: Harness, id: number, label: 'good' | 'poor' | null) =>
 
 describe('gold checks', () => {
   it('are mixed into tasks, look like any task, score the rater and stay out of the average', async () => {
-    const h = makeApp({ goldRate: 1, adminToken: ADMIN });
-    const gold = insertSolution(h.app);
-    const normal = insertSolution(h.app);
+    const h = await makeApp({ goldRate: 1, adminToken: ADMIN });
+    const gold = await insertSolution(h.app);
+    const normal = await insertSolution(h.app);
     await markGold(h, gold, 'poor').expect(200);
     const a = await newRater(h.app);
 
@@ -44,8 +44,8 @@ describe('gold checks', () => {
     const page = (await request(h.app).get(`/api/solutions/${gold}`)).body as Record<string, unknown>;
     expect(page).toMatchObject({ votes: 1, average: 1, weighted: null });
     expect(page).not.toHaveProperty('gold');
-    expect(h.db.prepare('SELECT gold, value FROM ratings').all()).toEqual([{ gold: 1, value: 1 }]);
-    expect(h.db.prepare('SELECT vote_count, gold_count FROM solutions WHERE id = ?').get(gold)).toEqual({ vote_count: 0, gold_count: 1 });
+    expect((await h.all('SELECT gold, value FROM ratings'))).toEqual([{ gold: 1, value: 1 }]);
+    expect((await h.one('SELECT vote_count, gold_count FROM solutions WHERE id = ?', gold))).toEqual({ vote_count: 0, gold_count: 1 });
     // Nor do the public exports: no gold solution, no gold vote.
     expect(((await request(h.app).get('/api/export/solutions')).body as { id: number }[]).map((r) => r.id)).toEqual([normal]);
     expect((await request(h.app).get('/api/export/votes')).body).toEqual([]);
@@ -58,21 +58,21 @@ describe('gold checks', () => {
 
     const me = (await request(h.app).get('/api/raters/me').set('Authorization', a.auth).expect(200)).body as Record<string, unknown>;
     expect(me).toMatchObject({ votes: 1, goldVotes: 1, goldAccuracy: 0 });
-    expect(recount(h.db)).toEqual([
+    expect(await recount(h)).toEqual([
       { id: gold, stored: [0, 0], counted: [0, 0] },
       { id: normal, stored: [1, 1], counted: [1, 1] },
     ]);
     // Loads and leases stay consistent (the table's CHECK would have refused otherwise).
-    expect(h.db.prepare('SELECT load, open_leases, gold_sum, gold_count FROM solutions ORDER BY id').all()).toEqual([
+    expect((await h.all('SELECT load, open_leases, gold_sum, gold_count FROM solutions ORDER BY id'))).toEqual([
       { load: 0, open_leases: 0, gold_sum: 1, gold_count: 1 },
       { load: 1, open_leases: 0, gold_sum: 0, gold_count: 0 },
     ]);
   });
 
   it('are given only while the rater has real work left, and never when the rate is 0', async () => {
-    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
-    const gold = insertSolution(h.app);
-    const normal = insertSolution(h.app);
+    const h = await makeApp({ goldRate: 0, adminToken: ADMIN });
+    const gold = await insertSolution(h.app);
+    const normal = await insertSolution(h.app);
     await markGold(h, gold, 'good').expect(200);
     const a = await newRater(h.app);
     const t = (await task(h, a.auth))!;
@@ -82,59 +82,59 @@ describe('gold checks', () => {
   });
 
   it('marking a rated solution gold turns its votes into gold votes, and unmarking restores them', async () => {
-    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
-    const id = insertSolution(h.app);
+    const h = await makeApp({ goldRate: 0, adminToken: ADMIN });
+    const id = await insertSolution(h.app);
     for (const value of [1, 1, 0] as const) {
       const r = await newRater(h.app);
       await vote(h, r.auth, (await task(h, r.auth))!.taskId, value);
     }
     await markGold(h, id, 'good').expect(200);
-    expect(h.db.prepare('SELECT vote_sum, vote_count, gold_sum, gold_count FROM solutions').get()).toEqual({ vote_sum: 0, vote_count: 0, gold_sum: 2, gold_count: 3 });
-    expect(h.db.prepare('SELECT count(*) FROM ratings WHERE gold = 1').pluck().get()).toBe(3);
+    expect((await h.one('SELECT vote_sum, vote_count, gold_sum, gold_count FROM solutions'))).toEqual({ vote_sum: 0, vote_count: 0, gold_sum: 2, gold_count: 3 });
+    expect((await h.value('SELECT count(*) FROM ratings WHERE gold = 1'))).toBe(3);
     // Gold solutions leave the rating queue and the gallery.
     expect((await request(h.app).get('/api/solutions')).body.items).toEqual([]);
     await markGold(h, id, null).expect(200);
     expect((await request(h.app).get(`/api/solutions/${id}`)).body).toMatchObject({ votes: 3, average: 2 / 3 });
-    expect(h.db.prepare('SELECT vote_count, gold_count FROM solutions').get()).toEqual({ vote_count: 3, gold_count: 0 });
-    expect(recount(h.db)).toEqual([{ id, stored: [2, 3], counted: [2, 3] }]);
+    expect((await h.one('SELECT vote_count, gold_count FROM solutions'))).toEqual({ vote_count: 3, gold_count: 0 });
+    expect(await recount(h)).toEqual([{ id, stored: [2, 3], counted: [2, 3] }]);
   });
 
   it('keep lease counts right: an expired gold check, a lease on a solution marked gold meanwhile, a gold check unmarked meanwhile', async () => {
-    const counts = (h: Harness, id: number) => h.db.prepare('SELECT load, open_leases, vote_count, gold_count FROM solutions WHERE id = ?').get(id);
-    const h = makeApp({ goldRate: 1, adminToken: ADMIN, leaseSeconds: 60 });
-    const gold = insertSolution(h.app);
-    const normal = insertSolution(h.app);
+    const counts = async (h: Harness, id: number) => (await h.one('SELECT load, open_leases, vote_count, gold_count FROM solutions WHERE id = ?', id));
+    const h = await makeApp({ goldRate: 1, adminToken: ADMIN, leaseSeconds: 60 });
+    const gold = await insertSolution(h.app);
+    const normal = await insertSolution(h.app);
     await markGold(h, gold, 'good').expect(200);
     const a = await newRater(h.app);
     expect((await task(h, a.auth))!.solutionId).toBe(gold);
-    expect(counts(h, gold)).toEqual({ load: 0, open_leases: 0, vote_count: 0, gold_count: 0 });
+    expect(await counts(h, gold)).toEqual({ load: 0, open_leases: 0, vote_count: 0, gold_count: 0 });
     h.clock.advance(61_000);
     // The sweep releases the expired gold check without touching any count; the rater gets it again.
     const again = (await task(h, a.auth))!;
     expect(again.solutionId).toBe(gold);
-    expect(counts(h, gold)).toEqual({ load: 0, open_leases: 0, vote_count: 0, gold_count: 0 });
+    expect(await counts(h, gold)).toEqual({ load: 0, open_leases: 0, vote_count: 0, gold_count: 0 });
     // Unmarked while the gold check is open: the vote counts, and adds to the load it never leased.
     await markGold(h, gold, null).expect(200);
     await vote(h, a.auth, again.taskId, 1);
-    expect(counts(h, gold)).toEqual({ load: 1, open_leases: 0, vote_count: 1, gold_count: 0 });
+    expect(await counts(h, gold)).toEqual({ load: 1, open_leases: 0, vote_count: 1, gold_count: 0 });
 
     // A normal lease, then the solution is marked gold: the vote is a gold vote and the lease is handed back.
     const b = await newRater(h.app);
     const leased = (await task(h, b.auth))!;
-    expect(counts(h, leased.solutionId)).toMatchObject({ open_leases: 1 });
+    expect(await counts(h, leased.solutionId)).toMatchObject({ open_leases: 1 });
     await markGold(h, leased.solutionId, 'poor').expect(200);
     await vote(h, b.auth, leased.taskId, 0);
-    expect(counts(h, leased.solutionId)).toMatchObject({ open_leases: 0, gold_count: 1 });
-    expect(recount(h.db).every((r) => r.stored[0] === r.counted[0] && r.stored[1] === r.counted[1])).toBe(true);
+    expect(await counts(h, leased.solutionId)).toMatchObject({ open_leases: 0, gold_count: 1 });
+    expect((await recount(h)).every((r) => r.stored[0] === r.counted[0] && r.stored[1] === r.counted[1])).toBe(true);
     expect([gold, normal]).toContain(leased.solutionId);
   });
 });
 
 describe('glitch flags', () => {
   it('are counted and shown; a solution flagged by enough raters leaves the default views and is marked', async () => {
-    const h = makeApp({ goldRate: 0, glitchThreshold: 2 });
-    const id = insertSolution(h.app);
-    const kept = insertSolution(h.app, { fitness: 2 });
+    const h = await makeApp({ goldRate: 0, glitchThreshold: 2 });
+    const id = await insertSolution(h.app);
+    const kept = await insertSolution(h.app, { fitness: 2 });
     const raters = [await newRater(h.app), await newRater(h.app)];
     for (const r of raters) {
       // Each rater gets both solutions; only `id` is flagged.
@@ -157,16 +157,16 @@ describe('glitch flags', () => {
   });
 
   it('rejects a glitch flag that is not a boolean, changing nothing', async () => {
-    const h = makeApp({ goldRate: 0 });
-    insertSolution(h.app);
+    const h = await makeApp({ goldRate: 0 });
+    await insertSolution(h.app);
     const a = await newRater(h.app);
     const t = (await task(h, a.auth))!;
-    const before = snapshot(h.db);
+    const before = await snapshot(h);
     const res = await request(h.app).post(`/api/tasks/${t.taskId}/rating`).set('Authorization', a.auth).send({ value: 0, glitch: 'yes' });
     expect(res.status).toBe(400);
     expect(errorCode(res)).toBe('invalid_request');
     expect((res.body as { error: { message: string } }).error.message).toContain('glitch');
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 });
 
@@ -174,12 +174,12 @@ describe('the reliability-weighted aggregate through the API', () => {
   /** One crowd on a fresh server: 7 honest raters at 0.85, 3 random, 3 always-yes; 7 votes per solution; 6 gold of 48. */
   async function crowdRound(seed: number) {
     const rng = createSeededRng(seed);
-    const h = makeApp({ goldRate: 0.2, adminToken: ADMIN, targetVotes: 7 });
+    const h = await makeApp({ goldRate: 0.2, adminToken: ADMIN, targetVotes: 7 });
     const items = 48;
     const truth = new Map<number, 0 | 1>();
     const goldIds: number[] = [];
     for (let i = 0; i < items; i++) {
-      const id = insertSolution(h.app);
+      const id = await insertSolution(h.app);
       truth.set(id, rng.next() < 0.5 ? 1 : 0);
       if (i < 6) goldIds.push(id);
     }
@@ -239,8 +239,8 @@ describe('the reliability-weighted aggregate through the API', () => {
 
 describe('admin actions', () => {
   it('need the admin token: none is 401, a rater token is 403, and a server without one is 403 admin_disabled; nothing changes', async () => {
-    const h = makeApp({ adminToken: ADMIN });
-    const id = insertSolution(h.app);
+    const h = await makeApp({ adminToken: ADMIN });
+    const id = await insertSolution(h.app);
     const a = await newRater(h.app);
     const attempts: [string, string, object][] = [
       ['post', `/api/admin/solutions/${id}/gold`, { label: 'good' }],
@@ -249,7 +249,7 @@ describe('admin actions', () => {
       ['post', '/api/admin/reliability/refit', {}],
       ['get', '/api/admin/log', {}],
     ];
-    const before = snapshot(h.db);
+    const before = await snapshot(h);
     for (const [method, path, body] of attempts) {
       const send = (auth?: string) => {
         const req = method === 'get' ? request(h.app).get(path) : request(h.app).post(path).send(body);
@@ -261,17 +261,17 @@ describe('admin actions', () => {
       expect(errorCode(asRater)).toBe('forbidden');
       expect((await send('Bearer not-a-token')).status).toBe(401);
     }
-    const off = makeApp();
+    const off = await makeApp();
     const res = await request(off.app).post(`/api/admin/solutions/1/hidden`).set('Authorization', adminAuth).send({ hidden: true });
     expect(res.status).toBe(403);
     expect(errorCode(res)).toBe('admin_disabled');
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 
   it('hide a solution (gallery and queue), ban a rater (403 banned, votes kept), and are logged', async () => {
-    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
-    const hidden = insertSolution(h.app);
-    const shown = insertSolution(h.app);
+    const h = await makeApp({ goldRate: 0, adminToken: ADMIN });
+    const hidden = await insertSolution(h.app);
+    const shown = await insertSolution(h.app);
     const a = await newRater(h.app);
     await request(h.app).post(`/api/admin/solutions/${hidden}/hidden`).set('Authorization', adminAuth).send({ hidden: true }).expect(200);
     expect(((await request(h.app).get('/api/solutions')).body as { items: { id: number }[] }).items.map((s) => s.id)).toEqual([shown]);
@@ -290,9 +290,9 @@ describe('admin actions', () => {
 
     // A ban made on the database by another process (pnpm crowd:admin) reaches the server at its next refresh of the ban list.
     const b = await newRater(h.app);
-    h.db.prepare('UPDATE raters SET banned = 1 WHERE id = ?').run(b.raterId);
+    await h.run('UPDATE raters SET banned = 1 WHERE id = ?', b.raterId);
     expect((await request(h.app).post('/api/tasks').set('Authorization', b.auth)).status).not.toBe(403);
-    h.app.locals.services.raters.refreshBans();
+    await h.app.locals.services.raters.refreshBans();
     expect(errorCode(await request(h.app).post('/api/tasks').set('Authorization', b.auth))).toBe('banned');
 
     const log = (await request(h.app).get('/api/admin/log').set('Authorization', adminAuth).expect(200)).body as { items: { action: string; target: string; via: string }[] };
@@ -303,9 +303,9 @@ describe('admin actions', () => {
   });
 
   it('reject unknown targets (404) and bad bodies (400), changing nothing', async () => {
-    const h = makeApp({ adminToken: ADMIN });
-    const id = insertSolution(h.app);
-    const before = snapshot(h.db);
+    const h = await makeApp({ adminToken: ADMIN });
+    const id = await insertSolution(h.app);
+    const before = await snapshot(h);
     const cases: [string, object, number, string][] = [
       [`/api/admin/solutions/999/gold`, { label: 'good' }, 404, 'not_found'],
       [`/api/admin/solutions/${id}/gold`, { label: 'great' }, 400, 'invalid_request'],
@@ -318,14 +318,14 @@ describe('admin actions', () => {
       const res = await request(h.app).post(path).set('Authorization', adminAuth).send(body);
       expect([path, res.status, errorCode(res)]).toEqual([path, status, code]);
     }
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
   });
 });
 
 describe("a rater's page and the leaderboards", () => {
   it('shows votes, a streak over days, agreement with the crowd and gold accuracy', async () => {
-    const h = makeApp({ goldRate: 0 });
-    const ids = [insertSolution(h.app), insertSolution(h.app), insertSolution(h.app)];
+    const h = await makeApp({ goldRate: 0 });
+    const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];
     const others = [await newRater(h.app), await newRater(h.app)];
     const me = await newRater(h.app);
     // Two others say yes to everything.
@@ -353,20 +353,20 @@ describe("a rater's page and the leaderboards", () => {
   });
 
   it('sets an opt-in display name (validated, 400 otherwise, changing nothing) shown on the leaderboards', async () => {
-    const h = makeApp({ goldRate: 0, adminToken: ADMIN });
+    const h = await makeApp({ goldRate: 0, adminToken: ADMIN });
     const contributor = await newRater(h.app);
     const voter = await newRater(h.app);
-    const best = insertSolution(h.app, { contributorId: contributor.raterId });
-    insertSolution(h.app, { contributorId: contributor.raterId });
+    const best = await insertSolution(h.app, { contributorId: contributor.raterId });
+    await insertSolution(h.app, { contributorId: contributor.raterId });
     for (let i = 0; i < 2; i++) await vote(h, voter.auth, (await task(h, voter.auth))!.taskId, 1);
     await request(h.app).post('/api/admin/reliability/refit').set('Authorization', adminAuth).expect(200);
 
-    const before = snapshot(h.db);
+    const before = await snapshot(h);
     for (const displayName of ['<script>alert(1)</script>', 'x', 'a'.repeat(33), ' ', 'bad\u0000name', 42, 'Anonymous 1a2b3c']) {
       const res = await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName });
       expect([displayName, res.status, errorCode(res)]).toEqual([displayName, 400, 'invalid_request']);
     }
-    expect(snapshot(h.db)).toEqual(before);
+    expect(await snapshot(h)).toEqual(before);
     const named = await request(h.app).patch('/api/raters/me').set('Authorization', contributor.auth).send({ displayName: '  Ada L.  ' }).expect(200);
     expect((named.body as { displayName: string }).displayName).toBe('Ada L.');
 

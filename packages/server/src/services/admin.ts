@@ -1,9 +1,7 @@
 import type { AdminLogEntry, GoldLabel } from '@crowdanim/core/schema';
 import type { Logger } from 'pino';
-import { voteStanding } from '../domain/wilson.js';
-import { notFound } from '../errors.js';
 import type { AdminVia } from '../repositories/admin-log.js';
-import type { Repositories } from '../repositories/index.js';
+import type { AdminChange, Store } from '../repositories/store.js';
 import type { ReliabilityService } from './reliability.js';
 
 export type { AdminLogEntry, GoldLabel };
@@ -16,12 +14,12 @@ export type { AdminLogEntry, GoldLabel };
  */
 export class AdminService {
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly reliability: ReliabilityService,
     private readonly now: () => number,
     private readonly logger?: Logger,
     /** Called after a ban changes (the rater service's in-memory ban list). */
-    private readonly onBanChange: () => void = () => {},
+    private readonly onBanChange: () => Promise<void> = () => Promise.resolve(),
   ) {}
 
   /**
@@ -29,37 +27,24 @@ export class AdminService {
    * (null). Its existing votes become gold votes (or counted ones again) and
    * its aggregates are recounted from the ratings table.
    */
-  setGold(solutionId: number, label: GoldLabel | null, via: AdminVia): AdminLogEntry {
-    const { solutions, ratings } = this.repos;
-    return this.act(via, 'gold', `solution:${solutionId}`, { label }, () => {
-      if (!solutions.exists(solutionId)) throw notFound(`no solution ${solutionId}`);
-      solutions.setGold(solutionId, label === null ? null : label === 'good' ? 1 : 0);
-      ratings.setGoldForSolution(solutionId, label !== null);
-      const { counted, gold } = ratings.sumsForSolution(solutionId);
-      solutions.setAggregates(solutionId, counted, gold, voteStanding(counted.sum, counted.count));
-    });
+  setGold(solutionId: number, label: GoldLabel | null, via: AdminVia): Promise<AdminLogEntry> {
+    return this.act(via, 'gold', `solution:${solutionId}`, { label }, { kind: 'gold', solutionId, gold: label === null ? null : label === 'good' ? 1 : 0 });
   }
 
   /** Hides a solution from the gallery and the rating queue (or shows it again). */
-  setHidden(solutionId: number, hidden: boolean, via: AdminVia): AdminLogEntry {
-    return this.act(via, hidden ? 'hide' : 'unhide', `solution:${solutionId}`, {}, () => {
-      if (!this.repos.solutions.exists(solutionId)) throw notFound(`no solution ${solutionId}`);
-      this.repos.solutions.setHidden(solutionId, hidden);
-    });
+  setHidden(solutionId: number, hidden: boolean, via: AdminVia): Promise<AdminLogEntry> {
+    return this.act(via, hidden ? 'hide' : 'unhide', `solution:${solutionId}`, {}, { kind: 'hidden', solutionId, hidden });
   }
 
   /** A banned rater can no longer rate or publish; their votes stay, with no weight in the weighted estimate. */
-  setBanned(raterId: string, banned: boolean, via: AdminVia): AdminLogEntry {
-    const entry = this.act(via, banned ? 'ban' : 'unban', `rater:${raterId}`, {}, () => {
-      if (this.repos.raters.isBanned(raterId) === undefined) throw notFound(`no rater ${raterId}`);
-      this.repos.raters.setBanned(raterId, banned);
-    });
-    this.onBanChange();
+  async setBanned(raterId: string, banned: boolean, via: AdminVia): Promise<AdminLogEntry> {
+    const entry = await this.act(via, banned ? 'ban' : 'unban', `rater:${raterId}`, {}, { kind: 'ban', raterId, banned });
+    await this.onBanChange();
     return entry;
   }
 
-  log(limit: number): AdminLogEntry[] {
-    return this.repos.adminLog.recent(limit).map((row) => ({
+  async log(limit: number): Promise<AdminLogEntry[]> {
+    return (await this.repos.adminLog.recent(limit)).map((row) => ({
       id: row.id,
       at: new Date(row.at).toISOString(),
       via: row.via,
@@ -69,12 +54,9 @@ export class AdminService {
     }));
   }
 
-  private act(via: AdminVia, action: string, target: string, detail: Record<string, unknown>, change: () => void): AdminLogEntry {
+  private async act(via: AdminVia, action: string, target: string, detail: Record<string, unknown>, change: AdminChange): Promise<AdminLogEntry> {
     const at = this.now();
-    const id = this.repos.db.transaction(() => {
-      change();
-      return this.repos.adminLog.insert(at, via, action, target, detail);
-    }).immediate();
+    const id = await this.repos.adminAct(change, { at, via, action, target, detail });
     this.reliability.markStale();
     this.logger?.info({ admin: { action, target, via, ...detail } }, `admin ${action} ${target}`);
     return { id, at: new Date(at).toISOString(), via, action, target, detail };

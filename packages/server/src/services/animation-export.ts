@@ -17,8 +17,8 @@ export class AnimationExportService {
     if (!(ANIMATION_FORMATS as readonly string[]).includes(format)) {
       throw badRequest(`format: "${format}" is not an animation format; use one of ${ANIMATION_FORMATS.map((f) => `animation.${f}`).join(', ')}`);
     }
-    const detail = this.solutions.get(id);
-    const clip = decodeClip(new Uint8Array(this.solutions.clip(id)));
+    const detail = await this.solutions.get(id);
+    const clip = decodeClip(new Uint8Array(await this.solutions.clip(id)));
     const spec = skeletonSpecOf(parseExperimentConfig(detail.config));
     const chosen = format as AnimationFormat;
     const body = chosen === 'gltf' ? JSON.stringify(await clipToGltf(clip, spec, { name: `crowdanim solution ${id}` })) : clipToBvh(clip, spec);

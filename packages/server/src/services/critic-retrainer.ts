@@ -5,7 +5,7 @@ import { readTrainingJob, storeCritic } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AdminVia } from '../repositories/admin-log.js';
 import type { CriticTrainingRow, CriticTrainingTrigger } from '../repositories/critics.js';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 import { criticSummary } from './critics.js';
 
 /**
@@ -37,7 +37,10 @@ export interface CriticRetrainSettings {
  * only the database reads and the final write run here. A new critic
  * replaces the newest only if its AUC is not worse by more than
  * CRITIC_AUC_TOLERANCE; every attempt is kept in critic_trainings with its
- * outcome and reason. Attempts run one at a time.
+ * outcome and reason. Attempts run one at a time here, and automatic ones
+ * on one instance at a time (Store.exclusive: with several instances on one
+ * PostgreSQL database, the one that holds the lock trains; the others find
+ * the retraining done when they look next).
  */
 export class CriticRetrainer {
   private queue: Promise<unknown> = Promise.resolve();
@@ -52,7 +55,7 @@ export class CriticRetrainer {
   private stopped = false;
 
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly computer: CriticComputer,
     readonly settings: CriticRetrainSettings,
     private readonly now: () => number,
@@ -68,14 +71,20 @@ export class CriticRetrainer {
   }
 
   /** Marks attempts a previous process left running as failed, then looks at the database now and every checkSeconds. */
-  start(): void {
-    this.repos.critics.abandonRunning(this.now(), 'the server stopped during the training');
-    if (!this.enabled) return;
-    void this.maybeRetrain();
+  async start(): Promise<void> {
+    // Under the job's lock: an attempt still running is another instance's, not a dead one's.
+    await this.repos.exclusive(RETRAIN_JOB, () => this.repos.critics.abandonRunning(this.now(), 'the server stopped during the training'));
+    if (!this.enabled || this.stopped) return;
+    this.look();
     if (this.settings.checkSeconds > 0) {
-      this.timer = setInterval(() => void this.maybeRetrain(), this.settings.checkSeconds * 1000);
+      this.timer = setInterval(() => this.look(), this.settings.checkSeconds * 1000);
       this.timer.unref();
     }
+  }
+
+  /** A look at the database in the background; its failure is logged, and the next look tries again. */
+  private look(): void {
+    this.maybeRetrain().catch((error: unknown) => this.logger?.error({ err: error }, 'critic retraining check failed'));
   }
 
   /**
@@ -90,22 +99,24 @@ export class CriticRetrainer {
       this.lookScheduled = true;
       setImmediate(() => {
         this.lookScheduled = false;
-        void this.maybeRetrain();
+        this.look();
       });
     }
   }
 
   /** Starts an automatic retraining if one is due and none is running; resolves with it, or undefined. */
-  maybeRetrain(): Promise<CriticTraining | undefined> {
-    if (!this.enabled || this.running || this.stopped) return Promise.resolve(undefined);
+  async maybeRetrain(): Promise<CriticTraining | undefined> {
+    if (!this.enabled || this.running || this.stopped) return undefined;
     this.votesSinceLook = 0;
-    const { retrain } = this.status();
-    if (retrain.solutionsNeeded > 0 || retrain.ratingsNeeded > 0) {
-      // Each vote adds one rating and labels at most one more solution.
-      this.votesBeforeLook = Math.max(1, retrain.ratingsNeeded, retrain.solutionsNeeded);
-      return Promise.resolve(undefined);
-    }
-    return this.retrain('ratings', 'api');
+    return this.repos.exclusive(RETRAIN_JOB, async () => {
+      const { retrain } = await this.status();
+      if (retrain.solutionsNeeded > 0 || retrain.ratingsNeeded > 0) {
+        // Each vote adds one rating and labels at most one more solution.
+        this.votesBeforeLook = Math.max(1, retrain.ratingsNeeded, retrain.solutionsNeeded);
+        return undefined;
+      }
+      return this.retrain('ratings', 'api');
+    });
   }
 
   /** Queues a retraining (after any under way) and resolves with its record once it has finished. */
@@ -133,12 +144,13 @@ export class CriticRetrainer {
     await this.queue;
   }
 
-  status(): CriticStatus {
+  async status(): Promise<CriticStatus> {
     const { critics } = this.repos;
-    const latest = critics.latest();
-    const lastTraining = critics.latestTraining();
-    const labelled = critics.labelledCount(this.settings.minVotes);
-    const sinceAttempt = critics.ratingsAfter(this.attemptWatermark(latest?.rating_watermark, lastTraining));
+    const [latest, lastTraining, labelled] = await Promise.all([critics.latest(), critics.latestTraining(), critics.labelledCount(this.settings.minVotes)]);
+    const [sinceAttempt, sinceLast] = await Promise.all([
+      critics.ratingsAfter(this.attemptWatermark(latest?.rating_watermark, lastTraining)),
+      critics.ratingsAfter(latest?.rating_watermark ?? 0),
+    ]);
     return {
       critic: latest ? criticSummary(latest) : null,
       retrain: {
@@ -147,7 +159,7 @@ export class CriticRetrainer {
         minSolutions: this.settings.minSolutions,
         minVotes: this.settings.minVotes,
         labelledSolutions: labelled,
-        ratingsSinceLast: critics.ratingsAfter(latest?.rating_watermark ?? 0),
+        ratingsSinceLast: sinceLast,
         solutionsNeeded: Math.max(0, this.settings.minSolutions - labelled),
         ratingsNeeded: this.enabled ? Math.max(0, this.settings.everyRatings - sinceAttempt) : 0,
         running: this.running,
@@ -163,11 +175,12 @@ export class CriticRetrainer {
 
   private async attempt(trigger: CriticTrainingTrigger, via: AdminVia): Promise<CriticTraining> {
     const { critics } = this.repos;
-    const previousWatermark = this.attemptWatermark(critics.latest()?.rating_watermark, critics.latestTraining());
-    const id = critics.startTraining(trigger, this.now());
-    const finish = (outcome: 'accepted' | 'rejected' | 'failed', fields: { reason: string | null; criticId?: number; computed?: ComputedCritic; watermark: number }) => {
+    const [latestCritic, latestTraining] = await Promise.all([critics.latest(), critics.latestTraining()]);
+    const previousWatermark = this.attemptWatermark(latestCritic?.rating_watermark, latestTraining);
+    const id = await critics.startTraining(trigger, this.now());
+    const finish = async (outcome: 'accepted' | 'rejected' | 'failed', fields: { reason: string | null; criticId?: number; computed?: ComputedCritic; watermark: number }) => {
       const metrics = fields.computed?.metrics;
-      critics.finishTraining({
+      await critics.finishTraining({
         id,
         finishedAt: this.now(),
         outcome,
@@ -179,32 +192,32 @@ export class CriticRetrainer {
         ratings: fields.computed?.ratings ?? 0,
         watermark: fields.watermark,
       });
-      const training = trainingReport(critics.training(id)!);
+      const training = trainingReport((await critics.training(id))!);
       const log = { criticTraining: { ...training, via } };
       if (outcome === 'accepted') this.logger?.info(log, `critic ${training.criticId} trained (${trigger})`);
       else this.logger?.warn(log, `critic retraining ${outcome}: ${fields.reason}`);
-      if (trigger === 'admin') this.repos.adminLog.insert(this.now(), via, 'critic_retrain', `training:${id}`, { outcome, criticId: training.criticId });
+      if (trigger === 'admin') await this.repos.adminLog.insert(this.now(), via, 'critic_retrain', `training:${id}`, { outcome, criticId: training.criticId });
       const waiters = this.finishedWaiters;
       this.finishedWaiters = [];
       for (const resolve of waiters) resolve(training);
       return training;
     };
     try {
-      const labelled = critics.labelledCount(this.settings.minVotes);
+      const labelled = await critics.labelledCount(this.settings.minVotes);
       if (labelled < this.settings.minSolutions) {
         return finish('rejected', {
           reason: `a critic needs ${this.settings.minSolutions} labelled solutions (each with at least ${this.settings.minVotes} votes); there are ${labelled}`,
           watermark: previousWatermark,
         });
       }
-      const { job, watermark } = readTrainingJob(this.repos, { seed: id, minVotes: this.settings.minVotes, epochs: this.settings.epochs });
+      const { job, watermark } = await readTrainingJob(this.repos, { seed: id, minVotes: this.settings.minVotes, epochs: this.settings.epochs });
       let computed: ComputedCritic;
       try {
         computed = await this.computer.compute(job);
       } catch (error) {
         return finish('failed', { reason: (error as Error).message, watermark });
       }
-      const current = critics.latest();
+      const current = await critics.latest();
       const currentAuc = current ? (JSON.parse(current.metrics) as { auc: number | null }).auc : null;
       const auc = computed.metrics.auc;
       if (!Number.isFinite(auc)) {
@@ -217,7 +230,7 @@ export class CriticRetrainer {
           watermark,
         });
       }
-      const stored = storeCritic(this.repos, computed, { now: this.now(), watermark });
+      const stored = await storeCritic(this.repos, computed, { now: this.now(), watermark });
       return finish('accepted', { reason: null, criticId: stored.id, computed, watermark });
     } catch (error) {
       this.logger?.error({ err: error }, 'critic retraining failed');
@@ -225,6 +238,9 @@ export class CriticRetrainer {
     }
   }
 }
+
+/** The lock name of automatic retraining (Store.exclusive). */
+const RETRAIN_JOB = 'critic-retrain';
 
 export function trainingReport(row: CriticTrainingRow): CriticTraining {
   return {

@@ -1,7 +1,7 @@
 import type { CriticMetricsReport, CriticReport } from '@crowdanim/core/schema';
 import { notFound } from '../errors.js';
 import type { CriticRow } from '../repositories/critics.js';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 
 export type { CriticReport };
 
@@ -19,40 +19,40 @@ export function criticSummary(row: CriticRow): Omit<CriticReport, 'model'> {
 }
 
 function report(row: CriticRow): CriticReport {
-  return { ...criticSummary(row), model: JSON.parse(row.model) as unknown };
+  return { ...criticSummary(row), model: JSON.parse(row.model) as CriticReport['model'] };
 }
 
 export class CriticService {
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     /** Says what the next critic waits for, in a 404 before the first one. */
-    private readonly waitingFor: () => string = () => 'pnpm critic:train',
+    private readonly waitingFor: () => Promise<string> = () => Promise.resolve('pnpm critic:train'),
   ) {}
 
   /** The newest trained critic, or undefined before the first one. */
-  latest(): CriticReport | undefined {
-    const row = this.repos.critics.latest();
+  async latest(): Promise<CriticReport | undefined> {
+    const row = await this.repos.critics.latest();
     return row ? report(row) : undefined;
   }
 
   /** The newest critic; 404 before the first one, saying what it waits for. */
-  newest(): CriticReport {
-    const critic = this.latest();
-    if (!critic) throw notFound(`no critic has been trained yet: ${this.waitingFor()} (GET /api/critic/status)`);
+  async newest(): Promise<CriticReport> {
+    const critic = await this.latest();
+    if (!critic) throw notFound(`no critic has been trained yet: ${await this.waitingFor()} (GET /api/critic/status)`);
     return critic;
   }
 
   /** Any stored critic, so that a solution's config that names it can be checked against it. */
-  byId(id: number): CriticReport {
-    const row = this.repos.critics.byId(id);
+  async byId(id: number): Promise<CriticReport> {
+    const row = await this.repos.critics.byId(id);
     if (!row) throw notFound(`no critic ${id}`);
     return report(row);
   }
 
   /** The newest critic as a tfjs LayersModel: model.json (naming weights.bin) and the weights. */
-  tfjs(): { id: number; modelJson: string; weights: Buffer } {
-    const row = this.repos.critics.latestTfjs();
-    if (!row) throw notFound(`no critic has been trained yet: ${this.waitingFor()}`);
+  async tfjs(): Promise<{ id: number; modelJson: string; weights: Buffer }> {
+    const row = await this.repos.critics.latestTfjs();
+    if (!row) throw notFound(`no critic has been trained yet: ${await this.waitingFor()}`);
     if (row.tfjs_model === null || row.tfjs_weights === null) throw notFound(`critic ${row.id} was stored without tfjs artefacts: run pnpm critic:train again`);
     return { id: row.id, modelJson: row.tfjs_model, weights: row.tfjs_weights };
   }

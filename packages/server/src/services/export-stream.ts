@@ -3,13 +3,12 @@ import type { Writable } from 'node:stream';
 import { csvLine, type ExportFormat, type ExportRecord } from './export.js';
 
 /** Reads the rows after `afterId`: the records to write and the last id read (afterId itself at the end). */
-export type ExportChunk = (afterId: number) => { records: ExportRecord[]; lastId: number };
+export type ExportChunk = (afterId: number) => Promise<{ records: ExportRecord[]; lastId: number }>;
 
 /**
  * Writes every record as CSV (with a header row) or a JSON array: a chunk
- * of rows is read from the prepared statement's iterator synchronously (so
- * the database is never held across ticks), written, and the next chunk
- * waits for the sink to drain. Returns false when the sink closed early.
+ * of rows is read by one query (so no read stays open across chunks),
+ * written, and the next chunk waits for the sink to drain. Returns false when the sink closed early.
  * The caller ends the sink.
  */
 export async function writeExport(out: Writable, format: ExportFormat, columns: readonly string[], chunk: ExportChunk): Promise<boolean> {
@@ -17,7 +16,7 @@ export async function writeExport(out: Writable, format: ExportFormat, columns: 
   let afterId = 0;
   let first = true;
   for (;;) {
-    const { records, lastId } = chunk(afterId);
+    const { records, lastId } = await chunk(afterId);
     // A chunk may hold no records (rows it leaves out) and still not be the end: the end is no row read.
     if (lastId === afterId) break;
     afterId = lastId;

@@ -1,11 +1,11 @@
 import { createHmac, randomBytes } from 'node:crypto';
 import { aggregate } from '../domain/aggregate.js';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 
 export type ExportFormat = 'csv' | 'json';
 export type ExportRecord = Record<string, string | number | boolean | null | Record<string, number>>;
 
-/** Rows read per synchronous burst; the stream waits for 'drain' between bursts. */
+/** Rows read per query; the stream waits for 'drain' between chunks. */
 const CHUNK = 500;
 
 /** What the public export (GET /api/export/*) leaves out: which solutions are gold checks, and their votes. */
@@ -44,14 +44,19 @@ export const GOLD_VOTE_COLUMNS = [...VOTE_COLUMNS, 'gold'] as const;
  * linked to the rater id the API hands out).
  */
 export class ExportService {
-  private readonly pseudonymKey: Buffer;
+  private pseudonymKey: Promise<Buffer> | undefined;
 
-  constructor(private readonly repos: Repositories) {
-    this.pseudonymKey = Buffer.from(repos.meta.getOrInsert('export_pseudonym_key', randomBytes(32).toString('hex')), 'hex');
+  constructor(private readonly repos: Store) {}
+
+  /** The per-database secret, created by whichever instance asks first (insert-or-read: every instance gets the same). */
+  private key(): Promise<Buffer> {
+    const key = (this.pseudonymKey ??= this.repos.meta.getOrInsert('export_pseudonym_key', randomBytes(32).toString('hex')).then((hex) => Buffer.from(hex, 'hex')));
+    key.catch(() => (this.pseudonymKey = undefined));
+    return key;
   }
 
-  pseudonym(raterId: string): string {
-    return createHmac('sha256', this.pseudonymKey).update(raterId).digest('hex').slice(0, 16);
+  async pseudonym(raterId: string): Promise<string> {
+    return createHmac('sha256', await this.key()).update(raterId).digest('hex').slice(0, 16);
   }
 
   /**
@@ -59,10 +64,10 @@ export class ExportService {
    * at the end. Without `scope.gold`, gold checks are left out (a rater
    * must not be able to look them up).
    */
-  solutionChunk(afterId: number, scope: ExportScope = { gold: false }): { records: ExportRecord[]; lastId: number } {
+  async solutionChunk(afterId: number, scope: ExportScope = { gold: false }): Promise<{ records: ExportRecord[]; lastId: number }> {
     const records: ExportRecord[] = [];
     let lastId = afterId;
-    for (const row of this.repos.solutions.iterateForExport(afterId, CHUNK)) {
+    for (const row of await this.repos.solutions.exportChunk(afterId, CHUNK)) {
       lastId = row.id;
       if (!scope.gold && row.gold !== null) continue;
       records.push({
@@ -89,15 +94,16 @@ export class ExportService {
   }
 
   /** Votes after `afterId`; without `scope.gold`, votes on gold checks are left out. */
-  voteChunk(afterId: number, scope: ExportScope = { gold: false }): { records: ExportRecord[]; lastId: number } {
+  async voteChunk(afterId: number, scope: ExportScope = { gold: false }): Promise<{ records: ExportRecord[]; lastId: number }> {
+    const key = await this.key();
     const records: ExportRecord[] = [];
     let lastId = afterId;
-    for (const row of this.repos.ratings.iterateForExport(afterId, CHUNK)) {
+    for (const row of await this.repos.ratings.exportChunk(afterId, CHUNK)) {
       lastId = row.id;
       if (!scope.gold && row.gold === 1) continue;
       records.push({
         id: row.id,
-        rater: this.pseudonym(row.rater_id),
+        rater: createHmac('sha256', key).update(row.rater_id).digest('hex').slice(0, 16),
         solutionId: row.solution_id,
         value: row.value,
         createdAt: new Date(row.created_at).toISOString(),

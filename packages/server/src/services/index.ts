@@ -1,6 +1,7 @@
 import type { Logger } from 'pino';
-import { GroupCommit } from '../db/group-commit.js';
-import type { Repositories } from '../repositories/index.js';
+import { GroupCommit, type GroupCommitStats } from '../db/group-commit.js';
+import { SqliteStore } from '../repositories/sqlite-store.js';
+import type { Store } from '../repositories/store.js';
 import { AdminService } from './admin.js';
 import { AnimationExportService } from './animation-export.js';
 import { PosterService } from './poster.js';
@@ -12,10 +13,10 @@ import { CriticRetrainer, type CriticRetrainSettings } from './critic-retrainer.
 import { CriticService } from './critics.js';
 import { ExportService } from './export.js';
 import { RaterService } from './raters.js';
-import { RatingService } from './ratings.js';
+import { RatingService, type VoteResult } from './ratings.js';
 import { SolutionService, type Resimulator } from './solutions.js';
 import { StatsService } from './stats.js';
-import { TaskService } from './tasks.js';
+import { TaskService, type Task } from './tasks.js';
 
 export interface ServiceSettings {
   targetVotes: number;
@@ -35,11 +36,29 @@ export interface ServiceSettings {
   criticRetrain: CriticRetrainSettings;
 }
 
+/** Leases a task (the rater's open one, or a new one), or undefined when nothing is left for the rater: one transaction. */
+export interface TaskAssigner {
+  assign(raterId: string): Promise<Task | undefined>;
+}
+
+/** Records a vote with its counters: one transaction. */
+export interface VoteRecorder {
+  vote(raterId: string, taskId: number, value: 0 | 1, glitch?: boolean): Promise<VoteResult>;
+}
+
+/** The rating loop's writes: whether any is still under way, and how many commits they took. */
+export interface LoopWrites {
+  idle(): Promise<void>;
+  readonly stats: GroupCommitStats;
+}
+
 export interface Services {
+  /** The storage both engines implement. */
+  store: Store;
   raters: RaterService;
   solutions: SolutionService;
-  tasks: TaskService;
-  ratings: RatingService;
+  tasks: TaskAssigner;
+  ratings: VoteRecorder;
   stats: StatsService;
   exports: ExportService;
   critics: CriticService;
@@ -49,12 +68,34 @@ export interface Services {
   reliability: ReliabilityService;
   admin: AdminService;
   leaderboards: LeaderboardService;
-  /** The group commit the rating loop's writes share. */
-  writes: GroupCommit;
+  /** The rating loop's writes (SQLite: the group commit they share). */
+  writes: LoopWrites;
+  /** Starts the background work (refit, ban refresh, critic retraining); resolves as ready() does. */
+  start(): Promise<void>;
+  /** Resolves once start() has read what it reads at start (bans, abandoned trainings). */
+  ready(): Promise<void>;
+  /** The server's clock (ms since the epoch). */
+  now: () => number;
+}
+
+/** The SQLite rating loop: the synchronous repositories, every lease and vote a unit of one group commit. */
+function sqliteLoop(store: SqliteStore, settings: ServiceSettings, now: () => number, onVote: () => void): { tasks: TaskAssigner; ratings: VoteRecorder; writes: LoopWrites } {
+  // The rating loop's writes (task leases and votes) share commits.
+  const writes = new GroupCommit(store.db);
+  return {
+    tasks: new TaskService(
+      store.repos,
+      { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
+      now,
+      writes,
+    ),
+    ratings: new RatingService(store.repos, now, writes, settings.simulation, onVote),
+    writes,
+  };
 }
 
 export function createServices(
-  repos: Repositories,
+  repos: Store,
   resim: Resimulator,
   criticComputer: CriticComputer,
   settings: ServiceSettings,
@@ -63,26 +104,20 @@ export function createServices(
 ): Services {
   const leaderboards = new LeaderboardService(repos, now);
   const raters = new RaterService(repos, now, settings.simulation, () => leaderboards.invalidate());
-  // The rating loop's writes (task leases and votes) share commits.
-  const writes = new GroupCommit(repos.db);
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   const criticRetrainer = new CriticRetrainer(repos, criticComputer, settings.criticRetrain, now, logger);
   const solutions = new SolutionService(repos, resim, now, settings.glitchThreshold);
+  if (!(repos instanceof SqliteStore)) throw new Error(`no rating loop for the ${repos.engine} engine`);
+  let started: Promise<void> | undefined;
+  const loop = sqliteLoop(repos, settings, now, () => criticRetrainer.noteVotes(1));
   return {
+    store: repos,
     raters,
     solutions,
     animations: new AnimationExportService(solutions),
     posters: new PosterService(solutions),
-    tasks: new TaskService(
-      repos,
-      { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
-      now,
-      writes,
-    ),
-    ratings: new RatingService(repos, now, writes, settings.simulation, () => {
-      reliability.markStale();
-      criticRetrainer.noteVotes(1);
-    }),
+    tasks: loop.tasks,
+    ratings: loop.ratings,
     stats: new StatsService(repos, settings.targetVotes, now, settings.simulation),
     exports: new ExportService(repos),
     critics: new CriticService(repos, () => waitingFor(criticRetrainer)),
@@ -90,13 +125,21 @@ export function createServices(
     reliability,
     admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
     leaderboards,
-    writes,
+    writes: loop.writes,
+    start: () => {
+      reliability.start();
+      raters.start();
+      started ??= Promise.all([raters.ready(), criticRetrainer.start()]).then(() => undefined);
+      return started;
+    },
+    ready: () => started ?? Promise.reject(new Error('services.ready() before services.start()')),
+    now,
   };
 }
 
 /** What the first critic waits for, in words. */
-function waitingFor(retrainer: CriticRetrainer): string {
-  const { retrain } = retrainer.status();
+async function waitingFor(retrainer: CriticRetrainer): Promise<string> {
+  const { retrain } = await retrainer.status();
   const solutions = retrain.solutionsNeeded > 0 ? `${retrain.solutionsNeeded} more solutions need ${retrain.minVotes} votes each` : 'enough solutions are labelled';
   if (!retrain.enabled) return `${solutions}; automatic retraining is off (CROWDANIM_CRITIC_RETRAIN_RATINGS=0): POST /api/admin/critic/retrain or pnpm crowd:admin retrain`;
   if (retrain.running) return 'the first one is training now';

@@ -12,11 +12,11 @@ export class PosterService {
 
   constructor(private readonly solutions: SolutionService) {}
 
-  png(id: number): Buffer {
+  async png(id: number): Promise<Buffer> {
     const cached = this.cache.get(id);
     if (cached) return cached;
-    const detail = this.solutions.get(id);
-    const clip = decodeClip(new Uint8Array(this.solutions.clip(id)));
+    const detail = await this.solutions.get(id);
+    const clip = decodeClip(new Uint8Array(await this.solutions.clip(id)));
     const svg = clipFrameSvg(clip, skeletonSpecOf(parseExperimentConfig(detail.config)), POSTER);
     const png = new Resvg(svg, { fitTo: { mode: 'original' }, font: { loadSystemFonts: false } }).render().asPng();
     // A stored solution never changes; a few hundred posters are a few MB.

@@ -1,5 +1,5 @@
 import { randomUUID } from 'node:crypto';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 import { ApiError } from '../errors.js';
 import { hashToken, looksLikeToken, newToken } from './tokens.js';
 
@@ -32,28 +32,35 @@ export const BAN_REFRESH_MS = 5000;
 export class RaterService {
   private readonly known = new Map<string, string>();
   /** Banned rater ids, re-read every BAN_REFRESH_MS and at once after an admin action here: no query per request. */
-  private banned: Set<string>;
+  private banned = new Set<string>();
   private banTimer: NodeJS.Timeout | undefined;
+  private loaded: Promise<void> | undefined;
 
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly now: () => number,
     /** A simulated-crowd server admits simulated raters only; any other admits none. */
     private readonly simulation = false,
     /** Called after a display name changes (the leaderboards' cache). */
     private readonly onNameChange: () => void = () => {},
-  ) {
-    this.banned = repos.raters.bannedIds();
+  ) {}
+
+  /** Resolves once the bans have been read the first time. */
+  ready(): Promise<void> {
+    return (this.loaded ??= this.refreshBans());
   }
 
-  refreshBans(): void {
-    if (this.repos.db.open) this.banned = this.repos.raters.bannedIds();
+  async refreshBans(): Promise<void> {
+    if (this.repos.open) this.banned = await this.repos.raters.bannedIds();
   }
 
-  /** Re-reads the bans in the background (bans made on the database by the admin command). */
+  /** Re-reads the bans in the background (bans made on the database by the admin command or another instance). */
   start(): void {
     if (this.banTimer) return;
-    this.banTimer = setInterval(() => this.refreshBans(), BAN_REFRESH_MS);
+    this.banTimer = setInterval(() => {
+      // A failed read keeps the previous list; the next tick tries again.
+      this.refreshBans().catch(() => undefined);
+    }, BAN_REFRESH_MS);
     this.banTimer.unref();
   }
 
@@ -62,7 +69,7 @@ export class RaterService {
     this.banTimer = undefined;
   }
 
-  create(options: { simulated?: boolean } = {}): NewRater {
+  async create(options: { simulated?: boolean } = {}): Promise<NewRater> {
     const simulated = options.simulated ?? false;
     if (simulated && !this.simulation) {
       throw new ApiError(403, 'simulation_disabled', 'simulated raters exist only on a server started with CROWDANIM_SIMULATION=1');
@@ -72,7 +79,7 @@ export class RaterService {
     }
     const raterId = randomUUID();
     const token = newToken();
-    this.repos.raters.insert(raterId, hashToken(token), this.now(), simulated);
+    await this.repos.raters.insert(raterId, hashToken(token), this.now(), simulated);
     return { raterId, token };
   }
 
@@ -84,11 +91,11 @@ export class RaterService {
   }
 
   /** The rater's own page: votes, gold accuracy, reliability, streak and agreement with the crowd. */
-  profile(raterId: string): RaterProfile {
+  async profile(raterId: string): Promise<RaterProfile> {
     const { raters, ratings } = this.repos;
-    const row = raters.get(raterId);
+    const row = await raters.get(raterId);
     if (!row) throw notFound(`no rater ${raterId}`);
-    const counts = ratings.countsForRater(raterId);
+    const [counts, days, published] = await Promise.all([ratings.countsForRater(raterId), ratings.daysForRater(raterId), raters.published(raterId)]);
     const today = Math.floor(this.now() / DAY_MS);
     return {
       raterId,
@@ -102,25 +109,25 @@ export class RaterService {
       reliability: row.reliability,
       downWeighted: row.down_weighted === 1,
       glitchFlags: counts.glitchFlags,
-      streak: streaks(ratings.daysForRater(raterId), today),
+      streak: streaks(days, today),
       agreement: { compared: counts.compared, agreed: counts.agreed, rate: counts.compared > 0 ? counts.agreed / counts.compared : null },
-      published: raters.published(raterId),
+      published,
     };
   }
 
-  setDisplayName(raterId: string, name: string | null): RaterProfile {
+  async setDisplayName(raterId: string, name: string | null): Promise<RaterProfile> {
     if (this.simulation && name !== null) throw forbidden('simulated raters have no display names');
-    this.repos.raters.setDisplayName(raterId, name);
+    await this.repos.raters.setDisplayName(raterId, name);
     this.onNameChange();
     return this.profile(raterId);
   }
 
   /** The rater a token belongs to, or undefined for an unknown or malformed token. */
-  authenticate(token: string): string | undefined {
+  async authenticate(token: string): Promise<string | undefined> {
     const cached = this.known.get(token);
     if (cached !== undefined) return cached;
     if (!looksLikeToken(token)) return undefined;
-    const raterId = this.repos.raters.idByTokenHash(hashToken(token));
+    const raterId = await this.repos.raters.idByTokenHash(hashToken(token));
     if (raterId !== undefined) {
       if (this.known.size >= CACHE_SIZE) this.known.delete(this.known.keys().next().value!);
       this.known.set(token, raterId);

@@ -9,6 +9,7 @@ import type { VoteResult } from '@crowdanim/core/schema';
 
 export type { VoteResult };
 
+/** The SQLite engine's votes: a unit of the group commit on the synchronous repositories (PostgreSQL: repositories/pg/rating-loop.ts). */
 export class RatingService {
   private readonly voteUnit;
 

@@ -1,6 +1,11 @@
 import type { Logger } from 'pino';
 import { fitReliability, type ReliabilityVote } from '../domain/reliability.js';
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
+
+/** meta key: the newest rating id the last fit saw (any instance's), so another instance's votes make the fit stale here too. */
+export const FIT_WATERMARK_KEY = 'reliability_fit_watermark';
+/** meta key: how many fits have been stored (a check that background fits of several instances never run twice at once). */
+export const FIT_COUNT_KEY = 'reliability_fits';
 
 export interface ReliabilitySettings {
   /** Gold accuracy or reliability below this down-weights a rater (0..1). */
@@ -24,15 +29,21 @@ export interface RefitSummary {
  * rater reliabilities (raters.reliability, raters.down_weighted) in step
  * with the votes: a full Dawid–Skene fit over every vote, run on demand and,
  * while votes arrive, at most every `refitMs` on a background timer. A fit
- * of 100 000 votes takes tens of milliseconds, so the vote path itself only
- * marks the fit stale.
+ * of 100 000 votes takes tens of milliseconds, so the vote path does
+ * nothing for it: a fit is due when the newest rating is not the one the
+ * last fit (on any instance, stored in meta) saw, or after an admin action
+ * here. With several instances on one database the background fit runs on
+ * one of them at a time (Store.exclusive: an advisory lock on PostgreSQL),
+ * and the next one finds the watermark current, so each batch of votes is
+ * fitted once, not once per instance.
  */
 export class ReliabilityService {
-  private stale = true;
+  /** Changed here other than by votes (an admin action): votes are seen through the rating watermark, on every instance. */
+  private stale = false;
   private timer: NodeJS.Timeout | undefined;
 
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly settings: ReliabilitySettings,
     private readonly logger?: Logger,
   ) {}
@@ -45,21 +56,21 @@ export class ReliabilityService {
     return this.stale;
   }
 
-  refit(): RefitSummary {
+  async refit(): Promise<RefitSummary> {
     const started = performance.now();
-    const { ratings, solutions, raters, db } = this.repos;
     const stale = this.stale;
     this.stale = false; // votes arriving during the fit mark it stale again
-    let rows: ReturnType<typeof ratings.allForFit>;
-    let goldLabels: Map<number, 0 | 1>;
-    let bannedIds: Set<string>;
+    let snapshot: Awaited<ReturnType<Store['fitSnapshot']>>;
+    let watermark: number;
     try {
+      watermark = await this.repos.critics.ratingWatermark();
       // One read transaction: one snapshot of votes, gold and bans (another process may write meanwhile).
-      [rows, goldLabels, bannedIds] = db.transaction(() => [ratings.allForFit(), solutions.goldLabels(), raters.bannedIds()] as const)();
+      snapshot = await this.repos.fitSnapshot();
     } catch (error) {
       this.stale = stale;
       throw error;
     }
+    const { votes: rows, goldLabels, bannedIds } = snapshot;
     const raterIndex = new Map<string, number>();
     const itemIndex = new Map<number, number>();
     const raterIds: string[] = [];
@@ -82,17 +93,16 @@ export class ReliabilityService {
       if (rater !== undefined) banned.add(rater);
     }
     const fit = fitReliability({ raters: raterIds.length, items: itemIds.length, votes, gold, banned }, { threshold: this.settings.threshold });
-    db.transaction(() => {
-      if (votes.length === 0) {
-        solutions.clearWeighted();
-        raters.clearFit();
-      }
-      itemIds.forEach((id, item) => {
+    await this.repos.storeFit({
+      clear: votes.length === 0,
+      weighted: itemIds.map((id, item) => {
         const p = fit.posterior[item]!;
-        solutions.setWeighted(id, Number.isNaN(p) ? null : p);
-      });
-      raterIds.forEach((id, rater) => raters.setFit(id, fit.raters[rater]!.reliability, fit.raters[rater]!.downWeighted));
-    })();
+        return [id, Number.isNaN(p) ? null : p];
+      }),
+      raters: raterIds.map((id, rater) => [id, fit.raters[rater]!.reliability, fit.raters[rater]!.downWeighted]),
+    });
+    await this.repos.meta.set(FIT_WATERMARK_KEY, String(watermark));
+    await this.repos.meta.set(FIT_COUNT_KEY, String(Number((await this.repos.meta.get(FIT_COUNT_KEY)) ?? 0) + 1));
     const summary: RefitSummary = {
       votes: votes.length,
       raters: raterIds.length,
@@ -110,14 +120,21 @@ export class ReliabilityService {
   start(): void {
     if (this.settings.refitMs <= 0 || this.timer) return;
     this.timer = setInterval(() => {
-      if (!this.stale || !this.repos.db.open) return;
-      try {
-        this.refit();
-      } catch (error) {
-        this.logger?.error({ err: error }, 'reliability refit failed');
-      }
+      this.refitIfDue().catch((error: unknown) => this.logger?.error({ err: error }, 'reliability refit failed'));
     }, this.settings.refitMs);
     this.timer.unref();
+  }
+
+  /** The background fit: on one instance at a time, when votes arrived here or anywhere since the last fit. */
+  async refitIfDue(): Promise<RefitSummary | undefined> {
+    if (!this.repos.open) return undefined;
+    return this.repos.exclusive('reliability-refit', async () => {
+      if (!this.stale) {
+        const [newest, fitted] = await Promise.all([this.repos.critics.ratingWatermark(), this.repos.meta.get(FIT_WATERMARK_KEY)]);
+        if (String(newest) === fitted) return undefined;
+      }
+      return this.refit();
+    });
   }
 
   stop(): void {

@@ -3,8 +3,8 @@ import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { wilsonInterval } from '../domain/wilson.js';
 import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
-import type { Repositories } from '../repositories/index.js';
-import type { SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
+import type { NewSolutionRow, SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
+import type { Store } from '../repositories/store.js';
 import { ResimBusyError, ResimRejectedError, ResimTimeoutError } from '../resim/errors.js';
 import type { ResimJob, ResimResult } from '../resim/pool.js';
 import { criticView, LatestCriticScorer } from '../critic/margin.js';
@@ -84,7 +84,7 @@ export class SolutionService {
   private readonly critic = new LatestCriticScorer();
 
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly resim: Resimulator,
     private readonly now: () => number,
     /** Glitch flags that make a solution "flagged". */
@@ -106,7 +106,7 @@ export class SolutionService {
     const { config, experiment, skeletonId } = checkConfig(input.config);
     const genome = checkGenome(input.genome, experiment.layout);
     const parentId = input.parentId ?? null;
-    this.checkParent(parentId);
+    await this.checkParent(parentId);
     const own = await this.resimulate({ config, genome });
     if (own.fitness !== input.fitness) {
       throw unprocessable(
@@ -127,13 +127,20 @@ export class SolutionService {
   }
 
   /** Stores a verified solution; the stored fitness, terms and clip are the server's own. */
-  store(contributorId: string | null, verified: VerifiedSolution): UploadResult {
-    this.checkParent(verified.parentId);
+  async store(contributorId: string | null, verified: VerifiedSolution): Promise<UploadResult> {
+    await this.checkParent(verified.parentId);
+    const row = await this.row(contributorId, verified);
+    const id = await this.repos.solutions.insert(row);
+    return { id, fitness: verified.own.fitness, terms: verified.own.terms };
+  }
+
+  /** The row a verified solution is stored as, with the newest critic's view of its clip. */
+  async row(contributorId: string | null, verified: VerifiedSolution): Promise<NewSolutionRow> {
     const { own } = verified;
     const config = JSON.stringify(verified.config);
-    const critic = this.critic.get(this.repos.critics.latest());
+    const critic = this.critic.get(await this.repos.critics.latest());
     const view = critic ? criticView(critic.scorer, verified.config, own.clip) : undefined;
-    const id = this.repos.solutions.insert({
+    return {
       skeleton: verified.skeleton,
       network: verified.network,
       fitness: own.fitness,
@@ -149,12 +156,11 @@ export class SolutionService {
       clip: own.clip,
       criticMargin: view?.margin ?? 0,
       critic: critic && view ? { id: critic.id, score: view.score } : null,
-    });
-    return { id, fitness: own.fitness, terms: own.terms };
+    };
   }
 
-  private checkParent(parentId: number | null): void {
-    if (parentId !== null && !this.repos.solutions.exists(parentId)) {
+  private async checkParent(parentId: number | null): Promise<void> {
+    if (parentId !== null && !(await this.repos.solutions.exists(parentId))) {
       throw unprocessable('unknown_parent', `parentId: there is no solution ${parentId}`);
     }
   }
@@ -171,9 +177,10 @@ export class SolutionService {
     }
   }
 
-  get(id: number): SolutionDetail {
-    const row = this.repos.solutions.get(id);
+  async get(id: number): Promise<SolutionDetail> {
+    const row = await this.repos.solutions.get(id);
     if (!row) throw notFound(`no solution ${id}`);
+    const children = await this.repos.solutions.children(row.id);
     // A gold check shows the tally of its gold votes, as its vote answers do, so it looks like any other solution.
     const gold = row.gold === null ? undefined : { ...aggregate(row.gold_sum, row.gold_count), score: wilsonInterval(row.gold_sum, row.gold_count).lower, weighted: null };
     return {
@@ -182,28 +189,28 @@ export class SolutionService {
       config: JSON.parse(row.config) as unknown,
       terms: JSON.parse(row.terms) as Record<string, number>,
       hidden: row.hidden === 1,
-      source: row.source,
+      source: row.source as SolutionDetail['source'],
       generation: row.generation,
       parentId: row.parent_id,
-      children: this.repos.solutions.children(row.id),
+      children,
       critic: row.critic_id === null || row.critic_score === null ? null : { criticId: row.critic_id, score: row.critic_score },
     };
   }
 
-  clip(id: number): Buffer {
-    const clip = this.repos.solutions.clip(id);
+  async clip(id: number): Promise<Buffer> {
+    const clip = await this.repos.solutions.clip(id);
     if (!clip) throw notFound(`no solution ${id}`);
     return clip;
   }
 
-  genome(id: number): Buffer {
-    const genome = this.repos.solutions.genome(id);
+  async genome(id: number): Promise<Buffer> {
+    const genome = await this.repos.solutions.genome(id);
     if (!genome) throw notFound(`no solution ${id}`);
     return genome;
   }
 
   /** One page in the sort's order; nextCursor is null on the last page. */
-  list(query: ListQuery): { items: SolutionSummary[]; nextCursor: string | null } {
+  async list(query: ListQuery): Promise<{ items: SolutionSummary[]; nextCursor: string | null }> {
     let after: SortKey | undefined;
     if (query.cursor !== undefined) {
       after = decodeCursor(query.cursor);
@@ -212,7 +219,7 @@ export class SolutionService {
     }
     const skeleton = query.skeleton === undefined ? undefined : (resolveSkeletonId(query.skeleton) ?? query.skeleton);
     const filter = { skeleton, maxGlitchFlags: query.flagged ? undefined : this.glitchThreshold };
-    const rows = this.repos.solutions.list(query.sort, filter, after, query.limit + 1);
+    const rows = await this.repos.solutions.list(query.sort, filter, after, query.limit + 1);
     const page = rows.slice(0, query.limit);
     const last = page[page.length - 1];
     return {

@@ -1,4 +1,4 @@
-import type { Repositories } from '../repositories/index.js';
+import type { Store } from '../repositories/store.js';
 
 export interface Stats {
   solutions: number;
@@ -17,23 +17,31 @@ export interface Stats {
 
 export class StatsService {
   constructor(
-    private readonly repos: Repositories,
+    private readonly repos: Store,
     private readonly targetVotes: number,
     private readonly now: () => number,
     private readonly simulation = false,
   ) {}
 
-  get(): Stats {
+  async get(): Promise<Stats> {
     const { solutions, raters, ratings, tasks } = this.repos;
+    const [solutionCount, raterCount, ratingCount, complete, openTasks, simulatedRatings] = await Promise.all([
+      solutions.count(),
+      raters.count(),
+      ratings.count(),
+      solutions.countComplete(this.targetVotes),
+      tasks.countOpen(this.now()),
+      ratings.countSimulated(),
+    ]);
     return {
-      solutions: solutions.count(),
-      raters: raters.count(),
-      ratings: ratings.count(),
-      complete: solutions.countComplete(this.targetVotes),
-      openTasks: tasks.countOpen(this.now()),
+      solutions: solutionCount,
+      raters: raterCount,
+      ratings: ratingCount,
+      complete,
+      openTasks,
       targetVotes: this.targetVotes,
       simulation: this.simulation,
-      simulatedRatings: ratings.countSimulated(),
+      simulatedRatings,
     };
   }
 }

@@ -24,6 +24,7 @@ const uniform = (): number => randomInt(0, 2 ** 47) / 2 ** 47;
 /** A fresh random tie-break key (31 bits). */
 export const drawShuffle = (): number => randomInt(0, 2 ** 31 - 1);
 
+/** The SQLite engine's task leases: a unit of the group commit on the synchronous repositories (PostgreSQL: repositories/pg/rating-loop.ts). */
 export class TaskService {
   private readonly assignUnit;
   /**

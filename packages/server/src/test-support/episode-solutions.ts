@@ -7,7 +7,12 @@ import { drawShuffle } from '../services/tasks.js';
  * critic learns from), without re-simulation through the API. Returns each
  * one's id and distance.
  */
-export function insertEpisodeSolutions(app: CrowdApp, count: number, seed: number, input: ExperimentConfigInput = { episodeSeconds: 1 }): { id: number; distance: number }[] {
+export async function insertEpisodeSolutions(
+  app: CrowdApp,
+  count: number,
+  seed: number,
+  input: ExperimentConfigInput = { episodeSeconds: 1 },
+): Promise<{ id: number; distance: number }[]> {
   const config = parseExperimentConfig(input);
   const layout = resolveExperiment(config).layout;
   const rng = createRng('seeded', seed);
@@ -15,7 +20,7 @@ export function insertEpisodeSolutions(app: CrowdApp, count: number, seed: numbe
   for (let i = 0; i < count; i++) {
     const genome = randomGenome(layout, rng);
     const episode = runEpisode(config, genome);
-    const id = app.locals.repos.solutions.insert({
+    const id = await app.locals.repos.solutions.insert({
       skeleton: 'walker-v1',
       network: layout.sizes.join(':'),
       fitness: episode.fitness,

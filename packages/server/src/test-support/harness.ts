@@ -1,13 +1,17 @@
 /**
- * Test helpers: an app on an in-memory database with a clock the test
+ * Test helpers: an app on a fresh database of the engine under test (SQLite
+ * in memory, or a schema of its own on the test PostgreSQL server when
+ * CROWDANIM_TEST_ENGINE=postgres: see vitest.config.ts), a clock the test
  * moves, raters, solutions inserted directly (for tests about tasks and
- * votes, which need no re-simulation), and whole-database snapshots to
- * prove a rejected request changed nothing.
+ * votes, which need no re-simulation), SQL for checks in either engine, and
+ * whole-database snapshots to prove a rejected request changed nothing.
  */
 import request from 'supertest';
 import { openDatabase, type Db } from '../db/open.js';
 import { createApp, type AppOptions, type CrowdApp } from '../http/app.js';
+import type { Engine } from '../repositories/store.js';
 import { drawShuffle } from '../services/tasks.js';
+import { openTestPgStore } from './pg-test-store.js';
 
 export interface Clock {
   now: () => number;
@@ -19,18 +23,67 @@ export function manualClock(start = Date.UTC(2026, 0, 1)): Clock {
   return { now: () => t, advance: (ms) => void (t += ms) };
 }
 
-export interface Harness {
-  app: CrowdApp;
-  db: Db;
-  clock: Clock;
+/** SQL on the harness's database: `?` placeholders in either engine; camelCase aliases must be quoted ("openTasks") for PostgreSQL. */
+export interface Sql {
+  all<T = Record<string, unknown>>(sql: string, ...params: unknown[]): Promise<T[]>;
+  one<T = Record<string, unknown>>(sql: string, ...params: unknown[]): Promise<T | undefined>;
+  /** The first column of the first row. */
+  value<T = unknown>(sql: string, ...params: unknown[]): Promise<T>;
+  /** The first column of every row. */
+  column<T = unknown>(sql: string, ...params: unknown[]): Promise<T[]>;
+  run(sql: string, ...params: unknown[]): Promise<void>;
 }
 
-export function makeApp(options: Partial<AppOptions> = {}): Harness {
+export interface Harness extends Sql {
+  app: CrowdApp;
+  clock: Clock;
+  engine: Engine;
+  /** Another app (another server) on the same database, with its own clock. */
+  another(options?: Partial<AppOptions>): Promise<Harness>;
+}
+
+/** The engine the route tests run on (vitest.config.ts runs them once per engine). */
+export const TEST_ENGINE: Engine = process.env.CROWDANIM_TEST_ENGINE === 'postgres' ? 'postgres' : 'sqlite';
+
+export function sqliteSql(db: Db): Sql {
+  const all = <T>(sql: string, params: unknown[]) => db.prepare(sql).all(...params) as T[];
+  return {
+    all: (sql, ...params) => Promise.resolve(all(sql, params)),
+    one: (sql, ...params) => Promise.resolve(db.prepare(sql).get(...params) as never),
+    value: (sql, ...params) => Promise.resolve(db.prepare(sql).pluck().get(...params) as never),
+    column: (sql, ...params) => Promise.resolve(db.prepare(sql).pluck().all(...params) as never),
+    run: (sql, ...params) => Promise.resolve(void db.prepare(sql).run(...params)),
+  };
+}
+
+export interface SqliteHarness extends Harness {
+  db: Db;
+}
+
+/** An app on SQLite whatever the engine under test (tests of SQLite's own parts: commands, files, the checkpointer). */
+export async function makeSqliteApp(options: Partial<AppOptions> = {}): Promise<SqliteHarness> {
   const db = options.db ?? openDatabase(':memory:');
+  return { ...(await makeApp({ ...options, db })), db };
+}
+
+/**
+ * An app on a fresh database. `db` (an SQLite database the test opened
+ * itself) pins the test to SQLite.
+ */
+export async function makeApp(options: Partial<AppOptions> = {}, schema?: string): Promise<Harness> {
   const clock = manualClock();
   // The critic retrains by itself only in the tests that ask for it.
-  const app = createApp({ now: clock.now, clientDir: '/nonexistent/client/dist', ...options, criticRetrain: { everyRatings: 0, ...options.criticRetrain }, db });
-  return { app, db, clock };
+  const base = { now: clock.now, clientDir: '/nonexistent/client/dist', ...options, criticRetrain: { everyRatings: 0, ...options.criticRetrain } };
+  if (TEST_ENGINE === 'postgres' && options.db === undefined) {
+    const opened = await openTestPgStore(schema);
+    const app = createApp({ ...base, store: opened.store });
+    await app.locals.services.ready();
+    return { app, clock, engine: 'postgres', ...opened.sql, another: (more = {}) => makeApp(more, opened.schema) };
+  }
+  const db = options.db ?? openDatabase(':memory:');
+  const app = createApp({ ...base, db });
+  await app.locals.services.ready();
+  return { app, clock, engine: 'sqlite', ...sqliteSql(db), another: (more = {}) => makeApp({ ...more, db }) };
 }
 
 export async function newRater(app: CrowdApp): Promise<{ raterId: string; token: string; auth: string }> {
@@ -43,7 +96,7 @@ export async function newRater(app: CrowdApp): Promise<{ raterId: string; token:
 export function insertSolution(
   app: CrowdApp,
   fields: { contributorId?: string | null; skeleton?: string; fitness?: number; parentId?: number | null; createdAt?: number } = {},
-): number {
+): Promise<number> {
   return app.locals.repos.solutions.insert({
     skeleton: fields.skeleton ?? 'walker-v1',
     network: '21:30:30:30:4',
@@ -61,23 +114,30 @@ export function insertSolution(
   });
 }
 
-const TABLES = ['raters', 'solutions', 'solution_payloads', 'tasks', 'ratings', 'meta', 'schema_migrations', 'admin_log'] as const;
+/** Each table with the key it is ordered by. */
+const TABLES = [
+  ['raters', 'id'],
+  ['solutions', 'id'],
+  ['solution_payloads', 'solution_id'],
+  ['tasks', 'id'],
+  ['ratings', 'id'],
+  ['meta', 'key'],
+  ['schema_migrations', 'version'],
+  ['admin_log', 'id'],
+] as const;
 
 /** Every row of every table, for before/after comparisons. */
-export function snapshot(db: Db): Record<string, unknown[]> {
-  return Object.fromEntries(TABLES.map((t) => [t, db.prepare(`SELECT * FROM ${t} ORDER BY rowid`).all()]));
+export async function snapshot(h: Sql): Promise<Record<string, unknown[]>> {
+  return Object.fromEntries(await Promise.all(TABLES.map(async ([t, key]) => [t, await h.all(`SELECT * FROM ${t} ORDER BY ${key}`)] as const)));
 }
 
 /** Recounts each solution's aggregates from the ratings table. */
-export function recount(db: Db): { id: number; stored: [number, number]; counted: [number, number] }[] {
-  return (
-    db
-      .prepare(
-        `SELECT s.id, s.vote_sum, s.vote_count, coalesce(sum(r.value), 0) AS sum, count(r.id) AS count
-         FROM solutions s LEFT JOIN ratings r ON r.solution_id = s.id AND r.gold = 0 GROUP BY s.id ORDER BY s.id`,
-      )
-      .all() as { id: number; vote_sum: number; vote_count: number; sum: number; count: number }[]
-  ).map((r) => ({ id: r.id, stored: [r.vote_sum, r.vote_count], counted: [r.sum, r.count] }));
+export async function recount(h: Sql): Promise<{ id: number; stored: [number, number]; counted: [number, number] }[]> {
+  const rows = await h.all<{ id: number; vote_sum: number; vote_count: number; sum: number; count: number }>(
+    `SELECT s.id, s.vote_sum, s.vote_count, coalesce(sum(r.value), 0) AS sum, count(r.id) AS count
+     FROM solutions s LEFT JOIN ratings r ON r.solution_id = s.id AND r.gold = 0 GROUP BY s.id ORDER BY s.id`,
+  );
+  return rows.map((r) => ({ id: r.id, stored: [r.vote_sum, r.vote_count], counted: [r.sum, r.count] }));
 }
 
 /** An ApiError body's code, for expectations. */
