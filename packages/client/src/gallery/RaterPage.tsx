@@ -2,6 +2,7 @@ import { useEffect, useId, useState, type FormEvent } from 'react';
 import { ApiError, getOwnProfile, setDisplayName } from '../api/client';
 import type { RaterProfile } from '../api/types';
 import { Link } from '../router';
+import { plural } from '../text/plural';
 
 const percent = (value: number | null): string => (value === null ? '–' : `${Math.round(value * 100)}%`);
 
@@ -90,17 +91,17 @@ export function RaterPage() {
         <dd>{profile.votes}</dd>
         <dt>Streak</dt>
         <dd>
-          {profile.streak.current} {profile.streak.current === 1 ? 'day' : 'days'} (best {profile.streak.best})
+          {plural(profile.streak.current, 'day')} (best {profile.streak.best})
         </dd>
         <dt>Agreement with the crowd</dt>
         <dd>
           {percent(profile.agreement.rate)}
-          {profile.agreement.compared > 0 ? ` of ${profile.agreement.compared} votes on solutions others rated too` : ' (not enough shared votes yet)'}
+          {profile.agreement.compared > 0 ? ` of ${plural(profile.agreement.compared, 'vote')} on solutions others rated too` : ' (not enough shared votes yet)'}
         </dd>
         <dt>Gold accuracy</dt>
         <dd>
           {percent(profile.goldAccuracy)}
-          {profile.goldVotes > 0 ? ` of ${profile.goldVotes} checks` : ' (no checks yet)'}
+          {profile.goldVotes > 0 ? ` of ${plural(profile.goldVotes, 'check')}` : ' (no checks yet)'}
         </dd>
         <dt>Reliability</dt>
         <dd>{percent(profile.reliability)}</dd>

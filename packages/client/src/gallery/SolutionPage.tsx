@@ -8,6 +8,7 @@ import type { Scene } from '../clip/scene';
 import { downloadBlob } from '../download';
 import { SharePanel } from '../export/SharePanel';
 import { Link, navigate } from '../router';
+import { formatDateTime, plural } from '../text/plural';
 import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
 
 /** The Export section (its options, plan and the export worker's client) is a chunk of its own: the rating pages never load it. */
@@ -143,7 +144,7 @@ export function SolutionPage({ id }: { id: string }) {
             {summary?.critic ? <p className="critic-evolved">{evolvedWith(summary.critic)}</p> : null}
             {detail.flagged ? (
               <p className="notice notice-warning" role="note">
-                Flagged as a physics glitch by {detail.glitchFlags} raters: it is left out of the gallery&apos;s default views.
+                Flagged as a physics glitch by {plural(detail.glitchFlags, 'rater')}: it is left out of the gallery&apos;s default views.
               </p>
             ) : null}
             {detail.hidden ? (
@@ -171,7 +172,9 @@ export function SolutionPage({ id }: { id: string }) {
                 {detail.generation !== null ? `, generation ${detail.generation}` : ''}
               </dd>
               <dt>Published</dt>
-              <dd>{new Date(detail.createdAt).toLocaleString()}</dd>
+              <dd>
+                <time dateTime={detail.createdAt}>{formatDateTime(detail.createdAt)}</time>
+              </dd>
               <dt>Lineage</dt>
               <dd>
                 {detail.parentId !== null ? (

@@ -113,7 +113,7 @@ export function ageInWords(iso: string, now: number): string {
   if (Number.isNaN(then)) return 'at an unknown time';
   const seconds = Math.max(0, Math.floor((now - then) / 1000));
   if (seconds < 10) return 'just now';
-  if (seconds < 60) return `${seconds} seconds ago`;
+  if (seconds < 60) return `${plural(seconds, 'second')} ago`;
   const minutes = Math.floor(seconds / 60);
   if (minutes < 60) return `${plural(minutes, 'minute')} ago`;
   const hours = Math.floor(minutes / 60);
