@@ -1,5 +1,14 @@
 import react from '@vitejs/plugin-react';
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+
+/**
+ * `@crowdanim/core-src/<file>`: one of core's source files that imports no
+ * zod, tfjs or planck (the built-in skeletons' data, bodySide), for the
+ * rating route. Core's `schema` entry validates the built-ins with zod when
+ * it loads; its package exports offer no narrower entry yet.
+ */
+export const coreSource = { find: /^@crowdanim\/core-src\//, replacement: fileURLToPath(new URL('../core/src/', import.meta.url)) };
 
 /**
  * The workspace packages (@crowdanim/core, @crowdanim/worker) are linked with
@@ -16,6 +25,7 @@ const api = { '/api': { target: 'http://127.0.0.1:3000', changeOrigin: false } }
 
 export default defineConfig({
   plugins: [react()],
+  resolve: { alias: [coreSource] },
   worker: { format: 'es' },
   server: { proxy: api },
   preview: { proxy: api },

@@ -1,8 +1,10 @@
 import react from '@vitejs/plugin-react';
 import { defineConfig } from 'vitest/config';
+import { coreSource } from './vite.config';
 
 export default defineConfig({
   plugins: [react()],
+  resolve: { alias: [coreSource] },
   test: {
     name: '@crowdanim/client',
     environment: 'happy-dom',

@@ -1,38 +1,71 @@
-import { lazy, Suspense, useEffect, useRef } from 'react';
-import { BrowsePage } from './gallery/BrowsePage';
-import { LeaderboardsPage } from './gallery/LeaderboardsPage';
-import { RaterPage } from './gallery/RaterPage';
+import { lazy, Suspense, useEffect, useRef, type ReactNode } from 'react';
 import { RatePage } from './gallery/RatePage';
-import { SolutionPage } from './gallery/SolutionPage';
+import { MainNav } from './nav/MainNav';
 import { Link, matchPath, useLocation } from './router';
+
+/**
+ * The rating page is in the entry chunk (most visitors come to rate, on a
+ * phone, and its first clip must not wait for a second chunk); every other
+ * page is a chunk of its own, so /rate loads none of their code (the
+ * gallery's and solution page's core schema and zod among it).
+ */
+const BrowsePage = lazy(() => import('./gallery/BrowsePage').then((m) => ({ default: m.BrowsePage })));
+const SolutionPage = lazy(() => import('./gallery/SolutionPage').then((m) => ({ default: m.SolutionPage })));
+const RaterPage = lazy(() => import('./gallery/RaterPage').then((m) => ({ default: m.RaterPage })));
+const LeaderboardsPage = lazy(() => import('./gallery/LeaderboardsPage').then((m) => ({ default: m.LeaderboardsPage })));
 
 /** The studio (core/sim, the worker pool, the charts) is its own chunk, loaded only on /studio. */
 const StudioPage = lazy(() => import('./studio/StudioPage'));
 /** The embedded player (/embed/:id, shown in other sites' iframes) is a chunk of its own, drawn without the header. */
 const EmbedPage = lazy(() => import('./embed/EmbedPage'));
 
-const NAV = [
-  { to: '/', label: 'Gallery', active: (p: string) => p === '/' || p.startsWith('/solutions/') },
-  { to: '/rate', label: 'Rate', active: (p: string) => p === '/rate' },
-  { to: '/studio', label: 'Studio', active: (p: string) => p === '/studio' },
-  { to: '/leaderboards', label: 'Leaderboards', active: (p: string) => p === '/leaderboards' },
-  { to: '/me', label: 'You', active: (p: string) => p === '/me' },
-];
+function Lazy({ children, what = 'the page' }: { children: ReactNode; what?: string }) {
+  return (
+    <Suspense
+      fallback={
+        <p className="loading" role="status">
+          Loading {what}…
+        </p>
+      }
+    >
+      {children}
+    </Suspense>
+  );
+}
 
 function Route({ pathname }: { pathname: string }) {
-  if (pathname === '/' || pathname === '') return <BrowsePage />;
-  if (pathname === '/rate') return <RatePage />;
-  if (pathname === '/me') return <RaterPage />;
-  if (pathname === '/leaderboards') return <LeaderboardsPage />;
-  if (pathname === '/studio') {
+  if (pathname === '/' || pathname === '')
     return (
-      <Suspense fallback={<p className="loading" role="status">Loading the studio…</p>}>
-        <StudioPage />
-      </Suspense>
+      <Lazy>
+        <BrowsePage />
+      </Lazy>
     );
-  }
+  if (pathname === '/rate') return <RatePage />;
+  if (pathname === '/me')
+    return (
+      <Lazy>
+        <RaterPage />
+      </Lazy>
+    );
+  if (pathname === '/leaderboards')
+    return (
+      <Lazy>
+        <LeaderboardsPage />
+      </Lazy>
+    );
+  if (pathname === '/studio')
+    return (
+      <Lazy what="the studio">
+        <StudioPage />
+      </Lazy>
+    );
   const solution = matchPath('/solutions/:id', pathname);
-  if (solution) return <SolutionPage id={solution.id!} />;
+  if (solution)
+    return (
+      <Lazy>
+        <SolutionPage id={solution.id!} />
+      </Lazy>
+    );
   return (
     <section className="page">
       <h1>Page not found</h1>
@@ -75,17 +108,7 @@ export function App() {
         <Link to="/" className="brand" aria-label="crowdanim home">
           crowdanim
         </Link>
-        <nav aria-label="Main">
-          <ul>
-            {NAV.map((item) => (
-              <li key={item.to}>
-                <Link to={item.to} aria-current={item.active(pathname) ? 'page' : undefined}>
-                  {item.label}
-                </Link>
-              </li>
-            ))}
-          </ul>
-        </nav>
+        <MainNav pathname={pathname} />
       </header>
       <main id="main" ref={mainRef} tabIndex={-1}>
         <Route pathname={pathname} />

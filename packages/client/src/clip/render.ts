@@ -1,4 +1,5 @@
-import { groundHeightAt, type GroundPiece } from '@crowdanim/core/schema';
+import type { GroundPiece } from '@crowdanim/core/schema';
+import { groundHeightAt } from './ground';
 import type { Scene } from './scene';
 import { pieceHeightAt, piecesInView, pushArrow, pushesShownAt } from './world';
 

@@ -1,5 +1,6 @@
 import type { DecodedClip } from '@crowdanim/core/clip';
-import { bodySide, builtInSkeletons, parseSkeletonSpec, resolveSkeletonId, type SkeletonSpec } from '@crowdanim/core/schema';
+import { bodySide } from '@crowdanim/core-src/skeleton/outline.js';
+import { builtInLook, type SkeletonLook } from './skeletons';
 import { sceneWorld, type SceneWorld } from './world';
 
 /** How one clip body is drawn. */
@@ -25,42 +26,39 @@ export interface Scene {
   viewHeight: number;
   /** The order bodies are painted in: the far (left) side first. */
   paintOrder: number[];
+  /** The height (m) below which the pelvis counts as fallen (the skeleton's pelvisMinHeight); undefined without a skeleton. */
+  pelvisMinHeight?: number;
   /** The ground and pushes of a version 2 clip; undefined for flat ground without pushes (drawn as before). */
   world?: SceneWorld;
 }
 
 /**
- * The SkeletonSpec a clip was recorded with: a custom spec from the config,
- * else the built-in skeleton of the config or of the clip's id (when its
- * body names match the clip's).
+ * The skeleton a clip was recorded with: `custom` (a config's own skeleton,
+ * parsed by the caller: see custom-skeleton.ts), else the built-in skeleton
+ * named by the config or by the clip (when its body names match the clip's).
  */
-export function skeletonForClip(clip: DecodedClip, config?: unknown): SkeletonSpec | null {
-  const candidates: SkeletonSpec[] = [];
+export function skeletonForClip(clip: DecodedClip, config?: unknown, custom?: SkeletonLook | null): SkeletonLook | null {
+  const candidates: SkeletonLook[] = [];
+  if (custom) candidates.push(custom);
   const fromConfig = (config as { skeleton?: unknown } | undefined)?.skeleton;
-  if (fromConfig !== null && typeof fromConfig === 'object') {
-    try {
-      candidates.push(parseSkeletonSpec(fromConfig));
-    } catch {
-      // Fall through to the built-ins.
-    }
-  } else if (typeof fromConfig === 'string') {
-    const id = resolveSkeletonId(fromConfig);
-    if (id) candidates.push(builtInSkeletons[id]!);
+  if (typeof fromConfig === 'string') {
+    const named = builtInLook(fromConfig);
+    if (named) candidates.push(named);
   }
-  const id = resolveSkeletonId(clip.skeleton);
-  if (id) candidates.push(builtInSkeletons[id]!);
+  const own = builtInLook(clip.skeleton);
+  if (own) candidates.push(own);
   const names = clip.bodyNames.join('\n');
   return candidates.find((spec) => spec.bodies.map((b) => b.name).join('\n') === names) ?? candidates[0] ?? null;
 }
 
-export function makeScene(clip: DecodedClip, spec: SkeletonSpec | null): Scene {
+export function makeScene(clip: DecodedClip, spec: SkeletonLook | null): Scene {
   const byName = new Map(spec?.bodies.map((b) => [b.name, b]) ?? []);
   const bodies: BodyView[] = clip.bodyNames.map((name) => {
     const body = byName.get(name);
     if (!body) return { name, shape: 'box', width: 0.12, height: 0.12, radius: 0, spawnAngle: 0, side: bodySide(name) };
     return body.shape === 'box'
-      ? { name, shape: 'box', width: body.width, height: body.height, radius: 0, spawnAngle: body.angle, side: bodySide(name) }
-      : { name, shape: 'capsule', width: 2 * body.radius, height: body.length + 2 * body.radius, radius: body.radius, spawnAngle: body.angle, side: bodySide(name) };
+      ? { name, shape: 'box', width: body.width, height: body.height, radius: 0, spawnAngle: body.angle ?? 0, side: bodySide(name) }
+      : { name, shape: 'capsule', width: 2 * body.radius, height: body.length + 2 * body.radius, radius: body.radius, spawnAngle: body.angle ?? 0, side: bodySide(name) };
   });
   const pelvisName = spec?.pelvis;
   const pelvis = Math.max(0, pelvisName ? clip.bodyNames.indexOf(pelvisName) : 0);
@@ -76,6 +74,7 @@ export function makeScene(clip: DecodedClip, spec: SkeletonSpec | null): Scene {
   const paintOrder = bodies.map((_, i) => i).sort((a, b) => rank[bodies[a]!.side] - rank[bodies[b]!.side] || a - b);
   const world = sceneWorld(clip, pelvis);
   const scene: Scene = { clip, bodies, pelvis, viewHeight: top * 1.35, paintOrder };
+  if (spec) scene.pelvisMinHeight = spec.pelvisMinHeight;
   if (world) scene.world = world;
   return scene;
 }
@@ -88,6 +87,6 @@ export function distanceAt(scene: Scene, frame: number): number {
 }
 
 /** Whether a spec has exactly the clip's bodies, in order. */
-export function specMatchesClip(spec: SkeletonSpec | null, clip: DecodedClip): boolean {
+export function specMatchesClip(spec: SkeletonLook | null, clip: DecodedClip): boolean {
   return spec !== null && spec.bodies.map((b) => b.name).join('\n') === clip.bodyNames.join('\n');
 }

@@ -1,5 +1,6 @@
 import type { ClipWorld, DecodedClip } from '@crowdanim/core/clip';
-import { groundHeightAt, type Ground, type GroundPiece, type TerrainKind } from '@crowdanim/core/schema';
+import type { Ground, GroundPiece, TerrainKind } from '@crowdanim/core/schema';
+import { groundHeightAt } from './ground';
 
 /**
  * The world a version 2 clip carries (its ground and its pushes) as the
