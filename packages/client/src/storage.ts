@@ -4,6 +4,7 @@ export const STORAGE_KEYS = {
   votes: 'crowdanim.votes',
   studioConfig: 'crowdanim.studio.config',
   studioRun: 'crowdanim.studio.run',
+  voteQueue: 'crowdanim.voteQueue',
 } as const;
 
 function store(): Storage | undefined {

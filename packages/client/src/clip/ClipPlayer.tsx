@@ -2,6 +2,7 @@ import { useCallback, useEffect, useId, useRef, useState } from 'react';
 import { drawScene, fitCanvas, markCanvas, observeSize } from './render';
 import { distanceAt, type Scene } from './scene';
 import { Playback, SPEEDS } from './playback';
+import { prefersReducedMotion } from './reduced-motion';
 import { onAnimationFrame } from './ticker';
 
 export interface ClipPlayerProps {
@@ -17,7 +18,13 @@ export interface ClipPlayerProps {
   size?: 'large' | 'small' | 'fill';
   /** Shown instead of the canvas content when there is no scene yet. */
   placeholder?: string;
+  /** The id of an element describing the motion in words (the canvas's aria-describedby). */
+  describedBy?: string;
 }
+
+/** The performance mark of the first clip frame drawn on the page (the bench's rate_first_clip_ms reads it). */
+export const FIRST_FRAME_MARK = 'crowdanim:first-clip-frame';
+let firstFrameMarked = false;
 
 const LONGEST_STEP_S = 0.1;
 
@@ -25,13 +32,15 @@ const LONGEST_STEP_S = 0.1;
  * Replays a clip at real speed (clip.fps frames per second of wall time,
  * times the speed), looping, on a canvas that follows the pelvis.
  */
-export function ClipPlayer({ scene, label, controls = false, info = false, autoplay = true, size = 'large', placeholder }: ClipPlayerProps) {
+export function ClipPlayer({ scene, label, controls = false, info = false, autoplay = true, size = 'large', placeholder, describedBy }: ClipPlayerProps) {
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const clockRef = useRef<Playback | null>(null);
   const drawnRef = useRef(-1);
   const sizeRef = useRef(size === 'small' ? { width: 240, height: 135 } : { width: 640, height: 320 });
   const [frame, setFrame] = useState(0);
-  const [playing, setPlaying] = useState(autoplay);
+  // Reduced motion: paused until the user presses Play (read once: a player does not start moving by itself later).
+  const [reduced] = useState(prefersReducedMotion);
+  const [playing, setPlaying] = useState(autoplay && !reduced);
   const [speed, setSpeed] = useState(1);
   const tracksFrame = controls || info;
   const id = useId();
@@ -48,6 +57,13 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
       const ctx = fitCanvas(canvas, width, height);
       if (ctx) markCanvas(canvas, scene, drawScene(ctx, width, height, scene, f));
       canvas.dataset.frame = String(f);
+      if (!canvas.dataset.firstFrameMs) {
+        canvas.dataset.firstFrameMs = performance.now().toFixed(0);
+        if (!firstFrameMarked && typeof performance.mark === 'function') {
+          firstFrameMarked = true;
+          performance.mark(FIRST_FRAME_MARK);
+        }
+      }
       drawnRef.current = f;
     },
     [scene],
@@ -115,7 +131,7 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
   return (
     <div className={`player player-${size}`}>
       <div className="player-stage">
-        <canvas ref={canvasRef} className="player-canvas" role="img" aria-label={label} data-frame="0" />
+        <canvas ref={canvasRef} className="player-canvas" role="img" aria-label={label} aria-describedby={describedBy} data-frame="0" />
         {!scene && placeholder ? <p className="player-placeholder">{placeholder}</p> : null}
       </div>
       {info ? (
@@ -123,6 +139,13 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
           <span>t = {seconds.toFixed(1)} s</span>
           <span>distance {distance.toFixed(2)} m</span>
         </p>
+      ) : null}
+      {reduced && !controls ? (
+        <div className="player-controls">
+          <button type="button" onClick={() => setPlaying((p) => !p)} disabled={!scene}>
+            {playing ? 'Pause' : 'Play'}
+          </button>
+        </div>
       ) : null}
       {controls ? (
         <div className="player-controls">

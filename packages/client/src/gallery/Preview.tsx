@@ -2,6 +2,7 @@ import { useEffect, useRef, useState } from 'react';
 import { drawScene, fitCanvas, markCanvas, observeSize } from '../clip/render';
 import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
+import { prefersReducedMotion } from '../clip/reduced-motion';
 import { onAnimationFrame } from '../clip/ticker';
 
 /**
@@ -43,9 +44,11 @@ export function Preview({ id }: { id: number }) {
       size = next;
       drawn = -1;
     });
+    // Reduced motion: the card shows the first frame and stays still.
+    const still = prefersReducedMotion();
     const stop = onAnimationFrame((now) => {
       start ??= now;
-      const frame = frames > 0 ? Math.floor(((now - start) / 1000) * scene.clip.fps) % frames : 0;
+      const frame = frames > 0 && !still ? Math.floor(((now - start) / 1000) * scene.clip.fps) % frames : 0;
       if (frame === drawn) return;
       drawn = frame;
       const ctx = fitCanvas(canvas, size.width, size.height);

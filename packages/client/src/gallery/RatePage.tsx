@@ -1,15 +1,35 @@
-import { useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
-import { ApiError, requestTask, vote } from '../api/client';
+import { useCallback, useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
+import { ApiError, getClipBytes, requestTask } from '../api/client';
 import type { Task } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
-import { loadSolutionScene } from '../clip/load';
+import { sceneOfClipBytes } from '../clip/load';
 import type { Scene } from '../clip/scene';
+import { describeMotion, motionFacts } from '../clip/summary';
+import type { QueuedVote, VoteOutcome } from '../offline/vote-queue';
+import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
-import { readVoteCount, writeVoteCount } from './votes';
+import { takeFirstTask, type FirstTask } from './first-task';
+import type { SwipeVerdict } from './swipe';
+import { useSwipe } from './useSwipe';
+import { readVoteCount } from './votes';
 
 export const RATE_QUESTION = 'Does this motion look natural and life-like?';
 
-type Phase = 'loading' | 'task' | 'empty' | 'failed';
+/** How long a swiped vote waits, undoable, before it is sent (a swipe is easily made by mistake). */
+export const UNDO_MS = 4000;
+
+/**
+ * loading: asking for a task (the last clip, if any, stays on screen: no layout shift);
+ * task: votable; held: a swiped vote waits out its undo time; sending: a vote is on its way;
+ * offline: votes wait in the queue for the network.
+ */
+type Phase = 'loading' | 'task' | 'held' | 'sending' | 'offline' | 'empty' | 'failed';
+
+interface Held {
+  value: 0 | 1;
+  glitch: boolean;
+  until: number;
+}
 
 function describe(error: unknown): string {
   if (error instanceof ApiError) return error.summary;
@@ -19,44 +39,77 @@ function describe(error: unknown): string {
 const isTyping = (target: EventTarget | null) =>
   target instanceof HTMLElement && (target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(target.tagName));
 
+const answerWord = (value: 0 | 1, glitch: boolean) => (glitch ? 'Glitch' : value === 1 ? 'Yes' : 'No');
+
+/** What the page says when a queued vote settles other than by being counted. */
+function settledNotice(outcome: VoteOutcome): string | null {
+  if (outcome.kind === 'expired') {
+    return 'A vote you cast while offline could not count: the animation was yours to rate for a limited time, and that time ran out before the network came back.';
+  }
+  if (outcome.kind === 'rejected') return `A vote could not count: ${outcome.message}`;
+  return null;
+}
+
 /**
  * One animation at a time: the server assigns a task (POST /api/tasks), the
- * rater answers Yes or No (buttons, or Y / N / → / ←) or flags a physics
- * glitch (a No with the flag; G), the next one follows.
- * Imports core's clip and schema entry points only.
+ * rater answers Yes or No (buttons; Y / N / → / ←; or a swipe, right for
+ * Yes, left for No, undoable for a few seconds) or flags a physics glitch (a
+ * No with the flag; G), the next one follows. Votes go through the offline
+ * queue, so one cast without a network is sent, once, when it returns.
+ * Imports core's clip entry point and zod-free skeleton data only.
  */
 export function RatePage() {
   const [phase, setPhase] = useState<Phase>('loading');
   const [task, setTask] = useState<Task | null>(null);
   const [scene, setScene] = useState<Scene | null>(null);
-  const [busy, setBusy] = useState(false);
   const [error, setError] = useState<string | null>(null);
+  const [notice, setNotice] = useState<string | null>(null);
   const [votes, setVotes] = useState(readVoteCount);
+  const [held, setHeld] = useState<Held | null>(null);
+  const [waiting, setWaiting] = useState(0);
   const generation = useRef(0);
+  const summaryId = useId();
+
+  const showTask = useCallback(async (mine: number, answer: FirstTask) => {
+    if (answer.kind === 'offline') {
+      setWaiting((await voteQueue.pending()).length);
+      if (mine !== generation.current) return;
+      setPhase('offline');
+      return;
+    }
+    if (answer.kind === 'empty') {
+      setTask(null);
+      setScene(null);
+      setPhase('empty');
+      return;
+    }
+    const loaded = await sceneOfClipBytes(answer.bytes, answer.task.solutionId);
+    if (mine !== generation.current) return;
+    setTask(answer.task);
+    setScene(loaded);
+    setPhase('task');
+  }, []);
 
   const loadTask = useCallback(async () => {
     const mine = ++generation.current;
     setPhase('loading');
-    setScene(null);
     try {
-      const next = await requestTask();
-      if (mine !== generation.current) return;
-      if (!next) {
-        setTask(null);
-        setPhase('empty');
-        return;
+      const early = takeFirstTask();
+      let answer: FirstTask;
+      if (early) answer = await early;
+      else if ((await voteQueue.flush()) === 'offline') answer = { kind: 'offline' };
+      else {
+        const next = await requestTask();
+        answer = next ? { kind: 'task', task: next, bytes: await getClipBytes(next.solutionId) } : { kind: 'empty' };
       }
-      setTask(next);
-      const loaded = await loadSolutionScene(next.solutionId);
       if (mine !== generation.current) return;
-      setScene(loaded);
-      setPhase('task');
+      await showTask(mine, answer);
     } catch (e) {
       if (mine !== generation.current) return;
       setError(describe(e));
       setPhase('failed');
     }
-  }, []);
+  }, [showTask]);
 
   useEffect(() => {
     void loadTask();
@@ -65,64 +118,118 @@ export function RatePage() {
     };
   }, [loadTask]);
 
+  // Votes settle here or in the background (the network came back on another page): keep the count and say what did not count.
+  useEffect(
+    () =>
+      voteQueue.onSettled((_: QueuedVote, outcome: VoteOutcome) => {
+        setVotes(readVoteCount());
+        void voteQueue.pending().then((left) => setWaiting(left.length));
+        const text = settledNotice(outcome);
+        if (text) setError(text);
+      }),
+    [],
+  );
+
+  // Offline: the browser's "online" is the moment to send the queue and ask for a task again.
+  useEffect(() => {
+    if (phase !== 'offline') return;
+    const retry = () => void loadTask();
+    window.addEventListener('online', retry);
+    return () => window.removeEventListener('online', retry);
+  }, [phase, loadTask]);
+
   const busyRef = useRef(false);
-  const cast = useCallback(
-    async (value: 0 | 1, glitch = false) => {
-      if (!task || busyRef.current || phase !== 'task') return;
+  const commit = useCallback(
+    async (value: 0 | 1, glitch: boolean) => {
+      if (!task || busyRef.current) return;
       busyRef.current = true;
-      setBusy(true);
+      setPhase('sending');
       setError(null);
+      setNotice(null);
       try {
-        await vote(task.taskId, value, glitch);
-        const count = readVoteCount() + 1;
-        writeVoteCount(count);
-        setVotes(count);
+        await voteQueue.add({ taskId: task.taskId, value, glitch, castAt: new Date().toISOString() });
         await loadTask();
-      } catch (e) {
-        setError(describe(e));
-        // A used or expired task cannot take this vote: move on to a fresh one.
-        if (e instanceof ApiError && (e.status === 409 || e.status === 403 || e.status === 404)) await loadTask();
       } finally {
         busyRef.current = false;
-        setBusy(false);
       }
     },
-    [task, phase, loadTask],
+    [task, loadTask],
   );
+
+  const cast = useCallback(
+    (value: 0 | 1, glitch = false, swiped = false) => {
+      if (phase !== 'task' || !task) return;
+      if (!swiped) {
+        void commit(value, glitch);
+        return;
+      }
+      setHeld({ value, glitch, until: Date.now() + UNDO_MS });
+      setPhase('held');
+    },
+    [phase, task, commit],
+  );
+
+  // A held vote is sent when its undo time is over.
+  useEffect(() => {
+    if (!held) return;
+    const timer = window.setTimeout(() => {
+      setHeld(null);
+      void commit(held.value, held.glitch);
+    }, Math.max(0, held.until - Date.now()));
+    return () => window.clearTimeout(timer);
+  }, [held, commit]);
+
+  const undo = useCallback(() => {
+    if (!held) return;
+    setHeld(null);
+    setPhase('task');
+    setNotice('Vote undone: answer again when you are ready.');
+  }, [held]);
+
+  const onSwipe = useCallback((verdict: SwipeVerdict) => cast(verdict === 'yes' ? 1 : 0, false, true), [cast]);
+  const swipe = useSwipe(onSwipe, phase === 'task');
 
   // A layout effect: the keys work from the very commit that enables the buttons (a passive
   // effect runs a moment later, and a key pressed in between was lost).
   useLayoutEffect(() => {
-    if (phase !== 'task') return;
+    if (phase !== 'task' && phase !== 'held') return;
     const onKey = (event: KeyboardEvent) => {
       if (event.defaultPrevented || event.altKey || event.ctrlKey || event.metaKey || isTyping(event.target)) return;
       const key = event.key;
+      if (phase === 'held') {
+        if (key === 'u' || key === 'U') {
+          event.preventDefault();
+          undo();
+        }
+        return;
+      }
       if (key === 'y' || key === 'Y' || key === 'ArrowRight') {
         event.preventDefault();
-        void cast(1);
+        cast(1);
       } else if (key === 'n' || key === 'N' || key === 'ArrowLeft') {
         event.preventDefault();
-        void cast(0);
+        cast(0);
       } else if (key === 'g' || key === 'G') {
         event.preventDefault();
-        void cast(0, true);
+        cast(0, true);
       }
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [phase, cast]);
+  }, [phase, cast, undo]);
 
-  const canVote = phase === 'task' && !busy;
+  const canVote = phase === 'task';
+  const shown = phase === 'task' || phase === 'held' || (scene !== null && (phase === 'loading' || phase === 'sending'));
+  const summary = scene ? describeMotion(motionFacts(scene)) : null;
+  const lean = swipe.progress;
 
   return (
     <section className="page rate-page" aria-labelledby="rate-question">
       <h1 id="rate-question">{RATE_QUESTION}</h1>
-      <p className="vote-count">Your votes: {votes}</p>
-      {error ? (
-        <p className="error" role="alert">
-          {error}
-        </p>
-      ) : null}
+      <p className="vote-count">
+        Your votes: {votes}
+        {waiting > 0 ? <span className="vote-waiting"> ({waiting} waiting for the network)</span> : null}
+      </p>
       {phase === 'empty' ? (
         <div className="empty-state">
           <p className="empty-title">Nothing left to rate</p>
@@ -136,19 +243,40 @@ export function RatePage() {
         </div>
       ) : (
         <>
-          <ClipPlayer scene={scene} label="Animation to rate" placeholder={phase === 'failed' ? 'Could not load the animation.' : 'Loading…'} />
-          {/* Hidden (not removed) until the animation is on screen: nobody rates what they have not seen. */}
-          <div className="vote-buttons" style={phase === 'task' ? undefined : { visibility: 'hidden' }}>
-            <button type="button" className="vote vote-no" onClick={() => void cast(0)} disabled={!canVote} aria-keyshortcuts="N ArrowLeft">
+          <div
+            className={`rate-stage${phase === 'task' ? '' : ' rate-stage-waiting'}`}
+            style={lean !== 0 ? { transform: `translateX(${(lean * 24).toFixed(1)}px) rotate(${(lean * 2).toFixed(2)}deg)` } : undefined}
+            data-swipe={lean > 0 ? 'yes' : lean < 0 ? 'no' : undefined}
+            {...swipe.handlers}
+          >
+            <ClipPlayer
+              scene={scene}
+              label="Animation to rate"
+              describedBy={summary ? summaryId : undefined}
+              placeholder={phase === 'failed' ? 'Could not load the animation.' : phase === 'offline' ? 'Waiting for the network…' : 'Loading…'}
+            />
+            {lean !== 0 ? (
+              <span className={`swipe-badge swipe-badge-${lean > 0 ? 'yes' : 'no'}`} style={{ opacity: Math.abs(lean) }} aria-hidden="true">
+                {lean > 0 ? 'Yes' : 'No'}
+              </span>
+            ) : null}
+          </div>
+          <p className="hint swipe-hint">Swipe the animation right for Yes, left for No; a swiped vote can be undone for a few seconds.</p>
+          <p id={summaryId} className="motion-summary">
+            {summary && shown ? summary : ' '}
+          </p>
+          {/* Hidden (not removed) until the animation is on screen: nobody rates what they have not seen; the space stays reserved. */}
+          <div className="vote-buttons" style={shown ? undefined : { visibility: 'hidden' }}>
+            <button type="button" className="vote vote-no" onClick={() => cast(0)} disabled={!canVote} aria-keyshortcuts="N ArrowLeft">
               No
             </button>
-            <button type="button" className="vote vote-yes" onClick={() => void cast(1)} disabled={!canVote} aria-keyshortcuts="Y ArrowRight">
+            <button type="button" className="vote vote-yes" onClick={() => cast(1)} disabled={!canVote} aria-keyshortcuts="Y ArrowRight">
               Yes
             </button>
             <button
               type="button"
               className="vote vote-glitch"
-              onClick={() => void cast(0, true)}
+              onClick={() => cast(0, true)}
               disabled={!canVote}
               aria-keyshortcuts="G"
               aria-label="Glitch: No, and flag a physics exploit"
@@ -157,22 +285,42 @@ export function RatePage() {
               Glitch
             </button>
           </div>
-          <p className="hint">
-            Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No, <kbd>G</kbd> for a physics glitch (flying, jittering
-            through the ground).
-            {phase === 'loading' ? <span className="sr-only"> Loading the next animation.</span> : null}
-          </p>
-          {phase === 'failed' ? (
-            <button
-              type="button"
-              onClick={() => {
-                setError(null);
-                void loadTask();
-              }}
-            >
-              Try again
-            </button>
+          <div className="rate-status">
+            <p role="status" className="rate-status-text">
+              {held
+                ? `You answered ${answerWord(held.value, held.glitch)}. It is sent in a few seconds unless you undo it.`
+                : phase === 'offline'
+                  ? 'No connection: your vote is saved on this device and is sent when the network is back.'
+                  : phase === 'loading' || phase === 'sending'
+                    ? 'Loading the next animation…'
+                    : (notice ?? '')}
+            </p>
+            {held ? (
+              <button type="button" className="undo" onClick={undo} aria-keyshortcuts="U">
+                Undo
+              </button>
+            ) : null}
+            {phase === 'offline' || phase === 'failed' ? (
+              <button
+                type="button"
+                onClick={() => {
+                  setError(null);
+                  void loadTask();
+                }}
+              >
+                Try again
+              </button>
+            ) : null}
+          </div>
+          {error ? (
+            <p className="error" role="alert">
+              {error}
+            </p>
           ) : null}
+          <p className="hint keys-hint">
+            Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No, <kbd>G</kbd> for a physics glitch (flying, jittering
+            through the ground), <kbd>U</kbd> to undo a swiped vote.
+          </p>
         </>
       )}
     </section>

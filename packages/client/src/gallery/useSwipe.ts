@@ -1,0 +1,53 @@
+import { useCallback, useRef, useState, type PointerEvent } from 'react';
+import { swipeProgress, swipeVerdict, type PointerSample, type SwipeVerdict } from './swipe';
+
+/**
+ * Pointer handlers for a swipe on an element (touch, pen or a mouse drag):
+ * `progress` follows the drag (−1 No … 1 Yes) and `onSwipe` gets the
+ * verdict when it ends. Vertical drags are left to the page (the element
+ * needs `touch-action: pan-y`), which then cancels the pointer.
+ */
+export function useSwipe(onSwipe: (verdict: SwipeVerdict) => void, enabled: boolean) {
+  const start = useRef<PointerSample & { id: number; width: number }>(null);
+  const [progress, setProgress] = useState(0);
+
+  const sample = (event: PointerEvent): PointerSample => ({ x: event.clientX, y: event.clientY, t: event.timeStamp });
+
+  const onPointerDown = useCallback(
+    (event: PointerEvent<HTMLElement>) => {
+      if (!enabled || !event.isPrimary || event.button !== 0) return;
+      start.current = { ...sample(event), id: event.pointerId, width: event.currentTarget.getBoundingClientRect().width };
+      event.currentTarget.setPointerCapture?.(event.pointerId);
+    },
+    [enabled],
+  );
+
+  const onPointerMove = useCallback((event: PointerEvent<HTMLElement>) => {
+    const s = start.current;
+    if (!s || s.id !== event.pointerId) return;
+    setProgress(swipeProgress(s, sample(event), s.width));
+  }, []);
+
+  const end = useCallback(
+    (event: PointerEvent<HTMLElement>, cancelled: boolean) => {
+      const s = start.current;
+      if (!s || s.id !== event.pointerId) return;
+      start.current = null;
+      setProgress(0);
+      if (cancelled || !enabled) return;
+      const verdict = swipeVerdict(s, sample(event), s.width);
+      if (verdict) onSwipe(verdict);
+    },
+    [enabled, onSwipe],
+  );
+
+  return {
+    progress,
+    handlers: {
+      onPointerDown,
+      onPointerMove,
+      onPointerUp: (event: PointerEvent<HTMLElement>) => end(event, false),
+      onPointerCancel: (event: PointerEvent<HTMLElement>) => end(event, true),
+    },
+  };
+}
