@@ -3,4 +3,4 @@
 export * from './api/client.js';
 export type * from './api/contract.js';
 export type { OperationId } from './api/routes.js';
-export type { SolutionSort } from './api/requests.js';
+export * from './api/enums.js';

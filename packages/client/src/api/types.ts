@@ -13,14 +13,12 @@ import type {
   UploadBody,
   UploadResult,
   VoteResult,
-} from '@crowdanim/core/schema';
+} from '@crowdanim/core/api-client';
 
-/** Response shapes of the HTTP API: the contract's types, shared with the server through core. */
+/** Answers of the HTTP API: the contract's types, inferred in core from the schemas the server validates with. */
 export type { CriticReport, CriticStatus, CriticTraining, Leaderboards, RaterProfile, SolutionCriticScore, SolutionDetail, SolutionList, SolutionSummary, VoteResult };
 export type Rater = NewRater;
 export type Task = TaskAssignment;
 export type PublishBody = UploadBody;
 export type PublishResult = UploadResult;
-
-export type SolutionSort = 'rating' | 'fitness' | 'recent';
-export const SOLUTION_SORTS: readonly SolutionSort[] = ['rating', 'fitness', 'recent'];
+export { SOLUTION_SORTS, type SolutionSort } from '@crowdanim/core/api-client';

@@ -19,7 +19,7 @@ import type {
   VoteBody,
   VoteResult,
 } from './contract.js';
-import type { SolutionSort } from './requests.js';
+import type { SolutionSort } from './enums.js';
 import type { OperationId } from './routes.js';
 
 /**

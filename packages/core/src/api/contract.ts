@@ -1,6 +1,7 @@
 import type { z } from 'zod';
 import type { ErrorCode, errorBodySchema } from './errors.js';
-import type { raterUpdateSchema, uploadBodySchema, voteBodySchema, GOLD_LABELS } from './requests.js';
+import type { GOLD_LABELS } from './enums.js';
+import type { raterUpdateSchema, uploadBodySchema, voteBodySchema } from './requests.js';
 import type {
   adminLogEntrySchema,
   aggregateSchema,

@@ -1,5 +1,6 @@
 import { z } from 'zod';
 import { documented } from './documented.js';
+import { ANIMATION_FORMATS, EXPORT_FORMATS, GOLD_LABELS, SOLUTION_SORTS, UPLOAD_SOURCES } from './enums.js';
 
 /**
  * The HTTP API's requests: bodies, query strings and path parameters as zod
@@ -7,17 +8,6 @@ import { documented } from './documented.js';
  * query is 400 `invalid_request` naming the field; a path parameter that
  * cannot name anything is 404), and openapi.ts documents them.
  */
-
-/** The gallery's orders: Wilson lower bound of the crowd's average, the optimiser's fitness, newest first. */
-export const SOLUTION_SORTS = ['rating', 'fitness', 'recent'] as const;
-export type SolutionSort = (typeof SOLUTION_SORTS)[number];
-
-/** Where an uploaded solution comes from; `demo` is the server's own seeded set. */
-export const UPLOAD_SOURCES = ['browser', 'batch', 'api'] as const;
-export const SOLUTION_SOURCES = [...UPLOAD_SOURCES, 'demo'] as const;
-export type SolutionSource = (typeof SOLUTION_SOURCES)[number];
-
-export const GOLD_LABELS = ['good', 'poor'] as const;
 
 /** The largest id a path takes: 15 digits, exact as a double. */
 export const MAX_ID = 999_999_999_999_999;
@@ -50,7 +40,6 @@ export const criticIdParams = z.object({ id: pathId('critic') });
 export const taskIdParams = z.object({ taskId: pathId('task') });
 export const raterIdParams = z.object({ raterId: z.uuid() });
 
-export const ANIMATION_FORMATS = ['gltf', 'bvh'] as const;
 /** GET /api/solutions/:id/animation.:format: any other format is 400 naming the two (the export decides, so its message lists what it writes). */
 export const animationParams = z.object({
   id: pathId('solution'),
@@ -124,5 +113,4 @@ export const hiddenBodySchema = z.object({ hidden: z.boolean('expected true or f
 export const banBodySchema = z.object({ banned: z.boolean('expected true or false') }).strict();
 export const adminLogQuerySchema = z.object({ limit: limitQuery(50) });
 
-export const EXPORT_FORMATS = ['json', 'csv'] as const;
 export const exportQuerySchema = z.object({ format: z.enum(EXPORT_FORMATS).default('json') });

@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import { documented } from './documented.js';
-import { SOLUTION_SOURCES } from './requests.js';
+import { SOLUTION_SOURCES } from './enums.js';
 
 /**
  * The HTTP API's JSON answers as zod schemas; contract.ts infers their

@@ -16,7 +16,7 @@ import { composeConfig, HELP, parseBatchArgs, UsageError, type BatchOptions } fr
 import { writeJsonAtomic } from './files.js';
 import { Progress } from './progress.js';
 import { CriticInputError, DEFAULT_NATURALNESS_WEIGHT, describeCritic, loadCritic, withCritic } from './critic-source.js';
-import { fetchCrowdSeeds, publishSolutions, ServerAnswer, ServerError } from './server-api.js';
+import { ApiError, describeServerError, fetchCrowdSeeds, publishSolutions, ServerError } from './server-api.js';
 
 export const BATCH_CHECKPOINT_FORMAT = 'crowdanim-batch-checkpoint';
 
@@ -55,8 +55,7 @@ async function fromServer<T>(flag: string, work: Promise<T>): Promise<T> {
   try {
     return await work;
   } catch (error) {
-    if (error instanceof ServerAnswer) throw new ServerError(`${flag}: the server answered ${error.status} ${error.code}: ${error.message}`);
-    if (error instanceof ServerError) throw new ServerError(`${flag}: ${error.message}`);
+    if (error instanceof ApiError) throw new ServerError(`${flag}: ${describeServerError(error)}`);
     throw error;
   }
 }

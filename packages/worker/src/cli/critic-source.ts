@@ -6,8 +6,9 @@
  * build can score with is a CriticInputError (the CLI exits with 2).
  */
 import { readFileSync } from 'node:fs';
-import { criticModelSchema, FEATURE_VERSION, type CriticModel, type ExperimentConfig } from '@crowdanim/core/sim';
-import { criticReportSchema, fetchCriticReport, fetchCriticStatus, ServerAnswer, type CriticReportBody, type CriticStatusBody } from './server-api.js';
+import { criticReportSchema, type CriticReport, type CriticStatus } from '@crowdanim/core/api';
+import { criticModelSchema, FEATURE_VERSION, formatZodIssues, type CriticModel, type ExperimentConfig } from '@crowdanim/core/sim';
+import { fetchCriticReport, fetchCriticStatus, isServerAnswer } from './server-api.js';
 
 /** The critic given is unusable: not one, of other motion features, unknown, or the server has none yet. */
 export class CriticInputError extends Error {
@@ -22,7 +23,7 @@ export interface CriticSummary {
   metrics: { auc: number | null; accuracy: number };
 }
 
-const summaryOf = (report: CriticReportBody): CriticSummary => ({
+const summaryOf = (report: CriticReport): CriticSummary => ({
   id: report.id,
   createdAt: report.createdAt,
   ratings: report.ratings,
@@ -54,23 +55,22 @@ export function parseCriticModel(input: unknown, where: string): CriticModel {
   }
   const parsed = criticModelSchema.safeParse(input);
   if (!parsed.success) {
-    throw new CriticInputError(`${where}: not a critic model (${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')})`);
+    throw new CriticInputError(`${where}: not a critic model (${formatZodIssues(parsed.error)})`);
   }
   return parsed.data;
 }
 
 /** A --critic URL as the server base and the report's path: a base URL means the newest (/api/critic); …/api/critic/N one stored critic. */
-export function criticUrl(text: string): { base: string; path: string; id: number | null } {
+export function criticUrl(text: string): { base: string; id: number | null } {
   const url = new URL(text);
   const match = /^(.*?)\/api\/critic(?:\/(\d+))?\/?$/.exec(url.pathname);
   const prefix = match ? match[1]! : url.pathname.replace(/\/+$/, '');
   const base = `${url.origin}${prefix}`;
-  if (match?.[2] !== undefined) return { base, path: `/api/critic/${match[2]}`, id: Number(match[2]) };
-  return { base, path: '/api/critic', id: null };
+  return { base, id: match?.[2] !== undefined ? Number(match[2]) : null };
 }
 
 /** What the server still waits for before its first critic, in words. */
-export function missingCriticText(status: CriticStatusBody): string {
+export function missingCriticText(status: CriticStatus): string {
   const r = status.retrain;
   const parts = [
     `${r.labelledSolutions} labelled solutions (${r.minVotes}+ votes each) of the ${r.minSolutions} a critic needs` + (r.solutionsNeeded > 0 ? `: ${r.solutionsNeeded} more` : ''),
@@ -81,12 +81,12 @@ export function missingCriticText(status: CriticStatusBody): string {
 }
 
 async function fromServer(text: string): Promise<LoadedCritic> {
-  const { base, path, id } = criticUrl(text);
-  let report: CriticReportBody;
+  const { base, id } = criticUrl(text);
+  let report: CriticReport;
   try {
-    report = await fetchCriticReport(base, path);
+    report = await fetchCriticReport(base, id);
   } catch (error) {
-    if (!(error instanceof ServerAnswer) || error.status !== 404) throw error;
+    if (!isServerAnswer(error) || error.status !== 404) throw error;
     if (id !== null) throw new CriticInputError(`--critic ${text}: the server has no critic ${id} (${error.code}: ${error.message})`);
     let missing = '';
     try {

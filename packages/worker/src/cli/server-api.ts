@@ -1,45 +1,31 @@
+/**
+ * The worker's calls to a crowd server (the batch tool's publish and
+ * seed-from, the crowd loop, the simulated crowd, the experiments), all
+ * through core's typed client with every answer checked against the
+ * contract. Failures are core's ApiError: `status` 0 with code `network`
+ * when the server cannot be reached, the server's status and code when it
+ * answered with an error.
+ */
+import { ApiError, checkResponse, createApiClient, type ApiClient, type CriticReport, type CriticStatus, type CriticTraining, type SolutionDetail } from '@crowdanim/core/api';
 import { bytesToBase64, collectCrowdSeeds, type BestSolution, type CrowdSeeds, type ExperimentConfig } from '@crowdanim/core/sim';
-import { z } from 'zod';
 
-/** The server could not be reached or answered something unusable. */
+export { ApiError };
+
+/** A failure of the server's (down, or an error answer) that a CLI reports with exit code 1, naming what it was doing. */
 export class ServerError extends Error {
   override readonly name = 'ServerError';
 }
 
-const listSchema = z.object({
-  items: z.array(z.object({ id: z.union([z.string(), z.number()]), skeleton: z.string() }).loose()),
-  nextCursor: z.union([z.string(), z.number(), z.null()]).optional(),
-});
-const detailSchema = z.object({ id: z.union([z.string(), z.number()]), config: z.unknown() }).loose();
-const raterSchema = z.object({ raterId: z.union([z.string(), z.number()]), token: z.string() }).loose();
-const errorSchema = z.object({ error: z.object({ code: z.string(), message: z.string() }) });
+/** The server answered with an error body (not: could not be reached, or broke the contract). */
+export const isServerAnswer = (error: unknown): error is ApiError => error instanceof ApiError && error.status >= 400 && error.code !== 'bad_response';
 
-/** fetch wraps the socket error: ECONNREFUSED and friends sit in `cause` (or in an AggregateError inside it). */
-function networkErrorCode(error: unknown): string {
-  const cause = (error as { cause?: { code?: string; errors?: { code?: string }[]; message?: string } }).cause;
-  return cause?.code ?? cause?.errors?.[0]?.code ?? cause?.message ?? (error as Error).message;
+/** "the server answered 404 not_found: ..." or the unreachable server's message. */
+export function describeServerError(error: ApiError): string {
+  return error.status >= 400 && error.code !== 'bad_response' ? `the server answered ${error.status} ${error.code}: ${error.message}` : error.message;
 }
 
-async function request(base: string, path: string, init?: RequestInit, timeoutMs = 60_000): Promise<Response> {
-  try {
-    return await fetch(`${base}${path}`, { ...init, signal: init?.signal ? AbortSignal.any([init.signal, AbortSignal.timeout(timeoutMs)]) : AbortSignal.timeout(timeoutMs) });
-  } catch (error) {
-    if (init?.signal?.aborted) throw error;
-    const cause = networkErrorCode(error);
-    throw new ServerError(`could not reach the server at ${base} (${cause}); is it running?`);
-  }
-}
-
-async function json<T>(response: Response, schema: z.ZodType<T>, what: string): Promise<T> {
-  const body: unknown = await response.json().catch(() => undefined);
-  const parsed = schema.safeParse(body);
-  if (!response.ok || !parsed.success) {
-    const error = errorSchema.safeParse(body);
-    const detail = error.success ? `${error.data.error.code}: ${error.data.error.message}` : `HTTP ${response.status}`;
-    throw new ServerError(`${what} failed (${detail})`);
-  }
-  return parsed.data;
-}
+/** A client of the server at `base` (http://host:port), checking answers against the contract. */
+export const serverClient = (base: string, token?: string): ApiClient => createApiClient({ baseUrl: base, token, check: checkResponse });
 
 /**
  * The server's top-rated solutions compatible with `config` (core's one
@@ -48,23 +34,13 @@ async function json<T>(response: Response, schema: z.ZodType<T>, what: string): 
  * does. `describeCrowdSeeds` says what it left out.
  */
 export async function fetchCrowdSeeds(base: string, config: ExperimentConfig, max: number, options: { only?: (id: number) => boolean } = {}): Promise<CrowdSeeds> {
+  const api = serverClient(base);
   return collectCrowdSeeds(
     config,
     {
-      async list(skeleton, cursor, limit) {
-        const query = new URLSearchParams({ skeleton, sort: 'rating', limit: String(limit) });
-        if (cursor !== null) query.set('cursor', cursor);
-        const page = await json(await request(base, `/api/solutions?${query}`), listSchema, 'listing solutions');
-        return { items: page.items.map((item) => ({ id: Number(item.id) })), nextCursor: page.nextCursor === undefined || page.nextCursor === null ? null : String(page.nextCursor) };
-      },
-      async config(id) {
-        return (await json(await request(base, `/api/solutions/${id}`), detailSchema, `reading solution ${id}`)).config;
-      },
-      async genome(id) {
-        const response = await request(base, `/api/solutions/${id}/genome`);
-        if (!response.ok) throw new ServerError(`reading the genome of solution ${id} failed (HTTP ${response.status})`);
-        return new Uint8Array(await response.arrayBuffer());
-      },
+      list: (skeleton, cursor, limit) => api.listSolutions({ skeleton, sort: 'rating', limit, cursor: cursor ?? undefined }),
+      config: async (id) => (await api.solution(id)).config,
+      genome: (id) => api.genome(id),
     },
     { max, ...(options.only ? { only: options.only } : {}) },
   );
@@ -73,7 +49,7 @@ export async function fetchCrowdSeeds(base: string, config: ExperimentConfig, ma
 export interface PublishOutcome {
   fitness: number;
   accepted: boolean;
-  id?: string | number;
+  id?: number;
   error?: string;
 }
 
@@ -84,30 +60,20 @@ export interface Publisher {
 
 /** A rater token to publish with; on a simulated-crowd server (experiments) the publisher is a simulated rater too. */
 export async function createPublisher(base: string, options: { simulated?: boolean; signal?: AbortSignal } = {}): Promise<Publisher> {
-  const raterRequest: RequestInit = options.simulated
-    ? { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) }
-    : { method: 'POST' };
-  if (options.signal) raterRequest.signal = options.signal;
-  const rater = await json(await request(base, '/api/raters', raterRequest), raterSchema, 'creating a rater');
+  const anonymous = serverClient(base);
+  const rater = await anonymous.createRater(options.simulated ? { simulated: true } : undefined, { signal: options.signal });
+  const api = anonymous.withToken(rater.token);
   return {
     async publish(config, solution, signal) {
       // The genome alone is the solution: seed genomes are not part of what it means.
       const published = { ...config, initialPopulation: [] };
-      const init: RequestInit = {
-        method: 'POST',
-        headers: { 'content-type': 'application/json', authorization: `Bearer ${rater.token}` },
-        body: JSON.stringify({ config: published, genome: solution.genome, fitness: solution.fitness, generation: solution.generation, source: 'batch' }),
-      };
-      if (signal) init.signal = signal;
-      const response = await request(base, '/api/solutions', init);
-      const body: unknown = await response.json().catch(() => undefined);
-      if (response.status === 201) return { fitness: solution.fitness, accepted: true, id: (body as { id?: string | number } | undefined)?.id };
-      const error = errorSchema.safeParse(body);
-      return {
-        fitness: solution.fitness,
-        accepted: false,
-        error: error.success ? `${response.status} ${error.data.error.code}: ${error.data.error.message}` : `HTTP ${response.status}`,
-      };
+      try {
+        const result = await api.upload({ config: published, genome: solution.genome, fitness: solution.fitness, generation: solution.generation, source: 'batch' }, { signal });
+        return { fitness: solution.fitness, accepted: true, id: result.id };
+      } catch (error) {
+        if (!isServerAnswer(error)) throw error;
+        return { fitness: solution.fitness, accepted: false, error: `${error.status} ${error.code}: ${error.message}` };
+      }
     },
   };
 }
@@ -125,11 +91,6 @@ export async function publishSolutions(
   return outcomes;
 }
 
-const recentSchema = z.object({
-  items: z.array(z.object({ id: z.int(), createdAt: z.string() }).loose()),
-  nextCursor: z.string().nullable(),
-});
-
 /**
  * Which of `genomes` (base64) the server already holds, among the skeleton's
  * solutions created at or after `since` (newest first, glitch-flagged ones
@@ -137,133 +98,46 @@ const recentSchema = z.object({
  * between a POST and writing down its answer.
  */
 export async function findPublished(base: string, skeleton: string, genomes: readonly string[], since: Date): Promise<Map<string, number>> {
+  const api = serverClient(base);
   const wanted = new Set(genomes);
   const found = new Map<string, number>();
-  let cursor: string | null = null;
-  do {
-    const query = new URLSearchParams({ skeleton, sort: 'recent', limit: '100', flagged: 'include' });
-    if (cursor !== null) query.set('cursor', cursor);
-    const page = await json(await request(base, `/api/solutions?${query}`), recentSchema, 'listing recent solutions');
-    for (const item of page.items) {
-      // A minute of slack for clocks that disagree.
-      if (Date.parse(item.createdAt) < since.getTime() - 60_000) return found;
-      const response = await request(base, `/api/solutions/${item.id}/genome`);
-      if (!response.ok) continue;
-      const genome = bytesToBase64(new Uint8Array(await response.arrayBuffer()));
-      if (wanted.has(genome) && !found.has(genome)) found.set(genome, item.id);
-      if (found.size === wanted.size) return found;
+  for await (const item of api.eachSolution({ skeleton, sort: 'recent', flagged: true })) {
+    // A minute of slack for clocks that disagree.
+    if (Date.parse(item.createdAt) < since.getTime() - 60_000) return found;
+    let genome: string;
+    try {
+      genome = bytesToBase64(await api.genome(item.id));
+    } catch (error) {
+      if (isServerAnswer(error)) continue;
+      throw error;
     }
-    cursor = page.nextCursor;
-  } while (cursor !== null);
+    if (wanted.has(genome) && !found.has(genome)) found.set(genome, item.id);
+    if (found.size === wanted.size) return found;
+  }
   return found;
 }
 
-// --- the critic -------------------------------------------------------------
-
-/** GET /api/critic and /api/critic/:id (core's CriticReport); `model` is checked apart with criticModelSchema, for a message that names its field. */
-export const criticReportSchema = z
-  .object({
-    id: z.int(),
-    createdAt: z.string(),
-    ratings: z.number(),
-    solutions: z.number(),
-    metrics: z.object({ auc: z.number().nullable(), accuracy: z.number() }).loose(),
-    model: z.unknown(),
-  })
-  .loose();
-export type CriticReportBody = z.infer<typeof criticReportSchema>;
-
-/** GET /api/critic/status (core's CriticStatus), the parts a client reads. */
-export const criticStatusSchema = z
-  .object({
-    critic: z.object({ id: z.int() }).loose().nullable(),
-    retrain: z
-      .object({
-        enabled: z.boolean(),
-        everyRatings: z.number(),
-        minSolutions: z.number(),
-        minVotes: z.number(),
-        labelledSolutions: z.number(),
-        ratingsSinceLast: z.number(),
-        solutionsNeeded: z.number(),
-        ratingsNeeded: z.number(),
-        running: z.boolean(),
-      })
-      .loose(),
-    lastTraining: z.unknown(),
-  })
-  .loose();
-export type CriticStatusBody = z.infer<typeof criticStatusSchema>;
-
-/** POST /api/admin/critic/retrain (core's CriticTraining). */
-export const criticTrainingSchema = z
-  .object({
-    id: z.int(),
-    trigger: z.string(),
-    outcome: z.enum(['running', 'accepted', 'rejected', 'failed']),
-    reason: z.string().nullable(),
-    criticId: z.int().nullable(),
-    auc: z.number().nullable(),
-  })
-  .loose();
-export type CriticTrainingBody = z.infer<typeof criticTrainingSchema>;
-
-/** An answer of the server's own: a status and its `{ error: { code, message } }`. */
-export class ServerAnswer extends Error {
-  override readonly name = 'ServerAnswer';
-  constructor(
-    readonly status: number,
-    readonly code: string,
-    message: string,
-  ) {
-    super(message);
-  }
+/** The newest critic (`id` null) or a stored one; ApiError 404 when there is none. */
+export async function fetchCriticReport(base: string, id: number | null = null): Promise<CriticReport> {
+  const api = serverClient(base);
+  if (id !== null) return api.critic(id);
+  const newest = await api.newestCritic();
+  if (newest === null) throw new ApiError(404, 'not_found', 'no critic trained yet');
+  return newest;
 }
-
-async function answer<T>(base: string, path: string, schema: z.ZodType<T>, what: string, init?: RequestInit, timeoutMs?: number): Promise<T> {
-  const response = await request(base, path, init, timeoutMs);
-  const body: unknown = await response.json().catch(() => undefined);
-  if (!response.ok) {
-    const error = errorSchema.safeParse(body);
-    if (error.success) throw new ServerAnswer(response.status, error.data.error.code, error.data.error.message);
-    throw new ServerError(`${what} failed (HTTP ${response.status})`);
-  }
-  const parsed = schema.safeParse(body);
-  if (!parsed.success) throw new ServerError(`${what}: unexpected answer (${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')})`);
-  return parsed.data;
-}
-
-/** GET {base}{path} for a critic report (path /api/critic for the newest, /api/critic/N for one); ServerAnswer 404 when there is none. */
-export const fetchCriticReport = (base: string, path = '/api/critic'): Promise<CriticReportBody> => answer(base, path, criticReportSchema, `GET ${path}`);
 
 /** The newest critic, or null before the first. */
-export async function newestCritic(base: string): Promise<CriticReportBody | null> {
-  try {
-    return await fetchCriticReport(base);
-  } catch (error) {
-    if (error instanceof ServerAnswer && error.status === 404) return null;
-    throw error;
-  }
-}
+export const newestCritic = (base: string): Promise<CriticReport | null> => serverClient(base).newestCritic();
 
-export const fetchCriticStatus = (base: string): Promise<CriticStatusBody> => answer(base, '/api/critic/status', criticStatusSchema, 'GET /api/critic/status');
+export const fetchCriticStatus = (base: string): Promise<CriticStatus> => serverClient(base).criticStatus();
 
 /** POST /api/admin/critic/retrain: the server trains a critic now and answers once it has finished. */
-export const retrainCritic = (base: string, adminToken: string): Promise<CriticTrainingBody> =>
-  answer(base, '/api/admin/critic/retrain', criticTrainingSchema, 'POST /api/admin/critic/retrain', {
-    method: 'POST',
-    headers: { authorization: `Bearer ${adminToken}` },
-  }, 30 * 60_000);
-
-const aggregateSchema = z.object({ id: z.union([z.string(), z.number()]), votes: z.int(), average: z.number().nullable() }).loose();
+export const retrainCritic = (base: string, adminToken: string): Promise<CriticTraining> => serverClient(base, adminToken).admin.retrainCritic();
 
 /** A solution's crowd figures (GET /api/solutions/:id). */
-export const fetchSolutionAggregate = (base: string, id: number | string): Promise<z.infer<typeof aggregateSchema>> =>
-  answer(base, `/api/solutions/${id}`, aggregateSchema, `reading solution ${id}`);
-
-const statsSchema = z.object({ simulation: z.boolean().optional() }).loose();
+export const fetchSolutionAggregate = (base: string, id: number): Promise<SolutionDetail> => serverClient(base).solution(id);
 
 /** Whether the server hosts a simulated crowd (CROWDANIM_SIMULATION=1: it admits simulated raters only). */
 export async function isSimulationServer(base: string): Promise<boolean> {
-  return (await answer(base, '/api/stats', statsSchema, 'GET /api/stats')).simulation === true;
+  return (await serverClient(base).stats()).simulation;
 }

@@ -35,6 +35,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import {
+  bytesToBase64,
   CriticScorer,
   decodeClip,
   decodeGenome,
@@ -52,7 +53,7 @@ import {
 import { createNodePool } from '../node/node-pool.js';
 import { driveRun } from '../run-driver.js';
 import { parseCriticModel } from '../cli/critic-source.js';
-import { newestCritic, publishSolutions } from '../cli/server-api.js';
+import { newestCritic, publishSolutions, serverClient } from '../cli/server-api.js';
 import { judge as defaultJudge } from './default-judge.js';
 import { newCrowdLoop, runCrowdLoop } from './loop.js';
 import { startCrowdServer } from './server-process.js';
@@ -108,22 +109,15 @@ interface PublishedSolution {
 
 /** Every solution on the server, newest first, glitch-flagged ones included. */
 async function publishedSolutions(base: string, judge: Judge): Promise<PublishedSolution[]> {
+  const api = serverClient(base);
   const solutions: PublishedSolution[] = [];
-  let cursor: string | null = null;
-  do {
-    const page = (await (await fetch(`${base}/api/solutions?sort=recent&limit=100&flagged=include${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json()) as {
-      items: { id: number; good: boolean | null }[];
-      nextCursor: string | null;
-    };
-    for (const item of page.items) {
-      const detail = (await (await fetch(`${base}/api/solutions/${item.id}`)).json()) as { config: unknown; fitness: number };
-      const config = parseExperimentConfig(detail.config);
-      const genome = Buffer.from(await (await fetch(`${base}/api/solutions/${item.id}/genome`)).arrayBuffer()).toString('base64');
-      const clip = decodeClip(new Uint8Array(await (await fetch(`${base}/api/solutions/${item.id}/clip`)).arrayBuffer()));
-      solutions.push({ config, genome, fitness: detail.fitness, good: item.good, judged: judge(clip, skeletonSpecOf(config)) });
-    }
-    cursor = page.nextCursor;
-  } while (cursor !== null);
+  for await (const item of api.eachSolution({ sort: 'recent', flagged: true })) {
+    const detail = await api.solution(item.id);
+    const config = parseExperimentConfig(detail.config);
+    const genome = bytesToBase64(await api.genome(item.id));
+    const clip = decodeClip(await api.clip(item.id));
+    solutions.push({ config, genome, fitness: detail.fitness, good: item.good, judged: judge(clip, skeletonSpecOf(config)) });
+  }
   return solutions;
 }
 
@@ -167,7 +161,7 @@ async function comparePolicies(solutions: readonly PublishedSolution[], judge: J
       let counted = 0;
       for (const [i, outcome] of published.entries()) {
         if (!outcome.accepted) continue;
-        const detail = (await (await fetch(`${server.url}/api/solutions/${outcome.id}`)).json()) as { good: boolean | null };
+        const detail = await serverClient(server.url).solution(outcome.id!);
         counted++;
         if ((detail.good ?? false) === solutions[i]!.judged >= 0.5) correct++;
       }
@@ -283,8 +277,7 @@ async function main(argv: string[]): Promise<number> {
       const last = state.rounds.at(-1)!;
       rows.push({ seed, arm: 'B', ...hiddenNaturalness(judge, last.config, last.best.genome) });
     }
-    const stats = (await (await fetch(`${url}/api/stats`)).json()) as Record<string, number>;
-    const ratings = stats.simulatedRatings ?? stats.ratings ?? NaN;
+    const ratings = (await serverClient(url).stats()).simulatedRatings;
     const arm = (which: 'A' | 'B') => rows.filter((r) => r.arm === which);
     console.log('\n| seed | arm | hidden naturalness | distance (m) |');
     console.log('| ---: | --- | ---: | ---: |');

@@ -14,7 +14,7 @@ import { parseArgs } from 'node:util';
 import { ConfigError } from '@crowdanim/core/sim';
 import { positiveNumber, UsageError } from '../cli/args.js';
 import { CriticInputError, DEFAULT_NATURALNESS_WEIGHT } from '../cli/critic-source.js';
-import { ServerAnswer, ServerError } from '../cli/server-api.js';
+import { ApiError, describeServerError } from '../cli/server-api.js';
 import { CrowdLoopFileError, loadCrowdLoop, newCrowdLoop, runCrowdLoop, type CompletedRound, type CrowdLoopState, type RoundStart } from './loop.js';
 
 export const LOOP_HELP = `Usage: pnpm crowd:loop --server URL [options]
@@ -284,8 +284,8 @@ export async function main(argv: string[]): Promise<number> {
     console.error(`crowd:loop: ${outcome.state.rounds.length} rounds done; last best distance ${fixed(last.distance, 2)} m; checkpoint ${command.checkpoint}`);
     return 0;
   } catch (error) {
-    const message = error instanceof ServerAnswer ? `the server answered ${error.status} ${error.code}: ${error.message}` : (error as Error).message;
-    if (!(error instanceof ServerError || error instanceof ServerAnswer || error instanceof CriticInputError || error instanceof ConfigError)) console.error((error as Error).stack);
+    const message = error instanceof ApiError ? describeServerError(error) : (error as Error).message;
+    if (!(error instanceof ApiError || error instanceof CriticInputError || error instanceof ConfigError)) console.error((error as Error).stack);
     console.error(`crowd:loop: ${message}; continue with --resume ${command.checkpoint}`);
     return 1;
   } finally {

@@ -41,11 +41,11 @@ import {
   findPublished,
   isSimulationServer,
   newestCritic,
+  isServerAnswer,
   retrainCritic,
-  ServerAnswer,
-  type CriticStatusBody,
   type Publisher,
 } from '../cli/server-api.js';
+import type { CriticStatus } from '@crowdanim/core/api';
 
 export const CROWD_LOOP_FORMAT = 'crowdanim-crowd-loop-checkpoint';
 
@@ -445,7 +445,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
               const training = await retrainCritic(server, run.adminToken);
               current.training = { outcome: training.outcome, criticId: training.criticId, auc: training.auc, reason: training.reason };
             } catch (error) {
-              if (!(error instanceof ServerAnswer)) throw error;
+              if (!isServerAnswer(error)) throw error;
               current.training = { outcome: 'refused', criticId: null, auc: null, reason: `${error.status} ${error.code}: ${error.message}` };
               log(`crowd-loop: the server refused the retraining (${error.status} ${error.code}: ${error.message})`);
             }
@@ -552,11 +552,11 @@ async function waitForVotes(server: string, ids: readonly number[], settings: Cr
 async function settleRetraining(server: string, signal: AbortSignal | undefined): Promise<void> {
   const deadline = Date.now() + 10 * 60_000;
   for (;;) {
-    let status: CriticStatusBody;
+    let status: CriticStatus;
     try {
       status = await fetchCriticStatus(server);
     } catch (error) {
-      if (error instanceof ServerAnswer) return; // an older server without the status
+      if (isServerAnswer(error)) return; // an older server without the status
       throw error;
     }
     if (!status.retrain.running || Date.now() >= deadline) return;

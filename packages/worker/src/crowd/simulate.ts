@@ -9,8 +9,8 @@
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 import { createRng, decodeClip, parseExperimentConfig, skeletonSpecOf, type Rng, type SkeletonSpec } from '@crowdanim/core/sim';
-import { z } from 'zod';
-import { ServerError } from '../cli/server-api.js';
+import type { ApiClient } from '@crowdanim/core/api';
+import { serverClient } from '../cli/server-api.js';
 import { judge as defaultJudge, type JudgeClip, type JudgeSkeleton } from './default-judge.js';
 
 export type Judge = (clip: JudgeClip, skeleton: JudgeSkeleton) => number;
@@ -40,71 +40,44 @@ export async function loadJudge(file: string): Promise<Judge> {
   return judge as Judge;
 }
 
-const raterSchema = z.object({ token: z.string() }).loose();
-const taskSchema = z.object({ taskId: z.union([z.string(), z.number()]), solutionId: z.union([z.string(), z.number()]) }).loose();
-const detailSchema = z.object({ config: z.unknown() }).loose();
-
-async function call(server: string, path: string, init?: RequestInit): Promise<Response> {
-  try {
-    return await fetch(`${server}${path}`, init);
-  } catch (error) {
-    throw new ServerError(`could not reach the server at ${server}: ${(error as Error).message}`);
-  }
-}
-
-async function expectJson<T>(response: Response, schema: z.ZodType<T>, what: string): Promise<T> {
-  if (!response.ok) throw new ServerError(`${what} failed: HTTP ${response.status} ${await response.text()}`);
-  return schema.parse(await response.json());
-}
-
 /** One simulated crowd's raters and judge: each `turn` asks for a task as one rater and votes on it. */
 async function createCrowd(options: CrowdOptions) {
   const judge = options.judge ?? defaultJudge;
   const rng: Rng = createRng('seeded', options.seed);
-  const headers = (token: string) => ({ authorization: `Bearer ${token}`, 'content-type': 'application/json' });
-  const tokens: string[] = [];
-  for (let i = 0; i < options.raters; i++) {
-    const response = await call(options.server, '/api/raters', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ simulated: true }) });
-    tokens.push((await expectJson(response, raterSchema, 'creating a simulated rater')).token);
-  }
-  const seen = new Map<string, { spec: SkeletonSpec; clip: JudgeClip }>();
-  const report: CrowdReport = { votes: 0, yes: 0, raters: tokens.length };
+  const server = serverClient(options.server);
+  const raters: ApiClient[] = [];
+  for (let i = 0; i < options.raters; i++) raters.push(server.withToken((await server.createRater({ simulated: true })).token));
+  const seen = new Map<number, { spec: SkeletonSpec; clip: JudgeClip }>();
+  const report: CrowdReport = { votes: 0, yes: 0, raters: raters.length };
   /** One rater's turn: false when the server has nothing left for it. */
-  async function turn(token: string): Promise<boolean> {
-    const response = await call(options.server, '/api/tasks', { method: 'POST', headers: headers(token) });
-    if (response.status === 204) return false;
-    const task = await expectJson(response, taskSchema, 'asking for a task');
-    const key = String(task.solutionId);
-    let motion = seen.get(key);
+  async function turn(rater: ApiClient): Promise<boolean> {
+    const task = await rater.requestTask();
+    if (task === null) return false;
+    let motion = seen.get(task.solutionId);
     if (!motion) {
-      const detail = await expectJson(await call(options.server, `/api/solutions/${key}`), detailSchema, 'reading a solution');
-      const config = parseExperimentConfig(detail.config);
-      const spec = skeletonSpecOf(config);
-      const clipResponse = await call(options.server, `/api/solutions/${key}/clip`);
-      if (!clipResponse.ok) throw new ServerError(`reading clip ${key} failed: HTTP ${clipResponse.status}`);
-      motion = { spec, clip: decodeClip(new Uint8Array(await clipResponse.arrayBuffer())) };
-      seen.set(key, motion);
+      const spec = skeletonSpecOf(parseExperimentConfig((await server.solution(task.solutionId)).config));
+      motion = { spec, clip: decodeClip(await server.clip(task.solutionId)) };
+      seen.set(task.solutionId, motion);
     }
     const probability = judge(motion.clip, motion.spec);
     let yes = rng.next() < probability;
     if (rng.next() < options.noise) yes = !yes;
-    const vote = await call(options.server, `/api/tasks/${task.taskId}/rating`, { method: 'POST', headers: headers(token), body: JSON.stringify({ value: yes ? 1 : 0 }) });
-    await expectJson(vote, z.unknown(), 'voting');
+    await rater.rate(task.taskId, { value: yes ? 1 : 0 });
     report.votes++;
     if (yes) report.yes++;
     return true;
   }
-  return { tokens, report, turn };
+  return { raters, report, turn };
 }
 
 /** Rates, rater by rater in turn, until nothing is left to rate (or maxVotes). */
 async function rateAll(crowd: Awaited<ReturnType<typeof createCrowd>>, maxVotes: number | undefined): Promise<void> {
-  let active = [...crowd.tokens];
+  let active = [...crowd.raters];
   while (active.length > 0 && (maxVotes === undefined || crowd.report.votes < maxVotes)) {
-    const stillActive: string[] = [];
-    for (const token of active) {
+    const stillActive: ApiClient[] = [];
+    for (const rater of active) {
       if (maxVotes !== undefined && crowd.report.votes >= maxVotes) break;
-      if (await crowd.turn(token)) stillActive.push(token);
+      if (await crowd.turn(rater)) stillActive.push(rater);
     }
     active = stillActive;
   }
