@@ -145,6 +145,24 @@ describe('VoteQueue', () => {
     expect(sent).toEqual([1, 2]);
   });
 
+  it('parses storage once: adding and sending offline needs no parser (it may be a chunk the network cannot give)', async () => {
+    let parses = 0;
+    const store = memory({ version: 1, votes: [vote(1)] });
+    const queue = new VoteQueue(store, offline, (raw) => {
+      parses++;
+      return parseStoredQueue(raw);
+    });
+    await queue.add(vote(2));
+    expect(await queue.flush()).toBe('offline');
+    expect((await queue.pending()).map((v) => v.taskId)).toEqual([1, 2]);
+    expect(parses).toBe(1);
+    // Another tab wrote the queue: the next read parses it again.
+    store.value = { version: 1, votes: [vote(3)] };
+    queue.forget();
+    expect((await queue.pending()).map((v) => v.taskId)).toEqual([3]);
+    expect(parses).toBe(2);
+  });
+
   it('takes one vote per task', async () => {
     const queue = queueOf(memory(), async () => undefined);
     await queue.add(vote(4, 1));

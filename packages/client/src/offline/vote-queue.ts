@@ -83,14 +83,30 @@ export class VoteQueue {
     return run;
   }
 
+  /**
+   * The votes as this queue last read or wrote them. Storage is parsed once
+   * (the parser may be a chunk to load, which the network may not give);
+   * after that the queue trusts what it wrote itself. Another tab's write
+   * (forget()) makes the next read parse again.
+   */
+  private known: QueuedVote[] | undefined;
+
   private async read(): Promise<QueuedVote[]> {
+    if (this.known) return this.known;
     const raw = this.store.read();
-    return raw === undefined ? [] : this.parse(raw);
+    this.known = raw === undefined ? [] : await this.parse(raw);
+    return this.known;
   }
 
   private write(votes: QueuedVote[]): void {
+    this.known = votes;
     if (votes.length === 0) this.store.clear();
     else this.store.write({ version: 1, votes });
+  }
+
+  /** Drops what the queue knows of the store (it was changed elsewhere: another tab). */
+  forget(): void {
+    this.known = undefined;
   }
 
   /** The stored votes that pass the schema, oldest first. */
