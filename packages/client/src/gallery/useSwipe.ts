@@ -16,6 +16,8 @@ export function useSwipe(onSwipe: (verdict: SwipeVerdict) => void, enabled: bool
   const onPointerDown = useCallback(
     (event: PointerEvent<HTMLElement>) => {
       if (!enabled || !event.isPrimary || event.button !== 0) return;
+      // A press on a control inside the stage (the reduced-motion Play button) is the control's: capturing it would take its click.
+      if (event.target instanceof Element && event.target.closest('button, a, input, select, textarea')) return;
       start.current = { ...sample(event), id: event.pointerId, width: event.currentTarget.getBoundingClientRect().width };
       event.currentTarget.setPointerCapture?.(event.pointerId);
     },
