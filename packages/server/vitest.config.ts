@@ -10,5 +10,9 @@ export default defineConfig({
     pool: 'forks',
     maxWorkers: 2,
     env: { NODE_ENV: 'test' },
+    // One real PostgreSQL server for the run (the API tests run on it and on SQLite): started here, stopped at the end.
+    globalSetup: ['src/test-support/pg-global-setup.ts'],
+    // Every answer the API tests get is held to the HTTP contract (src/test-support/contract-check.ts).
+    setupFiles: ['src/test-support/contract-setup.ts'],
   },
 });

@@ -4,6 +4,7 @@
  * (packages/server/README.md); bad settings exit with code 2.
  */
 import { loadSettings, SettingsError, USAGE } from './config/env.js';
+import { redactUrl } from './db/engine.js';
 import { createLogger } from './http/logging.js';
 import { startServer } from './server.js';
 
@@ -33,8 +34,8 @@ try {
   process.exit(1);
 }
 
-logger.info({ url: running.url, db: settings.dbFile, demoLoaded: running.demo.loaded, assignment: settings.assignment }, 'listening');
-process.stdout.write(`crowdanim server listening on ${running.url} (database ${settings.dbFile})\n`);
+logger.info({ url: running.url, db: redactUrl(settings.dbFile), demoLoaded: running.demo.loaded, assignment: settings.assignment }, 'listening');
+process.stdout.write(`crowdanim server listening on ${running.url} (database ${redactUrl(settings.dbFile)})\n`);
 
 let stopping = false;
 for (const signal of ['SIGTERM', 'SIGINT'] as const) {

@@ -4,15 +4,22 @@ import type { Logger } from 'pino';
 import type { Settings } from './config/env.js';
 import { loadDemoSet, type DemoLoadResult } from './demo/load.js';
 import { Checkpointer } from './db/checkpointer.js';
+import { isPostgresUrl, redactUrl } from './db/engine.js';
 import { migrate } from './db/migrate.js';
 import { openDatabase, type Db } from './db/open.js';
-import { createApp, type CrowdApp } from './http/app.js';
+import { migratePg } from './db/pg/migrate.js';
+import { createPgPool } from './db/pg/pool.js';
+import { PgStore } from './repositories/pg/store.js';
+import type { Store } from './repositories/store.js';
+import { createApp, type AppOptions, type CrowdApp } from './http/app.js';
 import { ResimPool } from './resim/pool.js';
 
 export interface RunningServer {
   app: CrowdApp;
   server: Server;
-  db: Db;
+  /** The SQLite database (undefined on PostgreSQL). */
+  db: Db | undefined;
+  store: Store;
   pool: ResimPool;
   url: string;
   demo: DemoLoadResult;
@@ -20,8 +27,20 @@ export interface RunningServer {
   close(): Promise<void>;
 }
 
-/** Opens the database, applies migrations, starts the re-simulation pool, loads the demo set into a fresh database, listens. */
-export async function startServer(settings: Settings, logger: Logger): Promise<RunningServer> {
+/** The database: an SQLite file with its checkpoint thread, or a PostgreSQL pool; migrated either way. */
+async function openStore(settings: Settings, logger: Logger): Promise<{ db: Db | undefined; store: Store | undefined; checkpointer: Checkpointer | undefined }> {
+  if (isPostgresUrl(settings.dbFile)) {
+    const pool = createPgPool(settings.dbFile);
+    try {
+      // Under an advisory lock: instances starting together migrate one at a time.
+      const applied = await migratePg(pool);
+      if (applied.length > 0) logger.info({ migrations: applied, db: redactUrl(settings.dbFile) }, 'migrations applied');
+    } catch (error) {
+      await pool.end();
+      throw error;
+    }
+    return { db: undefined, store: new PgStore(pool), checkpointer: undefined };
+  }
   const db = openDatabase(settings.dbFile);
   const applied = migrate(db);
   if (applied.length > 0) logger.info({ migrations: applied, db: settings.dbFile }, 'migrations applied');
@@ -29,6 +48,16 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
     settings.dbFile === ':memory:'
       ? undefined
       : await Checkpointer.start(db, settings.dbFile, 500, (error) => logger.error({ err: error }, 'checkpoint thread failed'));
+  return { db, store: undefined, checkpointer };
+}
+
+/** Opens the database, applies migrations, starts the re-simulation pool, loads the demo set into a fresh database, listens. */
+export async function startServer(settings: Settings, logger: Logger, extra: Partial<AppOptions> = {}): Promise<RunningServer> {
+  const { db, store: pgStore, checkpointer } = await openStore(settings, logger);
+  const closeDatabase = async () => {
+    if (pgStore) await pgStore.close();
+    else db?.close();
+  };
   const pool = new ResimPool({
     size: settings.resim.workers,
     timeoutMs: settings.resim.timeoutMs,
@@ -40,7 +69,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
   let createdApp: CrowdApp | undefined;
   try {
     const app = createApp({
-      db,
+      ...(pgStore ? { store: pgStore } : { db }),
       resim: pool,
       targetVotes: settings.targetVotes,
       leaseSeconds: settings.leaseSeconds,
@@ -58,6 +87,7 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
       ...(settings.adminToken !== undefined ? { adminToken: settings.adminToken } : {}),
       criticRetrain: settings.criticRetrain,
       logger,
+      ...extra,
     });
     createdApp = app;
     await app.locals.services.ready();
@@ -105,15 +135,15 @@ export async function startServer(settings: Settings, logger: Logger): Promise<R
         logger.info({ groupCommit: { transactions, units } }, 'rating writes committed');
         await pool.close();
         await checkpointer?.stop();
-        db.close();
+        await closeDatabase();
       })());
-    return { app, server: listening, db, pool, url, demo, close };
+    return { app, server: listening, db, store: app.locals.repos, pool, url, demo, close };
   } catch (error) {
     server?.close();
     await createdApp?.locals.services.criticRetrainer.stop();
     await pool.close();
     await checkpointer?.stop();
-    db.close();
+    await closeDatabase();
     throw error;
   }
 }

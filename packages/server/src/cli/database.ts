@@ -1,6 +1,7 @@
 import { existsSync } from 'node:fs';
 import { isAbsolute, resolve } from 'node:path';
 import { loadSettings, SettingsError, type Settings } from '../config/env.js';
+import { isPostgresUrl } from '../db/engine.js';
 import { migrate } from '../db/migrate.js';
 import { openDatabase, type Db } from '../db/open.js';
 
@@ -22,6 +23,9 @@ export function commandSettings(dbArgument: string | undefined, env: NodeJS.Proc
 /** The server's existing database (--db, else CROWDANIM_DB, else the default), migrated. */
 export function openCommandDatabase(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Db {
   const file = commandSettings(dbArgument, env).dbFile;
+  if (isPostgresUrl(file)) {
+    throw new UsageError('this command works on an SQLite file; on PostgreSQL use the server\'s HTTP admin API, or copy the database to a file first (pnpm crowd:migrate-db --from URL --to FILE.db)');
+  }
   if (file !== ':memory:' && !existsSync(file)) {
     throw new UsageError(`there is no database at ${file}: pass --db FILE (or set CROWDANIM_DB) to the server's database`);
   }

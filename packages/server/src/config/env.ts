@@ -1,3 +1,4 @@
+import { isPostgresUrl } from '../db/engine.js';
 import { isAbsolute, resolve } from 'node:path';
 import { z } from 'zod';
 import { DEFAULT_CLIENT_DIR, DEFAULT_DB_FILE } from './paths.js';
@@ -38,6 +39,11 @@ const envSchema = z.object({
   PORT: int(0, 65535).default(3000),
   HOST: z.string().trim().min(1, 'must not be empty').default('127.0.0.1'),
   CROWDANIM_DB: z.string().trim().min(1, 'must not be empty').optional(),
+  CROWDANIM_REDIS_URL: z
+    .string()
+    .trim()
+    .regex(/^rediss?:\/\/\S+$/, 'must be a redis:// (or rediss://) URL')
+    .optional(),
   CROWDANIM_TARGET_VOTES: int(1, 1000).default(10),
   CROWDANIM_LEASE_S: int(1, 86_400).default(600),
   CROWDANIM_ASSIGNMENT: z.enum(['fewest', 'active'], 'must be "fewest" or "active"').default('fewest'),
@@ -82,11 +88,19 @@ export interface RateLimits {
   upload: number;
 }
 
+/** A PostgreSQL URL as given; a file path from where the command was started; the default file without either. */
+function databaseSetting(value: string | undefined, env: NodeJS.ProcessEnv): string {
+  if (value === undefined) return DEFAULT_DB_FILE;
+  return isPostgresUrl(value) ? value : userPath(value, env);
+}
+
 export interface Settings {
   port: number;
   host: string;
-  /** Absolute path of the SQLite file, or ":memory:". */
+  /** Absolute path of the SQLite file, ":memory:", or a postgres:// (postgresql://) URL: PostgreSQL. */
   dbFile: string;
+  /** Where the rate limits of every instance live (Redis); undefined: in the database (PostgreSQL) or in this process (SQLite). */
+  redisUrl: string | undefined;
   targetVotes: number;
   leaseSeconds: number;
   assignment: 'fewest' | 'active';
@@ -117,8 +131,9 @@ export interface Settings {
   criticRetrain: { everyRatings: number; minSolutions: number; minVotes: number };
 }
 
-export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE]
-  --db FILE   the SQLite database (overrides CROWDANIM_DB; ":memory:" keeps nothing)
+export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE|URL]
+  --db FILE   the SQLite database (overrides CROWDANIM_DB; ":memory:" keeps nothing),
+              or a postgres://USER:PASSWORD@HOST:PORT/DB URL (PostgreSQL: several instances may share it)
   --help      this text
 Environment variables: see packages/server/README.md.`;
 
@@ -185,7 +200,8 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
   return {
     port: e.PORT,
     host: e.HOST,
-    dbFile: args.db !== undefined ? userPath(args.db, env) : e.CROWDANIM_DB !== undefined ? userPath(e.CROWDANIM_DB, env) : DEFAULT_DB_FILE,
+    dbFile: databaseSetting(args.db ?? e.CROWDANIM_DB, env),
+    redisUrl: e.CROWDANIM_REDIS_URL,
     targetVotes: e.CROWDANIM_TARGET_VOTES,
     leaseSeconds: e.CROWDANIM_LEASE_S,
     assignment: e.CROWDANIM_ASSIGNMENT,

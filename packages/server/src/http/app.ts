@@ -16,7 +16,9 @@ import { clientRouter } from './client.js';
 import { solutionPageMeta } from './page-meta.js';
 import { errorHandler } from './errors.js';
 import { createLogger, requestLogger } from './logging.js';
-import { clientIpResolver, RateLimiter } from './rate-limit.js';
+import { PgRateLimiter } from './pg-rate-limit.js';
+import { clientIpResolver, RateLimiter, type Limiter } from './rate-limit.js';
+import { PgStore } from '../repositories/pg/store.js';
 import { cors, securityHeaders } from './security.js';
 
 export interface RateLimitSettings {
@@ -63,6 +65,8 @@ export interface AppOptions {
   criticRetrain?: Partial<CriticRetrainSettings>;
   /** Trains critics (default: a worker thread per training). */
   criticComputer?: CriticComputer;
+  /** Shared rate-limit buckets other than the database's (Redis, CROWDANIM_REDIS_URL): a limiter per name. */
+  rateLimitStore?: (name: string, limit: number, windowMs: number, now: () => number) => Limiter;
 }
 
 /** CROWDANIM_CRITIC_RETRAIN_RATINGS, _MIN_SOLUTIONS and _MIN_VOTES defaults, and a look at the database every 30 s for ratings stored by another process. */
@@ -114,11 +118,15 @@ export function createApp(options: AppOptions): CrowdApp {
   // A failed first read is logged here; whoever awaits services.ready() (startServer, the tests) sees it too.
   services.start().catch((error: unknown) => logger.error({ err: error }, 'the services could not start'));
   const rates = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
+  // Every instance on one PostgreSQL database draws from the same buckets (in it, or in Redis); an SQLite server has them in memory.
+  const limiter = (name: keyof ApiLimiters, limit: number): Limiter =>
+    options.rateLimitStore?.(name, limit, rates.windowMs, now) ??
+    (repos instanceof PgStore ? new PgRateLimiter(repos.pool, name, limit, rates.windowMs, now) : new RateLimiter(limit, rates.windowMs, now));
   const limiters: ApiLimiters = {
-    perIp: new RateLimiter(rates.perIp, rates.windowMs, now),
-    perRater: new RateLimiter(rates.perRater, rates.windowMs, now),
-    raterCreation: new RateLimiter(rates.raterCreation, rates.windowMs, now),
-    upload: new RateLimiter(rates.upload, rates.windowMs, now),
+    perIp: limiter('perIp', rates.perIp),
+    perRater: limiter('perRater', rates.perRater),
+    raterCreation: limiter('raterCreation', rates.raterCreation),
+    upload: limiter('upload', rates.upload),
   };
 
   const app = express() as CrowdApp;

@@ -1,6 +1,12 @@
 import type { RequestHandler } from 'express';
 import { ApiError } from '../errors.js';
 
+/** Takes a token for a key: 0 when allowed, else the seconds until one is available (in this process, or shared: PgRateLimiter, RedisRateLimiter). */
+export interface Limiter {
+  readonly limit: number;
+  take(key: string): number | Promise<number>;
+}
+
 interface Bucket {
   tokens: number;
   updated: number;
@@ -11,7 +17,7 @@ interface Bucket {
  * regains `limit` per window, continuously. Idle keys are forgotten once
  * their bucket would be full again. A limit of 0 turns the limiter off.
  */
-export class RateLimiter {
+export class RateLimiter implements Limiter {
   private readonly buckets = new Map<string, Bucket>();
   private readonly perMs: number;
   private lastSweep: number;
@@ -66,9 +72,9 @@ export function rateLimited(what: string, retryAfterS: number): ApiError {
 }
 
 /** Middleware: one token per request from the bucket `key(req, res)` names. */
-export function rateLimit(limiter: RateLimiter, what: string, key: (req: Parameters<RequestHandler>[0], res: Parameters<RequestHandler>[1]) => string): RequestHandler {
-  return (req, res, next) => {
-    const wait = limiter.take(key(req, res));
+export function rateLimit(limiter: Limiter, what: string, key: (req: Parameters<RequestHandler>[0], res: Parameters<RequestHandler>[1]) => string): RequestHandler {
+  return async (req, res, next) => {
+    const wait = await limiter.take(key(req, res));
     if (wait > 0) next(rateLimited(what, wait));
     else next();
   };

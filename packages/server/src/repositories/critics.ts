@@ -49,8 +49,8 @@ export interface SolutionCriticView {
   margin: number;
 }
 
-const CRITIC_COLUMNS = 'id, created_at, ratings, solutions, metrics, model, rating_watermark';
-const TRAINING_COLUMNS = 'id, trigger, started_at, finished_at, outcome, reason, critic_id, auc, accuracy, solutions, ratings, rating_watermark';
+export const CRITIC_COLUMNS = 'id, created_at, ratings, solutions, metrics, model, rating_watermark';
+export const TRAINING_COLUMNS = 'id, trigger, started_at, finished_at, outcome, reason, critic_id, auc, accuracy, solutions, ratings, rating_watermark';
 
 export class CriticsRepository {
   private readonly insertStmt;

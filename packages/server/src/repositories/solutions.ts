@@ -95,7 +95,7 @@ export const SOLUTION_SORTS = ['rating', 'fitness', 'recent'] as const satisfies
 /** Keyset position after which a page starts: the sort's key columns of the last row shown. */
 export type SortKey = { sort: 'rating'; wilson: number; votes: number; id: number } | { sort: 'fitness'; fitness: number; id: number } | { sort: 'recent'; id: number };
 
-const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: SortKey) => (number | string)[] }> = {
+export const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: SortKey) => (number | string)[] }> = {
   rating: {
     order: 'wilson_lower DESC, vote_count DESC, id DESC',
     after: '(wilson_lower, vote_count, id) < (?, ?, ?)',
@@ -109,8 +109,8 @@ const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: 
   recent: { order: 'id DESC', after: 'id < ?', params: (k) => [k.id] },
 };
 
-const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags';
-const DETAIL_COLUMNS =
+export const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags';
+export const DETAIL_COLUMNS =
   's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id';
 
 /** What the solutions export reads: a solution row without contributor, leases or config. */

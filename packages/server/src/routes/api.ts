@@ -12,7 +12,7 @@ import { requireAdmin } from '../http/admin-auth.js';
 import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
-import { rateLimit, type ClientIp, type RateLimiter } from '../http/rate-limit.js';
+import { rateLimit, type ClientIp, type Limiter } from '../http/rate-limit.js';
 import {
   adminLogQuerySchema,
   animationParams,
@@ -36,10 +36,10 @@ import { jsonBody } from '../http/json-body.js';
 import type { Services } from '../services/index.js';
 
 export interface ApiLimiters {
-  perIp: RateLimiter;
-  perRater: RateLimiter;
-  raterCreation: RateLimiter;
-  upload: RateLimiter;
+  perIp: Limiter;
+  perRater: Limiter;
+  raterCreation: Limiter;
+  upload: Limiter;
 }
 
 export interface ApiRouterOptions {

@@ -5,7 +5,7 @@ import { computeCritic } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AppOptions } from '../http/app.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
-import { errorCode, makeApp, newRater, snapshot, type Harness } from '../test-support/harness.js';
+import { errorCode, makeApp, newRater, snapshot, type Harness, forEachEngine } from '../test-support/harness.js';
 
 const ADMIN = 'test-admin-token-0123456789';
 const adminAuth = `Bearer ${ADMIN}`;
@@ -55,147 +55,149 @@ function computerWithAuc(auc: number): CriticComputer {
   };
 }
 
-describe('the critic retrains by itself', () => {
-  it('after enough new ratings once enough solutions are labelled, on a worker thread; every critic stays served by id', async () => {
-    const h = await crowdApp();
-    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
-    const before = await status(h);
-    expect(before.critic).toBeNull();
-    expect(before.retrain).toMatchObject({ enabled: true, everyRatings: 24, minSolutions: 10, minVotes: 2, labelledSolutions: 0, solutionsNeeded: 10, ratingsNeeded: 24, running: false });
-    const missing = await request(h.app).get('/api/critic').expect(404);
-    expect(errorCode(missing)).toBe('not_found');
-    expect((missing.body as { error: { message: string } }).error.message).toMatch(/10 more solutions need 2 votes each, and it trains by itself after 24 more ratings/);
+forEachEngine(() => {
+  describe('the critic retrains by itself', () => {
+    it('after enough new ratings once enough solutions are labelled, on a worker thread; every critic stays served by id', async () => {
+      const h = await crowdApp();
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      const before = await status(h);
+      expect(before.critic).toBeNull();
+      expect(before.retrain).toMatchObject({ enabled: true, everyRatings: 24, minSolutions: 10, minVotes: 2, labelledSolutions: 0, solutionsNeeded: 10, ratingsNeeded: 24, running: false });
+      const missing = await request(h.app).get('/api/critic').expect(404);
+      expect(errorCode(missing)).toBe('not_found');
+      expect((missing.body as { error: { message: string } }).error.message).toMatch(/10 more solutions need 2 votes each, and it trains by itself after 24 more ratings/);
 
-    // One rater: 12 ratings, nothing labelled yet (2 votes each needed), nothing due.
-    await crowdRates(h, solutions, 1);
-    expect((await status(h)).retrain).toMatchObject({ labelledSolutions: 0, ratingsSinceLast: 12, ratingsNeeded: 12, solutionsNeeded: 10 });
+      // One rater: 12 ratings, nothing labelled yet (2 votes each needed), nothing due.
+      await crowdRates(h, solutions, 1);
+      expect((await status(h)).retrain).toMatchObject({ labelledSolutions: 0, ratingsSinceLast: 12, ratingsNeeded: 12, solutionsNeeded: 10 });
 
-    const trained = h.app.locals.services.criticRetrainer.nextTraining();
-    await crowdRates(h, solutions, 1);
-    const training = await trained;
-    expect(training).toMatchObject({ trigger: 'ratings', outcome: 'accepted', criticId: 1, solutions: 12, ratings: 24, reason: null });
-    expect(training.auc).toBeGreaterThan(0.5);
+      const trained = h.app.locals.services.criticRetrainer.nextTraining();
+      await crowdRates(h, solutions, 1);
+      const training = await trained;
+      expect(training).toMatchObject({ trigger: 'ratings', outcome: 'accepted', criticId: 1, solutions: 12, ratings: 24, reason: null });
+      expect(training.auc).toBeGreaterThan(0.5);
 
-    const after = await status(h);
-    expect(after.critic).toMatchObject({ id: 1, solutions: 12, ratings: 24 });
-    expect(after.retrain).toMatchObject({ labelledSolutions: 12, ratingsSinceLast: 0, ratingsNeeded: 24, running: false });
-    expect(after.lastTraining).toEqual(training);
+      const after = await status(h);
+      expect(after.critic).toMatchObject({ id: 1, solutions: 12, ratings: 24 });
+      expect(after.retrain).toMatchObject({ labelledSolutions: 12, ratingsSinceLast: 0, ratingsNeeded: 24, running: false });
+      expect(after.lastTraining).toEqual(training);
 
-    const newest = (await request(h.app).get('/api/critic').expect(200)).body as CriticReport & { model: { id: string } };
-    expect(newest.model.id).toBe('critic-1');
-    expect(newest.metrics.folds).toBe(5);
-    // The served model is what a config's fitness.critic takes.
-    expect(() => parseExperimentConfig({ fitness: { weights: { naturalness: 0.5 }, critic: newest.model } })).not.toThrow();
-    const byId = await request(h.app).get('/api/critic/1').expect(200);
-    expect(byId.body).toEqual(newest);
-    expect(byId.headers['cache-control']).toMatch(/immutable/);
+      const newest = (await request(h.app).get('/api/critic').expect(200)).body as CriticReport & { model: { id: string } };
+      expect(newest.model.id).toBe('critic-1');
+      expect(newest.metrics.folds).toBe(5);
+      // The served model is what a config's fitness.critic takes.
+      expect(() => parseExperimentConfig({ fitness: { weights: { naturalness: 0.5 }, critic: newest.model } })).not.toThrow();
+      const byId = await request(h.app).get('/api/critic/1').expect(200);
+      expect(byId.body).toEqual(newest);
+      expect(byId.headers['cache-control']).toMatch(/immutable/);
 
-    // Every solution carries the newest critic's prediction.
-    for (const { id } of solutions) {
-      const detail = (await request(h.app).get(`/api/solutions/${id}`).expect(200)).body as { critic: { criticId: number; score: number } };
-      expect(detail.critic.criticId).toBe(1);
-      expect(detail.critic.score).toBeGreaterThanOrEqual(0);
-      expect(detail.critic.score).toBeLessThanOrEqual(1);
-    }
-
-    // Another round of ratings trains critic 2; critic 1 stays served, and a config naming it re-simulates against it.
-    const again = h.app.locals.services.criticRetrainer.nextTraining();
-    await crowdRates(h, solutions, 2);
-    const second = await again;
-    expect(second.outcome).toBe('accepted');
-    expect(second.criticId).toBe(2);
-    expect(((await request(h.app).get('/api/critic').expect(200)).body as CriticReport).id).toBe(2);
-    expect((await request(h.app).get('/api/critic/1').expect(200)).body).toEqual(newest);
-    const scored = (await request(h.app).get(`/api/solutions/${solutions[0]!.id}`).expect(200)).body as { critic: { criticId: number } };
-    expect(scored.critic.criticId).toBe(2);
-    await h.app.locals.services.criticRetrainer.stop();
-  });
-
-  it('keeps the current critic when a new one is worse by more than the tolerance, and says why', async () => {
-    const h = await crowdApp({ criticComputer: computerWithAuc(0.9) });
-    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
-    let next = h.app.locals.services.criticRetrainer.nextTraining();
-    await crowdRates(h, solutions, 2);
-    expect(await next).toMatchObject({ outcome: 'accepted', criticId: 1, auc: 0.9 });
-
-    const worse = await crowdApp({ criticComputer: computerWithAuc(0.8) }, h);
-    next = worse.app.locals.services.criticRetrainer.nextTraining();
-    const training = (await request(worse.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
-    expect(await next).toEqual(training);
-    expect(training).toMatchObject({ trigger: 'admin', outcome: 'rejected', criticId: null, auc: 0.8 });
-    expect(training.reason).toMatch(/AUC 0.800 is worse than critic 1's 0.900 by more than 0.05/);
-    expect(((await request(worse.app).get('/api/critic').expect(200)).body as CriticReport).id).toBe(1);
-    expect((await status(worse)).lastTraining).toEqual(training);
-
-    // Within the tolerance it replaces the critic.
-    const close = await crowdApp({ criticComputer: computerWithAuc(0.86) }, h);
-    const accepted = (await request(close.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
-    expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2 });
-  });
-
-  it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {
-    const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
-    await insertEpisodeSolutions(h.app, 12, 7);
-    for (let r = 0; r < 2; r++) {
-      const { auth } = await newRater(h.app);
-      for (let i = 0; i < 12; i++) {
-        const task = (await request(h.app).post('/api/tasks').set('Authorization', auth).expect(201)).body as { taskId: number };
-        await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', auth).send({ value: 1 }).expect(201);
+      // Every solution carries the newest critic's prediction.
+      for (const { id } of solutions) {
+        const detail = (await request(h.app).get(`/api/solutions/${id}`).expect(200)).body as { critic: { criticId: number; score: number } };
+        expect(detail.critic.criticId).toBe(1);
+        expect(detail.critic.score).toBeGreaterThanOrEqual(0);
+        expect(detail.critic.score).toBeLessThanOrEqual(1);
       }
-    }
-    // Trained on the worker thread, whose answer carries the NaN AUC back.
-    const training = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
-    expect(training).toMatchObject({ outcome: 'rejected', criticId: null, auc: null });
-    expect(training.reason).toMatch(/every labelled solution is in one class/);
-    expect((await status(h)).critic).toBeNull();
-  });
 
-  it('records a training that fails, and keeps the critic', async () => {
-    const failing: CriticComputer = { compute: () => Promise.reject(new Error('out of memory in the training thread')), close: () => Promise.resolve() };
-    const h = await crowdApp({ criticComputer: failing });
-    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
-    const next = h.app.locals.services.criticRetrainer.nextTraining();
-    await crowdRates(h, solutions, 2);
-    expect(await next).toMatchObject({ trigger: 'ratings', outcome: 'failed', reason: 'out of memory in the training thread', criticId: null });
-    expect((await status(h)).critic).toBeNull();
-    // A failed attempt counts as an attempt: the next automatic one waits for new ratings.
-    expect((await status(h)).retrain.ratingsNeeded).toBe(24);
-  });
+      // Another round of ratings trains critic 2; critic 1 stays served, and a config naming it re-simulates against it.
+      const again = h.app.locals.services.criticRetrainer.nextTraining();
+      await crowdRates(h, solutions, 2);
+      const second = await again;
+      expect(second.outcome).toBe('accepted');
+      expect(second.criticId).toBe(2);
+      expect(((await request(h.app).get('/api/critic').expect(200)).body as CriticReport).id).toBe(2);
+      expect((await request(h.app).get('/api/critic/1').expect(200)).body).toEqual(newest);
+      const scored = (await request(h.app).get(`/api/solutions/${solutions[0]!.id}`).expect(200)).body as { critic: { criticId: number } };
+      expect(scored.critic.criticId).toBe(2);
+      await h.app.locals.services.criticRetrainer.stop();
+    });
 
-  it('on the admin action, after too few labelled solutions a rejection that says how many; recorded in the admin log', async () => {
-    const h = await crowdApp();
-    await insertEpisodeSolutions(h.app, 12, 7);
-    expect((await request(h.app).post('/api/admin/critic/retrain').expect(401)).status).toBe(401);
-    const rater = await newRater(h.app);
-    expect(errorCode(await request(h.app).post('/api/admin/critic/retrain').set('Authorization', rater.auth).expect(403))).toBe('forbidden');
+    it('keeps the current critic when a new one is worse by more than the tolerance, and says why', async () => {
+      const h = await crowdApp({ criticComputer: computerWithAuc(0.9) });
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      let next = h.app.locals.services.criticRetrainer.nextTraining();
+      await crowdRates(h, solutions, 2);
+      expect(await next).toMatchObject({ outcome: 'accepted', criticId: 1, auc: 0.9 });
 
-    const early = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
-    expect(early).toMatchObject({ trigger: 'admin', outcome: 'rejected', criticId: null });
-    expect(early.reason).toBe('a critic needs 10 labelled solutions (each with at least 2 votes); there are 0');
+      const worse = await crowdApp({ criticComputer: computerWithAuc(0.8) }, h);
+      next = worse.app.locals.services.criticRetrainer.nextTraining();
+      const training = (await request(worse.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(await next).toEqual(training);
+      expect(training).toMatchObject({ trigger: 'admin', outcome: 'rejected', criticId: null, auc: 0.8 });
+      expect(training.reason).toMatch(/AUC 0.800 is worse than critic 1's 0.900 by more than 0.05/);
+      expect(((await request(worse.app).get('/api/critic').expect(200)).body as CriticReport).id).toBe(1);
+      expect((await status(worse)).lastTraining).toEqual(training);
 
-    const log = (await request(h.app).get('/api/admin/log').set('Authorization', adminAuth).expect(200)).body as { items: { action: string; target: string; via: string }[] };
-    expect(log.items[0]).toMatchObject({ action: 'critic_retrain', target: `training:${early.id}`, via: 'api' });
-  });
+      // Within the tolerance it replaces the critic.
+      const close = await crowdApp({ criticComputer: computerWithAuc(0.86) }, h);
+      const accepted = (await request(close.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2 });
+    });
 
-  it('is off with CROWDANIM_CRITIC_RETRAIN_RATINGS=0; the admin action still trains', async () => {
-    const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
-    const solutions = await insertEpisodeSolutions(h.app, 12, 7);
-    await crowdRates(h, solutions, 3);
-    const off = await status(h);
-    expect(off.retrain).toMatchObject({ enabled: false, labelledSolutions: 12, ratingsNeeded: 0, running: false });
-    expect(off.lastTraining).toBeNull();
-    expect((await request(h.app).get('/api/critic').expect(404)).body.error.message).toMatch(/automatic retraining is off/);
-    const training = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
-    expect(training).toMatchObject({ outcome: 'accepted', criticId: 1, ratings: 36 });
-  });
+    it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {
+      const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+      await insertEpisodeSolutions(h.app, 12, 7);
+      for (let r = 0; r < 2; r++) {
+        const { auth } = await newRater(h.app);
+        for (let i = 0; i < 12; i++) {
+          const task = (await request(h.app).post('/api/tasks').set('Authorization', auth).expect(201)).body as { taskId: number };
+          await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', auth).send({ value: 1 }).expect(201);
+        }
+      }
+      // Trained on the worker thread, whose answer carries the NaN AUC back.
+      const training = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(training).toMatchObject({ outcome: 'rejected', criticId: null, auc: null });
+      expect(training.reason).toMatch(/every labelled solution is in one class/);
+      expect((await status(h)).critic).toBeNull();
+    });
 
-  it('answers 404 for a critic id that does not exist or is not an id, changing nothing', async () => {
-    const h = await crowdApp();
-    const before = await snapshot(h);
-    for (const path of ['/api/critic/1', '/api/critic/0', '/api/critic/abc', '/api/critic/1.5', '/api/critic/-1']) {
-      const res = await request(h.app).get(path).expect(404);
-      expect(errorCode(res)).toBe('not_found');
-    }
-    expect(await snapshot(h)).toEqual(before);
+    it('records a training that fails, and keeps the critic', async () => {
+      const failing: CriticComputer = { compute: () => Promise.reject(new Error('out of memory in the training thread')), close: () => Promise.resolve() };
+      const h = await crowdApp({ criticComputer: failing });
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      const next = h.app.locals.services.criticRetrainer.nextTraining();
+      await crowdRates(h, solutions, 2);
+      expect(await next).toMatchObject({ trigger: 'ratings', outcome: 'failed', reason: 'out of memory in the training thread', criticId: null });
+      expect((await status(h)).critic).toBeNull();
+      // A failed attempt counts as an attempt: the next automatic one waits for new ratings.
+      expect((await status(h)).retrain.ratingsNeeded).toBe(24);
+    });
+
+    it('on the admin action, after too few labelled solutions a rejection that says how many; recorded in the admin log', async () => {
+      const h = await crowdApp();
+      await insertEpisodeSolutions(h.app, 12, 7);
+      expect((await request(h.app).post('/api/admin/critic/retrain').expect(401)).status).toBe(401);
+      const rater = await newRater(h.app);
+      expect(errorCode(await request(h.app).post('/api/admin/critic/retrain').set('Authorization', rater.auth).expect(403))).toBe('forbidden');
+
+      const early = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(early).toMatchObject({ trigger: 'admin', outcome: 'rejected', criticId: null });
+      expect(early.reason).toBe('a critic needs 10 labelled solutions (each with at least 2 votes); there are 0');
+
+      const log = (await request(h.app).get('/api/admin/log').set('Authorization', adminAuth).expect(200)).body as { items: { action: string; target: string; via: string }[] };
+      expect(log.items[0]).toMatchObject({ action: 'critic_retrain', target: `training:${early.id}`, via: 'api' });
+    });
+
+    it('is off with CROWDANIM_CRITIC_RETRAIN_RATINGS=0; the admin action still trains', async () => {
+      const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      await crowdRates(h, solutions, 3);
+      const off = await status(h);
+      expect(off.retrain).toMatchObject({ enabled: false, labelledSolutions: 12, ratingsNeeded: 0, running: false });
+      expect(off.lastTraining).toBeNull();
+      expect((await request(h.app).get('/api/critic').expect(404)).body.error.message).toMatch(/automatic retraining is off/);
+      const training = (await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(training).toMatchObject({ outcome: 'accepted', criticId: 1, ratings: 36 });
+    });
+
+    it('answers 404 for a critic id that does not exist or is not an id, changing nothing', async () => {
+      const h = await crowdApp();
+      const before = await snapshot(h);
+      for (const path of ['/api/critic/1', '/api/critic/0', '/api/critic/abc', '/api/critic/1.5', '/api/critic/-1']) {
+        const res = await request(h.app).get(path).expect(404);
+        expect(errorCode(res)).toBe('not_found');
+      }
+      expect(await snapshot(h)).toEqual(before);
+    });
   });
 });

@@ -1,7 +1,7 @@
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { voteStanding } from '../domain/wilson.js';
-import { errorCode, insertSolution, makeApp, type Harness } from '../test-support/harness.js';
+import { errorCode, insertSolution, makeApp, type Harness, forEachEngine } from '../test-support/harness.js';
 
 type Item = { id: number; skeleton: string; fitness: number; average: number | null; votes: number; good: boolean | null; score: number; createdAt: string };
 type Page = { items: Item[]; nextCursor: string | null };
@@ -25,76 +25,78 @@ async function allPages(h: Harness, query: string, limit: number): Promise<Item[
   throw new Error('too many pages');
 }
 
-describe('GET /api/solutions', () => {
-  it('ranks by the Wilson lower bound: many good votes beat one', async () => {
-    const h = await makeApp();
-    const one = await insertSolution(h.app);
-    const many = await insertSolution(h.app);
-    const none = await insertSolution(h.app);
-    const bad = await insertSolution(h.app);
-    await setVotes(h, one, 1, 1);
-    await setVotes(h, many, 9, 10);
-    await setVotes(h, bad, 0, 10);
-    const page = (await request(h.app).get('/api/solutions?sort=rating').expect(200)).body as Page;
-    expect(page.items.map((i) => i.id)).toEqual([many, one, bad, none]);
-    expect(page.items[0]).toMatchObject({ average: 0.9, votes: 10, good: true });
-    expect(page.items.find((i) => i.id === none)).toMatchObject({ average: null, votes: 0, good: null, score: 0 });
-    expect(page.nextCursor).toBeNull();
+forEachEngine(() => {
+  describe('GET /api/solutions', () => {
+    it('ranks by the Wilson lower bound: many good votes beat one', async () => {
+      const h = await makeApp();
+      const one = await insertSolution(h.app);
+      const many = await insertSolution(h.app);
+      const none = await insertSolution(h.app);
+      const bad = await insertSolution(h.app);
+      await setVotes(h, one, 1, 1);
+      await setVotes(h, many, 9, 10);
+      await setVotes(h, bad, 0, 10);
+      const page = (await request(h.app).get('/api/solutions?sort=rating').expect(200)).body as Page;
+      expect(page.items.map((i) => i.id)).toEqual([many, one, bad, none]);
+      expect(page.items[0]).toMatchObject({ average: 0.9, votes: 10, good: true });
+      expect(page.items.find((i) => i.id === none)).toMatchObject({ average: null, votes: 0, good: null, score: 0 });
+      expect(page.nextCursor).toBeNull();
+    });
+
+    it('sorts by fitness and by recency, and filters by skeleton (id or short name)', async () => {
+      const h = await makeApp();
+      const a = await insertSolution(h.app, { fitness: 2 });
+      const b = await insertSolution(h.app, { fitness: 5, skeleton: 'hopper-v1' });
+      const c = await insertSolution(h.app, { fitness: 3 });
+      expect(((await request(h.app).get('/api/solutions?sort=fitness')).body as Page).items.map((i) => i.id)).toEqual([b, c, a]);
+      expect(((await request(h.app).get('/api/solutions?sort=recent')).body as Page).items.map((i) => i.id)).toEqual([c, b, a]);
+      expect(((await request(h.app).get('/api/solutions?sort=fitness&skeleton=walker')).body as Page).items.map((i) => i.id)).toEqual([c, a]);
+      expect(((await request(h.app).get('/api/solutions?skeleton=hopper-v1')).body as Page).items.map((i) => i.id)).toEqual([b]);
+      expect(((await request(h.app).get('/api/solutions?skeleton=nothing-v9')).body as Page).items).toEqual([]);
+    });
+
+    it('pages with a cursor through every solution exactly once, ties included', async () => {
+      const h = await makeApp();
+      const ids: number[] = [];
+      for (let i = 0; i < 23; i++) ids.push(await insertSolution(h.app, { fitness: i % 4 }));
+      for (const [i, id] of ids.entries()) await setVotes(h, id, Math.min(i % 3, i % 5), i % 5);
+      for (const sort of ['rating', 'fitness', 'recent']) {
+        const items = await allPages(h, `sort=${sort}`, 5);
+        expect(items.map((i) => i.id).sort((x, y) => x - y)).toEqual(ids);
+      }
+      const byRating = await allPages(h, 'sort=rating', 4);
+      for (let i = 1; i < byRating.length; i++) {
+        const [p, q] = [byRating[i - 1]!, byRating[i]!];
+        expect(p.score > q.score || (p.score === q.score && (p.votes > q.votes || (p.votes === q.votes && p.id > q.id)))).toBe(true);
+      }
+    });
+
+    it('rejects a bad query (400 invalid_request)', async () => {
+      const h = await makeApp();
+      await insertSolution(h.app);
+      for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'limit=1&limit=2']) {
+        const res = await request(h.app).get(`/api/solutions?${query}`);
+        expect(res.status, query).toBe(400);
+        expect(errorCode(res)).toBe('invalid_request');
+      }
+      const page = (await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page;
+      await insertSolution(h.app);
+      const cursor = ((await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page).nextCursor!;
+      expect(page.nextCursor).toBeNull();
+      const wrong = await request(h.app).get(`/api/solutions?sort=fitness&cursor=${cursor}`);
+      expect(wrong.status).toBe(400);
+      expect((wrong.body as { error: { message: string } }).error.message).toContain('sort=recent');
+    });
   });
 
-  it('sorts by fitness and by recency, and filters by skeleton (id or short name)', async () => {
-    const h = await makeApp();
-    const a = await insertSolution(h.app, { fitness: 2 });
-    const b = await insertSolution(h.app, { fitness: 5, skeleton: 'hopper-v1' });
-    const c = await insertSolution(h.app, { fitness: 3 });
-    expect(((await request(h.app).get('/api/solutions?sort=fitness')).body as Page).items.map((i) => i.id)).toEqual([b, c, a]);
-    expect(((await request(h.app).get('/api/solutions?sort=recent')).body as Page).items.map((i) => i.id)).toEqual([c, b, a]);
-    expect(((await request(h.app).get('/api/solutions?sort=fitness&skeleton=walker')).body as Page).items.map((i) => i.id)).toEqual([c, a]);
-    expect(((await request(h.app).get('/api/solutions?skeleton=hopper-v1')).body as Page).items.map((i) => i.id)).toEqual([b]);
-    expect(((await request(h.app).get('/api/solutions?skeleton=nothing-v9')).body as Page).items).toEqual([]);
-  });
-
-  it('pages with a cursor through every solution exactly once, ties included', async () => {
-    const h = await makeApp();
-    const ids: number[] = [];
-    for (let i = 0; i < 23; i++) ids.push(await insertSolution(h.app, { fitness: i % 4 }));
-    for (const [i, id] of ids.entries()) await setVotes(h, id, Math.min(i % 3, i % 5), i % 5);
-    for (const sort of ['rating', 'fitness', 'recent']) {
-      const items = await allPages(h, `sort=${sort}`, 5);
-      expect(items.map((i) => i.id).sort((x, y) => x - y)).toEqual(ids);
-    }
-    const byRating = await allPages(h, 'sort=rating', 4);
-    for (let i = 1; i < byRating.length; i++) {
-      const [p, q] = [byRating[i - 1]!, byRating[i]!];
-      expect(p.score > q.score || (p.score === q.score && (p.votes > q.votes || (p.votes === q.votes && p.id > q.id)))).toBe(true);
-    }
-  });
-
-  it('rejects a bad query (400 invalid_request)', async () => {
-    const h = await makeApp();
-    await insertSolution(h.app);
-    for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'limit=1&limit=2']) {
-      const res = await request(h.app).get(`/api/solutions?${query}`);
-      expect(res.status, query).toBe(400);
-      expect(errorCode(res)).toBe('invalid_request');
-    }
-    const page = (await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page;
-    await insertSolution(h.app);
-    const cursor = ((await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page).nextCursor!;
-    expect(page.nextCursor).toBeNull();
-    const wrong = await request(h.app).get(`/api/solutions?sort=fitness&cursor=${cursor}`);
-    expect(wrong.status).toBe(400);
-    expect((wrong.body as { error: { message: string } }).error.message).toContain('sort=recent');
-  });
-});
-
-describe('GET /api/solutions/:id and its binaries', () => {
-  it('is 404 not_found for an unknown or malformed id', async () => {
-    const h = await makeApp();
-    for (const path of ['/api/solutions/9', '/api/solutions/abc', '/api/solutions/0', '/api/solutions/9/clip', '/api/solutions/-1/genome']) {
-      const res = await request(h.app).get(path);
-      expect(res.status, path).toBe(404);
-      expect(errorCode(res)).toBe('not_found');
-    }
+  describe('GET /api/solutions/:id and its binaries', () => {
+    it('is 404 not_found for an unknown or malformed id', async () => {
+      const h = await makeApp();
+      for (const path of ['/api/solutions/9', '/api/solutions/abc', '/api/solutions/0', '/api/solutions/9/clip', '/api/solutions/-1/genome']) {
+        const res = await request(h.app).get(path);
+        expect(res.status, path).toBe(404);
+        expect(errorCode(res)).toBe('not_found');
+      }
+    });
   });
 });

@@ -1,5 +1,7 @@
 import type { Logger } from 'pino';
 import { GroupCommit, type GroupCommitStats } from '../db/group-commit.js';
+import { PgRatingLoop } from '../repositories/pg/rating-loop.js';
+import { PgStore } from '../repositories/pg/store.js';
 import { SqliteStore } from '../repositories/sqlite-store.js';
 import type { Store } from '../repositories/store.js';
 import { AdminService } from './admin.js';
@@ -78,6 +80,18 @@ export interface Services {
   now: () => number;
 }
 
+/** The PostgreSQL rating loop: each lease and vote its own transaction with row locks (repositories/pg/rating-loop.ts). */
+function pgLoop(store: Store, settings: ServiceSettings, now: () => number, onVote: () => void): { tasks: TaskAssigner; ratings: VoteRecorder; writes: LoopWrites } {
+  if (!(store instanceof PgStore)) throw new Error(`no rating loop for the ${store.engine} engine`);
+  const loop = new PgRatingLoop(
+    store.pool,
+    { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate, simulation: settings.simulation },
+    now,
+    onVote,
+  );
+  return { tasks: loop, ratings: loop, writes: loop };
+}
+
 /** The SQLite rating loop: the synchronous repositories, every lease and vote a unit of one group commit. */
 function sqliteLoop(store: SqliteStore, settings: ServiceSettings, now: () => number, onVote: () => void): { tasks: TaskAssigner; ratings: VoteRecorder; writes: LoopWrites } {
   // The rating loop's writes (task leases and votes) share commits.
@@ -107,9 +121,9 @@ export function createServices(
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
   const criticRetrainer = new CriticRetrainer(repos, criticComputer, settings.criticRetrain, now, logger);
   const solutions = new SolutionService(repos, resim, now, settings.glitchThreshold);
-  if (!(repos instanceof SqliteStore)) throw new Error(`no rating loop for the ${repos.engine} engine`);
   let started: Promise<void> | undefined;
-  const loop = sqliteLoop(repos, settings, now, () => criticRetrainer.noteVotes(1));
+  const onVote = () => criticRetrainer.noteVotes(1);
+  const loop = repos instanceof SqliteStore ? sqliteLoop(repos, settings, now, onVote) : pgLoop(repos, settings, now, onVote);
   return {
     store: repos,
     raters,

@@ -1,9 +1,7 @@
 import { SqliteError } from 'better-sqlite3';
-import { aggregate, type Aggregate } from '../domain/aggregate.js';
-import { voteStanding } from '../domain/wilson.js';
-import { conflict, forbidden, notFound } from '../errors.js';
 import type { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
+import { alreadyRated, assertVotable, voteEffect } from './vote-rules.js';
 
 import type { VoteResult } from '@crowdanim/core/schema';
 
@@ -25,29 +23,18 @@ export class RatingService {
     const { tasks, ratings, solutions } = repos;
     this.voteUnit = (raterId: string, taskId: number, value: 0 | 1, glitch: boolean, now: number): VoteResult => {
       const task = tasks.forVote(taskId);
-      if (!task) throw notFound(`no task ${taskId}`);
-      if (task.rater_id !== raterId) throw forbidden(`task ${taskId} was issued to another rater`);
-      if (task.used === 1) throw conflict('task_used', `task ${taskId} has already been rated`);
-      if (task.released === 1 || task.expires_at <= now) {
-        throw conflict('task_expired', `the lease of task ${taskId} expired at ${new Date(task.expires_at).toISOString()}; ask for a new task`);
-      }
-      // Whether the vote counts follows the solution's gold status now; the
-      // lease count follows the task (a gold check never held one).
-      const goldVote = task.solution_gold !== null;
-      const leaseHeld = task.gold === 0;
+      assertVotable(task, raterId, taskId, now);
+      const { goldVote, leaseHeld, voteSum, voteCount, standing, shown } = voteEffect(task, value);
       try {
         ratings.insert({ raterId, solutionId: task.solution_id, taskId, value, createdAt: now, simulated: simulation, gold: goldVote, glitch });
       } catch (error) {
         if (error instanceof SqliteError && error.code === 'SQLITE_CONSTRAINT_UNIQUE') {
-          throw conflict('already_rated', `this rater has already rated solution ${task.solution_id}`);
+          throw alreadyRated(task.solution_id);
         }
         throw error;
       }
       if (!tasks.markUsed(taskId)) throw new Error(`task ${taskId} changed state during the vote`);
       const glitchFlag = glitch ? 1 : 0;
-      const voteSum = task.vote_sum + (goldVote ? 0 : value);
-      const voteCount = task.vote_count + (goldVote ? 0 : 1);
-      const standing = voteStanding(voteSum, voteCount);
       if (!goldVote && leaseHeld) {
         const flagsChanged = standing.uncertain !== (task.uncertain === 1) || standing.settled !== (task.settled === 1);
         solutions.recordVote(task.solution_id, voteSum, voteCount, standing, flagsChanged, glitchFlag);
@@ -55,8 +42,6 @@ export class RatingService {
         solutions.recordVoteGeneral(task.solution_id, { counted: goldVote ? 0 : 1, value, lease: leaseHeld ? 1 : 0, glitch: glitchFlag }, standing);
       }
       this.onVote();
-      // A gold check answers like any task: with the tally of the votes on that solution.
-      const shown: Aggregate = goldVote ? aggregate(task.gold_sum + value, task.gold_count + 1) : aggregate(voteSum, voteCount);
       return { solutionId: task.solution_id, ...shown };
     };
   }

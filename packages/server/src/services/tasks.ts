@@ -19,7 +19,7 @@ export interface TaskSettings {
 }
 
 /** Uniform in [0, 1) from the system's CSPRNG: raters must not predict gold checks. */
-const uniform = (): number => randomInt(0, 2 ** 47) / 2 ** 47;
+export const uniform = (): number => randomInt(0, 2 ** 47) / 2 ** 47;
 
 /** A fresh random tie-break key (31 bits). */
 export const drawShuffle = (): number => randomInt(0, 2 ** 31 - 1);

@@ -1,12 +1,14 @@
 /**
  * Test helpers: an app on a fresh database of the engine under test (SQLite
- * in memory, or a schema of its own on the test PostgreSQL server when
- * CROWDANIM_TEST_ENGINE=postgres: see vitest.config.ts), a clock the test
+ * in memory, or a schema of its own on the run's PostgreSQL server, started
+ * by vitest.config.ts's globalSetup; forEachEngine runs a file's tests on
+ * each), a clock the test
  * moves, raters, solutions inserted directly (for tests about tasks and
  * votes, which need no re-simulation), SQL for checks in either engine, and
  * whole-database snapshots to prove a rejected request changed nothing.
  */
 import request from 'supertest';
+import { beforeAll, describe } from 'vitest';
 import { openDatabase, type Db } from '../db/open.js';
 import { createApp, type AppOptions, type CrowdApp } from '../http/app.js';
 import type { Engine } from '../repositories/store.js';
@@ -42,8 +44,20 @@ export interface Harness extends Sql {
   another(options?: Partial<AppOptions>): Promise<Harness>;
 }
 
-/** The engine the route tests run on (vitest.config.ts runs them once per engine). */
-export const TEST_ENGINE: Engine = process.env.CROWDANIM_TEST_ENGINE === 'postgres' ? 'postgres' : 'sqlite';
+/** The engines the API tests run on: both, unless CROWDANIM_TEST_ENGINES names fewer (e.g. "sqlite" for a quick local run). */
+export const TEST_ENGINES: Engine[] = (['sqlite', 'postgres'] as const).filter((engine) => (process.env.CROWDANIM_TEST_ENGINES ?? 'sqlite,postgres').split(',').includes(engine));
+
+let currentEngine: Engine = 'sqlite';
+
+/** Runs `body`'s tests once per engine, in a describe block named after it: makeApp() then opens that engine's database. */
+export function forEachEngine(body: () => void): void {
+  describe.each(TEST_ENGINES)('on %s', (engine) => {
+    beforeAll(() => {
+      currentEngine = engine;
+    });
+    body();
+  });
+}
 
 export function sqliteSql(db: Db): Sql {
   const all = <T>(sql: string, params: unknown[]) => db.prepare(sql).all(...params) as T[];
@@ -74,7 +88,7 @@ export async function makeApp(options: Partial<AppOptions> = {}, schema?: string
   const clock = manualClock();
   // The critic retrains by itself only in the tests that ask for it.
   const base = { now: clock.now, clientDir: '/nonexistent/client/dist', ...options, criticRetrain: { everyRatings: 0, ...options.criticRetrain } };
-  if (TEST_ENGINE === 'postgres' && options.db === undefined) {
+  if (currentEngine === 'postgres' && options.db === undefined) {
     const opened = await openTestPgStore(schema);
     const app = createApp({ ...base, store: opened.store });
     await app.locals.services.ready();

@@ -1,0 +1,212 @@
+import type pg from 'pg';
+import type { GroupCommitStats } from '../../db/group-commit.js';
+import { inTransaction } from '../../db/pg/pool.js';
+import type { AssignmentPolicyId } from '../../services/assignment.js';
+import type { LoopWrites, TaskAssigner, VoteRecorder } from '../../services/index.js';
+import type { VoteResult } from '../../services/ratings.js';
+import { drawShuffle, uniform, type Task } from '../../services/tasks.js';
+import { alreadyRated, assertVotable, voteEffect } from '../../services/vote-rules.js';
+import type { TaskForVote } from '../tasks.js';
+import { rows } from './store.js';
+
+export interface PgLoopSettings {
+  targetVotes: number;
+  leaseMs: number;
+  assignment: AssignmentPolicyId;
+  goldRate: number;
+  simulation: boolean;
+}
+
+/** Never the rater's own, never one the rater rated, never hidden ($1 is the rater). */
+const ELIGIBLE = `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> $1)
+  AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = $1 AND r.solution_id = solutions.id)`;
+
+/**
+ * The rating loop on PostgreSQL, correct with any number of instances on
+ * one database:
+ * - a lease is one transaction that takes the rater's transaction-level
+ *   advisory lock (one open task per rater, however many requests race),
+ *   picks its solution with FOR UPDATE SKIP LOCKED among those whose load
+ *   (votes + open leases) is below the target, and increments the load of
+ *   that locked row: the row lock and the re-checked `load < target` mean
+ *   no two instances ever lease past the target (a row another
+ *   transaction holds is skipped, not waited for);
+ * - a vote locks its task and solution rows (FOR UPDATE), so the counters
+ *   it writes are computed from the current row: no lost update;
+ * - expired leases are handed back by whichever instance gets the sweep's
+ *   try-lock first (pg_try_advisory_xact_lock), in a transaction of its
+ *   own, never by two at once.
+ * Ties among equal loads start at a random point of the shuffle order and
+ * wrap around, as on SQLite, in one ORDER BY.
+ */
+export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
+  /** No open lease expires before this (ms): see TaskService. Valid for every instance, since every lease lasts leaseMs. */
+  private sweepAfter = -Infinity;
+  private inFlight = 0;
+  private idleWaiters: (() => void)[] = [];
+  readonly stats: GroupCommitStats = { transactions: 0, units: 0 };
+
+  constructor(
+    private readonly pool: pg.Pool,
+    private readonly settings: PgLoopSettings,
+    private readonly now: () => number,
+    /** Called after each vote's commit. */
+    private readonly onVote: () => void = () => {},
+  ) {}
+
+  assign(raterId: string): Promise<Task | undefined> {
+    return this.track(async () => {
+      const now = this.now();
+      if (now >= this.sweepAfter) await this.sweep(now);
+      return inTransaction(this.pool, async (client) => {
+        await client.query('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]);
+        const open = await rows<{ id: number; solution_id: number; expires_at: number }>(
+          client,
+          'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1',
+          [raterId, now],
+        );
+        if (open[0]) return { taskId: open[0].id, solutionId: open[0].solution_id, expiresAt: open[0].expires_at };
+        const solutionId = await this.pick(client, raterId);
+        if (solutionId === undefined) return undefined;
+        const expiresAt = now + this.settings.leaseMs;
+        if (this.settings.goldRate > 0 && uniform() < this.settings.goldRate) {
+          const gold = await client.query<{ id: number }>(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId]);
+          if (gold.rows[0]) {
+            const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1);
+            return { taskId, solutionId: gold.rows[0].id, expiresAt };
+          }
+        }
+        const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0);
+        await client.query('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]);
+        return { taskId, solutionId, expiresAt };
+      });
+    });
+  }
+
+  vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> {
+    return this.track(async () => {
+      const now = this.now();
+      const result = await inTransaction(this.pool, async (client) => {
+        const task = (
+          await rows<TaskForVote>(
+            client,
+            `SELECT t.*, s.vote_sum, s.vote_count, s.uncertain, s.settled, s.gold AS solution_gold, s.gold_sum, s.gold_count
+             FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`,
+            [taskId],
+          )
+        )[0];
+        assertVotable(task, raterId, taskId, now);
+        const effect = voteEffect(task, value);
+        const inserted = await client.query(
+          `INSERT INTO ratings (rater_id, solution_id, task_id, value, created_at, simulated, gold, glitch) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
+           ON CONFLICT (rater_id, solution_id) DO NOTHING`,
+          [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0],
+        );
+        if (inserted.rowCount !== 1) throw alreadyRated(task.solution_id);
+        await client.query('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]);
+        const counted = effect.goldVote ? 0 : 1;
+        const lease = effect.leaseHeld ? 1 : 0;
+        await client.query(
+          `UPDATE solutions SET vote_sum = $1, vote_count = $2, gold_sum = gold_sum + $3::int * $4::int, gold_count = gold_count + $3,
+             open_leases = open_leases - $5, load = load + $6 - $5, wilson_lower = $7, uncertain = $8, settled = $9, glitch_flags = glitch_flags + $10
+           WHERE id = $11`,
+          [
+            effect.voteSum,
+            effect.voteCount,
+            1 - counted,
+            value,
+            lease,
+            counted,
+            effect.standing.wilsonLower,
+            effect.standing.uncertain ? 1 : 0,
+            effect.standing.settled ? 1 : 0,
+            glitch ? 1 : 0,
+            task.solution_id,
+          ],
+        );
+        return { solutionId: task.solution_id, ...effect.shown };
+      });
+      this.onVote();
+      return result;
+    });
+  }
+
+  /** Resolves once no lease or vote of this instance is under way. */
+  idle(): Promise<void> {
+    if (this.inFlight === 0) return Promise.resolve();
+    return new Promise((resolve) => this.idleWaiters.push(resolve));
+  }
+
+  private async track<T>(work: () => Promise<T>): Promise<T> {
+    this.inFlight++;
+    try {
+      const value = await work();
+      this.stats.transactions++;
+      this.stats.units++;
+      return value;
+    } finally {
+      if (--this.inFlight === 0) {
+        const waiters = this.idleWaiters;
+        this.idleWaiters = [];
+        for (const resolve of waiters) resolve();
+      }
+    }
+  }
+
+  private async insertTask(client: pg.PoolClient, raterId: string, solutionId: number, now: number, expiresAt: number, gold: 0 | 1): Promise<number> {
+    const inserted = await rows<{ id: number }>(client, 'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at, gold) VALUES (?, ?, ?, ?, ?) RETURNING id', [
+      raterId,
+      solutionId,
+      now,
+      expiresAt,
+      gold,
+    ]);
+    if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
+    return inserted[0]!.id;
+  }
+
+  /** The policy's pick, locked for this transaction; undefined when nothing is left for the rater. */
+  private async pick(client: pg.PoolClient, raterId: string): Promise<number | undefined> {
+    const from = drawShuffle();
+    const target = this.settings.targetVotes;
+    if (this.settings.assignment === 'fewest') {
+      const picked = await client.query<{ id: number }>(
+        `SELECT id FROM solutions WHERE load < $2 AND gold IS NULL AND ${ELIGIBLE}
+         ORDER BY load, shuffle < $3, shuffle LIMIT 1 FOR UPDATE SKIP LOCKED`,
+        [raterId, target, from],
+      );
+      return picked.rows[0]?.id;
+    }
+    // `active`: uncertain unsettled solutions first, the critic's least sure first among equal loads; then the rest of the unsettled.
+    for (const uncertain of [1, 0]) {
+      const picked = await client.query<{ id: number }>(
+        `SELECT id FROM solutions WHERE settled = 0 AND uncertain = $4 AND load < $2 AND gold IS NULL AND ${ELIGIBLE}
+         ORDER BY load, critic_margin, shuffle < $3, shuffle LIMIT 1 FOR UPDATE SKIP LOCKED`,
+        [raterId, target, from, uncertain],
+      );
+      if (picked.rows[0]) return picked.rows[0].id;
+    }
+    return undefined;
+  }
+
+  /** Hands expired leases back, unless another instance is doing it right now. */
+  private async sweep(now: number): Promise<void> {
+    const next = await inTransaction(this.pool, async (client) => {
+      const lock = await client.query<{ locked: boolean }>('SELECT pg_try_advisory_xact_lock(hashtext(current_schema() || $1)) AS locked', ['crowdanim:lease-sweep']);
+      if (!lock.rows[0]!.locked) return undefined;
+      await client.query(
+        `WITH released AS (
+           UPDATE tasks SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= $1 RETURNING solution_id, gold
+         ), counts AS (
+           SELECT solution_id, count(*)::int AS n FROM released WHERE gold = 0 GROUP BY solution_id
+         )
+         UPDATE solutions s SET open_leases = s.open_leases - counts.n, load = s.load - counts.n FROM counts WHERE s.id = counts.solution_id`,
+        [now],
+      );
+      const earliest = await rows<{ next: number | null }>(client, 'SELECT min(expires_at) AS next FROM tasks WHERE used = 0 AND released = 0');
+      return earliest[0]?.next ?? null;
+    });
+    // A lease made later anywhere expires at least leaseMs after now.
+    if (next !== undefined) this.sweepAfter = Math.min(next ?? Infinity, now + this.settings.leaseMs);
+  }
+}
