@@ -1,5 +1,6 @@
 import { EpisodeRunner, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/sim';
-import { describeIssues, toWorkerSchema, type FromWorker, type WorkerEvaluation } from './protocol.js';
+import { toWorkerSchema, type FromWorker, type WorkerEvaluation } from './protocol.js';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 /**
  * The inside of an evaluation worker, independent of the transport: it
@@ -12,7 +13,7 @@ export function createEvaluatorHandler(post: (message: FromWorker, transfer?: Ar
   return (data) => {
     const parsed = toWorkerSchema.safeParse(data);
     if (!parsed.success) {
-      post({ type: 'failed', jobId: null, message: `invalid message to worker: ${describeIssues(parsed.error)}` });
+      post({ type: 'failed', jobId: null, message: `invalid message to worker: ${formatZodIssues(parsed.error)}` });
       return;
     }
     const message = parsed.data;

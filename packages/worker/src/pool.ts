@@ -1,5 +1,6 @@
 import type { ExperimentConfig, Genome } from '@crowdanim/core/sim';
-import { describeIssues, fromWorkerSchema, type ToWorker, type WorkerEvaluation } from './protocol.js';
+import { fromWorkerSchema, type ToWorker, type WorkerEvaluation } from './protocol.js';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 /** What a pool needs of one worker, whatever the platform. */
 export interface WorkerHandle {
@@ -205,7 +206,7 @@ export class EvaluationPool {
     if (slot.dead) return;
     const parsed = fromWorkerSchema.safeParse(data);
     if (!parsed.success) {
-      this.replace(slot, `invalid message from worker: ${describeIssues(parsed.error)}`);
+      this.replace(slot, `invalid message from worker: ${formatZodIssues(parsed.error)}`);
       return;
     }
     const message = parsed.data;

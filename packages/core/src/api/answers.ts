@@ -78,7 +78,8 @@ export function checkResponse(operation: OperationId, status: number, body: unkn
   const route: RouteSpec = apiRoutes[operation];
   const success = route.success[status];
   if (success) {
-    if (!('schema' in success)) throw new Error(`${operation} answers ${status} without a JSON body`);
+    // A media type of its own (a clip, a PNG, the tfjs model.json): the document says what it is, no zod schema does.
+    if (!('schema' in success)) return;
     const parsed = success.schema.safeParse(body);
     if (!parsed.success) throw new Error(`${operation} ${status}: ${formatZodIssues(parsed.error, { max: 5 })}`);
     return;

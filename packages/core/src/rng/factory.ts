@@ -4,6 +4,7 @@ import { createChaosRng, restoreChaosRng } from './chaos.js';
 import { rngStateSchema } from './schema.js';
 import { createSeededRng, restoreSeededRng } from './seeded.js';
 import type { Rng, RngKind, RngState } from './types.js';
+import { formatZodIssues } from '../validation/format-issues.js';
 
 export const RNG_KINDS: readonly RngKind[] = ['builtin', 'seeded', 'chaos'];
 
@@ -32,7 +33,7 @@ export function createRng(kind: RngKind, seed: number): Rng {
 export function restoreRng(state: RngState): Rng {
   const parsed = rngStateSchema.safeParse(state);
   if (!parsed.success) {
-    throw new Error(`invalid rng state: ${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')}`);
+    throw new Error(`invalid rng state: ${formatZodIssues(parsed.error)}`);
   }
   const s = parsed.data;
   switch (s.kind) {

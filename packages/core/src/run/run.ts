@@ -9,6 +9,7 @@ import type { JsonValue } from '../optim/types.js';
 import { createRng, restoreRng } from '../rng/factory.js';
 import { rngStateSchema } from '../rng/schema.js';
 import type { Rng } from '../rng/types.js';
+import { formatZodIssues } from '../validation/format-issues.js';
 
 /** One generation's figures. */
 export interface GenerationStats {
@@ -136,7 +137,7 @@ export class ExperimentRun {
   static restore(checkpointInput: unknown): ExperimentRun {
     const parsed = runCheckpointSchema.safeParse(checkpointInput);
     if (!parsed.success) {
-      throw new Error(`invalid checkpoint: ${parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ')}`);
+      throw new Error(`invalid checkpoint: ${formatZodIssues(parsed.error)}`);
     }
     const checkpoint = parsed.data;
     return new ExperimentRun({

@@ -1,6 +1,7 @@
 import type { NextFunction, Request, RequestHandler, Response } from 'express';
 import { z } from 'zod';
 import { badRequest, notFound } from '../errors.js';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 export interface Schemas {
   body?: z.ZodType;
@@ -15,15 +16,7 @@ export interface Input<S extends Schemas> {
   params: Out<S['params']>;
 }
 
-function describe(error: z.ZodError, where: string): string {
-  return error.issues
-    .slice(0, 5)
-    .map((issue) => {
-      const path = issue.path.length > 0 ? issue.path.join('.') : where;
-      return `${path}: ${issue.message}`;
-    })
-    .join('; ');
-}
+const describe = (error: z.ZodError, where: string): string => formatZodIssues(error, { root: where, max: 5 });
 
 /**
  * Validates the request with zod and hands the parsed input to the handler:

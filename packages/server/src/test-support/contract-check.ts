@@ -26,7 +26,7 @@ export function takeContractViolations(): string[] {
 const document = openApiDocument() as Json & { paths: Record<string, Record<string, { responses: Record<string, { content?: Record<string, unknown> }> }>> };
 // ajv-formats is CommonJS: its default export arrives as the module object under NodeNext.
 const addFormats = ((addFormatsModule as unknown as { default?: typeof addFormatsModule }).default ?? addFormatsModule) as unknown as (ajv: Ajv2020) => void;
-const ajv = new Ajv2020({ strict: false, allErrors: true });
+const ajv = new Ajv2020({ strict: false });
 addFormats(ajv);
 ajv.addSchema({ ...document, $id: 'crowdanim-openapi' });
 const validators = new Map<string, ValidateFunction>();

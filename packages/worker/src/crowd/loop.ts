@@ -46,6 +46,7 @@ import {
   type Publisher,
 } from '../cli/server-api.js';
 import type { CriticStatus } from '@crowdanim/core/api';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 export const CROWD_LOOP_FORMAT = 'crowdanim-crowd-loop-checkpoint';
 
@@ -210,7 +211,7 @@ export function loadCrowdLoop(file: string): CrowdLoopState {
   try {
     parsed = checkpointSchema.parse(JSON.parse(readFileSync(file, 'utf8')));
   } catch (error) {
-    const detail = error instanceof z.ZodError ? error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`).join('; ') : (error as Error).message;
+    const detail = error instanceof z.ZodError ? formatZodIssues(error) : (error as Error).message;
     throw new CrowdLoopFileError(`${file}: not a crowd-loop checkpoint (${detail})`);
   }
   try {

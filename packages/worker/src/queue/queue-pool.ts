@@ -4,7 +4,6 @@ import { Queue, QueueEvents, type Job } from 'bullmq';
 import type { Redis } from 'ioredis';
 import { PoolFailure, type EvaluateOptions } from '../pool.js';
 import type { WorkerEvaluation } from '../protocol.js';
-import { describeIssues } from '../protocol.js';
 import { checkRedis, redisClient } from './connection.js';
 import {
   decodeResults,
@@ -17,6 +16,7 @@ import {
   shardResultSchema,
   type ShardJob,
 } from './protocol.js';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 export interface QueuePoolOptions {
   /** redis://HOST:PORT */
@@ -177,7 +177,7 @@ export class QueuePool {
       }
       const roundTripMs = performance.now() - added;
       const parsed = shardResultSchema.safeParse(typeof value === 'string' ? JSON.parse(value) : value);
-      if (!parsed.success) throw new PoolFailure(`shard ${s} of generation ${generation}: invalid result from the queue: ${describeIssues(parsed.error)}`);
+      if (!parsed.success) throw new PoolFailure(`shard ${s} of generation ${generation}: invalid result from the queue: ${formatZodIssues(parsed.error)}`);
       const result = parsed.data;
       if (result.runId !== this.runId || result.generation !== generation || result.shard !== s || result.configHash !== configHash) {
         throw new PoolFailure(

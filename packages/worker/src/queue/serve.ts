@@ -4,7 +4,6 @@ import { UnrecoverableError, Worker, type Job } from 'bullmq';
 import type { Redis } from 'ioredis';
 import { createNodePool } from '../node/node-pool.js';
 import type { EvaluationPool } from '../pool.js';
-import { describeIssues } from '../protocol.js';
 import { checkRedis, redisClient } from './connection.js';
 import { runKeyOf } from './queue-pool.js';
 import {
@@ -16,6 +15,7 @@ import {
   shardJobSchema,
   type ShardResult,
 } from './protocol.js';
+import { formatZodIssues } from '@crowdanim/core/schema';
 
 export interface ServeOptions {
   /** redis://HOST:PORT */
@@ -71,7 +71,7 @@ export async function serveQueue(options: ServeOptions): Promise<QueueServer> {
 
   const processor = async (job: Job): Promise<ShardResult> => {
     const parsed = shardJobSchema.safeParse(job.data);
-    if (!parsed.success) throw new UnrecoverableError(`job ${job.id}: not a shard job (${describeIssues(parsed.error)}); refused`);
+    if (!parsed.success) throw new UnrecoverableError(`job ${job.id}: not a shard job (${formatZodIssues(parsed.error)}); refused`);
     const data = parsed.data;
     const label = `run ${data.runId} generation ${data.generation} shard ${data.shard}`;
     if (hashConfig(data.config) !== data.configHash) throw new UnrecoverableError(`${label}: the config does not match its hash; refused`);
