@@ -1,6 +1,6 @@
 import react from '@vitejs/plugin-react';
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 
 /**
  * `@crowdanim/core-src/<file>`: one of core's source files that imports no
@@ -21,10 +21,31 @@ export const coreSource = { find: /^@crowdanim\/core-src\//, replacement: fileUR
  * core/sim, the worker pool and uPlot; the tfjs export is a dynamic import on
  * click. `pnpm bench` checks what each route loads.
  */
+/**
+ * The early entry (src/boot/early.ts) as an async module script at the top
+ * of index.html's head, so it runs as soon as it arrives, before the main
+ * chunk has downloaded. Vite puts every script it finds in index.html into
+ * one entry; this one is a separate input, and its tag is added here.
+ */
+function earlyEntry(): Plugin {
+  return {
+    name: 'crowdanim-early-entry',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, ctx) {
+        const chunk = Object.values(ctx.bundle ?? {}).find((c) => c.type === 'chunk' && c.isEntry && c.name === 'early');
+        if (!chunk) throw new Error('the build has no early entry chunk');
+        return [{ tag: 'script', attrs: { type: 'module', async: true, crossorigin: true, src: `/${chunk.fileName}` }, injectTo: 'head-prepend' }];
+      },
+    },
+  };
+}
+
 const api = { '/api': { target: 'http://127.0.0.1:3000', changeOrigin: false } };
 
 export default defineConfig({
-  plugins: [react()],
+  plugins: [react(), earlyEntry()],
   resolve: { alias: [coreSource] },
   worker: { format: 'es' },
   server: { proxy: api },
@@ -35,5 +56,6 @@ export default defineConfig({
     sourcemap: false,
     // tfjs (on-click chunk) is large on purpose; the rating pages are checked by `bench`.
     chunkSizeWarningLimit: 2500,
+    rollupOptions: { input: { index: fileURLToPath(new URL('index.html', import.meta.url)), early: fileURLToPath(new URL('src/boot/early.ts', import.meta.url)) } },
   },
 });

@@ -2,7 +2,8 @@
 // Prints the JavaScript each route loads, gzipped, from the build in dist/
 // (run `vite build` first; `pnpm bench` does both). The figures follow the
 // manifest Vite writes (dist/.vite/manifest.json):
-//   rater  = the entry chunk and its static imports (the /rate route is part of the entry)
+//   rater  = the entry chunks index.html loads (the main one, with the /rate route, and the early one that
+//            asks for the first task: src/boot/early.ts) and their static imports
 //   studio = that, plus the lazy studio chunk with its static and dynamic
 //            imports, plus the Web Worker chunks it starts
 //   embed  = the entry and the lazy embedded player's chunk (/embed/:id in an iframe)
@@ -21,11 +22,13 @@ if (!existsSync(manifestFile)) {
 const manifest = JSON.parse(readFileSync(manifestFile, 'utf8'));
 const byFile = new Map(Object.values(manifest).map((chunk) => [chunk.file, chunk]));
 
-const entryKey = Object.keys(manifest).find((k) => manifest[k].isEntry);
+// index.html's own entry, and the early entry it loads beside it.
+const entryKey = Object.keys(manifest).find((k) => manifest[k].isEntry && /index\.html$/.test(k));
+const earlyKey = Object.keys(manifest).find((k) => manifest[k].isEntry && /boot\/early\.ts$/.test(k));
 const studioKey = Object.keys(manifest).find((k) => /studio\/StudioPage\.tsx$/.test(k));
 const embedKey = Object.keys(manifest).find((k) => /embed\/EmbedPage\.tsx$/.test(k));
-if (!entryKey || !studioKey || !embedKey) {
-  console.error('the manifest has no entry, no studio chunk or no embed chunk');
+if (!entryKey || !earlyKey || !studioKey || !embedKey) {
+  console.error('the manifest has no entry, no early entry, no studio chunk or no embed chunk');
   process.exit(1);
 }
 
@@ -60,10 +63,10 @@ function sizes(file) {
   return cache.get(file);
 }
 
-const rater = [...closure([entryKey])].filter((f) => f.endsWith('.js'));
+const rater = [...closure([earlyKey, entryKey])].filter((f) => f.endsWith('.js'));
 // The entry is already loaded when the studio chunk arrives: its own dynamic imports (the on-click tfjs export) are not the studio's.
 const studio = [...closure([studioKey], { dynamic: true }, new Set(rater))].filter((f) => f.endsWith('.js'));
-const embed = [...closure([entryKey, embedKey])].filter((f) => f.endsWith('.js'));
+const embed = [...closure([earlyKey, entryKey, embedKey])].filter((f) => f.endsWith('.js'));
 const kb = (n) => (n / 1024).toFixed(1);
 const total = (files) => files.reduce((n, f) => n + sizes(f).gzip, 0);
 

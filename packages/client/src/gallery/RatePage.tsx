@@ -1,14 +1,14 @@
 import { useCallback, useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
-import { ApiError, getClipBytes, requestTask } from '../api/client';
+import { ApiError, requestTask } from '../api/client';
 import type { Task } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
-import { sceneOfClipBytes } from '../clip/load';
+import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { describeMotion, motionFacts } from '../clip/summary';
 import type { QueuedVote, VoteOutcome } from '../offline/vote-queue';
 import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
-import { takeFirstTask, type FirstTask } from './first-task';
+import { peekFirstTask, takeFirstTask, type FirstTask } from './first-task';
 import type { SwipeVerdict } from './swipe';
 import { useSwipe } from './useSwipe';
 import { readVoteCount } from './votes';
@@ -59,9 +59,11 @@ function settledNotice(outcome: VoteOutcome): string | null {
  * Imports core's clip entry point and zod-free skeleton data only.
  */
 export function RatePage() {
-  const [phase, setPhase] = useState<Phase>('loading');
-  const [task, setTask] = useState<Task | null>(null);
-  const [scene, setScene] = useState<Scene | null>(null);
+  // The early request's answer when it is already here: the first render shows the clip, with no effect and second render first.
+  const [first] = useState(peekFirstTask);
+  const [phase, setPhase] = useState<Phase>(first?.kind ?? 'loading');
+  const [task, setTask] = useState<Task | null>(first?.kind === 'task' ? first.task : null);
+  const [scene, setScene] = useState<Scene | null>(first?.kind === 'task' ? first.scene : null);
   const [error, setError] = useState<string | null>(null);
   const [notice, setNotice] = useState<string | null>(null);
   const [votes, setVotes] = useState(readVoteCount);
@@ -83,10 +85,8 @@ export function RatePage() {
       setPhase('empty');
       return;
     }
-    const loaded = await sceneOfClipBytes(answer.bytes, answer.task.solutionId);
-    if (mine !== generation.current) return;
     setTask(answer.task);
-    setScene(loaded);
+    setScene(answer.scene);
     setPhase('task');
   }, []);
 
@@ -100,7 +100,7 @@ export function RatePage() {
       else if ((await voteQueue.flush()) === 'offline') answer = { kind: 'offline' };
       else {
         const next = await requestTask();
-        answer = next ? { kind: 'task', task: next, bytes: await getClipBytes(next.solutionId) } : { kind: 'empty' };
+        answer = next ? { kind: 'task', task: next, scene: await loadSolutionScene(next.solutionId) } : { kind: 'empty' };
       }
       if (mine !== generation.current) return;
       await showTask(mine, answer);
@@ -112,11 +112,13 @@ export function RatePage() {
   }, [showTask]);
 
   useEffect(() => {
-    void loadTask();
+    // Shown from the first render already: take it, so a later load asks the server again.
+    if (!(first && takeFirstTask())) void loadTask();
+    void voteQueue.pending().then((left) => setWaiting(left.length));
     return () => {
       generation.current++;
     };
-  }, [loadTask]);
+  }, [loadTask, first]);
 
   // Votes settle here or in the background (the network came back on another page): keep the count and say what did not count.
   useEffect(

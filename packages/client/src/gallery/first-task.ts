@@ -1,34 +1,49 @@
-import { getClipBytes, requestTask } from '../api/client';
+import { requestTask } from '../api/client';
 import type { Task } from '../api/types';
+import { loadSolutionScene } from '../clip/load';
+import type { Scene } from '../clip/scene';
 import { voteQueue } from '../offline/votes';
 
-/** The rating page's first answer: a task with its clip's bytes, nothing left, or votes that wait for the network. */
-export type FirstTask = { kind: 'task'; task: Task; bytes: Uint8Array } | { kind: 'empty' } | { kind: 'offline' };
+/** The rating page's first answer: a task with its clip's scene, nothing left, or votes that wait for the network. */
+export type FirstTask = { kind: 'task'; task: Task; scene: Scene } | { kind: 'empty' } | { kind: 'offline' };
 
 /**
- * The task and clip of /rate, asked for as soon as the entry script runs
- * (main.tsx), before React renders: on a slow phone network the requests
- * then overlap the page's start instead of following it. Queued votes go
+ * The task and clip of /rate, asked for as soon as the early entry runs
+ * (boot/early.ts), while the main chunk still downloads: on a slow phone
+ * network the requests then overlap the download instead of following it,
+ * and the clip is decoded while the CPU would wait anyway. Queued votes go
  * first, or the server would hand back the task one of them answers.
  */
 export async function fetchFirstTask(): Promise<FirstTask> {
   if ((await voteQueue.flush()) === 'offline') return { kind: 'offline' };
   const task = await requestTask();
   if (!task) return { kind: 'empty' };
-  return { kind: 'task', task, bytes: await getClipBytes(task.solutionId) };
+  return { kind: 'task', task, scene: await loadSolutionScene(task.solutionId) };
 }
 
 let early: Promise<FirstTask> | undefined;
+let settled: FirstTask | undefined;
 
 export function prefetchFirstTask(): void {
-  early ??= fetchFirstTask();
+  if (early) return;
+  const started = fetchFirstTask();
+  early = started;
   // Whoever takes it handles its failure; until then it must not count as unhandled.
-  early.catch(() => undefined);
+  started.then(
+    (answer) => {
+      if (early === started) settled = answer;
+    },
+    () => undefined,
+  );
 }
+
+/** The prefetched answer if it has already arrived (the page's first render can show it at once); it stays to be taken. */
+export const peekFirstTask = (): FirstTask | undefined => settled;
 
 /** The prefetched answer, once (a later load asks again). */
 export function takeFirstTask(): Promise<FirstTask> | undefined {
   const taken = early;
   early = undefined;
+  settled = undefined;
   return taken;
 }
