@@ -9,3 +9,4 @@ export * from './controller/kernel.js';
 export * from './episode/episode.js';
 export * from './run/run.js';
 export * from './run/local.js';
+export * from './run/drive.js';

@@ -1,4 +1,4 @@
-import type { ExperimentRun, GenerationStats } from '@crowdanim/core/sim';
+import { driveRun as driveGenerations, type ExperimentRun, type GenerationStats } from '@crowdanim/core/sim';
 import type { EvaluationPool } from './pool.js';
 
 export interface DriveOptions {
@@ -14,17 +14,20 @@ export interface DriveOptions {
 export type RunEvaluator = Pick<EvaluationPool, 'configure' | 'evaluate'>;
 
 /**
- * Drives a run's generations on a pool: ask -> evaluate on the workers ->
- * tell. Pause and resume are the pool's (`pool.pause()`, `pool.resume()`);
- * cancel is the signal. The run ends exactly as core's single-thread loop.
+ * Drives a run's generations on a pool with core's one ask -> evaluate ->
+ * tell loop (driveRun in core/src/run/drive.ts), configuring the pool
+ * first. Pause and resume are the pool's (`pool.pause()`, `pool.resume()`);
+ * cancel is the signal.
  */
 export async function driveRun(run: ExperimentRun, pool: RunEvaluator, options: DriveOptions = {}): Promise<void> {
   pool.configure(run.config);
-  const until = options.untilGeneration ?? Infinity;
-  while (!run.done && run.generation < until) {
-    const started = performance.now();
-    const results = await pool.evaluate(run.ask(), { signal: options.signal });
-    const stats = run.tell(results);
-    await options.onGeneration?.(stats, run, (performance.now() - started) / 1000);
-  }
+  const signal = options.signal;
+  // The signal the driver passes on is the caller's own: hand the pool the AbortSignal itself.
+  const evaluator = { evaluate: (genomes: Parameters<RunEvaluator['evaluate']>[0]) => pool.evaluate(genomes, signal ? { signal } : {}) };
+  await driveGenerations(run, evaluator, {
+    ...(signal ? { signal } : {}),
+    ...(options.untilGeneration !== undefined ? { untilGeneration: options.untilGeneration } : {}),
+    now: () => performance.now(),
+    onGeneration: (done, driven) => options.onGeneration?.(done.stats, driven, (done.endedAt - done.startedAt) / 1000),
+  });
 }

@@ -1,5 +1,6 @@
 import {
   decodeGenome,
+  driveRun,
   encodeGenome,
   EpisodeRunner,
   ExperimentRun,
@@ -20,8 +21,8 @@ type Emit = (message: FromRunWorker, transfer?: Transferable[]) => void;
 const now = () => performance.now();
 
 /**
- * The run loop, inside the run worker: ask -> pool.evaluate -> tell, one
- * generation after another, reporting each generation, the best's clip
+ * The run, inside the run worker: core's ask -> pool.evaluate -> tell loop
+ * (driveRun), one generation after another, reporting each generation, the best's clip
  * (recorded by an evaluation worker) and checkpoints. Platform-free, so the
  * tests drive it in-process with a fake pool.
  */
@@ -133,22 +134,23 @@ export class RunEngine {
       pool.configure(run.config);
       if (run.generation === 0) this.checkpoint(runId, run, true);
       this.requestBestClip(runId, run, abort.signal);
-      while (!run.done && current()) {
-        const candidates = run.ask();
-        const started = now();
-        const pausedBefore = this.pausedTotal;
-        const results = await pool.evaluate(candidates, { signal: abort.signal });
-        if (!current()) return;
-        const stillPaused = this.pausedSince !== undefined ? now() - this.pausedSince : 0;
-        const seconds = Math.max(1e-6, (now() - started - (this.pausedTotal - pausedBefore) - stillPaused) / 1000);
-        const stats = run.tell(results);
-        this.noteBestEpisode(run, candidates, results);
-        const best = run.best;
-        const bestEpisode = best && this.bestEpisode?.genome === best.genome ? this.bestEpisode : null;
-        this.emit({ type: 'generation', runId, stats, best, bestEpisode, population: results.map((r) => r.fitness), rate: candidates.length / seconds });
-        this.requestBestClip(runId, run, abort.signal);
-        this.checkpoint(runId, run, run.done);
-      }
+      let pausedBefore = this.pausedTotal;
+      await driveRun(run, { evaluate: (candidates) => pool.evaluate(candidates, { signal: abort.signal }) }, {
+        signal: abort.signal,
+        now,
+        onGeneration: ({ stats, candidates, results, startedAt, endedAt }) => {
+          // The time paused during this generation does not count in its rate.
+          const stillPaused = this.pausedSince !== undefined ? now() - this.pausedSince : 0;
+          const seconds = Math.max(1e-6, (endedAt - startedAt - (this.pausedTotal - pausedBefore) - stillPaused) / 1000);
+          pausedBefore = this.pausedTotal;
+          this.noteBestEpisode(run, candidates, results);
+          const best = run.best;
+          const bestEpisode = best && this.bestEpisode?.genome === best.genome ? this.bestEpisode : null;
+          this.emit({ type: 'generation', runId, stats, best, bestEpisode, population: results.map((r) => r.fitness), rate: candidates.length / seconds });
+          this.requestBestClip(runId, run, abort.signal);
+          this.checkpoint(runId, run, run.done);
+        },
+      });
       if (current()) this.emit({ type: 'finished', runId });
     } catch (e) {
       if ((e as Error).name === 'AbortError' || abort.signal.aborted) return;
