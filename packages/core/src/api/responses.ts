@@ -281,20 +281,11 @@ export const criticStatusSchema = z
   .meta({ id: 'CriticStatus' });
 
 /** A row of GET /api/export/solutions (JSON; CSV has the same columns, `terms` as JSON text). */
-export const exportedSolutionSchema = z.object({
-  id,
-  skeleton: z.string(),
-  network: z.string(),
-  fitness: z.number(),
-  ...aggregateShape,
-  score: share,
-  weighted: share.nullable(),
-  glitchFlags: count,
+export const exportedSolutionSchema = solutionSummarySchema.omit({ flagged: true }).extend({
   hidden: z.boolean(),
   source: z.enum(SOLUTION_SOURCES),
   generation: count.nullable(),
   parentId: id.nullable(),
-  createdAt: timestamp,
   terms: z.record(z.string(), z.number()),
 });
 
