@@ -10,7 +10,7 @@ import type { ResimJob, ResimResult } from '../resim/pool.js';
 import { criticView, LatestCriticScorer } from '../critic/margin.js';
 import { checkConfig } from './config-check.js';
 import { decodeCursor, encodeCursor } from './cursor.js';
-import { checkGenome } from './genome-check.js';
+import { checkUploadedGenome } from './genome-check.js';
 import { drawShuffle } from './tasks.js';
 
 /** Sources a client may name; `demo` is the committed demo set's. */
@@ -104,7 +104,7 @@ export class SolutionService {
   /** Validation and re-simulation: everything but storing. Throws an ApiError for a rejected upload. */
   async verify(input: UploadInput): Promise<VerifiedSolution> {
     const { config, experiment, skeletonId } = checkConfig(input.config);
-    const genome = checkGenome(input.genome, experiment.layout);
+    const genome = checkUploadedGenome(input.genome, experiment.layout);
     const parentId = input.parentId ?? null;
     await this.checkParent(parentId);
     const own = await this.resimulate({ config, genome });

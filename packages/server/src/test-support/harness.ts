@@ -11,6 +11,7 @@ import request from 'supertest';
 import { beforeAll, describe } from 'vitest';
 import { openDatabase, type Db } from '../db/open.js';
 import { createApp, type AppOptions, type CrowdApp } from '../http/app.js';
+import { checkAnswersAgainstContract } from './contract-check.js';
 import type { Engine } from '../repositories/store.js';
 import { drawShuffle } from '../services/tasks.js';
 import { openTestPgStore } from './pg-test-store.js';
@@ -91,11 +92,13 @@ export async function makeApp(options: Partial<AppOptions> = {}, schema?: string
   if (currentEngine === 'postgres' && options.db === undefined) {
     const opened = await openTestPgStore(schema);
     const app = createApp({ ...base, store: opened.store });
+    checkAnswersAgainstContract(app);
     await app.locals.services.ready();
     return { app, clock, engine: 'postgres', ...opened.sql, another: (more = {}) => makeApp(more, opened.schema) };
   }
   const db = options.db ?? openDatabase(':memory:');
   const app = createApp({ ...base, db });
+  checkAnswersAgainstContract(app);
   await app.locals.services.ready();
   return { app, clock, engine: 'sqlite', ...sqliteSql(db), another: (more = {}) => makeApp({ ...more, db }) };
 }
