@@ -1,6 +1,7 @@
 import react from '@vitejs/plugin-react';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 
 /**
  * `@crowdanim/core-src/<file>`: one of core's source files that imports no
@@ -42,10 +43,53 @@ function earlyEntry(): Plugin {
   };
 }
 
+/**
+ * The installable gallery: a web app manifest and a Workbox service worker
+ * (sw.js, registered by src/offline/register-sw.ts). It precaches the shell
+ * and every page's chunks but the studio's (its workers, the simulation and
+ * tfjs are megabytes a phone that only rates should not download on install);
+ * those are cached when first used. Navigations fall back to the cached
+ * index.html offline; /api is never answered from a cache (votes go through
+ * the page's queue, src/offline).
+ */
+const STUDIO_ONLY = ['**/StudioPage-*.js', '**/StudioPage-*.css', '**/run-worker-*.js', '**/evaluator-worker-*.js', '**/export-worker-*.js', '**/src-*.js', '**/sim-*.js', '**/job-*.js'];
+
+const pwa = VitePWA({
+  injectRegister: false,
+  registerType: 'autoUpdate',
+  includeAssets: ['icon.svg'],
+  manifest: {
+    name: 'crowdanim: rate evolved motions',
+    short_name: 'crowdanim',
+    description: 'Rate which evolved character motions look natural, and evolve your own.',
+    start_url: '/rate',
+    scope: '/',
+    display: 'standalone',
+    background_color: '#f4f7fb',
+    theme_color: '#1f3a5f',
+    icons: [
+      { src: '/icon-192.png', sizes: '192x192', type: 'image/png', purpose: 'any' },
+      { src: '/icon-512.png', sizes: '512x512', type: 'image/png', purpose: 'any' },
+      { src: '/icon-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+      { src: '/icon.svg', sizes: 'any', type: 'image/svg+xml' },
+    ],
+  },
+  workbox: {
+    globPatterns: ['**/*.{js,css,html,png,svg,webmanifest}'],
+    globIgnores: STUDIO_ONLY,
+    navigateFallback: '/index.html',
+    navigateFallbackDenylist: [/^\/api\//],
+    // Hashed assets never change: whatever the studio loads is kept once fetched.
+    runtimeCaching: [{ urlPattern: ({ url }) => url.pathname.startsWith('/assets/'), handler: 'CacheFirst', options: { cacheName: 'crowdanim-assets', expiration: { maxEntries: 60 } } }],
+    cleanupOutdatedCaches: true,
+    clientsClaim: true,
+  },
+});
+
 const api = { '/api': { target: 'http://127.0.0.1:3000', changeOrigin: false } };
 
 export default defineConfig({
-  plugins: [react(), earlyEntry()],
+  plugins: [react(), earlyEntry(), pwa],
   resolve: { alias: [coreSource] },
   worker: { format: 'es' },
   server: { proxy: api },

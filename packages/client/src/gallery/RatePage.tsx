@@ -6,6 +6,7 @@ import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { describeMotion, motionFacts } from '../clip/summary';
 import type { QueuedVote, VoteOutcome } from '../offline/vote-queue';
+import { isNetworkFailure } from '../offline/network';
 import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
 import { peekFirstTask, takeFirstTask, type FirstTask } from './first-task';
@@ -106,6 +107,11 @@ export function RatePage() {
       await showTask(mine, answer);
     } catch (e) {
       if (mine !== generation.current) return;
+      // No answer at all: the network, not the server; wait for it to come back.
+      if (isNetworkFailure(e)) {
+        setPhase('offline');
+        return;
+      }
       setError(describe(e));
       setPhase('failed');
     }
@@ -292,7 +298,9 @@ export function RatePage() {
               {held
                 ? `You answered ${answerWord(held.value, held.glitch)}. It is sent in a few seconds unless you undo it.`
                 : phase === 'offline'
-                  ? 'No connection: your vote is saved on this device and is sent when the network is back.'
+                  ? waiting > 0
+                    ? 'No connection: your vote is saved on this device and is sent when the network is back.'
+                    : 'No connection: the next animation loads when the network is back.'
                   : phase === 'loading' || phase === 'sending'
                     ? 'Loading the next animation…'
                     : (notice ?? '')}

@@ -78,6 +78,13 @@ describe('VoteQueue', () => {
 
   it('drops a refused vote but keeps one refused by a server error or rate limit for later', async () => {
     const errors: Record<number, ApiError> = { 1: new ApiError(403, 'forbidden', 'not yours'), 2: new ApiError(503, 'unavailable', 'later'), 3: new ApiError(429, 'rate_limited', 'slow') };
+    // The API client's own "could not reach the server" is kept too.
+    const unreachable = queueOf(memory(), async () => {
+      throw new ApiError(0, 'network', 'could not reach the server');
+    });
+    await unreachable.add(vote(6));
+    expect(await unreachable.flush()).toBe('offline');
+    expect((await unreachable.pending()).map((v) => v.taskId)).toEqual([6]);
     const queue = queueOf(memory(), async (v) => {
       throw errors[v.taskId];
     });
