@@ -8,9 +8,12 @@ import './styles.css';
 // /rate's task and clip are requested before the first render, alongside React's start.
 if (window.location.pathname === '/rate') prefetchFirstTask();
 syncVotesWhenOnline();
-// The service worker (offline shell, install) once the page has loaded: never in the way of the first clip.
+// The service worker (offline shell, install) once the page has loaded and gone idle: its precache
+// (half a megabyte) must not share a slow network with the first clip.
 if (import.meta.env.PROD) {
-  window.addEventListener('load', () => void import('./offline/register-sw').then((m) => m.registerServiceWorker()), { once: true });
+  const register = () => void import('./offline/register-sw').then((m) => m.registerServiceWorker());
+  const whenIdle = () => (typeof requestIdleCallback === 'function' ? requestIdleCallback(register, { timeout: 5000 }) : setTimeout(register, 1000));
+  window.addEventListener('load', whenIdle, { once: true });
 }
 
 createRoot(document.getElementById('root')!).render(
