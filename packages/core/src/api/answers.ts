@@ -1,6 +1,6 @@
 import { formatZodIssues } from '../validation/format-issues.js';
 import { errorBodySchema, type ErrorCode } from './errors.js';
-import { apiRoutes, type OperationId, type RouteSpec } from './routes.js';
+import { apiRoutes, ROUTE_LIMIT_NAMES, type OperationId, type RouteSpec } from './routes.js';
 
 /**
  * Every answer a route can give, from routes.ts: its own, and the ones its
@@ -28,7 +28,7 @@ export function commonErrors(route: RouteSpec): Record<number, { description: st
     add(401, 'no or unknown token', ['unauthorized']);
     add(403, 'a rater token, or admin actions are off (no CROWDANIM_ADMIN_TOKEN)', ['forbidden', 'admin_disabled']);
   }
-  add(429, `rate limit reached (per IP address${route.auth === 'rater' || route.auth === 'activeRater' ? ', per rater' : ''}${route.limit ? `, ${route.limit}` : ''}); see Retry-After`, ['rate_limited']);
+  add(429, `rate limit reached (per IP address${route.auth === 'rater' || route.auth === 'activeRater' ? ', per rater' : ''}${route.limit ? `, ${ROUTE_LIMIT_NAMES[route.limit]}` : ''}); see Retry-After`, ['rate_limited']);
   add(500, 'a fault of the server (logged; the message says nothing more)', ['internal']);
   return errors;
 }

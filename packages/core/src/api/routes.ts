@@ -66,6 +66,10 @@ export type SuccessSpec =
   | { description: string; content: Record<string, Record<string, unknown>> }
   | { description: string };
 
+/** Rate limits of their own: new raters per IP address (CROWDANIM_RATE_RATER_CREATION), uploads per rater (CROWDANIM_RATE_UPLOAD). */
+export type RouteLimit = 'raterCreation' | 'upload';
+export const ROUTE_LIMIT_NAMES: Record<RouteLimit, string> = { raterCreation: 'rater creation per IP address', upload: 'uploads per rater' };
+
 export interface RouteSpec {
   method: HttpMethod;
   /** Express's form: /api/solutions/:id. */
@@ -77,8 +81,8 @@ export interface RouteSpec {
   body?: z.ZodType;
   /** The body may be left out (POST /api/raters for a person). */
   bodyOptional?: boolean;
-  /** The limiter this route adds to the per-IP one, named in its 429's description. */
-  limit?: string;
+  /** The limiter this route adds to the per-IP one (and the per-rater one of rater routes). */
+  limit?: RouteLimit;
   success: Record<number, SuccessSpec>;
   /** The route's own error answers, beyond the common ones. */
   errors?: Record<number, { description: string; codes: readonly ErrorCode[] }>;
@@ -188,7 +192,7 @@ export const apiRoutes = {
     auth: 'none',
     body: raterBodySchema,
     bodyOptional: true,
-    limit: 'rater creation per IP address',
+    limit: 'raterCreation',
     success: { 201: { description: 'the rater and its bearer token (shown once)', schema: newRaterSchema } },
     errors: {
       403: { description: 'a simulated rater on a normal server, or a person on a simulated-crowd server', codes: ['simulation_disabled', 'simulation_server'] },
@@ -224,7 +228,7 @@ export const apiRoutes = {
     summary: 'upload a solution; the server re-simulates it and requires the exact fitness',
     auth: 'activeRater',
     body: uploadBodySchema,
-    limit: 'uploads per rater',
+    limit: 'upload',
     success: { 201: { description: "stored with the server's own fitness, terms and clip", schema: uploadResultSchema } },
     errors: {
       422: { description: 'well-formed but invalid', codes: ['invalid_config', 'unknown_skeleton', 'invalid_genome', 'unknown_parent', 'fitness_mismatch'] },

@@ -1,5 +1,5 @@
 import type { Request, Response } from 'express';
-import type { adminLogQuerySchema, banBodySchema, goldBodySchema, hiddenBodySchema, raterIdParams, solutionIdParams } from '../http/schemas.js';
+import type { adminLogQuerySchema, banBodySchema, goldBodySchema, hiddenBodySchema, raterIdParams, solutionIdParams } from '@crowdanim/core/api';
 import type { Input } from '../http/validate.js';
 import type { Services } from '../services/index.js';
 

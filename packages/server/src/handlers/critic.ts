@@ -1,5 +1,5 @@
 import type { Request, Response } from 'express';
-import type { criticIdParams } from '../http/schemas.js';
+import type { criticIdParams } from '@crowdanim/core/api';
 import type { Input } from '../http/validate.js';
 import type { Services } from '../services/index.js';
 

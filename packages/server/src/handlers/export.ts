@@ -1,6 +1,6 @@
 import type { Request, Response } from 'express';
 import type { Input } from '../http/validate.js';
-import type { exportQuerySchema } from '../http/schemas.js';
+import type { exportQuerySchema } from '@crowdanim/core/api';
 import { SOLUTION_COLUMNS, VOTE_COLUMNS } from '../services/export.js';
 import { writeExport, type ExportChunk } from '../services/export-stream.js';
 import type { Services } from '../services/index.js';

@@ -1,6 +1,6 @@
 import type { Request, Response } from 'express';
 import { raterOf, viewerOf } from '../http/auth.js';
-import type { leaderboardQuerySchema, raterUpdateSchema } from '../http/schemas.js';
+import type { leaderboardQuerySchema, raterUpdateSchema } from '@crowdanim/core/api';
 import type { Input } from '../http/validate.js';
 import type { Services } from '../services/index.js';
 

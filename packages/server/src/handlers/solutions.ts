@@ -1,7 +1,7 @@
 import type { Request, Response } from 'express';
 import { raterOf } from '../http/auth.js';
 import type { Input } from '../http/validate.js';
-import type { animationParams, listQuerySchema, solutionIdParams, uploadBodySchema } from '../http/schemas.js';
+import type { animationParams, listQuerySchema, solutionIdParams, uploadBodySchema } from '@crowdanim/core/api';
 import type { Services } from '../services/index.js';
 
 type UploadInput = Input<{ body: typeof uploadBodySchema }>;

@@ -1,7 +1,7 @@
 import type { Request, Response } from 'express';
 import { raterOf } from '../http/auth.js';
 import type { Input } from '../http/validate.js';
-import type { taskIdParams, voteBodySchema } from '../http/schemas.js';
+import type { taskIdParams, voteBodySchema } from '@crowdanim/core/api';
 import type { Services } from '../services/index.js';
 
 type VoteInput = Input<{ params: typeof taskIdParams; body: typeof voteBodySchema }>;

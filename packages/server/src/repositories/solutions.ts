@@ -1,3 +1,4 @@
+import type { SolutionSort } from '@crowdanim/core/api';
 import type { Statement } from 'better-sqlite3';
 import type { Db } from '../db/open.js';
 import type { VoteStanding } from '../domain/wilson.js';
@@ -89,8 +90,7 @@ interface ActiveQueueRow extends QueueRow {
   critic_margin: number;
 }
 
-export type SolutionSort = 'rating' | 'fitness' | 'recent';
-export const SOLUTION_SORTS = ['rating', 'fitness', 'recent'] as const satisfies readonly SolutionSort[];
+export type { SolutionSort };
 
 /** Keyset position after which a page starts: the sort's key columns of the last row shown. */
 export type SortKey = { sort: 'rating'; wilson: number; votes: number; id: number } | { sort: 'fitness'; fitness: number; id: number } | { sort: 'recent'; id: number };

@@ -1,4 +1,5 @@
-import express, { type Router } from 'express';
+import { apiRoutes, type OperationId, type RouteAuth, type RouteLimit, type RouteSpec } from '@crowdanim/core/api';
+import express, { type RequestHandler, type Router } from 'express';
 import { exportSolutions, exportVotes } from '../handlers/export.js';
 import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
@@ -13,25 +14,7 @@ import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
 import { rateLimit, type ClientIp, type Limiter } from '../http/rate-limit.js';
-import {
-  adminLogQuerySchema,
-  animationParams,
-  criticIdParams,
-  banBodySchema,
-  exportQuerySchema,
-  goldBodySchema,
-  hiddenBodySchema,
-  leaderboardQuerySchema,
-  listQuerySchema,
-  raterBodySchema,
-  raterIdParams,
-  raterUpdateSchema,
-  solutionIdParams,
-  taskIdParams,
-  uploadBodySchema,
-  voteBodySchema,
-} from '../http/schemas.js';
-import { validate } from '../http/validate.js';
+import { validate, type Input } from '../http/validate.js';
 import { jsonBody } from '../http/json-body.js';
 import type { Services } from '../services/index.js';
 
@@ -51,59 +34,84 @@ export interface ApiRouterOptions {
   adminToken?: string | undefined;
 }
 
-/** Every /api route: path -> rate limits, authentication -> validation -> handler. */
+type Route<O extends OperationId> = (typeof apiRoutes)[O];
+type SchemaOf<R, K extends 'params' | 'query' | 'body'> = R extends { [key in K]: infer S } ? S : undefined;
+/** A handler of an operation, given its input as the route's schemas parse it. */
+export type OperationHandler<O extends OperationId> = (
+  input: Input<{ params: SchemaOf<Route<O>, 'params'>; query: SchemaOf<Route<O>, 'query'>; body: SchemaOf<Route<O>, 'body'> }>,
+  req: express.Request,
+  res: express.Response,
+  next: express.NextFunction,
+) => unknown;
+
+/**
+ * Every /api route, from core's route table (packages/core/src/api/routes.ts):
+ * its method, path, who may call it, its own rate limit and its schemas come
+ * from there, so that the OpenAPI document cannot disagree with what the
+ * server does. Each route runs: per-IP limit -> authentication (and the
+ * per-rater limit) -> its own limit -> JSON body -> validation -> handler.
+ */
 export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
   const api = express.Router();
   const json = jsonBody(bodyLimitBytes);
   const perRater = rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
-  // Rating and publishing need a rater who is not banned; their own page only a rater.
-  const rater = [requireRater(services.raters, { active: true }), perRater];
-  const anyRater = [requireRater(services.raters), perRater];
-  const admin = requireAdmin(adminToken, services.raters);
+  const auth: Record<RouteAuth, RequestHandler[]> = {
+    none: [],
+    optionalRater: [optionalRater(services.raters)],
+    // Their own page needs only a rater; rating and publishing one who is not banned.
+    rater: [requireRater(services.raters), perRater],
+    activeRater: [requireRater(services.raters, { active: true }), perRater],
+    admin: [requireAdmin(adminToken, services.raters)],
+  };
+  const ownLimit: Record<RouteLimit, RequestHandler> = {
+    raterCreation: rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)),
+    upload: rateLimit(limiters.upload, 'uploads per rater', (_req, res) => raterOf(res)),
+  };
+  const handlers: { [O in OperationId]: OperationHandler<O> } = {
+    requestTask: requestTask(services),
+    rateTask: rateTask(services),
+    getHealth: getHealth(services.store),
+    getOpenApi: getOpenApi(),
+    getStats: getStats(services),
+    getCritic: getCritic(services),
+    getCriticModelJson: getCriticModelJson(services),
+    getCriticWeights: getCriticWeights(services),
+    getCriticStatus: getCriticStatus(services),
+    getCriticById: getCriticById(services),
+    createRater: createRater(services),
+    getOwnProfile: getOwnProfile(services),
+    updateOwnProfile: updateOwnProfile(services),
+    getLeaderboards: getLeaderboards(services),
+    uploadSolution: uploadSolution(services),
+    listSolutions: listSolutions(services),
+    getSolution: getSolution(services),
+    getClip: getClip(services),
+    getGenome: getGenome(services),
+    getPoster: getPoster(services),
+    getAnimation: getAnimation(services),
+    exportSolutions: exportSolutions(services),
+    exportVotes: exportVotes(services),
+    markGold: markGold(services),
+    setHidden: setHidden(services),
+    banRater: banRater(services),
+    refitReliability: refitReliability(services),
+    retrainCritic: retrainCritic(services),
+    adminLog: adminLog(services),
+  };
 
   api.use(rateLimit(limiters.perIp, 'per IP address', (req) => clientIp(req)));
-
-  // The rating loop's two routes first: they are most of the traffic.
-  api.post('/tasks', ...rater, validate({}, requestTask(services)));
-  api.post('/tasks/:taskId/rating', ...rater, json, validate({ params: taskIdParams, body: voteBodySchema }, rateTask(services)));
-
-  api.get('/health', validate({}, getHealth(services.store)));
-  api.get('/openapi.json', validate({}, getOpenApi()));
-  api.get('/stats', validate({}, getStats(services)));
-  api.get('/critic', validate({}, getCritic(services)));
-  api.get('/critic/model.json', validate({}, getCriticModelJson(services)));
-  api.get('/critic/weights.bin', validate({}, getCriticWeights(services)));
-  api.get('/critic/status', validate({}, getCriticStatus(services)));
-  api.get('/critic/:id', validate({ params: criticIdParams }, getCriticById(services)));
-
-  api.post('/raters', rateLimit(limiters.raterCreation, 'rater creation per IP address', (req) => clientIp(req)), json, validate({ body: raterBodySchema }, createRater(services)));
-  api.get('/raters/me', ...anyRater, validate({}, getOwnProfile(services)));
-  api.patch('/raters/me', ...anyRater, json, validate({ body: raterUpdateSchema }, updateOwnProfile(services)));
-  api.get('/leaderboards', optionalRater(services.raters), validate({ query: leaderboardQuerySchema }, getLeaderboards(services)));
-
-  api.post(
-    '/solutions',
-    ...rater,
-    rateLimit(limiters.upload, 'uploads per rater', (_req, res) => raterOf(res)),
-    json,
-    validate({ body: uploadBodySchema }, uploadSolution(services)),
-  );
-  api.get('/solutions', validate({ query: listQuerySchema }, listSolutions(services)));
-  api.get('/solutions/:id', validate({ params: solutionIdParams }, getSolution(services)));
-  api.get('/solutions/:id/clip', validate({ params: solutionIdParams }, getClip(services)));
-  api.get('/solutions/:id/genome', validate({ params: solutionIdParams }, getGenome(services)));
-  api.get('/solutions/:id/poster.png', validate({ params: solutionIdParams }, getPoster(services)));
-  api.get('/solutions/:id/animation.:format', validate({ params: animationParams }, getAnimation(services)));
-
-  api.get('/export/solutions', validate({ query: exportQuerySchema }, exportSolutions(services)));
-  api.get('/export/votes', validate({ query: exportQuerySchema }, exportVotes(services)));
-
-  api.post('/admin/solutions/:id/gold', admin, json, validate({ params: solutionIdParams, body: goldBodySchema }, markGold(services)));
-  api.post('/admin/solutions/:id/hidden', admin, json, validate({ params: solutionIdParams, body: hiddenBodySchema }, setHidden(services)));
-  api.post('/admin/raters/:raterId/ban', admin, json, validate({ params: raterIdParams, body: banBodySchema }, banRater(services)));
-  api.post('/admin/reliability/refit', admin, validate({}, refitReliability(services)));
-  api.post('/admin/critic/retrain', admin, validate({}, retrainCritic(services)));
-  api.get('/admin/log', admin, validate({ query: adminLogQuerySchema }, adminLog(services)));
+  // In the table's order: the rating loop's two routes first (most of the traffic), literal paths before parameters.
+  for (const [operation, route] of Object.entries(apiRoutes) as [OperationId, RouteSpec][]) {
+    const schemas = { params: route.params, query: route.query, body: route.body };
+    const handler = handlers[operation] as (input: Input<typeof schemas>, req: express.Request, res: express.Response, next: express.NextFunction) => unknown;
+    api[route.method](
+      route.path.replace(/^\/api/, ''),
+      ...auth[route.auth],
+      ...(route.limit ? [ownLimit[route.limit]] : []),
+      ...(route.body ? [json] : []),
+      validate(schemas, handler),
+    );
+  }
 
   api.use(methodNotAllowed(api));
   api.use(apiNotFound);

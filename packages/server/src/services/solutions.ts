@@ -1,3 +1,4 @@
+import type { SolutionSource } from '@crowdanim/core/api';
 import type { SolutionDetail, SolutionSummary, UploadResult } from '@crowdanim/core/schema';
 import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
@@ -13,9 +14,8 @@ import { decodeCursor, encodeCursor } from './cursor.js';
 import { checkUploadedGenome } from './genome-check.js';
 import { drawShuffle } from './tasks.js';
 
-/** Sources a client may name; `demo` is the committed demo set's. */
-export const UPLOAD_SOURCES = ['browser', 'batch', 'api'] as const;
-export type SolutionSource = (typeof UPLOAD_SOURCES)[number] | 'demo';
+/** Where a solution comes from (core's contract): the sources a client may name, and `demo`, the committed demo set's. */
+export type { SolutionSource };
 
 export interface UploadInput {
   config: unknown;
