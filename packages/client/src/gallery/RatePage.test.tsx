@@ -1,7 +1,8 @@
 import { act, fireEvent, render, screen, waitFor } from '@testing-library/react';
-import { describe, expect, it, vi } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import { voteQueue } from '../offline/votes';
 import { fakeFetch, walkerClip, type FakeResponse } from '../../test/fixtures';
-import { RatePage } from './RatePage';
+import { RatePage, UNDO_MS } from './RatePage';
 
 interface Server {
   tasks: FakeResponse[];
@@ -40,6 +41,9 @@ const rated = (solutionId: number, votes: number): FakeResponse => ({ status: 20
 
 const yes = () => screen.getByRole('button', { name: 'Yes' }) as HTMLButtonElement;
 const whenVotable = () => waitFor(() => expect(yes().disabled).toBe(false));
+
+// The page's queue is a module of its own: what it knows of storage must not outlive a test's localStorage.
+afterEach(() => voteQueue.forget());
 
 describe('RatePage', () => {
   it('creates a rater, shows the task, counts a Yes vote, and ends with nothing left', async () => {
@@ -130,5 +134,61 @@ describe('RatePage', () => {
     });
     await screen.findByText('Nothing left to rate');
     expect(server.requests.find((r) => r.path === '/api/tasks/2/rating')!.body).toEqual({ value: 0, glitch: true });
+  });
+
+  it('a swipe right is a Yes sent after the undo time; Undo within it sends nothing', async () => {
+    const server = serve({ tasks: [task(1, 7), task(2, 8)], ratings: [rated(8, 1)] });
+    render(<RatePage />);
+    await whenVotable();
+    const stage = screen.getByRole('img', { name: 'Animation to rate' });
+    const drag = (dx: number) => {
+      fireEvent.pointerDown(stage, { pointerId: 1, isPrimary: true, button: 0, clientX: 100, clientY: 100 });
+      fireEvent.pointerMove(stage, { pointerId: 1, isPrimary: true, clientX: 100 + dx / 2, clientY: 102 });
+      fireEvent.pointerUp(stage, { pointerId: 1, isPrimary: true, clientX: 100 + dx, clientY: 104 });
+    };
+    vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout'] });
+    act(() => drag(200));
+    expect(screen.getByRole('status').textContent).toContain('You answered Yes');
+    expect(yes().disabled).toBe(true);
+    fireEvent.click(screen.getByRole('button', { name: 'Undo' }));
+    act(() => void vi.advanceTimersByTime(UNDO_MS + 1000));
+    vi.useRealTimers();
+    expect(server.requests.filter((r) => r.path.endsWith('/rating'))).toEqual([]);
+    expect(yes().disabled).toBe(false);
+    expect(screen.getByText('Your votes: 0')).toBeTruthy();
+
+    // A swipe left, left alone: a No, sent when the undo time is over.
+    vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout'] });
+    act(() => drag(-200));
+    expect(screen.getByRole('status').textContent).toContain('You answered No');
+    act(() => void vi.advanceTimersByTime(UNDO_MS));
+    vi.useRealTimers();
+    await screen.findByText('Your votes: 1');
+    expect(server.requests.filter((r) => r.path.endsWith('/rating')).map((r) => [r.path, r.body])).toEqual([['/api/tasks/1/rating', { value: 0 }]]);
+  });
+
+  it('a vote the network cannot send waits in the queue and is sent when the browser is online again', async () => {
+    let online = false;
+    const server = serve({ tasks: [task(1, 7), task(2, 8)], ratings: [rated(7, 1)] });
+    const fake = vi.mocked(fetch).getMockImplementation()!;
+    vi.stubGlobal(
+      'fetch',
+      vi.fn((input: string, init?: RequestInit) => (!online && String(input).endsWith('/rating') ? Promise.reject(new TypeError('Failed to fetch')) : fake(input, init))),
+    );
+    render(<RatePage />);
+    await whenVotable();
+    fireEvent.click(yes());
+    await screen.findByText(/your vote is saved on this device/);
+    expect(screen.getByText('(1 waiting for the network)')).toBeTruthy();
+    expect(screen.getByText(/Your votes: 0/)).toBeTruthy();
+    expect(JSON.parse(localStorage.getItem('crowdanim.voteQueue')!).votes).toEqual([expect.objectContaining({ taskId: 1, value: 1, glitch: false })]);
+
+    online = true;
+    act(() => void window.dispatchEvent(new Event('online')));
+    await screen.findByText('Your votes: 1');
+    await whenVotable();
+    expect(localStorage.getItem('crowdanim.voteQueue')).toBeNull();
+    // The offline attempts never reached the server; the one that did is the only vote.
+    expect(server.requests.filter((r) => r.path === '/api/tasks/1/rating' && r.method === 'POST').length).toBe(1);
   });
 });
