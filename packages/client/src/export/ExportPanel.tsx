@@ -1,5 +1,6 @@
 import { useEffect, useId, useMemo, useRef, useState } from 'react';
 import type { Scene } from '../clip/scene';
+import { plural } from '../text/plural';
 import { ExportCancelled, startExport, type RunningExport } from './exporter';
 import type { ExportFile } from './job';
 import {
@@ -107,7 +108,7 @@ function describePlan(result: PlanResult): string {
   const { plan } = result;
   const { width, height, fps, format } = plan.options;
   if (format === 'poster') return `One frame of ${width} × ${height} (clip frame ${plan.frames[0]!.source}, t = ${plan.frames[0]!.time} s).`;
-  const base = `${plan.frames.length} frames of ${width} × ${height} at ${fps} fps (${Number(plan.duration.toFixed(2))} s)`;
+  const base = `${plural(plan.frames.length, 'frame')} of ${width} × ${height} at ${fps} fps (${Number(plan.duration.toFixed(2))} s)`;
   if (format === 'sprites' && plan.sheet) return `${base} on a ${plan.sheet.columns} × ${plan.sheet.rows} sheet of ${plan.sheet.width} × ${plan.sheet.height} px.`;
   if (format === 'webm') return `${base}; recording takes as long as the clip: keep this tab in front.`;
   return `${base}.`;
