@@ -13,11 +13,23 @@
  * 3. Re-simulation: median round trip of uploading a paper walker (10 s,
  *    21:30:30:30:4, no early termination: all 600 steps) to the real server.
  *
+ * 4. PostgreSQL: the same solutions copied (crowd:migrate-db) into a
+ *    PostgreSQL 15 server of the benchmark's own (test-support's
+ *    startPostgres: a temporary directory, fsync off), the same loop
+ *    against one instance on it, then against two instances on the one
+ *    database (raters split between them). On this two-core machine the
+ *    two instances, PostgreSQL and the load generator share the cores, so
+ *    the second figure shows the multi-instance path under contention
+ *    (row locks, advisory locks, shared rate limits), not scaling. Their
+ *    cpu ms/trip counts the crowd servers only, not PostgreSQL.
+ *
  * Also prints how many lease and vote writes shared a transaction (the
  * server logs its group commit's totals when it shuts down).
  *
  * Prints a table, then `key: value` lines: ratings_per_s, p99_ms (per
- * request, both kinds), bare_round_trips_per_s, ratio_vs_bare, resim_ms.
+ * request, both kinds), bare_round_trips_per_s, ratio_vs_bare, resim_ms,
+ * pg_ratings_per_s, pg_p99_ms, pg2_ratings_per_s, pg2_p99_ms, and
+ * pg2_solutions_over_target (0: no solution leased past the target).
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { once } from 'node:events';
@@ -31,7 +43,11 @@ import { SERVER_DIR } from '../src/config/paths.js';
 import { migrate } from '../src/db/migrate.js';
 import { openDatabase } from '../src/db/open.js';
 import { readDemoSet } from '../src/demo/load.js';
+import { runMigrateDb } from '../src/cli/migrate-db.js';
+import { redactUrl } from '../src/db/engine.js';
+import { createPgPool } from '../src/db/pg/pool.js';
 import { createRepositories } from '../src/repositories/index.js';
+import { startPostgres, type PostgresProcess } from '../src/test-support/postgres-server.js';
 import { drawShuffle } from '../src/services/tasks.js';
 
 const RATERS = Number(process.env.BENCH_RATERS ?? 16);
@@ -114,14 +130,15 @@ interface RaterContext {
 }
 const ctx = (context: object) => context as RaterContext;
 
-/** RATERS autocannon instances of one connection each, all at once, for DURATION_S. */
-async function load(url: string, tokens: string[], pid: number | undefined): Promise<LoadResult> {
+/** RATERS autocannon instances of one connection each, all at once, for DURATION_S; rater i talks to urls[i % urls.length]; CPU is summed over `pids`. */
+async function load(urls: string[], tokens: string[], pids: (number | undefined)[]): Promise<LoadResult> {
   let votes = 0;
-  const cpuBefore = cpuSeconds(pid);
+  const cpuOf = (): number => pids.reduce<number>((sum, pid) => sum + cpuSeconds(pid), 0);
+  const cpuBefore = cpuOf();
   const latencies: number[] = [];
-  const instances = tokens.map((token) =>
+  const instances = tokens.map((token, i) =>
     autocannon({
-      url,
+      url: urls[i % urls.length]!,
       connections: 1,
       pipelining: 1,
       duration: DURATION_S,
@@ -159,7 +176,7 @@ async function load(url: string, tokens: string[], pid: number | undefined): Pro
     (instance as unknown as NodeJS.EventEmitter).on('response', (_client: unknown, _status: number, _bytes: number, ms: number) => latencies.push(ms));
   }
   const results = await Promise.all(instances);
-  const cpu = cpuSeconds(pid) - cpuBefore;
+  const cpu = cpuOf() - cpuBefore;
   const sorted = Float64Array.from(latencies).sort();
   const seconds = results.reduce((s, r) => Math.max(s, r.duration), 0);
   return {
@@ -171,6 +188,26 @@ async function load(url: string, tokens: string[], pid: number | undefined): Pro
     non2xx: results.reduce((n, r) => n + r.non2xx, 0),
     cpuMsPerTrip: (cpu * 1000) / votes,
   };
+}
+
+/** A new database on the benchmark's PostgreSQL server; its URL. */
+async function createPgDatabase(serverUrl: string, name: string): Promise<string> {
+  const admin = createPgPool(serverUrl, { max: 1 });
+  await admin.query(`CREATE DATABASE ${name}`);
+  await admin.end();
+  const url = new URL(serverUrl);
+  url.pathname = `/${name}`;
+  return url.toString();
+}
+
+/** Solutions whose votes plus open leases exceed the target after the two-instance run (must be 0). */
+async function countOverTarget(url: string): Promise<number> {
+  const pool = createPgPool(url, { max: 1 });
+  try {
+    return Number((await pool.query<{ n: number }>('SELECT count(*) AS n FROM solutions WHERE vote_count + open_leases > 10')).rows[0]!.n);
+  } finally {
+    await pool.end();
+  }
 }
 
 function seedDatabase(file: string): void {
@@ -201,6 +238,17 @@ function seedDatabase(file: string): void {
   })();
   db.close();
 }
+
+/** The crowd server's environment: the demo set off, limits raised out of the way but still evaluated. */
+const SERVER_ENV = {
+  CROWDANIM_DEMO: '0',
+  CROWDANIM_LOG_LEVEL: process.env.BENCH_LOG_LEVEL ?? 'info',
+  CROWDANIM_TARGET_VOTES: '10',
+  CROWDANIM_RATE_IP: RAISED,
+  CROWDANIM_RATE_RATER: RAISED,
+  CROWDANIM_RATE_RATER_CREATION: RAISED,
+  CROWDANIM_RATE_UPLOAD: RAISED,
+};
 
 async function createRaters(url: string, n: number): Promise<string[]> {
   const tokens: string[] = [];
@@ -237,28 +285,21 @@ async function resimulation(url: string, token: string): Promise<{ median: numbe
 const dir = mkdtempSync(join(process.env.BENCH_TMP ?? tmpdir(), 'crowdanim-bench-'));
 const dbFile = join(dir, 'bench.db');
 const children: ChildProcess[] = [];
+let postgres: PostgresProcess | undefined;
 try {
   console.log(`seeding ${SOLUTIONS} solutions into ${dbFile} ...`);
   seedDatabase(dbFile);
 
   const server = await startChild(
     [...(process.env.BENCH_PROFILE ? ['--cpu-prof', `--cpu-prof-dir=${process.env.BENCH_PROFILE}`] : []), '--import', 'tsx', 'src/main.ts', '--db', dbFile],
-    {
-      CROWDANIM_DEMO: '0',
-      CROWDANIM_LOG_LEVEL: process.env.BENCH_LOG_LEVEL ?? 'info',
-      CROWDANIM_TARGET_VOTES: '10',
-      CROWDANIM_RATE_IP: RAISED,
-      CROWDANIM_RATE_RATER: RAISED,
-      CROWDANIM_RATE_RATER_CREATION: RAISED,
-      CROWDANIM_RATE_UPLOAD: RAISED,
-    },
+    SERVER_ENV,
     join(dir, 'server.log'),
   );
   children.push(server.child);
   const tokens = await createRaters(server.url, RATERS + 1);
   const uploader = tokens.pop()!;
   console.log(`crowd server at ${server.url}: ${RATERS} raters, ${DURATION_S} s ...`);
-  const crowd = await load(server.url, tokens, server.child.pid);
+  const crowd = await load([server.url], tokens, [server.child.pid]);
   const resim = await resimulation(server.url, uploader);
   await stop(server.child);
   const committed = /"groupCommit":\{"transactions":(\d+),"units":(\d+)\}/.exec(readFileSync(join(dir, 'server.log'), 'utf8'));
@@ -266,8 +307,28 @@ try {
   const bare = await startChild([...(process.env.BENCH_PROFILE ? ['--cpu-prof', `--cpu-prof-dir=${process.env.BENCH_PROFILE}/bare`] : []), '--import', 'tsx', 'bench/bare-app.ts'], {}, join(dir, 'bare.log'));
   children.push(bare.child);
   console.log(`bare Express 5 + helmet at ${bare.url}: ${RATERS} raters, ${DURATION_S} s ...`);
-  const ceiling = await load(bare.url, tokens, bare.child.pid);
+  const ceiling = await load([bare.url], tokens, [bare.child.pid]);
   await stop(bare.child);
+
+  // PostgreSQL: the same solutions copied into a server of the benchmark's own (pnpm crowd:migrate-db's code), then
+  // one instance, then two instances on the one database (each rater on one of them).
+  postgres = await startPostgres();
+  const pgUrl = await createPgDatabase(postgres.url, 'bench');
+  console.log(`copying the database into PostgreSQL (${redactUrl(pgUrl)}) ...`);
+  if ((await runMigrateDb(['--from', dbFile, '--to', pgUrl], () => undefined, console.error)) !== 0) throw new Error('the copy into PostgreSQL failed');
+  const pgEnv = { ...SERVER_ENV, CROWDANIM_DB: pgUrl };
+  const pg1 = await startChild(['--import', 'tsx', 'src/main.ts'], pgEnv, join(dir, 'pg1.log'));
+  children.push(pg1.child);
+  const pgTokens = await createRaters(pg1.url, RATERS);
+  console.log(`crowd server on PostgreSQL at ${pg1.url}: ${RATERS} raters, ${DURATION_S} s ...`);
+  const onPg = await load([pg1.url], pgTokens, [pg1.child.pid]);
+  const pg2 = await startChild(['--import', 'tsx', 'src/main.ts'], pgEnv, join(dir, 'pg2.log'));
+  children.push(pg2.child);
+  const pg2Tokens = await createRaters(pg1.url, RATERS);
+  console.log(`two crowd servers on one PostgreSQL at ${pg1.url} and ${pg2.url}: ${RATERS} raters split between them, ${DURATION_S} s ...`);
+  const onPg2 = await load([pg1.url, pg2.url], pg2Tokens, [pg1.child.pid, pg2.child.pid]);
+  await Promise.all([stop(pg1.child), stop(pg2.child)]);
+  const overTarget = await countOverTarget(pgUrl);
 
   const row = (name: string, r: LoadResult) =>
     `${name.padEnd(22)} ${r.roundTripsPerS.toFixed(0).padStart(10)} ${r.requestsPerS.toFixed(0).padStart(10)} ${r.p50.toFixed(2).padStart(8)} ${r.p99.toFixed(2).padStart(8)} ${String(r.errors).padStart(7)} ${String(r.non2xx).padStart(7)} ${r.cpuMsPerTrip.toFixed(3).padStart(12)}`;
@@ -275,6 +336,8 @@ try {
   console.log(`${'target'.padEnd(22)} ${'trips/s'.padStart(10)} ${'req/s'.padStart(10)} ${'p50 ms'.padStart(8)} ${'p99 ms'.padStart(8)} ${'errors'.padStart(7)} ${'non2xx'.padStart(7)} ${'cpu ms/trip'.padStart(12)}`);
   console.log(row('crowd server', crowd));
   console.log(row('bare express+helmet', ceiling));
+  console.log(row('on PostgreSQL, 1 inst.', onPg));
+  console.log(row('on PostgreSQL, 2 inst.', onPg2));
   if (committed) console.log(`group commit: ${(Number(committed[2]) / Number(committed[1])).toFixed(2)} lease or vote writes per transaction (${committed[1]} transactions)`);
   console.log(`walker upload (600 steps, re-simulated): median ${resim.median.toFixed(1)} ms, fastest ${resim.min.toFixed(1)} ms over ${UPLOADS}`);
   console.log('');
@@ -283,7 +346,13 @@ try {
   console.log(`bare_round_trips_per_s: ${ceiling.roundTripsPerS.toFixed(1)}`);
   console.log(`ratio_vs_bare: ${(crowd.roundTripsPerS / ceiling.roundTripsPerS).toFixed(3)}`);
   console.log(`resim_ms: ${resim.median.toFixed(1)}`);
+  console.log(`pg_ratings_per_s: ${onPg.roundTripsPerS.toFixed(1)}`);
+  console.log(`pg_p99_ms: ${onPg.p99.toFixed(2)}`);
+  console.log(`pg2_ratings_per_s: ${onPg2.roundTripsPerS.toFixed(1)}`);
+  console.log(`pg2_p99_ms: ${onPg2.p99.toFixed(2)}`);
+  console.log(`pg2_solutions_over_target: ${overTarget}`);
 } finally {
   for (const child of children) if (child.exitCode === null) child.kill('SIGKILL');
+  await postgres?.stop();
   rmSync(dir, { recursive: true, force: true });
 }

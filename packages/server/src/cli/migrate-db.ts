@@ -285,7 +285,8 @@ async function pgSchemaVersion(client: pg.PoolClient): Promise<number> {
 }
 
 async function assertEmptyPg(client: pg.PoolClient, url: string): Promise<void> {
-  const counts = await Promise.all(TABLES.map(async (t) => [t.name, Number((await client.query<{ n: number }>(`SELECT count(*) AS n FROM ${t.name}`)).rows[0]!.n)] as const));
+  const counts: [string, number][] = [];
+  for (const t of TABLES) counts.push([t.name, Number((await client.query<{ n: number }>(`SELECT count(*) AS n FROM ${t.name}`)).rows[0]!.n)]);
   const full = counts.filter(([, n]) => n > 0);
   if (full.length > 0) {
     throw new UsageError(`--to: ${redactUrl(url)} is not empty (${full.map(([name, n]) => `${name}: ${n} rows`).join(', ')}); the copy goes to an empty database`);

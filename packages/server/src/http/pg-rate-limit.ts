@@ -1,4 +1,5 @@
 import type pg from 'pg';
+import { statement } from '../repositories/pg/store.js';
 import type { Limiter } from './rate-limit.js';
 
 /**
@@ -36,19 +37,18 @@ export class PgRateLimiter implements Limiter {
     const now = this.now();
     if (now - this.lastSweep >= this.windowMs) {
       this.lastSweep = now;
-      await this.pool.query('DELETE FROM rate_limits WHERE key LIKE $1 AND updated_at < $2', [`${this.name}:%`, now - this.windowMs]);
+      await this.pool.query(statement('DELETE FROM rate_limits WHERE key LIKE $1 AND updated_at < $2', [`${this.name}:%`, now - this.windowMs]));
     }
     // Tokens after the refill: least(limit, tokens + elapsed * perMs); a bucket's clock never runs backwards (instances' clocks differ a little).
     const refilled = 'LEAST($2::float8, rate_limits.tokens + GREATEST(0, $3::bigint - rate_limits.updated_at) * $4::float8)';
-    const result = await this.pool.query<{ tokens: number; taken: number }>(
+    const result = await this.pool.query<{ tokens: number; taken: number }>(statement(
       `INSERT INTO rate_limits AS rate_limits (key, tokens, updated_at, taken) VALUES ($1, $2::float8 - 1, $3, 1)
        ON CONFLICT (key) DO UPDATE SET
          tokens = CASE WHEN ${refilled} >= 1 THEN ${refilled} - 1 ELSE ${refilled} END,
          taken = CASE WHEN ${refilled} >= 1 THEN 1 ELSE 0 END,
          updated_at = GREATEST(rate_limits.updated_at, $3::bigint)
        RETURNING tokens, taken`,
-      [`${this.name}:${key}`, this.limit, now, this.perMs],
-    );
+      [`${this.name}:${key}`, this.limit, now, this.perMs]));
     const row = result.rows[0]!;
     if (row.taken === 1) return 0;
     return Math.max(1, Math.ceil((1 - row.tokens) / this.perMs / 1000));

@@ -7,7 +7,7 @@ import type { VoteResult } from '../../services/ratings.js';
 import { drawShuffle, uniform, type Task } from '../../services/tasks.js';
 import { alreadyRated, assertVotable, voteEffect } from '../../services/vote-rules.js';
 import type { TaskForVote } from '../tasks.js';
-import { rows } from './store.js';
+import { rows, statement } from './store.js';
 
 export interface PgLoopSettings {
   targetVotes: number;
@@ -20,6 +20,8 @@ export interface PgLoopSettings {
 /** Never the rater's own, never one the rater rated, never hidden ($1 is the rater). */
 const ELIGIBLE = `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> $1)
   AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = $1 AND r.solution_id = solutions.id)`;
+/** The same with `?` placeholders (the rater twice). */
+const ELIGIBLE_Q = ELIGIBLE.replaceAll('$1', '?');
 
 /**
  * The rating loop on PostgreSQL, correct with any number of instances on
@@ -59,7 +61,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
       const now = this.now();
       if (now >= this.sweepAfter) await this.sweep(now);
       return inTransaction(this.pool, async (client) => {
-        await client.query('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]);
+        await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
         const open = await rows<{ id: number; solution_id: number; expires_at: number }>(
           client,
           'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1',
@@ -70,14 +72,14 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
         if (solutionId === undefined) return undefined;
         const expiresAt = now + this.settings.leaseMs;
         if (this.settings.goldRate > 0 && uniform() < this.settings.goldRate) {
-          const gold = await client.query<{ id: number }>(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId]);
+          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId]));
           if (gold.rows[0]) {
             const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1);
             return { taskId, solutionId: gold.rows[0].id, expiresAt };
           }
         }
         const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0);
-        await client.query('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]);
+        await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
         return { taskId, solutionId, expiresAt };
       });
     });
@@ -97,16 +99,15 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
         )[0];
         assertVotable(task, raterId, taskId, now);
         const effect = voteEffect(task, value);
-        const inserted = await client.query(
+        const inserted = await client.query(statement(
           `INSERT INTO ratings (rater_id, solution_id, task_id, value, created_at, simulated, gold, glitch) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
            ON CONFLICT (rater_id, solution_id) DO NOTHING`,
-          [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0],
-        );
+          [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0]));
         if (inserted.rowCount !== 1) throw alreadyRated(task.solution_id);
-        await client.query('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]);
+        await client.query(statement('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]));
         const counted = effect.goldVote ? 0 : 1;
         const lease = effect.leaseHeld ? 1 : 0;
-        await client.query(
+        await client.query(statement(
           `UPDATE solutions SET vote_sum = $1, vote_count = $2, gold_sum = gold_sum + $3::int * $4::int, gold_count = gold_count + $3,
              open_leases = open_leases - $5, load = load + $6 - $5, wilson_lower = $7, uncertain = $8, settled = $9, glitch_flags = glitch_flags + $10
            WHERE id = $11`,
@@ -122,8 +123,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
             effect.standing.settled ? 1 : 0,
             glitch ? 1 : 0,
             task.solution_id,
-          ],
-        );
+          ]));
         return { solutionId: task.solution_id, ...effect.shown };
       });
       this.onVote();
@@ -165,44 +165,63 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     return inserted[0]!.id;
   }
 
-  /** The policy's pick, locked for this transaction; undefined when nothing is left for the rater. */
+  /**
+   * The policy's pick, locked for this transaction; undefined when nothing
+   * is left for the rater. As on SQLite, in index order (the queue indexes
+   * are partial: gold IS NULL): the lowest eligible load first, then, at that
+   * load, the first shuffle key at or after a random point, else the lowest;
+   * each step takes only a row no other transaction holds (SKIP LOCKED), and
+   * PostgreSQL re-checks the row's load against the target once locked.
+   */
   private async pick(client: pg.PoolClient, raterId: string): Promise<number | undefined> {
     const from = drawShuffle();
-    const target = this.settings.targetVotes;
-    if (this.settings.assignment === 'fewest') {
-      const picked = await client.query<{ id: number }>(
-        `SELECT id FROM solutions WHERE load < $2 AND gold IS NULL AND ${ELIGIBLE}
-         ORDER BY load, shuffle < $3, shuffle LIMIT 1 FOR UPDATE SKIP LOCKED`,
-        [raterId, target, from],
-      );
-      return picked.rows[0]?.id;
-    }
+    if (this.settings.assignment === 'fewest') return this.pickIn(client, raterId, from, undefined);
     // `active`: uncertain unsettled solutions first, the critic's least sure first among equal loads; then the rest of the unsettled.
-    for (const uncertain of [1, 0]) {
-      const picked = await client.query<{ id: number }>(
-        `SELECT id FROM solutions WHERE settled = 0 AND uncertain = $4 AND load < $2 AND gold IS NULL AND ${ELIGIBLE}
-         ORDER BY load, critic_margin, shuffle < $3, shuffle LIMIT 1 FOR UPDATE SKIP LOCKED`,
-        [raterId, target, from, uncertain],
-      );
-      if (picked.rows[0]) return picked.rows[0].id;
-    }
-    return undefined;
+    return (await this.pickIn(client, raterId, from, 1)) ?? (await this.pickIn(client, raterId, from, 0));
+  }
+
+  /** One policy queue (`uncertain` undefined: fewest's; 1 or 0: active's), the tie at the lowest load broken at `from`. */
+  private async pickIn(client: pg.PoolClient, raterId: string, from: number, uncertain: 0 | 1 | undefined): Promise<number | undefined> {
+    const target = this.settings.targetVotes;
+    const queue = uncertain === undefined ? '' : 'settled = 0 AND uncertain = ? AND ';
+    const queueParams = uncertain === undefined ? [] : [uncertain];
+    const order = uncertain === undefined ? 'load, shuffle' : 'load, critic_margin, shuffle';
+    const eligible = `gold IS NULL AND ${ELIGIBLE_Q}`;
+    const [lowest] = await rows<{ id: number; load: number; critic_margin: number }>(
+      client,
+      `SELECT id, load, critic_margin FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1`,
+      [...queueParams, target, raterId, raterId],
+    );
+    if (!lowest) return undefined;
+    const margin = uncertain === undefined ? '' : 'critic_margin = ? AND ';
+    const marginParams = uncertain === undefined ? [] : [lowest.critic_margin];
+    const [atFrom] = await rows<{ id: number }>(
+      client,
+      `SELECT id FROM solutions WHERE ${queue}load = ? AND ${margin}shuffle >= ? AND load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
+      [...queueParams, lowest.load, ...marginParams, from, target, raterId, raterId],
+    );
+    if (atFrom) return atFrom.id;
+    const [any] = await rows<{ id: number }>(
+      client,
+      `SELECT id FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
+      [...queueParams, target, raterId, raterId],
+    );
+    return any?.id;
   }
 
   /** Hands expired leases back, unless another instance is doing it right now. */
   private async sweep(now: number): Promise<void> {
     const next = await inTransaction(this.pool, async (client) => {
-      const lock = await client.query<{ locked: boolean }>('SELECT pg_try_advisory_xact_lock(hashtext(current_schema() || $1)) AS locked', ['crowdanim:lease-sweep']);
+      const lock = await client.query<{ locked: boolean }>(statement('SELECT pg_try_advisory_xact_lock(hashtext(current_schema() || $1)) AS locked', ['crowdanim:lease-sweep']));
       if (!lock.rows[0]!.locked) return undefined;
-      await client.query(
+      await client.query(statement(
         `WITH released AS (
            UPDATE tasks SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= $1 RETURNING solution_id, gold
          ), counts AS (
            SELECT solution_id, count(*)::int AS n FROM released WHERE gold = 0 GROUP BY solution_id
          )
          UPDATE solutions s SET open_leases = s.open_leases - counts.n, load = s.load - counts.n FROM counts WHERE s.id = counts.solution_id`,
-        [now],
-      );
+        [now]));
       const earliest = await rows<{ next: number | null }>(client, 'SELECT min(expires_at) AS next FROM tasks WHERE used = 0 AND released = 0');
       return earliest[0]?.next ?? null;
     });

@@ -1,3 +1,4 @@
+import { createHash } from 'node:crypto';
 import type pg from 'pg';
 import { inTransaction, pgPlaceholders } from '../../db/pg/pool.js';
 import { voteStanding } from '../../domain/wilson.js';
@@ -27,9 +28,19 @@ import type {
 
 type Queryable = Pick<pg.Pool, 'query'> | pg.PoolClient;
 
-/** Runs a `?`-placeholder statement; the rows. */
+/** Statement names by SQL text (the first use on a connection prepares it there; later uses skip parsing and planning). */
+const statementNames = new Map<string, string>();
+
+/** A named statement for `sql` (`?` placeholders): node-postgres prepares it once per connection. */
+export function statement(sql: string, values: unknown[]): pg.QueryConfig {
+  let name = statementNames.get(sql);
+  if (name === undefined) statementNames.set(sql, (name = `crowdanim_${createHash('sha1').update(sql).digest('hex').slice(0, 16)}`));
+  return { name, text: pgPlaceholders(sql), values };
+}
+
+/** Runs a `?`-placeholder statement (prepared, see `statement`); the rows. */
 export async function rows<T>(db: Queryable, sql: string, params: unknown[] = []): Promise<T[]> {
-  return (await db.query<T & pg.QueryResultRow>(pgPlaceholders(sql), params)).rows;
+  return (await db.query<T & pg.QueryResultRow>(statement(sql, params))).rows;
 }
 
 async function first<T>(db: Queryable, sql: string, params: unknown[] = []): Promise<T | undefined> {
