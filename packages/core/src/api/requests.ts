@@ -54,10 +54,8 @@ export const uploadBodySchema = z
   .object({
     /** An ExperimentConfig; core's schema validates it (422 invalid_config when it is invalid). */
     config: documented(z.record(z.string(), z.unknown(), 'expected an ExperimentConfig object'), { $ref: '#/components/schemas/ExperimentConfig' }),
-    /** Base64 of the little-endian float32 genome (422 invalid_genome when its length does not fit the network). */
-    genome: z.string('expected a base64 string').min(1).regex(BASE64_PATTERN, 'expected base64 (A-Z a-z 0-9 + /, = padding)'),
-    /** What the client's own simulation scored; the server re-simulates and requires it exactly (422 fitness_mismatch). */
-    fitness: z.number('expected a number'),
+    genome: z.string('expected a base64 string').min(1).regex(BASE64_PATTERN, 'expected base64 (A-Z a-z 0-9 + /, = padding)').describe('Base64 of the little-endian float32 genome (422 invalid_genome when its length does not fit the network).'),
+    fitness: z.number('expected a number').describe('What the client\'s own simulation scored; the server re-simulates and requires it exactly (422 fitness_mismatch).'),
     parentId: z.int().min(1).max(MAX_ID).optional(),
     generation: z.int().nonnegative().max(1_000_000).optional(),
     source: z.enum(UPLOAD_SOURCES).optional(),
@@ -65,14 +63,11 @@ export const uploadBodySchema = z
   .meta({ id: 'Upload' });
 
 export const listQuerySchema = z.object({
-  /** A skeleton id or its short name (walker). */
-  skeleton: z.string().min(1).max(100).optional(),
+  skeleton: z.string().min(1).max(100).optional().describe('A skeleton id or its short name (walker).'),
   sort: z.enum(SOLUTION_SORTS).default('rating'),
   limit: limitQuery(20),
-  /** nextCursor of the previous page. */
-  cursor: z.string().min(1).max(400).optional(),
-  /** `include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed). */
-  flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude'),
+  cursor: z.string().min(1).max(400).optional().describe('nextCursor of the previous page.'),
+  flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude').describe('`include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed).'),
 });
 
 /** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
@@ -82,8 +77,7 @@ export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).s
 export const voteBodySchema = z
   .object({
     value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1'),
-    /** The motion exploits the physics (flying, jittering through the ground). */
-    glitch: z.boolean('expected true or false').optional(),
+    glitch: z.boolean('expected true or false').optional().describe('The motion exploits the physics (flying, jittering through the ground).'),
   })
   .meta({ id: 'Vote' });
 

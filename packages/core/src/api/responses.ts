@@ -22,53 +22,41 @@ export const healthSchema = z.object({ ok: z.literal(true), version: z.string() 
 
 export const newRaterSchema = z.object({
   raterId: z.uuid(),
-  /** The bearer token for this rater, shown once. */
-  token: z.string().min(1),
+  token: z.string().min(1).describe('The bearer token for this rater, shown once.'),
 });
 
 /** The crowd's verdict on a solution. */
 const aggregateShape = {
-  /** Mean vote in [0, 1]; null before the first vote. */
-  average: share.nullable(),
+  average: share.nullable().describe('Mean vote in [0, 1]; null before the first vote.'),
   votes: count,
-  /** average >= 0.5; null before the first vote (no class yet). */
-  good: z.boolean().nullable(),
+  good: z.boolean().nullable().describe('average >= 0.5; null before the first vote (no class yet).'),
 };
 export const aggregateSchema = z.object(aggregateShape);
 
 export const solutionSummarySchema = z
   .object({
     id,
-    /** Versioned skeleton id, e.g. walker-v1. */
-    skeleton: z.string(),
-    /** Layer sizes, e.g. "21:30:30:30:4". */
-    network: z.string(),
+    skeleton: z.string().describe('Versioned skeleton id, e.g. walker-v1.'),
+    network: z.string().describe('Layer sizes, e.g. "21:30:30:30:4".'),
     fitness: z.number(),
     ...aggregateShape,
-    /** 95% Wilson lower bound of the average: the rating sort's key (0 without votes). */
-    score: share,
-    /** Reliability-weighted probability that the solution is good (a Dawid–Skene fit over every vote, refreshed in the background); null before the first fit that saw a vote on it. */
-    weighted: share.nullable(),
-    /** Raters who flagged the motion as a physics glitch. */
-    glitchFlags: count,
-    /** Flagged by at least the server's threshold of raters: out of the gallery's default views. */
-    flagged: z.boolean(),
+    score: share.describe('95% Wilson lower bound of the average: the rating sort\'s key (0 without votes).'),
+    weighted: share.nullable().describe('Reliability-weighted probability that the solution is good (a Dawid–Skene fit over every vote, refreshed in the background); null before the first fit that saw a vote on it.'),
+    glitchFlags: count.describe('Raters who flagged the motion as a physics glitch.'),
+    flagged: z.boolean().describe('Flagged by at least the server\'s threshold of raters: out of the gallery\'s default views.'),
     createdAt: timestamp,
   })
   .meta({ id: 'SolutionSummary' });
 
 export const solutionListSchema = z.object({
   items: z.array(solutionSummarySchema),
-  /** The next page's cursor; null on the last page. */
-  nextCursor: z.string().nullable(),
+  nextCursor: z.string().nullable().describe('The next page\'s cursor; null on the last page.'),
 });
 
 /** What the newest critic predicts for a solution's stored clip. */
 export const solutionCriticScoreSchema = z.object({
-  /** The critic that scored it (the newest when it was trained or the solution arrived). */
-  criticId: id,
-  /** Predicted share of "natural" votes. */
-  score: share,
+  criticId: id.describe('The critic that scored it (the newest when it was trained or the solution arrived).'),
+  score: share.describe('Predicted share of "natural" votes.'),
 });
 
 export const solutionDetailSchema = solutionSummarySchema
@@ -78,19 +66,15 @@ export const solutionDetailSchema = solutionSummarySchema
     source: z.enum(SOLUTION_SOURCES),
     generation: count.nullable(),
     parentId: id.nullable(),
-    /** Ids of the solutions that name this one as parent. */
-    children: z.array(id),
-    /** Hidden by an admin (out of the gallery and the rating queue). */
-    hidden: z.boolean(),
-    /** The newest critic's prediction for its motion; null before any critic. */
-    critic: solutionCriticScoreSchema.nullable(),
+    children: z.array(id).describe('Ids of the solutions that name this one as parent.'),
+    hidden: z.boolean().describe('Hidden by an admin (out of the gallery and the rating queue).'),
+    critic: solutionCriticScoreSchema.nullable().describe('The newest critic\'s prediction for its motion; null before any critic.'),
   })
   .meta({ id: 'Solution' });
 
 export const uploadResultSchema = z.object({
   id,
-  /** The server's own fitness (equal to the upload's). */
-  fitness: z.number(),
+  fitness: z.number().describe('The server\'s own fitness (equal to the upload\'s).'),
   terms: z.record(z.string(), z.number()),
 });
 
@@ -111,32 +95,23 @@ export const raterProfileSchema = z
     createdAt: timestamp,
     simulated: z.boolean(),
     banned: z.boolean(),
-    /** Votes that count in averages (gold checks not included). */
-    votes: count,
+    votes: count.describe('Votes that count in averages (gold checks not included).'),
     goldVotes: count,
-    /** Share of gold checks answered with the known class; null before the first. */
-    goldAccuracy: share.nullable(),
-    /** Balanced accuracy from the last reliability fit; null before one. */
-    reliability: share.nullable(),
-    /** The last fit down-weighted this rater's votes (low gold accuracy or reliability, or banned). */
-    downWeighted: z.boolean(),
+    goldAccuracy: share.nullable().describe('Share of gold checks answered with the known class; null before the first.'),
+    reliability: share.nullable().describe('Balanced accuracy from the last reliability fit; null before one.'),
+    downWeighted: z.boolean().describe('The last fit down-weighted this rater\'s votes (low gold accuracy or reliability, or banned).'),
     glitchFlags: count,
-    /** Consecutive UTC days with a vote: the run ending today or yesterday, and the longest. */
-    streak: z.object({ current: count, best: count }),
-    /** Counted votes on solutions with at least 2 other votes, and how many side with those others' class. */
-    agreement: z.object({ compared: count, agreed: count, rate: share.nullable() }),
-    /** Solutions this rater published. */
-    published: count,
+    streak: z.object({ current: count, best: count }).describe('Consecutive UTC days with a vote: the run ending today or yesterday, and the longest.'),
+    agreement: z.object({ compared: count, agreed: count, rate: share.nullable() }).describe('Counted votes on solutions with at least 2 other votes, and how many side with those others\' class.'),
+    published: count.describe('Solutions this rater published.'),
   })
   .meta({ id: 'RaterProfile' });
 
 const leaderboardNameShape = {
   rank: id,
-  /** The display name, or "anonymous <tag>". */
-  name: z.string(),
+  name: z.string().describe('The display name, or "anonymous <tag>".'),
   anonymous: z.boolean(),
-  /** The row of the rater whose token came with the request. */
-  you: z.boolean(),
+  you: z.boolean().describe('The row of the rater whose token came with the request.'),
 };
 
 export const leaderboardsSchema = z
@@ -147,15 +122,13 @@ export const leaderboardsSchema = z
         solutions: count,
         rated: count,
         good: count,
-        /** Best Wilson lower bound among their solutions. */
-        bestScore: share,
+        bestScore: share.describe('Best Wilson lower bound among their solutions.'),
       }),
     ),
     raters: z.array(
       z.object({
         ...leaderboardNameShape,
-        /** Counted votes that side with the weighted class. */
-        usefulVotes: count,
+        usefulVotes: count.describe('Counted votes that side with the weighted class.'),
         votes: count,
       }),
     ),
@@ -191,12 +164,10 @@ export const statsSchema = z
     solutions: count,
     raters: count,
     ratings: count,
-    /** Solutions with at least targetVotes votes. */
-    complete: count,
+    complete: count.describe('Solutions with at least targetVotes votes.'),
     openTasks: count,
     targetVotes: count,
-    /** A simulated-crowd server (CROWDANIM_SIMULATION): every rater and rating is simulated. */
-    simulation: z.boolean(),
+    simulation: z.boolean().describe('A simulated-crowd server (CROWDANIM_SIMULATION): every rater and rating is simulated.'),
     simulatedRatings: count,
   })
   .meta({ id: 'Stats' });
@@ -204,8 +175,7 @@ export const statsSchema = z
 /** A critic's held-out metrics (core's CriticMetrics): k-fold cross-validation, every labelled solution scored by a critic trained without its fold. */
 export const criticMetricsSchema = z
   .object({
-    /** Out-of-fold ROC AUC against the crowd's classes; null when one class is missing. */
-    auc: share.nullable(),
+    auc: share.nullable().describe('Out-of-fold ROC AUC against the crowd\'s classes; null when one class is missing.'),
     accuracy: share,
     trainSamples: count,
     heldOutSamples: count,
@@ -216,10 +186,8 @@ export const criticMetricsSchema = z
 const criticSummaryShape = {
   id,
   createdAt: timestamp,
-  /** Votes behind the labelled solutions it learned from. */
-  ratings: count,
-  /** Labelled solutions it learned from. */
-  solutions: count,
+  ratings: count.describe('Votes behind the labelled solutions it learned from.'),
+  solutions: count.describe('Labelled solutions it learned from.'),
   metrics: criticMetricsSchema,
 };
 
@@ -236,16 +204,12 @@ export const CRITIC_TRAINING_OUTCOMES = ['running', 'accepted', 'rejected', 'fai
 export const criticTrainingSchema = z
   .object({
     id,
-    /** `ratings`: the new-ratings threshold; `admin`: POST /api/admin/critic/retrain or pnpm crowd:admin retrain. */
-    trigger: z.enum(CRITIC_TRAINING_TRIGGERS),
+    trigger: z.enum(CRITIC_TRAINING_TRIGGERS).describe('`ratings`: the new-ratings threshold; `admin`: POST /api/admin/critic/retrain or pnpm crowd:admin retrain.'),
     startedAt: timestamp,
     finishedAt: timestamp.nullable(),
-    /** running; accepted (the new newest critic); rejected (worse AUC, or too few labelled solutions); failed (an error). */
-    outcome: z.enum(CRITIC_TRAINING_OUTCOMES),
-    /** Why it was rejected or failed; null when accepted. */
-    reason: z.string().nullable(),
-    /** The critic it stored (accepted only). */
-    criticId: id.nullable(),
+    outcome: z.enum(CRITIC_TRAINING_OUTCOMES).describe('running; accepted (the new newest critic); rejected (worse AUC, or too few labelled solutions); failed (an error).'),
+    reason: z.string().nullable().describe('Why it was rejected or failed; null when accepted.'),
+    criticId: id.nullable().describe('The critic it stored (accepted only).'),
     auc: share.nullable(),
     accuracy: share.nullable(),
     solutions: count,
@@ -258,23 +222,15 @@ export const criticStatusSchema = z
   .object({
     critic: criticSummarySchema.nullable(),
     retrain: z.object({
-      /** false when CROWDANIM_CRITIC_RETRAIN_RATINGS is 0 (admin retraining still works). */
-      enabled: z.boolean(),
-      /** CROWDANIM_CRITIC_RETRAIN_RATINGS: new ratings since the last critic that start a retraining. */
-      everyRatings: count,
-      /** CROWDANIM_CRITIC_MIN_SOLUTIONS: labelled solutions a critic needs. */
-      minSolutions: count,
-      /** CROWDANIM_CRITIC_MIN_VOTES: votes that make a solution labelled. */
-      minVotes: count,
+      enabled: z.boolean().describe('false when CROWDANIM_CRITIC_RETRAIN_RATINGS is 0 (admin retraining still works).'),
+      everyRatings: count.describe('CROWDANIM_CRITIC_RETRAIN_RATINGS: new ratings since the last critic that start a retraining.'),
+      minSolutions: count.describe('CROWDANIM_CRITIC_MIN_SOLUTIONS: labelled solutions a critic needs.'),
+      minVotes: count.describe('CROWDANIM_CRITIC_MIN_VOTES: votes that make a solution labelled.'),
       labelledSolutions: count,
-      /** Ratings (gold checks not counted) since the newest critic was trained (all of them without one). */
-      ratingsSinceLast: count,
-      /** Labelled solutions still missing (0 once there are enough). */
-      solutionsNeeded: count,
-      /** New ratings still missing before the next automatic retraining (0 when due). */
-      ratingsNeeded: count,
-      /** A retraining is under way. */
-      running: z.boolean(),
+      ratingsSinceLast: count.describe('Ratings (gold checks not counted) since the newest critic was trained (all of them without one).'),
+      solutionsNeeded: count.describe('Labelled solutions still missing (0 once there are enough).'),
+      ratingsNeeded: count.describe('New ratings still missing before the next automatic retraining (0 when due).'),
+      running: z.boolean().describe('A retraining is under way.'),
     }),
     lastTraining: criticTrainingSchema.nullable(),
   })
