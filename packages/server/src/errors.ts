@@ -1,18 +1,21 @@
+import { ApiError as ContractError } from '@crowdanim/core/api-client';
+
 /**
- * The one error type the server's layers throw for an expected failure. The
- * error middleware turns it into `{ error: { code, message } }` with its
- * status; anything else becomes a 500 `internal` without details.
+ * The one error type the server's layers throw for an expected failure:
+ * core's ApiError (what the clients read back), with the response headers
+ * that go with it. The error middleware turns it into
+ * `{ error: { code, message } }` with its status; anything else becomes a
+ * 500 `internal` without details.
  */
-export class ApiError extends Error {
-  override readonly name = 'ApiError';
+export class ApiError extends ContractError {
   constructor(
-    readonly status: number,
-    readonly code: string,
+    status: number,
+    code: string,
     message: string,
     /** Extra response headers, e.g. Retry-After. */
     readonly headers: Readonly<Record<string, string>> = {},
   ) {
-    super(message);
+    super(status, code, message, headers['Retry-After'] === undefined ? undefined : Number(headers['Retry-After']));
   }
 }
 
