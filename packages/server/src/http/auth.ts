@@ -10,16 +10,25 @@ const BEARER = /^Bearer[ ]+(\S+)\s*$/i;
  */
 export function requireRater(raters: RaterService, options: { active?: boolean } = {}): RequestHandler {
   const active = options.active ?? false;
-  return async (req, res, next) => {
-    const header = req.headers.authorization;
-    if (header === undefined) throw unauthorized();
-    const match = BEARER.exec(header);
-    if (!match) throw unauthorized('the Authorization header must be "Bearer <token>"');
-    const raterId = await raters.authenticate(match[1]!);
+  const admit = (raterId: string | undefined, res: Response, next: () => void) => {
     if (raterId === undefined) throw unauthorized('unknown or invalid token');
     if (active) raters.assertActive(raterId);
     res.locals.raterId = raterId;
     next();
+  };
+  return (req, res, next) => {
+    const header = req.headers.authorization;
+    if (header === undefined) throw unauthorized();
+    const match = BEARER.exec(header);
+    if (!match) throw unauthorized('the Authorization header must be "Bearer <token>"');
+    const token = match[1]!;
+    // A known token needs no query: the rating loop's requests stay synchronous up to the handler.
+    const cached = raters.cached(token);
+    if (cached !== undefined) {
+      admit(cached, res, next);
+      return;
+    }
+    return raters.authenticate(token).then((raterId) => admit(raterId, res, next));
   };
 }
 

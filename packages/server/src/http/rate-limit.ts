@@ -73,10 +73,12 @@ export function rateLimited(what: string, retryAfterS: number): ApiError {
 
 /** Middleware: one token per request from the bucket `key(req, res)` names. */
 export function rateLimit(limiter: Limiter, what: string, key: (req: Parameters<RequestHandler>[0], res: Parameters<RequestHandler>[1]) => string): RequestHandler {
-  return async (req, res, next) => {
-    const wait = await limiter.take(key(req, res));
-    if (wait > 0) next(rateLimited(what, wait));
-    else next();
+  const settle = (wait: number, next: (error?: unknown) => void) => (wait > 0 ? next(rateLimited(what, wait)) : next());
+  return (req, res, next) => {
+    const wait = limiter.take(key(req, res));
+    // An in-process limiter answers at once: no promise on the rating loop's hot path (SQLite).
+    if (typeof wait === 'number') settle(wait, next);
+    else wait.then((seconds) => settle(seconds, next), next);
   };
 }
 

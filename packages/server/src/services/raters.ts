@@ -123,6 +123,11 @@ export class RaterService {
   }
 
   /** The rater a token belongs to, or undefined for an unknown or malformed token. */
+  /** The rater of a token seen before, without a query (undefined: not in the cache). */
+  cached(token: string): string | undefined {
+    return this.known.get(token);
+  }
+
   async authenticate(token: string): Promise<string | undefined> {
     const cached = this.known.get(token);
     if (cached !== undefined) return cached;
