@@ -17,6 +17,10 @@ import type { CrowdApp } from '../http/app.js';
 type Json = Record<string, unknown>;
 
 const violations: string[] = [];
+const answered = new Set<OperationId>();
+
+/** The operations answered in this test file so far (whatever the status). */
+export const answeredOperations = (): ReadonlySet<OperationId> => answered;
 
 /** The violations since the last call (and forgets them). */
 export function takeContractViolations(): string[] {
@@ -49,6 +53,7 @@ function check(req: Request, res: Response, body: Buffer): void {
   const path = req.originalUrl.split('?')[0]!;
   const operation = findOperation(req.method, path);
   if (!operation) return; // 404 for no such endpoint, 405 for a method a path does not serve: not a route's answer
+  answered.add(operation);
   const route = apiRoutes[operation];
   const status = res.statusCode;
   const where = `${req.method} ${path} -> ${status}`;
