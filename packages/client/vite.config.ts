@@ -49,7 +49,7 @@ function earlyEntry(): Plugin {
  * and every page's chunks but the studio's (its workers, the simulation and
  * tfjs are megabytes a phone that only rates should not download on install);
  * those are cached when first used. Navigations fall back to the cached
- * index.html offline; /api is never answered from a cache (votes go through
+ * index.html offline (but the embeddable player's); /api is never answered from a cache (votes go through
  * the page's queue, src/offline).
  */
 const STUDIO_ONLY = ['**/StudioPage-*.js', '**/StudioPage-*.css', '**/run-worker-*.js', '**/evaluator-worker-*.js', '**/export-worker-*.js', '**/src-*.js', '**/sim-*.js', '**/job-*.js'];
@@ -78,7 +78,8 @@ const pwa = VitePWA({
     globPatterns: ['**/*.{js,css,html,png,svg,webmanifest}'],
     globIgnores: STUDIO_ONLY,
     navigateFallback: '/index.html',
-    navigateFallbackDenylist: [/^\/api\//],
+    // /embed/* is framed by other sites: only the server's own answer carries the headers that allow it (a cached index.html forbids framing).
+    navigateFallbackDenylist: [/^\/api\//, /^\/embed\//],
     // Hashed assets never change: whatever the studio loads is kept once fetched.
     runtimeCaching: [{ urlPattern: ({ url }) => url.pathname.startsWith('/assets/'), handler: 'CacheFirst', options: { cacheName: 'crowdanim-assets', expiration: { maxEntries: 60 } } }],
     cleanupOutdatedCaches: true,

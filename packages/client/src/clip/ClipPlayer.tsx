@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
+import { useCallback, useEffect, useId, useRef, useState } from 'react';
 import { drawScene, fitCanvas, markCanvas, observeSize } from './render';
 import { distanceAt, type Scene } from './scene';
 import { Playback, SPEEDS } from './playback';
@@ -69,8 +69,8 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
     [scene],
   );
 
-  // A new scene starts a new clock (keeping the play state and speed). A layout effect: its first frame is drawn before the browser paints.
-  useLayoutEffect(() => {
+  // A new scene starts a new clock (keeping the play state and speed).
+  useEffect(() => {
     if (!scene) {
       clockRef.current = null;
       return;
@@ -104,8 +104,8 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
     if (clockRef.current) clockRef.current.speed = speed;
   }, [speed]);
 
-  // Track the canvas's size (layout, rotation of a phone) without measuring it every frame; measured before the first paint.
-  useLayoutEffect(() => {
+  // Track the canvas's size (layout, rotation of a phone) without measuring it every frame.
+  useEffect(() => {
     const canvas = canvasRef.current;
     if (!canvas) return;
     return observeSize(canvas, sizeRef.current, (next) => {
