@@ -162,6 +162,9 @@ importers:
       helmet:
         specifier: ^8.1.0
         version: 8.3.1
+      ioredis:
+        specifier: ^6.2.0
+        version: 6.2.0
       pg:
         specifier: ^8.23.1
         version: 8.23.1
