@@ -17,6 +17,7 @@ import { PgStore } from './repositories/pg/store.js';
 import { FIT_COUNT_KEY, FIT_WATERMARK_KEY } from './services/reliability.js';
 import { drawShuffle } from './services/tasks.js';
 import { testPgUrl } from './test-support/pg-test-store.js';
+import { startRedis } from './test-support/redis-server.js';
 import { startServerProcess, type ServerProcess } from './test-support/spawn.js';
 
 const TARGET = 5;
@@ -219,5 +220,26 @@ describe('several instances on one PostgreSQL database', () => {
     const limited = await post(`${b.url}/api/raters`);
     expect(limited.status).toBe(429);
     expect(Number(limited.headers.get('retry-after'))).toBeGreaterThan(0);
+  });
+
+  it('with CROWDANIM_REDIS_URL, share the rate limits through Redis instead', async () => {
+    const redis = await startRedis();
+    try {
+      const env = { CROWDANIM_RATE_RATER_CREATION: '2', CROWDANIM_REDIS_URL: redis.url };
+      const [a, b] = await Promise.all([start(env), start(env)]);
+      const buckets = async () => (await pool.query("SELECT key, tokens, updated_at FROM rate_limits WHERE key LIKE 'raterCreation:%' ORDER BY key")).rows;
+      const inDatabase = await buckets();
+      const statuses: number[] = [];
+      for (const server of [b, a, b]) statuses.push((await post(`${server.url}/api/raters`)).status);
+      expect(statuses).toEqual([201, 201, 429]);
+      // Not the database's buckets: they did not move.
+      expect(await buckets()).toEqual(inDatabase);
+    } finally {
+      for (const server of running.splice(0)) {
+        server.child.kill('SIGTERM');
+        await server.exited;
+      }
+      await redis.stop();
+    }
   });
 });

@@ -13,6 +13,8 @@ import { PgStore } from './repositories/pg/store.js';
 import type { Store } from './repositories/store.js';
 import { createApp, type AppOptions, type CrowdApp } from './http/app.js';
 import { ResimPool } from './resim/pool.js';
+import { RedisRateLimiter } from './http/redis-rate-limit.js';
+import { Redis } from 'ioredis';
 
 export interface RunningServer {
   app: CrowdApp;
@@ -51,12 +53,28 @@ async function openStore(settings: Settings, logger: Logger): Promise<{ db: Db |
   return { db, store: undefined, checkpointer };
 }
 
+/** A Redis client for the shared rate limits, once it answers (a bad URL or an unreachable server fails the start). */
+async function connectRedis(url: string): Promise<Redis> {
+  // A request fails at once while Redis is away (no queue of commands waiting for it), and is answered 500.
+  const client = new Redis(url, { lazyConnect: true, enableOfflineQueue: false, maxRetriesPerRequest: 1 });
+  try {
+    await client.connect();
+    await client.ping();
+    return client;
+  } catch (error) {
+    client.disconnect();
+    throw new Error(`CROWDANIM_REDIS_URL: cannot reach ${redactUrl(url)}: ${(error as Error).message}`);
+  }
+}
+
 /** Opens the database, applies migrations, starts the re-simulation pool, loads the demo set into a fresh database, listens. */
 export async function startServer(settings: Settings, logger: Logger, extra: Partial<AppOptions> = {}): Promise<RunningServer> {
   const { db, store: pgStore, checkpointer } = await openStore(settings, logger);
+  const redis = settings.redisUrl === undefined ? undefined : await connectRedis(settings.redisUrl);
   const closeDatabase = async () => {
     if (pgStore) await pgStore.close();
     else db?.close();
+    await redis?.quit();
   };
   const pool = new ResimPool({
     size: settings.resim.workers,
@@ -87,6 +105,7 @@ export async function startServer(settings: Settings, logger: Logger, extra: Par
       ...(settings.adminToken !== undefined ? { adminToken: settings.adminToken } : {}),
       criticRetrain: settings.criticRetrain,
       logger,
+      ...(redis ? { rateLimitStore: (name: string, limit: number, windowMs: number) => new RedisRateLimiter(redis, name, limit, windowMs) } : {}),
       ...extra,
     });
     createdApp = app;

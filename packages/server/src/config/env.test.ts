@@ -89,11 +89,12 @@ describe('loadSettings', () => {
     expect(loadSettings({ INIT_CWD: '/home/me', CROWDANIM_DB: 'd.db' }).dbFile).toBe('/home/me/d.db');
   });
 
-  it('keeps a postgres:// or postgresql:// CROWDANIM_DB as a URL (PostgreSQL), and refuses CROWDANIM_REDIS_URL (not built yet)', () => {
+  it('keeps a postgres:// or postgresql:// CROWDANIM_DB as a URL (PostgreSQL), and reads CROWDANIM_REDIS_URL', () => {
     expect(loadSettings({ CROWDANIM_DB: 'postgres://crowd:secret@db.internal:5432/crowd' }).dbFile).toBe('postgres://crowd:secret@db.internal:5432/crowd');
     expect(loadSettings({}, ['--db', 'postgresql://db/crowd']).dbFile).toBe('postgresql://db/crowd');
     expect(loadSettings({ CROWDANIM_DB: 'postgres.db', INIT_CWD: '/srv' }).dbFile).toBe('/srv/postgres.db');
-    expect(() => loadSettings({ CROWDANIM_REDIS_URL: 'redis://127.0.0.1:6379' })).toThrow(/CROWDANIM_REDIS_URL: rate limits in Redis are not built yet/);
+    expect(loadSettings({ CROWDANIM_REDIS_URL: 'redis://127.0.0.1:6379' }).redisUrl).toBe('redis://127.0.0.1:6379');
+    expect(loadSettings({}).redisUrl).toBeUndefined();
     expect(() => loadSettings({ CROWDANIM_REDIS_URL: 'http://x' })).toThrow(/CROWDANIM_REDIS_URL="http:\/\/x": must be a redis/);
   });
 

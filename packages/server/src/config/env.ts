@@ -99,7 +99,7 @@ export interface Settings {
   host: string;
   /** Absolute path of the SQLite file, ":memory:", or a postgres:// (postgresql://) URL: PostgreSQL. */
   dbFile: string;
-  /** Rate limits in Redis (CROWDANIM_REDIS_URL): refused for now, so always undefined; the limits are in the database (PostgreSQL) or in this process (SQLite). */
+  /** Where every instance's rate limits live (CROWDANIM_REDIS_URL); undefined: in the database (PostgreSQL) or in this process (SQLite). */
   redisUrl: string | undefined;
   targetVotes: number;
   leaseSeconds: number;
@@ -189,12 +189,6 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     throw new SettingsError(`invalid environment:\n${lines.join('\n')}`);
   }
   const e = parsed.data;
-  if (e.CROWDANIM_REDIS_URL !== undefined) {
-    // Refused rather than ignored: an operator who sets it expects limits shared through Redis, and would get something else.
-    throw new SettingsError(
-      'invalid environment:\n  CROWDANIM_REDIS_URL: rate limits in Redis are not built yet; unset it (on PostgreSQL every instance already shares the limits through the database)',
-    );
-  }
   const corsOrigins = e.CROWDANIM_CORS_ORIGINS.split(',')
     .map((o) => o.trim())
     .filter(Boolean);
