@@ -12,8 +12,9 @@ export function loadPgMigrations(): Migration[] {
 export const MIGRATION_LOCK = 'crowdanim:migrate';
 
 /**
- * Applies the migrations the database lacks, each in its own transaction
- * with its schema_migrations row, while holding a transaction-level
+ * Applies the migrations the database lacks, with their schema_migrations
+ * rows, in one transaction (PostgreSQL's DDL is transactional: a failed
+ * migration leaves the schema as it was) that holds a transaction-level
  * advisory lock: instances that start together migrate one after the
  * other, and the later ones find nothing left to do. Refuses a database
  * whose schema is newer than this server's migrations. Returns the
