@@ -46,7 +46,7 @@ for (const [profile, options] of [
       });
     }
 
-    test('the rating page with the menu open (on a phone) has no serious or critical axe violations', async ({ page }) => {
+    test('the rating page with the menu open (where there is one) has no serious or critical axe violations', async ({ page }) => {
       await page.goto('/rate');
       await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeEnabled();
       const menu = page.getByRole('button', { name: 'Menu' });

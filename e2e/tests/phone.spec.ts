@@ -60,6 +60,8 @@ test('a swiped vote can be undone: nothing is sent, and the animation can be ans
     if (r.method() === 'POST' && isRatingRequest(r.url())) ratings.push(r.postDataJSON() as { value: number });
   });
   await openRatePage(page);
+  // The page's timers stand still from here (a loaded machine must not run out the undo time before the tap).
+  await page.clock.pauseAt(Date.now() + 1000);
   const stage = page.getByRole('img', { name: 'Animation to rate' });
   await swipe(page, stage, 'right');
   await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeDisabled();
@@ -69,6 +71,7 @@ test('a swiped vote can be undone: nothing is sent, and the animation can be ans
   // Past the undo time: had the undone vote's timer survived, it would fire now.
   await page.clock.runFor(UNDO_MS + 1000);
   expect(ratings).toEqual([]);
+  await page.clock.resume();
 
   const next = page.waitForResponse(isTaskAnswer);
   await page.getByRole('button', { name: 'No', exact: true }).tap();
