@@ -1,5 +1,6 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import compression from 'compression';
 import express, { type RequestHandler, type Router } from 'express';
 
 export const NOT_BUILT_PAGE = `<!doctype html>
@@ -21,11 +22,15 @@ export const NOT_BUILT_PAGE = `<!doctype html>
  * not under /api (the SPA's own routes), with the head `headFor` gives a
  * path (the link-preview tags of a solution's page). Without a build, a
  * clear page says so. The folder is looked at per request, so a build made while the
- * server runs is picked up.
+ * server runs is picked up. Everything it sends is compressed for clients
+ * that accept it (gzip or brotli): on a slow phone network the rating
+ * page's script is a third of its size on the wire. The API is not: its
+ * answers are small, and the clip and genome are binary floats.
  */
 export function clientRouter(dir: string, options: { headFor?: (path: string, origin: string) => Promise<string | undefined> } = {}): Router {
   const router = express.Router();
   const index = join(dir, 'index.html');
+  router.use(compression());
   router.use(
     express.static(dir, {
       index: false,

@@ -122,4 +122,20 @@ describe('the client', () => {
     await request(app).get('/assets/missing-1.js').expect(404);
     expect((await request(app).post('/')).status).toBe(404);
   });
+
+  it('compresses the build for clients that accept it, and not the API', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-client-'));
+    mkdirSync(join(dir, 'assets'));
+    writeFileSync(join(dir, 'index.html'), '<!doctype html><title>studio</title><div id="root"></div>');
+    const script = `export const frames = [${Array.from({ length: 2000 }, (_, i) => i % 17).join(',')}];`;
+    writeFileSync(join(dir, 'assets', 'big-1234.js'), script);
+    const { app } = await makeSqliteApp({ clientDir: dir });
+    const gzipped = await request(app).get('/assets/big-1234.js').set('Accept-Encoding', 'gzip').expect(200);
+    expect(gzipped.headers['content-encoding']).toBe('gzip');
+    expect(gzipped.text).toBe(script);
+    const plain = await request(app).get('/assets/big-1234.js').set('Accept-Encoding', 'identity').expect(200);
+    expect(plain.headers['content-encoding']).toBeUndefined();
+    const solutions = await request(app).get('/api/solutions').set('Accept-Encoding', 'gzip').expect(200);
+    expect(solutions.headers['content-encoding']).toBeUndefined();
+  });
 });
