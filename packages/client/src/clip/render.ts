@@ -1,5 +1,5 @@
 import type { GroundPiece } from '@crowdanim/core/schema';
-import { groundHeightAt } from './ground';
+import { groundHeightAt } from '@crowdanim/core-src/scenario/ground-height.js';
 import type { Scene } from './scene';
 import { pieceHeightAt, piecesInView, pushArrow, pushesShownAt } from './world';
 

@@ -1,4 +1,4 @@
-import { groundHeightAt } from './ground';
+import { groundHeightAt } from '@crowdanim/core-src/scenario/ground-height.js';
 import type { Scene } from './scene';
 
 /** What a clip shows, in numbers: the text alternative of an animation (screen readers, the paused player). */

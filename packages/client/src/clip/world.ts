@@ -1,6 +1,6 @@
 import type { ClipWorld, DecodedClip } from '@crowdanim/core/clip';
 import type { Ground, GroundPiece, TerrainKind } from '@crowdanim/core/schema';
-import { groundHeightAt } from './ground';
+import { groundHeightAt } from '@crowdanim/core-src/scenario/ground-height.js';
 
 /**
  * The world a version 2 clip carries (its ground and its pushes) as the

@@ -89,22 +89,5 @@ export function buildGround(terrain: Terrain): Ground {
   return { kind: terrain.kind, pieces };
 }
 
-/**
- * The ground's height at x (the top of the piece under it; the ends of the
- * ground continue flat). Pieces are sorted, so a binary search finds it.
- */
-export function groundHeightAt(ground: Ground, x: number): number {
-  const { pieces } = ground;
-  let lo = 0;
-  let hi = pieces.length - 1;
-  if (x <= pieces[0]!.x0) return pieces[0]!.y0;
-  if (x >= pieces[hi]!.x1) return pieces[hi]!.y1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (pieces[mid]!.x0 <= x) lo = mid;
-    else hi = mid - 1;
-  }
-  const piece = pieces[lo]!;
-  if (piece.y0 === piece.y1) return piece.y0;
-  return piece.y0 + ((piece.y1 - piece.y0) * (x - piece.x0)) / (piece.x1 - piece.x0);
-}
+// The height under a point has a file of its own (no RNG, no zod): the rating page's players import it alone.
+export { groundHeightAt } from './ground-height.js';

@@ -1,11 +1,11 @@
-import type { Ground } from '@crowdanim/core/schema';
+import type { Ground } from './terrain.js';
 
 /**
- * The ground's height at x: the top of the piece under it, the ends
- * continuing flat. The same rule as core's `groundHeightAt`, written here
- * because core's terrain module also builds terrains with its seeded RNG,
- * whose state schema is zod, and the rating route must stay without zod.
- * Pieces are sorted and do not overlap, so a binary search finds the piece.
+ * The ground's height at x: the top of the piece under it, the ends of the
+ * ground continuing flat (0 for a ground without pieces). Pieces are sorted
+ * and do not overlap, so a binary search finds the piece. Imports nothing
+ * that runs, so that a page that only plays clips can use it without
+ * terrain.ts's RNG and its zod schema.
  */
 export function groundHeightAt(ground: Ground, x: number): number {
   const { pieces } = ground;
