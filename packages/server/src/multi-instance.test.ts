@@ -15,7 +15,7 @@ import { createPgPool } from './db/pg/pool.js';
 import { migratePg } from './db/pg/migrate.js';
 import { PgStore } from './repositories/pg/store.js';
 import { FIT_COUNT_KEY, FIT_WATERMARK_KEY } from './services/reliability.js';
-import { drawShuffle } from './services/tasks.js';
+import { insertSolution } from './test-support/harness.js';
 import { testPgUrl } from './test-support/pg-test-store.js';
 import { startRedis } from './test-support/redis-server.js';
 import { startServerProcess, type ServerProcess } from './test-support/spawn.js';
@@ -42,28 +42,9 @@ beforeAll(async () => {
   url = base.toString();
   pool = createPgPool(url);
   await migratePg(pool);
-  for (let i = 0; i < SOLUTIONS; i++) await insertSolution(i);
+  for (let i = 0; i < SOLUTIONS; i++) await insertSolution(new PgStore(pool), { fitness: i });
 });
 afterAll(() => pool.end());
-
-/** A stored solution without re-simulation (placeholders for its clip and genome). */
-function insertSolution(fitness: number): Promise<number> {
-  return new PgStore(pool).solutions.insert({
-    skeleton: 'walker-v1',
-    network: '21:30:30:30:4',
-    fitness,
-    source: 'api',
-    parentId: null,
-    generation: 0,
-    contributorId: null,
-    createdAt: Date.UTC(2026, 0, 1),
-    shuffle: drawShuffle(),
-    terms: JSON.stringify({ distance: fitness }),
-    config: JSON.stringify({ skeleton: 'walker-v1' }),
-    genome: new Uint8Array([0, 0, 128, 63]),
-    clip: new Uint8Array([67, 65, 67, 76]),
-  });
-}
 
 const ENV = {
   CROWDANIM_TARGET_VOTES: String(TARGET),
@@ -195,7 +176,7 @@ describe('several instances on one PostgreSQL database', () => {
     const before = Number(await meta(FIT_COUNT_KEY));
     const extra = await post(`${c.url}/api/raters`);
     const auth = `Bearer ${((await extra.json()) as { token: string }).token}`;
-    const fresh = await insertSolution(SOLUTIONS);
+    const fresh = await insertSolution(new PgStore(pool), { fitness: SOLUTIONS });
     const task = await post(`${b.url}/api/tasks`, auth);
     expect(task.status).toBe(201);
     const { taskId, solutionId } = (await task.json()) as { taskId: number; solutionId: number };

@@ -21,7 +21,7 @@ function answer(status: number, body?: unknown, headers: Record<string, string> 
   };
 }
 
-function stub(reply: (sent: Sent) => FetchResponse): { fetch: FetchLike; sent: Sent[] } {
+function fakeServer(reply: (sent: Sent) => FetchResponse): { fetch: FetchLike; sent: Sent[] } {
   const sent: Sent[] = [];
   return {
     sent,
@@ -61,7 +61,7 @@ describe('createApiClient', () => {
       ['adminLog', (api) => api.admin.log({ limit: 7 })],
     ];
     for (const [operation, call] of calls) {
-      const server = stub(() => answer(200, {}));
+      const server = fakeServer(() => answer(200, {}));
       await call(createApiClient({ baseUrl: 'http://crowd.test/', token: 't', fetch: server.fetch }));
       const { url, init } = server.sent[0]!;
       const parsed = new URL(url);
@@ -71,7 +71,7 @@ describe('createApiClient', () => {
   });
 
   it('sends the token, JSON bodies and query strings as the server reads them', async () => {
-    const server = stub(() => answer(200, { items: [], nextCursor: null }));
+    const server = fakeServer(() => answer(200, { items: [], nextCursor: null }));
     const api = createApiClient({ baseUrl: '', token: () => 'secret', fetch: server.fetch });
     await api.listSolutions({ skeleton: 'my walker', limit: 5, flagged: true });
     await api.rate(3, { value: 0, glitch: true });
@@ -85,11 +85,11 @@ describe('createApiClient', () => {
   });
 
   it('turns error answers into ApiError with the status, code and message', async () => {
-    const server = stub(() => answer(409, { error: { code: 'task_used', message: 'task 3 has already been rated' } }));
+    const server = fakeServer(() => answer(409, { error: { code: 'task_used', message: 'task 3 has already been rated' } }));
     const error = await createApiClient({ baseUrl: '', fetch: server.fetch }).rate(3, { value: 1 }).catch((e: unknown) => e);
     expect(error).toBeInstanceOf(ApiError);
     expect(error).toMatchObject({ status: 409, code: 'task_used', message: 'task 3 has already been rated' });
-    const bare = await createApiClient({ baseUrl: '', fetch: stub(() => answer(502)).fetch }).stats().catch((e: unknown) => e);
+    const bare = await createApiClient({ baseUrl: '', fetch: fakeServer(() => answer(502)).fetch }).stats().catch((e: unknown) => e);
     expect(bare).toMatchObject({ status: 502, code: 'http_502' });
   });
 
@@ -102,7 +102,7 @@ describe('createApiClient', () => {
 
   it('waits out Retry-After on 429 and 503 only when asked to', async () => {
     let calls = 0;
-    const busy = () => stub(() => (++calls === 1 ? answer(503, { error: { code: 'server_busy', message: 'busy' } }, { 'Retry-After': '0' }) : answer(200, { ok: true, version: '1' })));
+    const busy = () => fakeServer(() => (++calls === 1 ? answer(503, { error: { code: 'server_busy', message: 'busy' } }, { 'Retry-After': '0' }) : answer(200, { ok: true, version: '1' })));
     const once = await createApiClient({ baseUrl: '', fetch: busy().fetch }).health().catch((e: unknown) => e);
     expect(once).toMatchObject({ status: 503, code: 'server_busy', retryAfterS: 0 });
     calls = 0;
@@ -112,8 +112,8 @@ describe('createApiClient', () => {
   });
 
   it('answers null for 204 (no task) and 404 (no critic yet)', async () => {
-    expect(await createApiClient({ baseUrl: '', fetch: stub(() => answer(204)).fetch }).requestTask()).toBeNull();
-    expect(await createApiClient({ baseUrl: '', fetch: stub(() => answer(404, { error: { code: 'not_found', message: 'none' } })).fetch }).newestCritic()).toBeNull();
+    expect(await createApiClient({ baseUrl: '', fetch: fakeServer(() => answer(204)).fetch }).requestTask()).toBeNull();
+    expect(await createApiClient({ baseUrl: '', fetch: fakeServer(() => answer(404, { error: { code: 'not_found', message: 'none' } })).fetch }).newestCritic()).toBeNull();
   });
 
   it('pages through a listing by nextCursor', async () => {
@@ -121,7 +121,7 @@ describe('createApiClient', () => {
       '': { items: [summary, { ...summary, id: 2 }], nextCursor: 'p2' },
       p2: { items: [{ ...summary, id: 3 }], nextCursor: null },
     };
-    const server = stub(({ url }) => answer(200, pages[new URL(url, 'http://x').searchParams.get('cursor') ?? '']));
+    const server = fakeServer(({ url }) => answer(200, pages[new URL(url, 'http://x').searchParams.get('cursor') ?? '']));
     const ids: number[] = [];
     for await (const item of createApiClient({ baseUrl: '', fetch: server.fetch }).eachSolution({ sort: 'rating' })) ids.push(item.id);
     expect(ids).toEqual([1, 2, 3]);
@@ -129,7 +129,7 @@ describe('createApiClient', () => {
   });
 
   it('checks answers with the contract when given checkResponse', async () => {
-    const api = (body: unknown) => createApiClient({ baseUrl: '', fetch: stub(() => answer(200, body)).fetch, check: checkResponse });
+    const api = (body: unknown) => createApiClient({ baseUrl: '', fetch: fakeServer(() => answer(200, body)).fetch, check: checkResponse });
     await expect(api({ items: [summary], nextCursor: null }).listSolutions()).resolves.toMatchObject({ items: [{ id: 1 }] });
     const broken = await api({ items: [{ ...summary, votes: -1 }], nextCursor: null }).listSolutions().catch((e: unknown) => e);
     expect(broken).toMatchObject({ code: 'bad_response' });

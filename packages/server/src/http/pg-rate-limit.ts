@@ -1,6 +1,6 @@
 import type pg from 'pg';
 import { statement } from '../repositories/pg/store.js';
-import type { Limiter } from './rate-limit.js';
+import { TokenBuckets } from './rate-limit.js';
 
 /**
  * The same token buckets as RateLimiter, kept in PostgreSQL's rate_limits
@@ -13,23 +13,15 @@ import type { Limiter } from './rate-limit.js';
  * Buckets idle for a window are deleted now and then (a full bucket and a
  * missing one behave the same).
  */
-export class PgRateLimiter implements Limiter {
-  private readonly perMs: number;
-  private lastSweep: number;
-
+export class PgRateLimiter extends TokenBuckets {
   constructor(
     private readonly pool: pg.Pool,
     private readonly name: string,
-    readonly limit: number,
-    readonly windowMs: number,
-    private readonly now: () => number = Date.now,
+    limit: number,
+    windowMs: number,
+    now: () => number = Date.now,
   ) {
-    this.perMs = limit / windowMs;
-    this.lastSweep = now();
-  }
-
-  get enabled(): boolean {
-    return this.limit > 0;
+    super(limit, windowMs, now);
   }
 
   async take(key: string): Promise<number> {
@@ -51,6 +43,6 @@ export class PgRateLimiter implements Limiter {
       [`${this.name}:${key}`, this.limit, now, this.perMs]));
     const row = result.rows[0]!;
     if (row.taken === 1) return 0;
-    return Math.max(1, Math.ceil((1 - row.tokens) / this.perMs / 1000));
+    return this.retryAfterS(row.tokens);
   }
 }

@@ -13,19 +13,18 @@ interface Bucket {
 }
 
 /**
- * Token buckets by key: each key may make `limit` requests in a burst and
- * regains `limit` per window, continuously. Idle keys are forgotten once
- * their bucket would be full again. A limit of 0 turns the limiter off.
+ * The token-bucket rule every limiter here keeps, wherever its buckets
+ * live: `limit` requests in a burst, `limit` regained per window,
+ * continuously; a limit of 0 turns it off.
  */
-export class RateLimiter implements Limiter {
-  private readonly buckets = new Map<string, Bucket>();
-  private readonly perMs: number;
-  private lastSweep: number;
+export abstract class TokenBuckets implements Limiter {
+  protected readonly perMs: number;
+  protected lastSweep: number;
 
   constructor(
     readonly limit: number,
     readonly windowMs: number,
-    private readonly now: () => number = Date.now,
+    protected readonly now: () => number = Date.now,
   ) {
     this.perMs = limit / windowMs;
     this.lastSweep = now();
@@ -34,6 +33,18 @@ export class RateLimiter implements Limiter {
   get enabled(): boolean {
     return this.limit > 0;
   }
+
+  /** Seconds until a bucket holding `tokens` (< 1) has a whole token again (at least 1). */
+  protected retryAfterS(tokens: number): number {
+    return Math.max(1, Math.ceil((1 - tokens) / this.perMs / 1000));
+  }
+
+  abstract take(key: string): number | Promise<number>;
+}
+
+/** Token buckets by key in this process. Idle keys are forgotten once their bucket would be full again. */
+export class RateLimiter extends TokenBuckets {
+  private readonly buckets = new Map<string, Bucket>();
 
   /** Takes one token; returns 0 when allowed, else the seconds until one is available. */
   take(key: string): number {
@@ -52,7 +63,7 @@ export class RateLimiter implements Limiter {
       bucket.tokens -= 1;
       return 0;
     }
-    return Math.max(1, Math.ceil((1 - bucket.tokens) / this.perMs / 1000));
+    return this.retryAfterS(bucket.tokens);
   }
 
   get size(): number {

@@ -52,6 +52,20 @@ export interface SolutionCriticView {
 export const CRITIC_COLUMNS = 'id, created_at, ratings, solutions, metrics, model, rating_watermark';
 export const TRAINING_COLUMNS = 'id, trigger, started_at, finished_at, outcome, reason, critic_id, auc, accuracy, solutions, ratings, rating_watermark';
 
+/** How a retraining attempt ended, as finishTraining stores it (its watermark: the newest rating id it saw). */
+export interface FinishedTraining {
+  id: number;
+  finishedAt: number;
+  outcome: Exclude<CriticTrainingOutcome, 'running'>;
+  reason: string | null;
+  criticId: number | null;
+  auc: number | null;
+  accuracy: number | null;
+  solutions: number;
+  ratings: number;
+  watermark: number;
+}
+
 export class CriticsRepository {
   private readonly insertStmt;
   private readonly renameStmt;
@@ -89,9 +103,7 @@ export class CriticsRepository {
     this.maxRatingStmt = db.prepare<[], number>('SELECT coalesce(max(id), 0) FROM ratings').pluck();
     this.ratingsAfterStmt = db.prepare<[number], number>('SELECT count(*) FROM ratings WHERE id > ? AND gold = 0').pluck();
     this.startTrainingStmt = db.prepare<[CriticTrainingTrigger, number]>("INSERT INTO critic_trainings (trigger, started_at, outcome) VALUES (?, ?, 'running')");
-    this.finishTrainingStmt = db.prepare<
-      [{ id: number; finishedAt: number; outcome: CriticTrainingOutcome; reason: string | null; criticId: number | null; auc: number | null; accuracy: number | null; solutions: number; ratings: number; watermark: number }]
-    >(
+    this.finishTrainingStmt = db.prepare<[FinishedTraining]>(
       `UPDATE critic_trainings SET finished_at = @finishedAt, outcome = @outcome, reason = @reason, critic_id = @criticId, auc = @auc, accuracy = @accuracy,
        solutions = @solutions, ratings = @ratings, rating_watermark = @watermark WHERE id = @id`,
     );
@@ -180,18 +192,7 @@ export class CriticsRepository {
     return Number(this.startTrainingStmt.run(trigger, startedAt).lastInsertRowid);
   }
 
-  finishTraining(row: {
-    id: number;
-    finishedAt: number;
-    outcome: Exclude<CriticTrainingOutcome, 'running'>;
-    reason: string | null;
-    criticId: number | null;
-    auc: number | null;
-    accuracy: number | null;
-    solutions: number;
-    ratings: number;
-    watermark: number;
-  }): void {
+  finishTraining(row: FinishedTraining): void {
     this.finishTrainingStmt.run(row);
   }
 

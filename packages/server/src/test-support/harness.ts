@@ -12,7 +12,7 @@ import { beforeAll, describe } from 'vitest';
 import { openDatabase, type Db } from '../db/open.js';
 import { createApp, type AppOptions, type CrowdApp } from '../http/app.js';
 import { checkAnswersAgainstContract } from './contract-check.js';
-import type { Engine } from '../repositories/store.js';
+import type { Engine, Store } from '../repositories/store.js';
 import { drawShuffle } from '../services/tasks.js';
 import { openTestPgStore } from './pg-test-store.js';
 
@@ -109,12 +109,13 @@ export async function newRater(app: CrowdApp): Promise<{ raterId: string; token:
   return { ...body, auth: `Bearer ${body.token}` };
 }
 
-/** A stored solution without re-simulation (its clip and genome are placeholders). */
+/** A stored solution without re-simulation (its clip and genome are placeholders), through an app or straight into a store. */
 export function insertSolution(
-  app: CrowdApp,
+  into: CrowdApp | Store,
   fields: { contributorId?: string | null; skeleton?: string; fitness?: number; parentId?: number | null; createdAt?: number } = {},
 ): Promise<number> {
-  return app.locals.repos.solutions.insert({
+  const store = 'locals' in into ? into.locals.repos : into;
+  return store.solutions.insert({
     skeleton: fields.skeleton ?? 'walker-v1',
     network: '21:30:30:30:4',
     fitness: fields.fitness ?? 1,

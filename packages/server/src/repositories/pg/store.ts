@@ -4,7 +4,7 @@ import { inTransaction, pgPlaceholders } from '../../db/pg/pool.js';
 import { voteStanding } from '../../domain/wilson.js';
 import { notFound } from '../../errors.js';
 import type { AdminLogRow, AdminVia } from '../admin-log.js';
-import type { CriticRow, CriticTrainingOutcome, CriticTrainingRow, CriticTrainingTrigger, RatedSolutionRow, ScorableSolutionRow } from '../critics.js';
+import type { CriticRow, CriticTrainingRow, FinishedTraining, CriticTrainingTrigger, RatedSolutionRow, ScorableSolutionRow } from '../critics.js';
 import { CRITIC_COLUMNS, TRAINING_COLUMNS } from '../critics.js';
 import type { ContributorBoardRow, RaterBoardRow, RaterRow } from '../raters.js';
 import type { ExportRatingRow, FitVote, RaterVoteCounts } from '../ratings.js';
@@ -234,18 +234,7 @@ export class PgStore implements Store {
     training: (id) => first<CriticTrainingRow>(this.pool, `SELECT ${TRAINING_COLUMNS} FROM critic_trainings WHERE id = ?`, [id]),
     startTraining: async (trigger: CriticTrainingTrigger, startedAt: number) =>
       (await first<{ id: number }>(this.pool, "INSERT INTO critic_trainings (trigger, started_at, outcome) VALUES (?, ?, 'running') RETURNING id", [trigger, startedAt]))!.id,
-    finishTraining: async (row: {
-      id: number;
-      finishedAt: number;
-      outcome: Exclude<CriticTrainingOutcome, 'running'>;
-      reason: string | null;
-      criticId: number | null;
-      auc: number | null;
-      accuracy: number | null;
-      solutions: number;
-      ratings: number;
-      watermark: number;
-    }) => {
+    finishTraining: async (row: FinishedTraining) => {
       await this.pool.query(
         `UPDATE critic_trainings SET finished_at = $1, outcome = $2, reason = $3, critic_id = $4, auc = $5, accuracy = $6,
            solutions = $7, ratings = $8, rating_watermark = $9 WHERE id = $10`,
