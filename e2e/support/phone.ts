@@ -7,17 +7,22 @@ export const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, is
  * A finger drag across `target`, as real touch events (Chrome DevTools
  * Protocol Input.dispatchTouchEvent): the page sees touchstart/move/end and
  * the pointer events Chromium derives from them (pointerType "touch").
+ * Right and left cross 60 % of its width; up crosses 60 % of its height.
  */
-export async function swipe(page: Page, target: Locator, direction: 'right' | 'left'): Promise<void> {
+export async function swipe(page: Page, target: Locator, direction: 'right' | 'left' | 'up'): Promise<void> {
   const box = await target.boundingBox();
   if (!box) throw new Error('the swipe target is not on screen');
-  const y = box.y + box.height / 2;
-  const from = box.x + box.width * (direction === 'right' ? 0.2 : 0.8);
-  const dx = (direction === 'right' ? 1 : -1) * box.width * 0.6;
+  const vertical = direction === 'up';
+  const from = vertical
+    ? { x: box.x + box.width / 2, y: box.y + box.height * 0.8 }
+    : { x: box.x + box.width * (direction === 'right' ? 0.2 : 0.8), y: box.y + box.height / 2 };
+  const delta = vertical ? { x: 0, y: -box.height * 0.6 } : { x: (direction === 'right' ? 1 : -1) * box.width * 0.6, y: 0 };
   const cdp = await page.context().newCDPSession(page);
   try {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from, y }] });
-    for (let i = 1; i <= 10; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from + (dx * i) / 10, y }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
+    for (let i = 1; i <= 10; i++) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + (delta.x * i) / 10, y: from.y + (delta.y * i) / 10 }] });
+    }
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   } finally {
     await cdp.detach();

@@ -66,8 +66,8 @@ test('a swiped vote can be undone: nothing is sent, and the animation can be ans
   await swipe(page, stage, 'right');
   await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeDisabled();
   await expect(page.getByRole('button', { name: 'Undo' })).toBeVisible();
-  // The U key (the button's shortcut): a tap or click on the button right after a swipe is sometimes lost (open in the issue note).
-  await page.keyboard.press('u');
+  // Tapped at once: a fling left by the swipe would swallow this tap (the stage cancels its horizontal touch moves for that).
+  await page.getByRole('button', { name: 'Undo' }).tap();
   await expect(page.getByRole('status').filter({ hasText: 'Vote undone' })).toBeVisible();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveCount(0);
   // Past the undo time: had the undone vote's timer survived, it would fire now.
@@ -81,6 +81,18 @@ test('a swiped vote can be undone: nothing is sent, and the animation can be ans
   await expect(page.getByText('Your votes: 1')).toBeVisible();
   expect(ratings).toEqual([{ value: 0 }]);
   expect(await serverVotes(page, request)).toBe(1);
+});
+
+test('an upward drag on the animation scrolls the page and votes nothing', async ({ page }) => {
+  // A short screen, so that the rating page scrolls.
+  await page.setViewportSize({ width: 390, height: 480 });
+  await openRatePage(page);
+  expect(await page.evaluate(() => document.documentElement.scrollHeight - window.innerHeight)).toBeGreaterThan(50);
+  await swipe(page, page.getByRole('img', { name: 'Animation to rate' }), 'up');
+  await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(20);
+  await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeEnabled();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveCount(0);
+  await expect(page.getByText('Your votes: 0')).toBeVisible();
 });
 
 test('the navigation fits the phone: a menu reaches every page', async ({ page }) => {

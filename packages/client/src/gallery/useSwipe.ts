@@ -43,9 +43,24 @@ export function useSwipe(onSwipe: (verdict: SwipeVerdict) => void, enabled: bool
     [enabled, onSwipe],
   );
 
+  // A horizontal drag is the swipe's, not the page's: cancelling its touch moves keeps Chromium from starting a scroll and a
+  // fling, and a tap that lands while a fling runs only stops the fling, so an Undo tapped right after a swipe was lost.
+  const ref = useCallback((element: HTMLElement | null) => {
+    if (!element) return;
+    const onTouchMove = (event: TouchEvent) => {
+      const s = start.current;
+      const touch = event.touches[0];
+      if (!s || !touch || !event.cancelable) return;
+      if (Math.abs(touch.clientX - s.x) > Math.abs(touch.clientY - s.y)) event.preventDefault();
+    };
+    element.addEventListener('touchmove', onTouchMove, { passive: false });
+    return () => element.removeEventListener('touchmove', onTouchMove);
+  }, []);
+
   return {
     progress,
     handlers: {
+      ref,
       onPointerDown,
       onPointerMove,
       onPointerUp: (event: PointerEvent<HTMLElement>) => end(event, false),
