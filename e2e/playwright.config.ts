@@ -41,6 +41,9 @@ export default defineConfig({
       CROWDANIM_DB: temporaryDatabase('e2e'),
       // Two votes complete a solution, so the "nothing left" state is quick to reach.
       CROWDANIM_TARGET_VOTES: '2',
+      // Each test's rater may leave with two open tasks (the one on screen and the one fetched ahead); a
+      // short lease hands their slots back while the suite runs, instead of after the default 10 minutes.
+      CROWDANIM_LEASE_S: '90',
       // The tests create many raters from one address.
       CROWDANIM_RATE_RATER_CREATION: '0',
       // Gold checks are random; the tests count votes (server tests cover gold checks).

@@ -1,6 +1,7 @@
 import { encodeGenome, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
-import { expect, test, type APIRequestContext, type Browser, type Response } from '@playwright/test';
+import { expect, test, type APIRequestContext, type Browser } from '@playwright/test';
 import { screenshot } from '../support/app.js';
+import { shownSolution } from '../support/rating.js';
 import { CROWD_LOOP_CRITIC, CROWD_LOOP_URL } from '../support/servers.js';
 
 /**
@@ -30,8 +31,6 @@ async function naturalByRule(request: APIRequestContext): Promise<Map<number, bo
   return verdicts;
 }
 
-const isTaskAnswer = (response: Response) => response.request().method() === 'POST' && new URL(response.url()).pathname === '/api/tasks';
-
 /**
  * One rater (a browser context of its own: its own rater token) rates up to
  * `most` animations on /rate, clicking Yes or No by the rule; returns how
@@ -40,30 +39,16 @@ const isTaskAnswer = (response: Response) => response.request().method() === 'PO
 async function rate(browser: Browser, verdicts: Map<number, boolean>, most: number, name: string): Promise<number> {
   const context = await browser.newContext({ baseURL: CROWD_LOOP_URL });
   const page = await context.newPage();
-  // The task the page is given next: waited for before the action that asks for it.
-  const nextTask = () => {
-    const answer = page.waitForResponse(isTaskAnswer);
-    answer.catch(() => undefined);
-    return answer;
-  };
-  let next = nextTask();
   await page.goto('/rate');
   await expect(page.getByRole('heading', { name: 'Does this motion look natural and life-like?' })).toBeVisible();
   let votes = 0;
   while (votes < most) {
-    const answer = await next;
-    if (answer.status() === 204) {
-      await expect(page.getByText('Nothing left to rate')).toBeVisible();
-      break;
-    }
-    expect(answer.status(), await answer.text()).toBeLessThan(300);
-    const { solutionId } = (await answer.json()) as { solutionId: number };
+    const solutionId = await shownSolution(page);
+    if (solutionId === null) break;
     const natural = verdicts.get(solutionId);
     expect(natural, `solution ${solutionId} is one of the listed demo solutions`).toBeDefined();
     const button = page.getByRole('button', { name: natural ? 'Yes' : 'No', exact: true });
-    await expect(button).toBeEnabled();
     if (votes === 0) await screenshot(page, `crowd-loop-rate-${name}`);
-    next = nextTask();
     await button.click();
     votes++;
     await expect(page.getByText(`Your votes: ${votes}`)).toBeVisible();

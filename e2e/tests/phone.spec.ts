@@ -1,4 +1,4 @@
-import { expect, test, type APIRequestContext, type Page } from '@playwright/test';
+import { expect, test, type APIRequestContext, type Page, type Response } from '@playwright/test';
 import { screenshot } from '../support/app.js';
 import { isRatingRequest, isTaskAnswer, PHONE, raterToken, swipe } from '../support/phone.js';
 
@@ -139,6 +139,38 @@ test('the animation fills the phone width without a layout shift when the next o
   expect(await page.getByRole('button', { name: 'Yes', exact: true }).boundingBox()).toEqual(buttons);
   // The motion's text summary is there for screen readers (the canvas's description).
   await expect(canvas).toHaveAccessibleDescription(/^In \d+\.\d s it (moves \d+\.\d m (forward|backward)|stays in place) and (stays upright|falls after \d+\.\d s)\.$/);
+});
+
+test('the next animation is fetched while the current one plays, and appears the moment a vote is sent', async ({ page }) => {
+  const answered: string[] = [];
+  page.on('response', (r) => answered.push(new URL(r.url()).pathname));
+  const isAhead = (r: Response) => r.request().method() === 'POST' && r.url().endsWith('/api/tasks?ahead=1');
+  const aheadAnswer = page.waitForResponse(isAhead);
+  await openRatePage(page);
+  const ahead = (await (await aheadAnswer).json()) as { solutionId: number };
+  await expect.poll(() => answered).toContain(`/api/solutions/${ahead.solutionId}/clip`);
+  // From here the usual way to the next animation (a plain POST /api/tasks, then its clip) is cut off.
+  const blocked: string[] = [];
+  await page.route(
+    (url) => (url.pathname === '/api/tasks' && url.search === '') || url.pathname === `/api/solutions/${ahead.solutionId}/clip`,
+    (route) => {
+      blocked.push(route.request().url());
+      return route.abort('internetdisconnected');
+    },
+  );
+  const afterThat = page.waitForResponse(isAhead);
+  await page.getByRole('button', { name: 'Yes', exact: true }).tap();
+  await expect(page.getByText('Your votes: 1')).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeEnabled();
+  await expect(page.getByRole('status')).toHaveText('');
+  expect(blocked).toEqual([]);
+
+  // The one after it is fetched in turn; leaving the page hands it back unseen, so its solution need not wait for the lease to expire.
+  const { taskId } = (await (await afterThat).json()) as { taskId: number };
+  const released = page.waitForResponse((r) => r.request().method() === 'POST' && new URL(r.url()).pathname === `/api/tasks/${taskId}/release`);
+  await page.getByRole('navigation', { name: 'Main' }).getByRole('button', { name: 'Menu' }).tap();
+  await page.getByRole('link', { name: 'Gallery', exact: true }).tap();
+  expect((await released).status()).toBe(204);
 });
 
 test('a vote cast offline is kept and sent once when the network returns', async ({ page, context, request }) => {

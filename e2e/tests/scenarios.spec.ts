@@ -1,5 +1,6 @@
-import { expect, test, type Locator, type Page, type Response } from '@playwright/test';
+import { expect, test, type Locator, type Page } from '@playwright/test';
 import { screenshot } from '../support/app.js';
+import { shownSolution } from '../support/rating.js';
 
 /**
  * Scenarios end to end: in the studio a stairs scenario (its defaults) with
@@ -69,7 +70,6 @@ async function expectStairsDrawn(canvas: Locator): Promise<void> {
     .toBe('step drawn');
 }
 
-const isTaskAnswer = (response: Response) => response.request().method() === 'POST' && new URL(response.url()).pathname === '/api/tasks';
 
 test('a stairs scenario: previewed, evolved, shown per scenario, published, and drawn on the solution, gallery and rating pages', async ({ page, browser }) => {
   test.setTimeout(240_000);
@@ -127,30 +127,19 @@ test('a stairs scenario: previewed, evolved, shown per scenario, published, and 
 
 /** Rates on /rate until solution `id` is the task, checks the stairs are drawn, and answers Yes. */
 async function rateUntil(page: Page, id: number): Promise<void> {
-  const nextTask = () => {
-    const answer = page.waitForResponse(isTaskAnswer);
-    answer.catch(() => undefined);
-    return answer;
-  };
-  let next = nextTask();
   await page.goto('/rate');
   const canvas = page.getByRole('img', { name: 'Animation to rate' });
   for (let votes = 0; votes < 40; votes++) {
-    const answer = await next;
-    expect(answer.status(), `the server ran out of tasks before solution ${id} came up: ${await answer.text()}`).toBe(201);
-    const { solutionId } = (await answer.json()) as { solutionId: number };
+    const solutionId = await shownSolution(page);
+    expect(solutionId, `the server ran out of tasks before solution ${id} came up`).not.toBeNull();
     if (solutionId === id) {
-      await expect(page.getByRole('button', { name: 'Yes', exact: true })).toBeEnabled();
       await expectStairsDrawn(canvas);
       await screenshot(page, 'scenarios-rate');
       await page.getByRole('button', { name: 'Yes', exact: true }).click();
       await expect(page.getByText(`Your votes: ${votes + 1}`)).toBeVisible();
       return;
     }
-    const no = page.getByRole('button', { name: 'No', exact: true });
-    await expect(no).toBeEnabled();
-    next = nextTask();
-    await no.click();
+    await page.getByRole('button', { name: 'No', exact: true }).click();
     await expect(page.getByText(`Your votes: ${votes + 1}`)).toBeVisible();
   }
   throw new Error(`solution ${id} did not come up in 40 tasks`);

@@ -89,8 +89,11 @@ export const animationUrl = (id: number | string, format: 'gltf' | 'bvh'): strin
 /** The server's poster of a solution (one frame, 1200 × 630 PNG; the link previews' og:image). */
 export const posterUrl = (id: number | string): string => anonymous.urls.poster(id);
 
-/** The rater's open task or a new one; null when nothing is left to rate (204). */
-export const requestTask = (): Promise<Task | null> => withRater((api) => api.requestTask());
+/** The rater's open task or a new one (`ahead`: the one after it); null when nothing is left to rate (204). */
+export const requestTask = (options?: { ahead?: boolean }): Promise<Task | null> => withRater((api) => api.requestTask(options));
+
+/** Hands an unrated task back; `keepalive` lets the request outlive the page (sent while it is being left). */
+export const releaseTask = (taskId: number): Promise<void> => withRater((api) => api.releaseTask(taskId, { keepalive: true }));
 
 export const vote = (taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> => withRater((api) => api.rate(taskId, glitch ? { value, glitch } : { value }));
 

@@ -10,6 +10,7 @@ import { isNetworkFailure } from '../offline/network';
 import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
 import { peekFirstTask, takeFirstTask, type FirstTask } from './first-task';
+import { fetchTaskAhead, releaseTaskAhead, stillAnswerable, type TaskAhead } from './task-ahead';
 import type { SwipeVerdict } from './swipe';
 import { useSwipe } from './useSwipe';
 import { readVoteCount } from './votes';
@@ -18,6 +19,13 @@ export const RATE_QUESTION = 'Does this motion look natural and life-like?';
 
 /** How long a swiped vote waits, undoable, before it is sent (a swipe is easily made by mistake). */
 export const UNDO_MS = 4000;
+
+/**
+ * How long a task is on screen before the next one is fetched ahead (ms).
+ * The task ahead holds a lease (a slot of its solution's votes) until it is
+ * answered or expires: a visitor who leaves at a glance should not hold two.
+ */
+export const AHEAD_AFTER_MS = 1500;
 
 /**
  * loading: asking for a task (the last clip, if any, stays on screen: no layout shift);
@@ -71,6 +79,10 @@ export function RatePage() {
   const [held, setHeld] = useState<Held | null>(null);
   const [waiting, setWaiting] = useState(0);
   const generation = useRef(0);
+  /** The task after the current one, with its clip, fetched while the current one plays. */
+  const ahead = useRef<{ after: number; next: Promise<TaskAhead | null> } | null>(null);
+  /** The last task a vote was cast on (sent or queued): the one whose successor `ahead` may hold. */
+  const answered = useRef<number | null>(null);
   const summaryId = useId();
 
   const showTask = useCallback(async (mine: number, answer: FirstTask) => {
@@ -98,10 +110,17 @@ export function RatePage() {
       const early = takeFirstTask();
       let answer: FirstTask;
       if (early) answer = await early;
+      // Queued votes go first: the server would otherwise still count the answered task as open.
       else if ((await voteQueue.flush()) === 'offline') answer = { kind: 'offline' };
       else {
-        const next = await requestTask();
-        answer = next ? { kind: 'task', task: next, scene: await loadSolutionScene(next.solutionId) } : { kind: 'empty' };
+        const taken = ahead.current?.after === answered.current ? ahead.current : null;
+        if (taken) ahead.current = null;
+        const fetched = taken ? await taken.next : null;
+        if (fetched && stillAnswerable(fetched.task)) answer = { kind: 'task', ...fetched };
+        else {
+          const next = await requestTask();
+          answer = next ? { kind: 'task', task: next, scene: await loadSolutionScene(next.solutionId) } : { kind: 'empty' };
+        }
       }
       if (mine !== generation.current) return;
       await showTask(mine, answer);
@@ -138,6 +157,29 @@ export function RatePage() {
     [],
   );
 
+  // Once a task has been watched for a moment, the next one and its clip are fetched (once per task).
+  useEffect(() => {
+    if (phase !== 'task' || !task || ahead.current?.after === task.taskId) return;
+    const timer = window.setTimeout(() => {
+      ahead.current = { after: task.taskId, next: fetchTaskAhead(task.taskId) };
+    }, AHEAD_AFTER_MS);
+    return () => window.clearTimeout(timer);
+  }, [phase, task]);
+
+  // Leaving the page (another page of the app, or closing the tab) hands the task fetched ahead back, unseen.
+  useEffect(() => {
+    const leave = () => {
+      const left = ahead.current;
+      ahead.current = null;
+      if (left) releaseTaskAhead(left.next);
+    };
+    window.addEventListener('pagehide', leave);
+    return () => {
+      window.removeEventListener('pagehide', leave);
+      leave();
+    };
+  }, []);
+
   // Offline: the browser's "online" is the moment to send the queue and ask for a task again.
   useEffect(() => {
     if (phase !== 'offline') return;
@@ -155,6 +197,7 @@ export function RatePage() {
       setError(null);
       setNotice(null);
       try {
+        answered.current = task.taskId;
         await voteQueue.add({ taskId: task.taskId, value, glitch, castAt: new Date().toISOString() });
         await loadTask();
       } finally {
@@ -255,6 +298,7 @@ export function RatePage() {
             className={`rate-stage${phase === 'task' ? '' : ' rate-stage-waiting'}`}
             style={lean !== 0 ? { transform: `translateX(${(lean * 24).toFixed(1)}px) rotate(${(lean * 2).toFixed(2)}deg)` } : undefined}
             data-swipe={lean > 0 ? 'yes' : lean < 0 ? 'no' : undefined}
+            data-solution-id={task && (phase === 'task' || phase === 'held') ? task.solutionId : undefined}
             {...swipe.handlers}
           >
             <ClipPlayer

@@ -49,7 +49,9 @@ describe('createApiClient', () => {
       ['getGenome', (api) => api.genome(4)],
       ['uploadSolution', (api) => api.upload({ config: {}, genome: 'AAAA', fitness: 1 })],
       ['requestTask', (api) => api.requestTask()],
+      ['requestTask', (api) => api.requestTask({ ahead: true })],
       ['rateTask', (api) => api.rate(9, { value: 1 })],
+      ['releaseTask', (api) => api.releaseTask(9)],
       ['getCritic', (api) => api.newestCritic()],
       ['getCriticById', (api) => api.critic(2)],
       ['getCriticStatus', (api) => api.criticStatus()],
@@ -82,6 +84,9 @@ describe('createApiClient', () => {
     // Creating a rater never sends a token (it would be someone else's).
     await api.createRater();
     expect(server.sent[2]!.init.headers.Authorization).toBeUndefined();
+    await api.requestTask({ ahead: true });
+    await api.requestTask();
+    expect(server.sent.slice(3).map((s) => s.url)).toEqual(['/api/tasks?ahead=1', '/api/tasks']);
   });
 
   it('turns error answers into ApiError with the status, code and message', async () => {

@@ -70,6 +70,7 @@ export interface FetchInit {
   headers: Record<string, string>;
   body?: string;
   signal?: AbortSignalLike;
+  keepalive?: boolean;
 }
 export type FetchLike = (url: string, init: FetchInit) => Promise<FetchResponse>;
 
@@ -121,6 +122,8 @@ export interface CallOptions {
   signal?: AbortSignalLike | undefined;
   /** Overrides the client's timeout (e.g. an admin retraining that takes minutes). */
   timeoutMs?: number | undefined;
+  /** The request outlives the page (fetch's keepalive): a call made while the page is hidden or closed. */
+  keepalive?: boolean | undefined;
 }
 
 interface Request {
@@ -193,7 +196,10 @@ export interface ApiClient {
   upload(body: UploadBody, options?: CallOptions): Promise<UploadResult>;
 
   /** The rater's open task or a new one; null when nothing is left to rate (204). */
-  requestTask(options?: CallOptions): Promise<TaskAssignment | null>;
+  /** POST /api/tasks; `ahead`: the task after the open one (prefetching the next clip). null: nothing left (204). */
+  requestTask(options?: CallOptions & { ahead?: boolean }): Promise<TaskAssignment | null>;
+  /** POST /api/tasks/:taskId/release: hands an unrated task back. */
+  releaseTask(taskId: number, options?: CallOptions): Promise<void>;
   rate(taskId: number, vote: VoteBody, options?: CallOptions): Promise<VoteResult>;
 
   /** The newest critic, or null before the first (404). */
@@ -239,6 +245,7 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
     const signals = [request.options?.signal, timeoutMs > 0 ? host.AbortSignal.timeout(timeoutMs) : undefined].filter((s): s is AbortSignalLike => s !== undefined);
     const init: FetchInit = { method: request.method, headers };
     if (request.body !== undefined) init.body = JSON.stringify(request.body);
+    if (request.options?.keepalive) init.keepalive = true;
     if (signals.length > 0) init.signal = signals.length === 1 ? signals[0]! : host.AbortSignal.any(signals);
     const query = request.query;
     const url = `${base}${request.path}${query ? `?${query}` : ''}`;
@@ -331,10 +338,14 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
     upload: (body, o) => json({ operation: 'uploadSolution', method: 'POST', path: '/api/solutions', body, options: o }),
 
     async requestTask(o) {
-      const request: Request = { operation: 'requestTask', method: 'POST', path: '/api/tasks', options: o };
+      const request: Request = { operation: 'requestTask', method: 'POST', path: '/api/tasks', query: o?.ahead ? 'ahead=1' : undefined, options: o };
       const response = await send(request);
       if (response.status === 204) return null;
       return read<TaskAssignment>(request, response);
+    },
+    async releaseTask(taskId, o) {
+      const request: Request = { operation: 'releaseTask', method: 'POST', path: `/api/tasks/${segment(taskId)}/release`, options: o };
+      await (await send(request)).body?.cancel();
     },
     rate: (taskId, vote, o) => json({ operation: 'rateTask', method: 'POST', path: `/api/tasks/${segment(taskId)}/rating`, body: vote, options: o }),
 

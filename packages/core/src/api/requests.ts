@@ -70,6 +70,14 @@ export const listQuerySchema = z.object({
   flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude').describe('`include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed).'),
 });
 
+/** POST /api/tasks: `ahead=1` asks for the task after the open one, to fetch its clip while the open one is answered. */
+export const taskQuerySchema = z.object({
+  ahead: z
+    .enum(['0', '1'], 'expected 0 or 1')
+    .default('0')
+    .describe("`1`: the task after the rater's open one, a second open task on another solution (created when there is none; a rater holds at most two), so a client can fetch the next clip while the rater answers the current one. Without it the call gives the oldest open task."),
+});
+
 /** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
 export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).strict().optional();
 

@@ -10,6 +10,7 @@ import {
   hiddenBodySchema,
   leaderboardQuerySchema,
   listQuerySchema,
+  taskQuerySchema,
   raterBodySchema,
   raterIdParams,
   raterUpdateSchema,
@@ -103,8 +104,9 @@ export const apiRoutes = {
   requestTask: {
     method: 'post',
     path: '/api/tasks',
-    summary: "the rater's open task, or a new one",
+    summary: "the rater's open task, or a new one (ahead=1: the one after it)",
     auth: 'activeRater',
+    query: taskQuerySchema,
     success: {
       201: { description: 'the task (the same one until it is rated or expires); a share CROWDANIM_GOLD_RATE are gold checks', schema: taskAssignmentSchema },
       204: { description: 'nothing is left for this rater' },
@@ -122,6 +124,19 @@ export const apiRoutes = {
       403: { description: 'the task was issued to another rater', codes: ['forbidden'] },
       404: { description: 'no such task', codes: ['not_found'] },
       409: { description: 'the task was rated already, its lease expired, or this rater rated its solution before', codes: ['task_used', 'task_expired', 'already_rated'] },
+    },
+  },
+  releaseTask: {
+    method: 'post',
+    path: '/api/tasks/:taskId/release',
+    summary: 'hand an unrated task back (the rater left), so its solution is free for others at once instead of when the lease expires',
+    auth: 'activeRater',
+    params: taskIdParams,
+    success: { 204: { description: 'the task is no longer open (handed back now, or released or expired before)' } },
+    errors: {
+      403: { description: 'the task was issued to another rater', codes: ['forbidden'] },
+      404: { description: 'no such task', codes: ['not_found'] },
+      409: { description: 'the task was rated already', codes: ['task_used'] },
     },
   },
   getHealth: {

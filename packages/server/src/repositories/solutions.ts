@@ -161,8 +161,8 @@ export class SolutionsRepository {
   private readonly fromFewestStmt;
   private activeQueue:
     | {
-        first: Statement<[{ rater: string; target: number; uncertain: number }], ActiveQueueRow>;
-        from: Statement<[{ rater: string; uncertain: number; load: number; margin: number; from: number }], number>;
+        first: Statement<[{ rater: string; target: number; uncertain: number; except: number }], ActiveQueueRow>;
+        from: Statement<[{ rater: string; uncertain: number; load: number; margin: number; from: number; except: number }], number>;
       }
     | undefined;
   private readonly eligible: string;
@@ -228,16 +228,17 @@ export class SolutionsRepository {
     // The queue: lowest load (votes + open leases) first; never the rater's
     // own, never one the rater already rated. Among equal loads the pick
     // starts at a random point of the shuffle order and wraps around.
-    const eligible = `(contributor_id IS NULL OR contributor_id <> @rater) AND hidden = 0
+    // @except: the solution of the rater's other open task (0: none), so a task fetched ahead is never the same solution.
+    const eligible = `(contributor_id IS NULL OR contributor_id <> @rater) AND hidden = 0 AND id <> @except
       AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = @rater AND r.solution_id = solutions.id)`;
     this.eligible = eligible;
-    this.firstFewestStmt = db.prepare<[{ rater: string; target: number }], QueueRow>(
+    this.firstFewestStmt = db.prepare<[{ rater: string; target: number; except: number }], QueueRow>(
       `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_queue
        WHERE load < @target AND gold IS NULL AND ${eligible}
        ORDER BY load, shuffle LIMIT 1`,
     );
     this.fromFewestStmt = db
-      .prepare<[{ rater: string; load: number; from: number }], number>(
+      .prepare<[{ rater: string; load: number; from: number; except: number }], number>(
         `SELECT id FROM solutions INDEXED BY solutions_queue
          WHERE load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
          ORDER BY shuffle LIMIT 1`,
@@ -245,7 +246,7 @@ export class SolutionsRepository {
       .pluck();
     // Gold sets are small: a random pick among the rater's unrated ones.
     this.pickGoldStmt = db
-      .prepare<[{ rater: string }], number>(
+      .prepare<[{ rater: string; except: number }], number>(
         `SELECT id FROM solutions INDEXED BY solutions_gold WHERE gold IS NOT NULL AND ${eligible} ORDER BY random() LIMIT 1`,
       )
       .pluck();
@@ -308,8 +309,8 @@ export class SolutionsRepository {
   }
 
   /** A random gold solution this rater may rate (not theirs, not rated, not hidden). */
-  pickGold(rater: string): number | undefined {
-    return this.pickGoldStmt.get({ rater });
+  pickGold(rater: string, except = 0): number | undefined {
+    return this.pickGoldStmt.get({ rater, except });
   }
 
   /** Known class: 1 good, 0 poor, null not gold. */
@@ -362,10 +363,10 @@ export class SolutionsRepository {
    * The eligible solution with the lowest load, the tie among equal loads
    * broken by starting at the random point `from` of the shuffle order.
    */
-  pickFewest(rater: string, target: number, from: number): number | undefined {
-    const first = this.firstFewestStmt.get({ rater, target });
+  pickFewest(rater: string, target: number, from: number, except = 0): number | undefined {
+    const first = this.firstFewestStmt.get({ rater, target, except });
     if (!first || first.shuffle >= from) return first?.id;
-    return this.fromFewestStmt.get({ rater, load: first.load, from }) ?? first.id;
+    return this.fromFewestStmt.get({ rater, load: first.load, from, except }) ?? first.id;
   }
 
   /**
@@ -386,13 +387,13 @@ export class SolutionsRepository {
     const eligible = this.eligible;
     // No INDEXED BY: should a `fewest` server on the same file drop the index, these still run (slower).
     this.activeQueue = {
-      first: this.db.prepare<[{ rater: string; target: number; uncertain: number }], ActiveQueueRow>(
+      first: this.db.prepare<[{ rater: string; target: number; uncertain: number; except: number }], ActiveQueueRow>(
         `SELECT id, load, critic_margin, shuffle FROM solutions
          WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
          ORDER BY load, critic_margin, shuffle LIMIT 1`,
       ),
       from: this.db
-        .prepare<[{ rater: string; uncertain: number; load: number; margin: number; from: number }], number>(
+        .prepare<[{ rater: string; uncertain: number; load: number; margin: number; from: number; except: number }], number>(
           `SELECT id FROM solutions
            WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND critic_margin = @margin AND shuffle >= @from AND gold IS NULL AND ${eligible}
            ORDER BY shuffle LIMIT 1`,
@@ -406,12 +407,12 @@ export class SolutionsRepository {
    * uncertain, the critic's least sure first among equal loads (after
    * useActiveQueue(true)).
    */
-  pickActive(rater: string, target: number, uncertain: boolean, from: number): number | undefined {
+  pickActive(rater: string, target: number, uncertain: boolean, from: number, except = 0): number | undefined {
     if (!this.activeQueue) throw new Error('pickActive() before useActiveQueue(true)');
     const flag = uncertain ? 1 : 0;
-    const first = this.activeQueue.first.get({ rater, target, uncertain: flag });
+    const first = this.activeQueue.first.get({ rater, target, uncertain: flag, except });
     if (!first || first.shuffle >= from) return first?.id;
-    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, margin: first.critic_margin, from }) ?? first.id;
+    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, margin: first.critic_margin, from, except }) ?? first.id;
   }
 
   /** A page of the gallery: never hidden or gold solutions; flagged ones only when the filter keeps them. */

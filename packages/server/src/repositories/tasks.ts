@@ -32,6 +32,8 @@ export class TasksRepository {
   private readonly markUsedStmt;
   private readonly countOpenStmt;
   private readonly nextExpiryStmt;
+  private readonly getStmt;
+  private readonly releaseStmt;
 
   constructor(db: Db) {
     this.releaseExpiredStmt = db
@@ -39,9 +41,9 @@ export class TasksRepository {
         'UPDATE tasks INDEXED BY tasks_open_by_rater SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= ? RETURNING solution_id, gold',
       )
       .raw();
-    this.openForRaterStmt = db.prepare<[string, number], TaskRow>(
+    this.openForRaterStmt = db.prepare<[string, number, number], TaskRow>(
       `SELECT * FROM tasks INDEXED BY tasks_open_by_rater
-       WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1`,
+       WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT ?`,
     );
     this.insertStmt = db.prepare<[string, number, number, number, number]>(
       'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at, gold) VALUES (?, ?, ?, ?, ?)',
@@ -51,6 +53,8 @@ export class TasksRepository {
        FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ?`,
     );
     this.markUsedStmt = db.prepare<[number]>('UPDATE tasks SET used = 1 WHERE id = ? AND used = 0 AND released = 0');
+    this.getStmt = db.prepare<[number], TaskRow>('SELECT * FROM tasks WHERE id = ?');
+    this.releaseStmt = db.prepare<[number]>('UPDATE tasks SET released = 1 WHERE id = ? AND used = 0 AND released = 0');
     this.nextExpiryStmt = db
       .prepare<[], number | null>('SELECT min(expires_at) FROM tasks INDEXED BY tasks_open_by_rater WHERE used = 0 AND released = 0')
       .pluck();
@@ -71,8 +75,9 @@ export class TasksRepository {
       .map(([solutionId]) => solutionId);
   }
 
-  openForRater(raterId: string, now: number): TaskRow | undefined {
-    return this.openForRaterStmt.get(raterId, now);
+  /** The rater's open tasks, oldest first, at most `limit`. */
+  openForRater(raterId: string, now: number, limit: number): TaskRow[] {
+    return this.openForRaterStmt.all(raterId, now, limit);
   }
 
   insert(raterId: string, solutionId: number, issuedAt: number, expiresAt: number, gold = false): number {
@@ -81,6 +86,15 @@ export class TasksRepository {
 
   forVote(id: number): TaskForVote | undefined {
     return this.forVoteStmt.get(id);
+  }
+
+  get(id: number): TaskRow | undefined {
+    return this.getStmt.get(id);
+  }
+
+  /** Marks an unrated task released (handed back early); false when it was used or released already. */
+  release(id: number): boolean {
+    return this.releaseStmt.run(id).changes === 1;
   }
 
   /** Returns false when the task was not open (used or released meanwhile). */

@@ -8,7 +8,7 @@ import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '.
 import { getAnimation, getClip, getPoster, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
 import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
-import { rateTask, requestTask } from '../handlers/tasks.js';
+import { rateTask, releaseTask, requestTask } from '../handlers/tasks.js';
 import { requireAdmin } from '../http/admin-auth.js';
 import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
@@ -70,6 +70,7 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
   const handlers: { [O in OperationId]: OperationHandler<O> } = {
     requestTask: requestTask(services),
     rateTask: rateTask(services),
+    releaseTask: releaseTask(services),
     getHealth: getHealth(services.store),
     getOpenApi: getOpenApi(),
     getStats: getStats(services),

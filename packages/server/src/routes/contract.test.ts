@@ -71,8 +71,16 @@ forEachEngine(() => {
         const voter = anonymous.withToken((await anonymous.createRater()).token);
         const task = await voter.requestTask();
         expect(task?.solutionId).toBe(id);
-        expect((await voter.rate(task!.taskId, { value: 1 })).votes).toBe(1);
-        expect((await rejection(voter.rate(task!.taskId, { value: 1 }))).code).toBe('task_used');
+        // The only solution is the open task's: nothing to fetch ahead.
+        expect(await voter.requestTask({ ahead: true })).toBeNull();
+        // Handed back and asked for again: the same solution, a new task.
+        await voter.releaseTask(task!.taskId);
+        const again = await voter.requestTask();
+        expect(again?.solutionId).toBe(id);
+        expect(again?.taskId).not.toBe(task!.taskId);
+        expect((await voter.rate(again!.taskId, { value: 1 })).votes).toBe(1);
+        expect((await rejection(voter.rate(again!.taskId, { value: 1 }))).code).toBe('task_used');
+        expect((await rejection(voter.releaseTask(again!.taskId))).code).toBe('task_used');
 
         expect((await voter.ownProfile()).votes).toBe(1);
         expect((await api.setDisplayName('Tour Guide')).displayName).toBe('Tour Guide');

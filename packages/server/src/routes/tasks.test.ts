@@ -9,6 +9,15 @@ async function ask(h: Harness, auth: string) {
   return request(h.app).post('/api/tasks').set('Authorization', auth);
 }
 
+async function release(h: Harness, auth: string, taskId: number) {
+  return request(h.app).post(`/api/tasks/${taskId}/release`).set('Authorization', auth);
+}
+
+/** The task after the rater's open one (POST /api/tasks?ahead=1). */
+async function askAhead(h: Harness, auth: string) {
+  return request(h.app).post('/api/tasks?ahead=1').set('Authorization', auth);
+}
+
 async function vote(h: Harness, auth: string, taskId: number, value: 0 | 1) {
   return request(h.app).post(`/api/tasks/${taskId}/rating`).set('Authorization', auth).send({ value });
 }
@@ -137,21 +146,25 @@ forEachEngine(() => {
       const h = await makeApp({ targetVotes: target, leaseSeconds: 30 });
       for (let i = 0; i < 5; i++) await insertSolution(h.app);
       const raters = await Promise.all(Array.from({ length: 8 }, () => newRater(h.app)));
-      const open = new Map<string, TaskBody>();
+      // Per rater, the tasks it was given (plain or ahead) and has not answered yet.
+      const open = new Map<string, TaskBody[]>();
       let seed = 12345;
       const random = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
       for (let step = 0; step < 300; step++) {
         const rater = raters[Math.floor(random() * raters.length)]!;
+        const mine = open.get(rater.raterId) ?? [];
         const roll = random();
         if (roll < 0.45) {
-          const res = await ask(h, rater.auth);
-          if (res.status === 201) open.set(rater.raterId, res.body as TaskBody);
+          const res = await (roll < 0.2 ? askAhead(h, rater.auth) : ask(h, rater.auth));
+          const task = res.body as TaskBody;
+          if (res.status === 201 && !mine.some((t) => t.taskId === task.taskId)) open.set(rater.raterId, [...mine, task]);
         } else if (roll < 0.9) {
-          const task = open.get(rater.raterId);
+          const task = mine[Math.floor(random() * mine.length)];
           if (task) {
-            const res = await vote(h, rater.auth, task.taskId, random() < 0.5 ? 0 : 1);
-            expect([201, 409]).toContain(res.status);
-            open.delete(rater.raterId);
+            // Mostly votes; now and then the rater hands the task back instead.
+            if (roll < 0.8) expect([201, 409]).toContain((await vote(h, rater.auth, task.taskId, random() < 0.5 ? 0 : 1)).status);
+            else expect((await release(h, rater.auth, task.taskId)).status).toBe(204);
+            open.set(rater.raterId, mine.filter((t) => t !== task));
           }
         } else {
           h.clock.advance(31_000);
@@ -161,9 +174,154 @@ forEachEngine(() => {
           expect(l.votes + l.leases).toBeLessThanOrEqual(target);
           expect(l.leases).toBe(l.openTasks);
         }
+        // At most two open tasks per rater, never two on one solution.
+        const crowded = await h.all(
+          `SELECT rater_id, count(*) AS n, count(DISTINCT solution_id) AS solutions FROM tasks
+           WHERE used = 0 AND released = 0 AND expires_at > ? GROUP BY rater_id HAVING count(*) > 2 OR count(*) <> count(DISTINCT solution_id)`,
+          h.clock.now(),
+        );
+        expect(crowded).toEqual([]);
       }
       const perRater = (await h.all('SELECT rater_id, solution_id, count(*) AS n FROM ratings GROUP BY 1, 2 HAVING count(*) > 1'));
       expect(perRater).toEqual([]);
+    });
+  });
+
+  describe('POST /api/tasks?ahead=1', () => {
+    it('gives a second open task on another solution; the plain call keeps giving the older one', async () => {
+      const h = await makeApp();
+      const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];
+      const { auth } = await newRater(h.app);
+      const current = (await ask(h, auth)).body as TaskBody;
+      const ahead = await askAhead(h, auth);
+      expect(ahead.status).toBe(201);
+      const next = ahead.body as TaskBody;
+      expect(next.taskId).not.toBe(current.taskId);
+      expect(next.solutionId).not.toBe(current.solutionId);
+      expect(ids).toContain(current.solutionId);
+      expect(ids).toContain(next.solutionId);
+      // Asking again changes nothing: at most two open tasks per rater.
+      expect((await askAhead(h, auth)).body).toEqual(next);
+      expect((await ask(h, auth)).body).toEqual(current);
+      expect((await h.one('SELECT count(*) AS n FROM tasks WHERE used = 0 AND released = 0'))).toEqual({ n: 2 });
+      for (const l of await loads(h)) expect(l.leases).toBe(l.openTasks);
+    });
+
+    it('after a vote the task fetched ahead is the current one, and the next ahead is a third solution', async () => {
+      const h = await makeApp();
+      const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];
+      const { auth } = await newRater(h.app);
+      const current = (await ask(h, auth)).body as TaskBody;
+      const next = (await askAhead(h, auth)).body as TaskBody;
+      expect((await vote(h, auth, current.taskId, 1)).status).toBe(201);
+      expect((await ask(h, auth)).body).toEqual(next);
+      const after = (await askAhead(h, auth)).body as TaskBody;
+      expect(new Set([current.solutionId, next.solutionId, after.solutionId])).toEqual(new Set(ids));
+      // Either open task may be answered first.
+      expect((await vote(h, auth, after.taskId, 0)).status).toBe(201);
+      expect((await vote(h, auth, next.taskId, 1)).status).toBe(201);
+      expect((await ask(h, auth)).status).toBe(204);
+      expect((await askAhead(h, auth)).status).toBe(204);
+      expect(await loads(h)).toEqual(ids.map((id) => ({ id, votes: 1, leases: 0, openTasks: 0 })));
+    });
+
+    it('answers 204 when the open task holds the only solution left, and gives the first task when none is open', async () => {
+      const h = await makeApp();
+      const only = await insertSolution(h.app);
+      const { auth } = await newRater(h.app);
+      const first = await askAhead(h, auth);
+      expect(first.status).toBe(201);
+      expect((first.body as TaskBody).solutionId).toBe(only);
+      expect((await ask(h, auth)).body).toEqual(first.body);
+      expect((await askAhead(h, auth)).status).toBe(204);
+      expect(await loads(h)).toEqual([{ id: only, votes: 0, leases: 1, openTasks: 1 }]);
+    });
+
+    it('never gives the open gold check again as the task ahead', async () => {
+      const admin = 'ahead-admin-token-0123456789abcdef';
+      const h = await makeApp({ goldRate: 1, adminToken: admin });
+      const golds = [await insertSolution(h.app), await insertSolution(h.app)];
+      for (const id of golds) {
+        await request(h.app).post(`/api/admin/solutions/${id}/gold`).set('Authorization', `Bearer ${admin}`).send({ label: 'good' }).expect(200);
+      }
+      const real = await insertSolution(h.app);
+      const { auth } = await newRater(h.app);
+      const current = (await ask(h, auth)).body as TaskBody;
+      const next = (await askAhead(h, auth)).body as TaskBody;
+      expect(golds).toContain(current.solutionId);
+      expect(golds).toContain(next.solutionId);
+      expect(next.solutionId).not.toBe(current.solutionId);
+      expect(await loads(h)).toContainEqual({ id: real, votes: 0, leases: 0, openTasks: 0 });
+    });
+
+    it('refuses another value of ahead (400) and stores nothing', async () => {
+      const h = await makeApp();
+      await insertSolution(h.app);
+      const { auth } = await newRater(h.app);
+      const before = await snapshot(h);
+      const res = await request(h.app).post('/api/tasks?ahead=yes').set('Authorization', auth);
+      expect(res.status).toBe(400);
+      expect(errorCode(res)).toBe('invalid_request');
+      expect((res.body as { error: { message: string } }).error.message).toMatch(/ahead/);
+      expect(await snapshot(h)).toEqual(before);
+    });
+  });
+
+  describe('POST /api/tasks/:taskId/release', () => {
+    it('hands the slot back at once: another rater gets the solution, and the released task cannot be rated', async () => {
+      const h = await makeApp({ targetVotes: 1, leaseSeconds: 600 });
+      const id = await insertSolution(h.app);
+      const leaving = await newRater(h.app);
+      const waiting = await newRater(h.app);
+      const task = (await ask(h, leaving.auth)).body as TaskBody;
+      expect((await ask(h, waiting.auth)).status).toBe(204);
+      expect((await release(h, leaving.auth, task.taskId)).status).toBe(204);
+      expect(await loads(h)).toEqual([{ id, votes: 0, leases: 0, openTasks: 0 }]);
+      // Twice is no error, and changes nothing.
+      expect((await release(h, leaving.auth, task.taskId)).status).toBe(204);
+      const taken = (await ask(h, waiting.auth)).body as TaskBody;
+      expect(taken.solutionId).toBe(id);
+      const late = await vote(h, leaving.auth, task.taskId, 1);
+      expect(late.status).toBe(409);
+      expect(errorCode(late)).toBe('task_expired');
+      // Past the lease's expiry the sweep must not hand the released task back a second time.
+      h.clock.advance(600_000);
+      await ask(h, leaving.auth);
+      for (const l of await loads(h)) expect(l.leases).toBe(l.openTasks);
+    });
+
+    it("refuses another rater's task (403), an unknown one (404) and a rated one (409 task_used), changing nothing", async () => {
+      const h = await makeApp();
+      await insertSolution(h.app);
+      const owner = await newRater(h.app);
+      const other = await newRater(h.app);
+      const task = (await ask(h, owner.auth)).body as TaskBody;
+      const before = await snapshot(h);
+      expect((await release(h, other.auth, task.taskId)).status).toBe(403);
+      const unknown = await release(h, owner.auth, task.taskId + 1000);
+      expect(unknown.status).toBe(404);
+      expect(errorCode(unknown)).toBe('not_found');
+      expect(errorCode(await request(h.app).post(`/api/tasks/${task.taskId}/release`))).toBe('unauthorized');
+      expect(await snapshot(h)).toEqual(before);
+      expect((await vote(h, owner.auth, task.taskId, 1)).status).toBe(201);
+      const rated = await snapshot(h);
+      const used = await release(h, owner.auth, task.taskId);
+      expect(used.status).toBe(409);
+      expect(errorCode(used)).toBe('task_used');
+      expect(await snapshot(h)).toEqual(rated);
+    });
+
+    it('hands back a task fetched ahead, leaving the current one open', async () => {
+      const h = await makeApp();
+      await insertSolution(h.app);
+      await insertSolution(h.app);
+      const { auth } = await newRater(h.app);
+      const current = (await ask(h, auth)).body as TaskBody;
+      const next = (await askAhead(h, auth)).body as TaskBody;
+      expect((await release(h, auth, next.taskId)).status).toBe(204);
+      expect((await ask(h, auth)).body).toEqual(current);
+      expect(await loads(h)).toContainEqual({ id: next.solutionId, votes: 0, leases: 0, openTasks: 0 });
+      expect(await loads(h)).toContainEqual({ id: current.solutionId, votes: 0, leases: 1, openTasks: 1 });
     });
   });
 

@@ -38,9 +38,21 @@ export interface ServiceSettings {
   criticRetrain: CriticRetrainSettings;
 }
 
-/** Leases a task (the rater's open one, or a new one), or undefined when nothing is left for the rater: one transaction. */
+/**
+ * Leases a task, or undefined when nothing is left for the rater: one
+ * transaction. Plain: the rater's oldest open task, or a new one. `ahead`:
+ * the task after it, the rater's second open task on another solution,
+ * created when there is none (a rater holds at most two open tasks), so a
+ * client can fetch the next clip while the current one is answered.
+ */
 export interface TaskAssigner {
-  assign(raterId: string): Promise<Task | undefined>;
+  assign(raterId: string, ahead?: boolean): Promise<Task | undefined>;
+  /**
+   * Hands an unrated task back (the rater left): its lease slot is free at
+   * once instead of at expiry. 404 unknown, 403 another rater's, 409
+   * task_used once rated; released or expired already: nothing to do.
+   */
+  release(raterId: string, taskId: number): Promise<void>;
 }
 
 /** Records a vote with its counters: one transaction. */

@@ -2,6 +2,7 @@ import { randomInt } from 'node:crypto';
 import type { GroupCommit } from '../db/group-commit.js';
 import type { Repositories } from '../repositories/index.js';
 import { assignmentPolicies, type AssignmentPolicyId } from './assignment.js';
+import { assertReleasable } from './vote-rules.js';
 
 export interface Task {
   taskId: number;
@@ -50,15 +51,17 @@ export class TaskService {
       for (const solutionId of tasks.releaseExpired(now)) solutions.releaseLease(solutionId);
       this.sweepAfter = tasks.nextExpiry() ?? Infinity;
     };
-    this.assignUnit = (raterId: string, now: number): Task | undefined => {
+    this.assignUnit = (raterId: string, now: number, ahead: boolean): Task | undefined => {
       sweep(now);
-      const open = tasks.openForRater(raterId, now);
-      if (open) return { taskId: open.id, solutionId: open.solution_id, expiresAt: open.expires_at };
-      const solutionId = policy(solutions, raterId, settings.targetVotes);
+      const open = tasks.openForRater(raterId, now, ahead ? 2 : 1);
+      const given = open[ahead ? 1 : 0];
+      if (given) return { taskId: given.id, solutionId: given.solution_id, expiresAt: given.expires_at };
+      const except = open[0]?.solution_id ?? 0;
+      const solutionId = policy(solutions, raterId, settings.targetVotes, except);
       if (solutionId === undefined) return undefined;
       const expiresAt = now + settings.leaseMs;
       if (settings.goldRate > 0 && uniform() < settings.goldRate) {
-        const goldId = solutions.pickGold(raterId);
+        const goldId = solutions.pickGold(raterId, except);
         if (goldId !== undefined) {
           const taskId = tasks.insert(raterId, goldId, now, expiresAt, true);
           if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
@@ -74,13 +77,23 @@ export class TaskService {
 
   /**
    * The rater's open task, or a new lease on the next solution the policy
-   * picks; undefined when nothing is left for this rater. While there is,
+   * picks; undefined when nothing is left for this rater. `ahead`: the
+   * rater's second open task (TaskAssigner), on another solution. While there is,
    * a share `goldRate` of new tasks are gold checks instead (a random gold
    * solution the rater has not rated), indistinguishable in the answer. Expired leases are
    * handed back first, in the same transaction (a group commit's: the
    * promise settles once it is durable).
    */
-  assign(raterId: string): Promise<Task | undefined> {
-    return this.writes.run(() => this.assignUnit(raterId, this.now()));
+  assign(raterId: string, ahead = false): Promise<Task | undefined> {
+    return this.writes.run(() => this.assignUnit(raterId, this.now(), ahead));
+  }
+
+  /** See TaskAssigner.release. A task released early is no longer open, so the expiry sweep leaves it alone. */
+  release(raterId: string, taskId: number): Promise<void> {
+    const { tasks, solutions } = this.repos;
+    return this.writes.run(() => {
+      const task = tasks.get(taskId);
+      if (assertReleasable(task, raterId, taskId) && tasks.release(taskId) && task?.gold === 0) solutions.releaseLease(task.solution_id);
+    });
   }
 }

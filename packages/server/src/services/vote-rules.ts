@@ -1,7 +1,7 @@
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { voteStanding, type VoteStanding } from '../domain/wilson.js';
 import { conflict, forbidden, notFound } from '../errors.js';
-import type { TaskForVote } from '../repositories/tasks.js';
+import type { TaskForVote, TaskRow } from '../repositories/tasks.js';
 
 /**
  * Whether a vote on a task may be recorded: only by the rater it was issued
@@ -14,6 +14,18 @@ export function assertVotable(task: TaskForVote | undefined, raterId: string, ta
   if (task.released === 1 || task.expires_at <= now) {
     throw conflict('task_expired', `the lease of task ${taskId} expired at ${new Date(task.expires_at).toISOString()}; ask for a new task`);
   }
+}
+
+/**
+ * Whether a task may be handed back unrated: by the rater it was issued to,
+ * unless it was rated. True when it holds a lease to hand back now; false
+ * when it was released or expired already (handing back twice is no error).
+ */
+export function assertReleasable(task: TaskRow | undefined, raterId: string, taskId: number): boolean {
+  if (!task) throw notFound(`no task ${taskId}`);
+  if (task.rater_id !== raterId) throw forbidden(`task ${taskId} was issued to another rater`);
+  if (task.used === 1) throw conflict('task_used', `task ${taskId} has already been rated`);
+  return task.released === 0;
 }
 
 export const alreadyRated = (solutionId: number) => conflict('already_rated', `this rater has already rated solution ${solutionId}`);

@@ -5,8 +5,8 @@ import type { AssignmentPolicyId } from '../../services/assignment.js';
 import type { LoopWrites, TaskAssigner, VoteRecorder } from '../../services/index.js';
 import type { VoteResult } from '../../services/ratings.js';
 import { drawShuffle, uniform, type Task } from '../../services/tasks.js';
-import { alreadyRated, assertVotable, voteEffect } from '../../services/vote-rules.js';
-import type { TaskForVote } from '../tasks.js';
+import { alreadyRated, assertReleasable, assertVotable, voteEffect } from '../../services/vote-rules.js';
+import type { TaskForVote, TaskRow } from '../tasks.js';
 import { rows, statement } from './store.js';
 
 export interface PgLoopSettings {
@@ -17,11 +17,14 @@ export interface PgLoopSettings {
   simulation: boolean;
 }
 
-/** Never the rater's own, never one the rater rated, never hidden ($1 is the rater). */
-const ELIGIBLE = `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> $1)
+/**
+ * Never the rater's own, never one the rater rated, never hidden, never the
+ * solution of the rater's other open task ($1 is the rater, $2 that solution or 0).
+ */
+const ELIGIBLE = `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> $1) AND id <> $2
   AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = $1 AND r.solution_id = solutions.id)`;
-/** The same with `?` placeholders (the rater twice). */
-const ELIGIBLE_Q = ELIGIBLE.replaceAll('$1', '?');
+/** The same with `?` placeholders, in the text's order: rater, except, rater. */
+const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[12]/g, '?');
 
 /**
  * The rating loop on PostgreSQL, correct with any number of instances on
@@ -56,7 +59,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     private readonly onVote: () => void = () => {},
   ) {}
 
-  assign(raterId: string): Promise<Task | undefined> {
+  assign(raterId: string, ahead = false): Promise<Task | undefined> {
     return this.track(async () => {
       const now = this.now();
       if (now >= this.sweepAfter) await this.sweep(now);
@@ -64,15 +67,17 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
         await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
         const open = await rows<{ id: number; solution_id: number; expires_at: number }>(
           client,
-          'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT 1',
-          [raterId, now],
+          'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT ?',
+          [raterId, now, ahead ? 2 : 1],
         );
-        if (open[0]) return { taskId: open[0].id, solutionId: open[0].solution_id, expiresAt: open[0].expires_at };
-        const solutionId = await this.pick(client, raterId);
+        const given = open[ahead ? 1 : 0];
+        if (given) return { taskId: given.id, solutionId: given.solution_id, expiresAt: given.expires_at };
+        const except = open[0]?.solution_id ?? 0;
+        const solutionId = await this.pick(client, raterId, except);
         if (solutionId === undefined) return undefined;
         const expiresAt = now + this.settings.leaseMs;
         if (this.settings.goldRate > 0 && uniform() < this.settings.goldRate) {
-          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId]));
+          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except]));
           if (gold.rows[0]) {
             const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1);
             return { taskId, solutionId: gold.rows[0].id, expiresAt };
@@ -83,6 +88,18 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
         return { taskId, solutionId, expiresAt };
       });
     });
+  }
+
+  /** See TaskAssigner.release: the task row locked, as a vote locks it. */
+  release(raterId: string, taskId: number): Promise<void> {
+    return this.track(() =>
+      inTransaction(this.pool, async (client) => {
+        const task = (await rows<TaskRow>(client, 'SELECT * FROM tasks WHERE id = ? FOR UPDATE', [taskId]))[0];
+        if (!assertReleasable(task, raterId, taskId)) return;
+        await client.query(statement('UPDATE tasks SET released = 1 WHERE id = $1', [taskId]));
+        if (task?.gold === 0) await client.query(statement('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = $1', [task.solution_id]));
+      }),
+    );
   }
 
   vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> {
@@ -173,15 +190,15 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
    * each step takes only a row no other transaction holds (SKIP LOCKED), and
    * PostgreSQL re-checks the row's load against the target once locked.
    */
-  private async pick(client: pg.PoolClient, raterId: string): Promise<number | undefined> {
+  private async pick(client: pg.PoolClient, raterId: string, except: number): Promise<number | undefined> {
     const from = drawShuffle();
-    if (this.settings.assignment === 'fewest') return this.pickIn(client, raterId, from, undefined);
+    if (this.settings.assignment === 'fewest') return this.pickIn(client, raterId, except, from, undefined);
     // `active`: uncertain unsettled solutions first, the critic's least sure first among equal loads; then the rest of the unsettled.
-    return (await this.pickIn(client, raterId, from, 1)) ?? (await this.pickIn(client, raterId, from, 0));
+    return (await this.pickIn(client, raterId, except, from, 1)) ?? (await this.pickIn(client, raterId, except, from, 0));
   }
 
   /** One policy queue (`uncertain` undefined: fewest's; 1 or 0: active's), the tie at the lowest load broken at `from`. */
-  private async pickIn(client: pg.PoolClient, raterId: string, from: number, uncertain: 0 | 1 | undefined): Promise<number | undefined> {
+  private async pickIn(client: pg.PoolClient, raterId: string, except: number, from: number, uncertain: 0 | 1 | undefined): Promise<number | undefined> {
     const target = this.settings.targetVotes;
     const queue = uncertain === undefined ? '' : 'settled = 0 AND uncertain = ? AND ';
     const queueParams = uncertain === undefined ? [] : [uncertain];
@@ -190,7 +207,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     const [lowest] = await rows<{ id: number; load: number; critic_margin: number }>(
       client,
       `SELECT id, load, critic_margin FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1`,
-      [...queueParams, target, raterId, raterId],
+      [...queueParams, target, raterId, except, raterId],
     );
     if (!lowest) return undefined;
     const margin = uncertain === undefined ? '' : 'critic_margin = ? AND ';
@@ -198,13 +215,13 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     const [atFrom] = await rows<{ id: number }>(
       client,
       `SELECT id FROM solutions WHERE ${queue}load = ? AND ${margin}shuffle >= ? AND load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
-      [...queueParams, lowest.load, ...marginParams, from, target, raterId, raterId],
+      [...queueParams, lowest.load, ...marginParams, from, target, raterId, except, raterId],
     );
     if (atFrom) return atFrom.id;
     const [any] = await rows<{ id: number }>(
       client,
       `SELECT id FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
-      [...queueParams, target, raterId, raterId],
+      [...queueParams, target, raterId, except, raterId],
     );
     return any?.id;
   }
