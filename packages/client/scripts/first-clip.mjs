@@ -9,6 +9,14 @@
 // service worker blocked (a first visit has none yet). The player marks its
 // first frame (performance mark `crowdanim:first-clip-frame`, ClipPlayer);
 // its startTime is milliseconds since navigation start. Median of 5.
+//
+// rate_next_clip_ms: in the same visits, the rater watches the first clip
+// for WATCH_MS and taps Yes; the time from the tap to the next animation on
+// screen (the stage's data-solution-id naming another solution), with the
+// next task and clip fetched ahead while the first one played. Then it taps
+// Yes as soon as that second one is answerable, before anything is fetched
+// ahead: rate_next_clip_unprefetched_ms is the same time the usual way
+// (the vote, a new task, its clip). Medians of 5.
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -28,6 +36,34 @@ const BASE = `http://127.0.0.1:${PORT}`;
 const MARK = 'crowdanim:first-clip-frame';
 const NETWORK = { offline: false, latency: 150, downloadThroughput: (1.6e6 / 8) | 0, uploadThroughput: (750e3 / 8) | 0 };
 const CPU_SLOWDOWN = 4;
+/** How long the rater watches the first clip before answering: longer than the page's 1.5 s before it fetches ahead, plus the fetch. */
+const WATCH_MS = 4000;
+
+/** Taps Yes once it can be answered; resolves with the ms from the tap to the next solution on the stage. */
+async function tapYesAndTimeNext(page) {
+  const yes = page.locator('button.vote-yes:enabled');
+  await yes.waitFor({ timeout: 60_000 });
+  await page.evaluate(() => {
+    const stage = document.querySelector('.rate-stage');
+    const before = stage.getAttribute('data-solution-id');
+    window.__nextClip = new Promise((resolve) => {
+      let tappedAt;
+      document.addEventListener('click', () => (tappedAt ??= performance.now()), { capture: true, once: true });
+      const observer = new MutationObserver(() => {
+        const shown = stage.getAttribute('data-solution-id');
+        if (shown && shown !== before && tappedAt !== undefined) {
+          observer.disconnect();
+          resolve(performance.now() - tappedAt);
+        }
+      });
+      observer.observe(stage, { attributes: true, attributeFilter: ['data-solution-id'] });
+    });
+  });
+  await yes.tap();
+  return Math.round(await page.evaluate(() => window.__nextClip));
+}
+
+const median = (values) => [...values].sort((a, b) => a - b)[(values.length - 1) / 2];
 
 async function waitForHealth(deadline) {
   for (;;) {
@@ -65,6 +101,8 @@ try {
   await waitForHealth(Date.now() + 120_000);
   browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? launch.executablePath, args: launch.args });
   const samples = [];
+  const next = [];
+  const unprefetched = [];
   for (let run = 0; run < RUNS; run++) {
     const context = await browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, serviceWorkers: 'block' });
     const page = await context.newPage();
@@ -77,11 +115,18 @@ try {
     await page.waitForFunction((mark) => performance.getEntriesByName(mark).length > 0, MARK, { timeout: 60_000, polling: 50 });
     const ms = await page.evaluate((mark) => performance.getEntriesByName(mark)[0].startTime, MARK);
     samples.push(Math.round(ms));
+    // The rater watches (a wait here is the point: the page fetches ahead while the clip plays), then answers.
+    await page.waitForTimeout(WATCH_MS);
+    next.push(await tapYesAndTimeNext(page));
+    unprefetched.push(await tapYesAndTimeNext(page));
     await context.close();
   }
-  const sorted = [...samples].sort((a, b) => a - b);
   console.log(`/rate first clip frame, ${RUNS} first visits (1.6 Mbit/s, 150 ms RTT, CPU x${CPU_SLOWDOWN}): ${samples.join(', ')} ms`);
-  console.log(`rate_first_clip_ms: ${sorted[(RUNS - 1) / 2]}`);
+  console.log(`next clip after a vote, fetched ahead while the first played ${WATCH_MS} ms: ${next.join(', ')} ms`);
+  console.log(`next clip after a vote cast at once (nothing fetched ahead): ${unprefetched.join(', ')} ms`);
+  console.log(`rate_first_clip_ms: ${median(samples)}`);
+  console.log(`rate_next_clip_ms: ${median(next)}`);
+  console.log(`rate_next_clip_unprefetched_ms: ${median(unprefetched)}`);
 } finally {
   await browser?.close();
   server.kill('SIGTERM');
