@@ -54,6 +54,7 @@ describe('loadSettings', () => {
       CROWDANIM_REFIT_S: '0',
       CROWDANIM_ADMIN_TOKEN: 'an-admin-token-of-some-length',
       CROWDANIM_CRITIC_RETRAIN_RATINGS: '0',
+      CROWDANIM_CRITIC_RETRAIN_MIN_S: '5',
       CROWDANIM_CRITIC_MIN_SOLUTIONS: '8',
       CROWDANIM_CRITIC_MIN_VOTES: '1',
     });
@@ -79,7 +80,7 @@ describe('loadSettings', () => {
       reliabilityThreshold: 0.7,
       refitSeconds: 0,
       adminToken: 'an-admin-token-of-some-length',
-      criticRetrain: { everyRatings: 0, minSolutions: 8, minVotes: 1 },
+      criticRetrain: { everyRatings: 0, minSolutions: 8, minVotes: 1, minIntervalSeconds: 5 },
     });
   });
 

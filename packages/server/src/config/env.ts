@@ -68,6 +68,7 @@ const envSchema = z.object({
   CROWDANIM_RELIABILITY_THRESHOLD: fraction.default(0.6),
   CROWDANIM_REFIT_S: int(0, 86_400).default(30),
   CROWDANIM_CRITIC_RETRAIN_RATINGS: int(0, 10_000_000).default(200),
+  CROWDANIM_CRITIC_RETRAIN_MIN_S: int(0, 86_400).default(60),
   // core's trainCritic needs 8 samples for its 5-fold held-out metrics.
   CROWDANIM_CRITIC_MIN_SOLUTIONS: int(8, 10_000_000).default(30),
   CROWDANIM_CRITIC_MIN_VOTES: int(1, 1000).default(3),
@@ -128,7 +129,7 @@ export interface Settings {
   /** Enables the admin routes; undefined keeps them off. */
   adminToken: string | undefined;
   /** When the critic retrains by itself: after `everyRatings` new ratings (0: never by itself), once `minSolutions` solutions have `minVotes` votes. */
-  criticRetrain: { everyRatings: number; minSolutions: number; minVotes: number };
+  criticRetrain: { everyRatings: number; minSolutions: number; minVotes: number; minIntervalSeconds: number };
 }
 
 export const USAGE = `usage: pnpm --filter @crowdanim/server start [--db FILE|URL]
@@ -226,6 +227,11 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     reliabilityThreshold: e.CROWDANIM_RELIABILITY_THRESHOLD,
     refitSeconds: e.CROWDANIM_REFIT_S,
     adminToken: e.CROWDANIM_ADMIN_TOKEN,
-    criticRetrain: { everyRatings: e.CROWDANIM_CRITIC_RETRAIN_RATINGS, minSolutions: e.CROWDANIM_CRITIC_MIN_SOLUTIONS, minVotes: e.CROWDANIM_CRITIC_MIN_VOTES },
+    criticRetrain: {
+      everyRatings: e.CROWDANIM_CRITIC_RETRAIN_RATINGS,
+      minSolutions: e.CROWDANIM_CRITIC_MIN_SOLUTIONS,
+      minVotes: e.CROWDANIM_CRITIC_MIN_VOTES,
+      minIntervalSeconds: e.CROWDANIM_CRITIC_RETRAIN_MIN_S,
+    },
   };
 }

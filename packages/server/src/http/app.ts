@@ -7,7 +7,7 @@ import { SqliteStore } from '../repositories/sqlite-store.js';
 import type { Store } from '../repositories/store.js';
 import { ThreadCriticComputer, type CriticComputer } from '../critic/thread-trainer.js';
 import { ResimFailedError } from '../resim/errors.js';
-import type { CriticRetrainSettings } from '../services/critic-retrainer.js';
+import { DEFAULT_MIN_INTERVAL_S, type CriticRetrainSettings } from '../services/critic-retrainer.js';
 import { apiRouter, type ApiLimiters } from '../routes/api.js';
 import type { AssignmentPolicyId } from '../services/assignment.js';
 import { createServices, type Services } from '../services/index.js';
@@ -70,7 +70,7 @@ export interface AppOptions {
 }
 
 /** CROWDANIM_CRITIC_RETRAIN_RATINGS, _MIN_SOLUTIONS and _MIN_VOTES defaults, and a look at the database every 30 s for ratings stored by another process. */
-export const DEFAULT_CRITIC_RETRAIN: CriticRetrainSettings = { everyRatings: 200, minSolutions: 30, minVotes: 3, checkSeconds: 30 };
+export const DEFAULT_CRITIC_RETRAIN: CriticRetrainSettings = { everyRatings: 200, minSolutions: 30, minVotes: 3, checkSeconds: 30, minIntervalSeconds: DEFAULT_MIN_INTERVAL_S };
 
 export const DEFAULT_RATE_LIMITS: RateLimitSettings = { windowMs: 60_000, perIp: 1200, perRater: 600, raterCreation: 30, upload: 60 };
 export const DEFAULT_BODY_LIMIT_BYTES = 3072 * 1024;

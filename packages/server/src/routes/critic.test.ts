@@ -37,7 +37,8 @@ function crowdApp(options: Partial<AppOptions> = {}, on?: Harness): Promise<Harn
     goldRate: 0,
     targetVotes: 5,
     adminToken: ADMIN,
-    criticRetrain: { everyRatings: 24, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 },
+    // No least interval between automatic retrainings (the default's 60 s): the tests retrain in quick succession on a manual clock.
+    criticRetrain: { everyRatings: 24, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20, minIntervalSeconds: 0 },
     ...options,
   });
 }
@@ -110,6 +111,25 @@ forEachEngine(() => {
       const scored = (await request(h.app).get(`/api/solutions/${solutions[0]!.id}`).expect(200)).body as { critic: { criticId: number } };
       expect(scored.critic.criticId).toBe(2);
       await h.app.locals.services.criticRetrainer.stop();
+    });
+
+    it('starts an automatic retraining no sooner than minIntervalSeconds after the last one', async () => {
+      const h = await crowdApp({ criticRetrain: { everyRatings: 24, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20, minIntervalSeconds: 120 } });
+      const retrainer = h.app.locals.services.criticRetrainer;
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      const first = retrainer.nextTraining();
+      await crowdRates(h, solutions, 2);
+      expect((await first).outcome).toBe('accepted');
+      // Another 24 ratings: due by count, but only a minute of the two has passed.
+      await crowdRates(h, solutions, 2);
+      h.clock.advance(60_000);
+      expect((await status(h)).retrain).toMatchObject({ ratingsNeeded: 0, solutionsNeeded: 0, running: false });
+      expect(await retrainer.maybeRetrain()).toBeUndefined();
+      expect((await status(h)).lastTraining).toMatchObject({ id: 1 });
+      h.clock.advance(60_000);
+      const second = await retrainer.maybeRetrain();
+      expect(second).toMatchObject({ trigger: 'ratings', outcome: 'accepted', criticId: 2 });
+      await retrainer.stop();
     });
 
     it('keeps the current critic when a new one is worse by more than the tolerance, and says why', async () => {

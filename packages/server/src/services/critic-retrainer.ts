@@ -26,6 +26,14 @@ export interface CriticRetrainSettings {
   minVotes: number;
   /** Period of the background check for ratings written by other processes, in seconds (0: only after votes here). */
   checkSeconds: number;
+  /**
+   * Least time from the start of one training to the start of the next
+   * automatic one, in seconds (0: none; default 60). Under a heavy crowd
+   * `everyRatings` comes round every few seconds, and each training reads
+   * the whole training set and stores the critic's view of every solution
+   * on the main thread.
+   */
+  minIntervalSeconds?: number | undefined;
   /** Training epochs (default core's). */
   epochs?: number | undefined;
 }
@@ -42,6 +50,9 @@ export interface CriticRetrainSettings {
  * PostgreSQL database, the one that holds the lock trains; the others find
  * the retraining done when they look next).
  */
+/** CriticRetrainSettings.minIntervalSeconds when not given. */
+export const DEFAULT_MIN_INTERVAL_S = 60;
+
 export class CriticRetrainer {
   private queue: Promise<unknown> = Promise.resolve();
   /** Attempts queued or under way. */
@@ -52,6 +63,8 @@ export class CriticRetrainer {
   private lookScheduled = false;
   private finishedWaiters: ((training: CriticTraining) => void)[] = [];
   private timer: NodeJS.Timeout | undefined;
+  /** A retraining due but too soon after the last one waits for this timer; votes do not look meanwhile. */
+  private deferred: NodeJS.Timeout | undefined;
   private stopped = false;
 
   constructor(
@@ -93,7 +106,7 @@ export class CriticRetrainer {
    * at the database happens after the commit.
    */
   noteVotes(count: number): void {
-    if (!this.enabled || this.stopped) return;
+    if (!this.enabled || this.stopped || this.deferred) return;
     this.votesSinceLook += count;
     if (this.votesSinceLook >= this.votesBeforeLook && !this.lookScheduled) {
       this.lookScheduled = true;
@@ -115,8 +128,24 @@ export class CriticRetrainer {
         this.votesBeforeLook = Math.max(1, retrain.ratingsNeeded, retrain.solutionsNeeded);
         return undefined;
       }
+      const wait = await this.tooSoonBy();
+      if (wait > 0) {
+        this.deferred ??= setTimeout(() => {
+          this.deferred = undefined;
+          this.look();
+        }, wait).unref();
+        return undefined;
+      }
       return this.retrain('ratings', 'api');
     });
+  }
+
+  /** How long (ms) before the next automatic retraining may start: 0 when it may now. */
+  private async tooSoonBy(): Promise<number> {
+    const interval = (this.settings.minIntervalSeconds ?? DEFAULT_MIN_INTERVAL_S) * 1000;
+    if (interval <= 0) return 0;
+    const last = await this.repos.critics.latestTraining();
+    return last ? Math.max(0, last.started_at + interval - this.now()) : 0;
   }
 
   /** Queues a retraining (after any under way) and resolves with its record once it has finished. */
@@ -140,6 +169,7 @@ export class CriticRetrainer {
   async stop(): Promise<void> {
     this.stopped = true;
     if (this.timer) clearInterval(this.timer);
+    if (this.deferred) clearTimeout(this.deferred);
     await this.computer.close();
     await this.queue;
   }
