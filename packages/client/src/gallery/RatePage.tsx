@@ -10,7 +10,7 @@ import { isNetworkFailure } from '../offline/network';
 import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
 import { peekFirstTask, takeFirstTask, type FirstTask } from './first-task';
-import { fetchTaskAhead, releaseTaskAhead, stillAnswerable, type TaskAhead } from './task-ahead';
+import { fetchTaskAhead, releasePrefetch, releaseQuietly, stillAnswerable, type Prefetch } from './task-ahead';
 import type { SwipeVerdict } from './swipe';
 import { useSwipe } from './useSwipe';
 import { readVoteCount } from './votes';
@@ -80,7 +80,9 @@ export function RatePage() {
   const [waiting, setWaiting] = useState(0);
   const generation = useRef(0);
   /** The task after the current one, with its clip, fetched while the current one plays. */
-  const ahead = useRef<{ after: number; next: Promise<TaskAhead | null> } | null>(null);
+  const ahead = useRef<Prefetch | null>(null);
+  /** Set once the page is unmounted: a task fetched ahead that arrives later is handed back. */
+  const unmounted = useRef(false);
   /** The last task a vote was cast on (sent or queued): the one whose successor `ahead` may hold. */
   const answered = useRef<number | null>(null);
   const summaryId = useId();
@@ -109,20 +111,30 @@ export function RatePage() {
     try {
       const early = takeFirstTask();
       let answer: FirstTask;
+      /** The task fetched ahead, when it is the one about to be shown (handed back if it is not shown after all). */
+      let fromAhead: number | null = null;
       if (early) answer = await early;
       // Queued votes go first: the server would otherwise still count the answered task as open.
       else if ((await voteQueue.flush()) === 'offline') answer = { kind: 'offline' };
       else {
         const taken = ahead.current?.after === answered.current ? ahead.current : null;
         if (taken) ahead.current = null;
-        const fetched = taken ? await taken.next : null;
-        if (fetched && stillAnswerable(fetched.task)) answer = { kind: 'task', ...fetched };
-        else {
+        const fetched = taken ? await taken.ready : null;
+        if (fetched && stillAnswerable(fetched.task)) {
+          answer = { kind: 'task', ...fetched };
+          fromAhead = fetched.task.taskId;
+        } else {
+          // Too little of its lease left: handed back first, or the plain request would give that very task again.
+          if (fetched) await releaseQuietly(fetched.task.taskId);
           const next = await requestTask();
           answer = next ? { kind: 'task', task: next, scene: await loadSolutionScene(next.solutionId) } : { kind: 'empty' };
         }
       }
-      if (mine !== generation.current) return;
+      if (mine !== generation.current) {
+        // Left meanwhile: hand it back. (A newer load on this page asks plainly and is given this same oldest open task.)
+        if (fromAhead !== null && unmounted.current) void releaseQuietly(fromAhead);
+        return;
+      }
       await showTask(mine, answer);
     } catch (e) {
       if (mine !== generation.current) return;
@@ -161,7 +173,7 @@ export function RatePage() {
   useEffect(() => {
     if (phase !== 'task' || !task || ahead.current?.after === task.taskId) return;
     const timer = window.setTimeout(() => {
-      ahead.current = { after: task.taskId, next: fetchTaskAhead(task.taskId) };
+      ahead.current = fetchTaskAhead(task.taskId);
     }, AHEAD_AFTER_MS);
     return () => window.clearTimeout(timer);
   }, [phase, task]);
@@ -171,10 +183,12 @@ export function RatePage() {
     const leave = () => {
       const left = ahead.current;
       ahead.current = null;
-      if (left) releaseTaskAhead(left.next);
+      if (left) releasePrefetch(left);
     };
     window.addEventListener('pagehide', leave);
+    unmounted.current = false;
     return () => {
+      unmounted.current = true;
       window.removeEventListener('pagehide', leave);
       leave();
     };

@@ -7,7 +7,9 @@ import type { Scene } from '../clip/scene';
  * A task fetched ahead is shown only with this much of its lease left (ms):
  * time to watch a clip (10 s by default) and answer. Leases last 10
  * minutes by default (CROWDANIM_LEASE_S), so only a rater who lingered over
- * one animation for most of that gets a fresh task instead.
+ * one animation for most of that gets a fresh task instead. (The lease's
+ * end is the server's clock; a client clock far off makes this check
+ * wrong, and the vote on an expired task is then refused and reported.)
  */
 export const MIN_LEASE_LEFT_MS = 30_000;
 
@@ -16,29 +18,54 @@ export interface TaskAhead {
   scene: Scene;
 }
 
-/**
- * The task after `current` with its clip's scene (POST /api/tasks?ahead=1),
- * fetched while the current one plays, so the next animation is on screen
- * the moment a vote is sent. null when there is none, or when the fetch
- * failed: the page then asks the usual way, which reports the failure.
- */
-export async function fetchTaskAhead(current: number): Promise<TaskAhead | null> {
-  try {
-    const task = await requestTask({ ahead: true });
-    if (!task || task.taskId === current) return null;
-    return { task, scene: await loadSolutionScene(task.solutionId) };
-  } catch {
-    return null;
-  }
+/** The task after `after` on its way: its id as soon as the server answers, its clip's scene later. */
+export interface Prefetch {
+  after: number;
+  /** The task once the server has answered (set synchronously, for a release while the page is being left). */
+  known: Task | null;
+  task: Promise<Task | null>;
+  ready: Promise<TaskAhead | null>;
+}
+
+/** Hands a task back, best effort: a failure only leaves its lease to expire. */
+export function releaseQuietly(taskId: number): Promise<void> {
+  return releaseTask(taskId).catch(() => undefined);
 }
 
 /**
- * Hands a task fetched ahead back, once it has arrived: the rater left
- * without seeing it, and its solution should not wait for the lease to
- * expire. Best effort: a failure only leaves the lease to expire.
+ * Starts fetching the task after `current` and its clip's scene (POST
+ * /api/tasks?ahead=1) while the current one plays, so the next animation
+ * is on screen the moment a vote is sent. `ready` is null when there is
+ * none or the fetch failed (the page then asks the usual way, which
+ * reports the failure); a task whose clip could not be loaded is handed
+ * back.
  */
-export function releaseTaskAhead(next: Promise<TaskAhead | null>): void {
-  void next.then((ahead) => (ahead ? releaseTask(ahead.task.taskId) : undefined)).catch(() => undefined);
+export function fetchTaskAhead(current: number): Prefetch {
+  const prefetch: Prefetch = { after: current, known: null, task: Promise.resolve(null), ready: Promise.resolve(null) };
+  prefetch.task = requestTask({ ahead: true }).then(
+    (task) => (prefetch.known = task && task.taskId !== current ? task : null),
+    () => null,
+  );
+  prefetch.ready = prefetch.task.then(async (task) => {
+    if (!task) return null;
+    try {
+      return { task, scene: await loadSolutionScene(task.solutionId) };
+    } catch {
+      await releaseQuietly(task.taskId);
+      return null;
+    }
+  });
+  return prefetch;
+}
+
+/**
+ * Hands a prefetched task back unseen (the rater left): at once when its id
+ * is known, so the keepalive request leaves while the page is being left;
+ * else as soon as the server answers.
+ */
+export function releasePrefetch(prefetch: Prefetch): void {
+  if (prefetch.known) void releaseQuietly(prefetch.known.taskId);
+  else void prefetch.task.then((task) => (task ? releaseQuietly(task.taskId) : undefined));
 }
 
 /** Whether a task fetched ahead still has time enough to be answered. */

@@ -49,7 +49,8 @@ export function useSwipe(onSwipe: (verdict: SwipeVerdict) => void, enabled: bool
     if (!element) return;
     const onTouchMove = (event: TouchEvent) => {
       const s = start.current;
-      const touch = event.touches[0];
+      // One finger only: a pinch stays the browser's.
+      const touch = event.touches.length === 1 ? event.touches[0] : undefined;
       if (!s || !touch || !event.cancelable) return;
       if (Math.abs(touch.clientX - s.x) > Math.abs(touch.clientY - s.y)) event.preventDefault();
     };

@@ -38,6 +38,9 @@ export interface CriticRetrainSettings {
   epochs?: number | undefined;
 }
 
+/** CriticRetrainSettings.minIntervalSeconds when not given. */
+export const DEFAULT_MIN_INTERVAL_S = 60;
+
 /**
  * Retrains the naturalness critic by itself: after every
  * `everyRatings` new ratings once enough solutions are labelled, or when
@@ -50,9 +53,6 @@ export interface CriticRetrainSettings {
  * PostgreSQL database, the one that holds the lock trains; the others find
  * the retraining done when they look next).
  */
-/** CriticRetrainSettings.minIntervalSeconds when not given. */
-export const DEFAULT_MIN_INTERVAL_S = 60;
-
 export class CriticRetrainer {
   private queue: Promise<unknown> = Promise.resolve();
   /** Attempts queued or under way. */
@@ -129,6 +129,8 @@ export class CriticRetrainer {
         return undefined;
       }
       const wait = await this.tooSoonBy();
+      // stop() may have run during the awaits: arm nothing and train nothing after it.
+      if (this.stopped) return undefined;
       if (wait > 0) {
         this.deferred ??= setTimeout(() => {
           this.deferred = undefined;

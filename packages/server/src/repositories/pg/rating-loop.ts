@@ -30,7 +30,8 @@ const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[12]/g, '?');
  * The rating loop on PostgreSQL, correct with any number of instances on
  * one database:
  * - a lease is one transaction that takes the rater's transaction-level
- *   advisory lock (one open task per rater, however many requests race),
+ *   advisory lock (at most two open tasks per rater, the second only when
+ *   asked ahead, however many requests race),
  *   picks its solution with FOR UPDATE SKIP LOCKED among those whose load
  *   (votes + open leases) is below the target, and increments the load of
  *   that locked row: the row lock and the re-checked `load < target` mean
