@@ -122,13 +122,13 @@ export class CriticRetrainer {
     if (!this.enabled || this.running || this.stopped) return undefined;
     this.votesSinceLook = 0;
     return this.repos.exclusive(RETRAIN_JOB, async () => {
-      const { retrain } = await this.status();
+      const { retrain, lastTraining } = await this.status();
       if (retrain.solutionsNeeded > 0 || retrain.ratingsNeeded > 0) {
         // Each vote adds one rating and labels at most one more solution.
         this.votesBeforeLook = Math.max(1, retrain.ratingsNeeded, retrain.solutionsNeeded);
         return undefined;
       }
-      const wait = await this.tooSoonBy();
+      const wait = this.tooSoonBy(lastTraining);
       // stop() may have run during the awaits: arm nothing and train nothing after it.
       if (this.stopped) return undefined;
       if (wait > 0) {
@@ -142,12 +142,11 @@ export class CriticRetrainer {
     });
   }
 
-  /** How long (ms) before the next automatic retraining may start: 0 when it may now. */
-  private async tooSoonBy(): Promise<number> {
+  /** How long (ms) after the last training's start the next automatic one may start: 0 when it may now. */
+  private tooSoonBy(last: CriticTraining | null): number {
     const interval = (this.settings.minIntervalSeconds ?? DEFAULT_MIN_INTERVAL_S) * 1000;
-    if (interval <= 0) return 0;
-    const last = await this.repos.critics.latestTraining();
-    return last ? Math.max(0, last.started_at + interval - this.now()) : 0;
+    if (interval <= 0 || !last) return 0;
+    return Math.max(0, Date.parse(last.startedAt) + interval - this.now());
   }
 
   /** Queues a retraining (after any under way) and resolves with its record once it has finished. */
