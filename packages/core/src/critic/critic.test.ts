@@ -9,7 +9,7 @@ import { createRng } from '../rng/factory.js';
 import { getBuiltInSkeleton } from '../skeleton/registry.js';
 import { FEATURE_COUNT, FEATURE_NAMES, framesOf, motionFeatures, type FrameSource } from './features.js';
 import { CriticScorer, criticLayout, rocAuc } from './model.js';
-import { trainCritic, type CriticSample } from './train.js';
+import { stratifiedFolds, trainCritic, type CriticSample } from './train.js';
 
 const walker = getBuiltInSkeleton('walker');
 const feature = (values: Float32Array, name: (typeof FEATURE_NAMES)[number]) => values[FEATURE_NAMES.indexOf(name)]!;
@@ -71,6 +71,26 @@ function crowd(count: number, seed: number): CriticSample[] {
 }
 
 describe('naturalness critic', () => {
+  it('cross-validates on folds that share out the good solutions and the vote averages evenly, the same for the same Rng', () => {
+    const rng = createRng('seeded', 12);
+    // A lopsided crowd: 83 good of 97, in clumps, as a loop's rounds publish them.
+    const samples = Array.from({ length: 97 }, (_, i) => ({ target: i % 7 === 0 ? 0.3 * rng.next() : 0.5 + 0.5 * rng.next() }));
+    const folds = stratifiedFolds(samples, 5, createRng('seeded', 3));
+    expect(folds).toEqual(stratifiedFolds(samples, 5, createRng('seeded', 3)));
+    expect(folds).not.toEqual(stratifiedFolds(samples, 5, createRng('seeded', 4)));
+    const sizes = [0, 1, 2, 3, 4].map((k) => folds.filter((f) => f === k).length);
+    expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
+    const good = [0, 1, 2, 3, 4].map((k) => folds.filter((f, i) => f === k && samples[i]!.target >= 0.5).length);
+    expect(good.reduce((a, b) => a + b, 0)).toBe(samples.filter((s) => s.target >= 0.5).length);
+    expect(Math.max(...good) - Math.min(...good)).toBeLessThanOrEqual(2);
+    const meanOf = (k: number) => {
+      const members = samples.filter((_, i) => folds[i] === k);
+      return members.reduce((sum, s) => sum + s.target, 0) / members.length;
+    };
+    const means = [0, 1, 2, 3, 4].map(meanOf);
+    expect(Math.max(...means) - Math.min(...means)).toBeLessThan(0.05);
+  });
+
   it('learns a hidden rule from rated samples: out-of-fold AUC above 0.85, same Rng same model and metrics', async () => {
     const samples = crowd(160, 1);
     const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 60 });

@@ -65,7 +65,7 @@ export async function trainCritic(
   samples: readonly CriticSample[],
   rng: Rng,
   options: CriticTrainingOptions = {},
-): Promise<{ model: CriticModel; metrics: CriticMetrics }> {
+): Promise<{ model: CriticModel; metrics: CriticMetrics; /** Each sample's out-of-fold score, in the samples' order. */ outOfFold: number[] }> {
   const tf = await initTfjs();
   const fit: FitOptions = {
     // A linear critic (logistic regression on the features) by default: on the crowd loop's ~100 rated
@@ -84,14 +84,13 @@ export async function trainCritic(
   if (!Number.isInteger(requestedFolds) || requestedFolds < 2 || requestedFolds > 10) throw new RangeError(`folds must be an integer from 2 to 10, got ${requestedFolds}`);
   const folds = Math.min(samples.length, requestedFolds);
 
-  const order = samples.map((_, i) => i);
-  shuffle(order, rng);
+  const foldOf = stratifiedFolds(samples, folds, rng);
   const scores = new Array<number>(samples.length);
   for (let fold = 0; fold < folds; fold++) {
-    const train = order.filter((_, position) => position % folds !== fold).map((i) => samples[i]!);
+    const train = samples.filter((_, i) => foldOf[i] !== fold);
     const scorer = new CriticScorer(fitCritic(tf, train, rng, fit));
-    order.forEach((i, position) => {
-      if (position % folds === fold) scores[i] = scorer.score(samples[i]!.features);
+    samples.forEach((sample, i) => {
+      if (foldOf[i] === fold) scores[i] = scorer.score(sample.features);
     });
   }
   const labels = samples.map((s) => s.target >= 0.5);
@@ -99,6 +98,7 @@ export async function trainCritic(
   return {
     model: fitCritic(tf, samples, rng, fit),
     metrics: { auc: rocAuc(scores, labels), accuracy: correct / samples.length, trainSamples: samples.length, heldOutSamples: samples.length, folds },
+    outOfFold: scores,
   };
 }
 
@@ -159,6 +159,34 @@ function fitCritic(tf: Tf, train: readonly CriticSample[], rng: Rng, options: Fi
     scale,
     weights: encodeGenome(weights),
   };
+}
+
+/**
+ * Each sample's fold, stratified on the vote share: the samples sorted by
+ * their average vote (ties in random order), and every run of `folds`
+ * consecutive ones dealt to the folds in a random order, so each fold holds
+ * about the same share of good solutions and the same spread of averages.
+ * Random folds are pessimistic when the signal is weak (Parker, Günter and
+ * Bedo, "Stratification bias in low signal microarray studies", BMC
+ * Bioinformatics 8:326, 2007): a fold that happens to hold more good
+ * solutions leaves a training set with fewer, whose critic then scores
+ * that fold lower. On a kept loop database of the steady judge (96 rated
+ * solutions, 20% label noise) random folds gave a 5-fold AUC of 0.70-0.73
+ * over 4 seeds and class-stratified folds 0.75-0.76, against the judge's own
+ * 0.80 (docs/crowd-loop.md).
+ */
+export function stratifiedFolds(samples: readonly Pick<CriticSample, 'target'>[], folds: number, rng: Rng): number[] {
+  const order = samples.map((_, i) => i);
+  shuffle(order, rng);
+  // Array.prototype.sort is stable, so equal averages keep their shuffled order.
+  order.sort((a, b) => samples[a]!.target - samples[b]!.target);
+  const foldOf = new Array<number>(samples.length);
+  for (let start = 0; start < order.length; start += folds) {
+    const deal = Array.from({ length: folds }, (_, k) => k);
+    shuffle(deal, rng);
+    for (let j = 0; j < folds && start + j < order.length; j++) foldOf[order[start + j]!] = deal[j]!;
+  }
+  return foldOf;
 }
 
 /** Fisher-Yates with the run's Rng. */

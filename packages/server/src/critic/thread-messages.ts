@@ -8,8 +8,9 @@ export const trainingJobSchema = z
   .object({
     seed: z.int(),
     epochs: z.int().positive().optional(),
-    rated: z.array(z.object({ config: z.string(), clip: bytes, voteSum: z.int().nonnegative(), voteCount: z.int().positive() }).strict()),
+    rated: z.array(z.object({ id: z.int().positive(), config: z.string(), clip: bytes, voteSum: z.int().nonnegative(), voteCount: z.int().positive() }).strict()),
     solutions: z.array(z.object({ id: z.int().positive(), config: z.string(), clip: bytes }).strict()),
+    incumbent: z.object({ id: z.int().positive(), model: z.string(), learnedFrom: z.array(z.int().positive()) }).strict().optional(),
   })
   .strict();
 
@@ -28,6 +29,7 @@ export const trainingResultSchema = z.discriminatedUnion('type', [
       views: z.array(z.tuple([z.int().positive(), z.number(), z.number()])),
       ratings: z.int().nonnegative(),
       solutions: z.int().nonnegative(),
+      comparison: z.object({ incumbentId: z.int().positive(), solutions: z.int().positive(), auc: z.number().min(0).max(1), incumbentAuc: z.number().min(0).max(1) }).strict().nullable(),
     })
     .strict(),
   z.object({ type: z.literal('failed'), message: z.string() }).strict(),

@@ -4,7 +4,10 @@ import {
   criticLayout,
   decodeGenome,
   exportController,
+  criticModelSchema,
   FEATURE_NAMES,
+  FEATURE_VERSION,
+  rocAuc,
   trainCritic,
   type CriticMetrics,
   type CriticModel,
@@ -24,10 +27,15 @@ export const MIN_CRITIC_SOLUTIONS = 8;
 export interface CriticTrainingJob {
   seed: number;
   epochs?: number | undefined;
-  /** Solutions with enough votes: config JSON, stored clip, votes. */
-  rated: { config: string; clip: Uint8Array; voteSum: number; voteCount: number }[];
+  /** Solutions with enough votes: id, config JSON, stored clip, votes. */
+  rated: { id: number; config: string; clip: Uint8Array; voteSum: number; voteCount: number }[];
   /** Every solution, for the new critic's view of each. */
   solutions: { id: number; config: string; clip: Uint8Array }[];
+  /**
+   * The newest critic when the job was read (model JSON) and the solutions it
+   * learned from, so that it can be scored on the labelled solutions it never saw.
+   */
+  incumbent?: { id: number; model: string; learnedFrom: number[] } | undefined;
 }
 
 /** A trained critic before it is stored: the model, its metrics, its tfjs artefacts and its score of every solution. */
@@ -41,7 +49,27 @@ export interface ComputedCritic {
   views: [number, number, number][];
   ratings: number;
   solutions: number;
+  /**
+   * The new critic against the incumbent on the labelled solutions the
+   * incumbent never learned from (null without an incumbent, a critic of
+   * other features, fewer than COMPARISON_MIN_SOLUTIONS such solutions, or
+   * one class among them): the AUC of each there, the new one's out of fold.
+   * A 5-fold AUC on a first critic's 24 solutions is a poor yardstick for
+   * one on 96: compared so, a lucky 0.688 kept every later critic out of a
+   * loop (docs/crowd-loop.md).
+   */
+  comparison: CriticComparison | null;
 }
+
+export interface CriticComparison {
+  incumbentId: number;
+  solutions: number;
+  auc: number;
+  incumbentAuc: number;
+}
+
+/** Fewer unseen solutions than this, and the retrainer compares stored AUCs instead. */
+export const COMPARISON_MIN_SOLUTIONS = 10;
 
 export interface TrainedCritic {
   id: number;
@@ -57,9 +85,11 @@ export async function readTrainingJob(
   options: { seed: number; minVotes: number; epochs?: number | undefined },
 ): Promise<{ job: CriticTrainingJob; watermark: number }> {
   const watermark = await repos.critics.ratingWatermark();
-  const rated = (await repos.critics.rated(options.minVotes)).map((row) => ({ config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
+  const rated = (await repos.critics.rated(options.minVotes)).map((row) => ({ id: row.id, config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
   const solutions = (await repos.critics.all()).map((row) => ({ id: row.id, config: row.config, clip: row.clip }));
-  return { job: { seed: options.seed, epochs: options.epochs, rated, solutions }, watermark };
+  const latest = await repos.critics.latest();
+  const incumbent = latest ? { id: latest.id, model: latest.model, learnedFrom: await repos.critics.labelledAt(latest.rating_watermark, options.minVotes) } : undefined;
+  return { job: { seed: options.seed, epochs: options.epochs, rated, solutions, incumbent }, watermark };
 }
 
 /**
@@ -75,7 +105,7 @@ export async function computeCritic(job: CriticTrainingJob): Promise<ComputedCri
     samples.push({ features: clipFeatures(storedConfig(row.config), row.clip), target: row.voteSum / row.voteCount, votes: row.voteCount });
     ratings += row.voteCount;
   }
-  const { model, metrics } = await trainCritic(samples, createRng('seeded', job.seed), {
+  const { model, metrics, outOfFold } = await trainCritic(samples, createRng('seeded', job.seed), {
     ...(job.epochs !== undefined ? { epochs: job.epochs } : {}),
     // Renamed "critic-<id>" once stored.
     id: 'critic',
@@ -87,7 +117,38 @@ export async function computeCritic(job: CriticTrainingJob): Promise<ComputedCri
     const view = criticView(scorer, storedConfig(row.config), row.clip);
     return [row.id, view.score, view.margin];
   });
-  return { model, metrics, modelJson: exported.modelJson as unknown as Record<string, unknown>, weights: exported.weights, views, ratings, solutions: samples.length };
+  return {
+    model,
+    metrics,
+    modelJson: exported.modelJson as unknown as Record<string, unknown>,
+    weights: exported.weights,
+    views,
+    ratings,
+    solutions: samples.length,
+    comparison: compareWithIncumbent(job, samples, outOfFold),
+  };
+}
+
+function compareWithIncumbent(job: CriticTrainingJob, samples: readonly CriticSample[], outOfFold: readonly number[]): CriticComparison | null {
+  const { incumbent } = job;
+  if (!incumbent) return null;
+  const parsed = criticModelSchema.safeParse(JSON.parse(incumbent.model));
+  if (!parsed.success || parsed.data.featureVersion !== FEATURE_VERSION) return null;
+  const seen = new Set(incumbent.learnedFrom);
+  const unseen = job.rated.flatMap((row, i) => (seen.has(row.id) ? [] : [i]));
+  if (unseen.length < COMPARISON_MIN_SOLUTIONS) return null;
+  const labels = unseen.map((i) => samples[i]!.target >= 0.5);
+  const scorer = new CriticScorer(parsed.data);
+  const incumbentAuc = rocAuc(
+    unseen.map((i) => scorer.score(samples[i]!.features)),
+    labels,
+  );
+  const auc = rocAuc(
+    unseen.map((i) => outOfFold[i]!),
+    labels,
+  );
+  if (!Number.isFinite(incumbentAuc) || !Number.isFinite(auc)) return null;
+  return { incumbentId: incumbent.id, solutions: unseen.length, auc, incumbentAuc };
 }
 
 /** tfjs model.json with the critic's metadata (its id, features and standardisation). */

@@ -78,6 +78,7 @@ export class CriticsRepository {
   private readonly setViewStmt;
   private readonly maxRatingStmt;
   private readonly ratingsAfterStmt;
+  private readonly labelledAtStmt;
   private readonly startTrainingStmt;
   private readonly finishTrainingStmt;
   private readonly latestTrainingStmt;
@@ -102,6 +103,9 @@ export class CriticsRepository {
     this.labelledStmt = db.prepare<[number], number>('SELECT count(*) FROM solutions WHERE vote_count >= ?').pluck();
     this.maxRatingStmt = db.prepare<[], number>('SELECT coalesce(max(id), 0) FROM ratings').pluck();
     this.ratingsAfterStmt = db.prepare<[number], number>('SELECT count(*) FROM ratings WHERE id > ? AND gold = 0').pluck();
+    this.labelledAtStmt = db
+      .prepare<[number, number], number>('SELECT solution_id FROM ratings WHERE id <= ? AND gold = 0 GROUP BY solution_id HAVING count(*) >= ? ORDER BY solution_id')
+      .pluck();
     this.startTrainingStmt = db.prepare<[CriticTrainingTrigger, number]>("INSERT INTO critic_trainings (trigger, started_at, outcome) VALUES (?, ?, 'running')");
     this.finishTrainingStmt = db.prepare<[FinishedTraining]>(
       `UPDATE critic_trainings SET finished_at = @finishedAt, outcome = @outcome, reason = @reason, critic_id = @criticId, auc = @auc, accuracy = @accuracy,
@@ -186,6 +190,11 @@ export class CriticsRepository {
   /** Ratings that count in averages (not gold checks) newer than a watermark. */
   ratingsAfter(watermark: number): number {
     return this.ratingsAfterStmt.get(watermark) ?? 0;
+  }
+
+  /** The solutions that had at least `minVotes` votes when the ratings ended at `watermark`: what a critic trained then learned from. */
+  labelledAt(watermark: number, minVotes: number): number[] {
+    return this.labelledAtStmt.all(watermark, minVotes);
   }
 
   startTraining(trigger: CriticTrainingTrigger, startedAt: number): number {

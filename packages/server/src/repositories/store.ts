@@ -38,6 +38,7 @@ export type CriticsStore = Async<
     | 'labelledCount'
     | 'ratingsAfter'
     | 'ratingWatermark'
+    | 'labelledAt'
     | 'rated'
     | 'all'
     | 'latestTraining'

@@ -1,7 +1,7 @@
 import { parseExperimentConfig, type CriticReport, type CriticStatus, type CriticTraining } from '@crowdanim/core';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
-import { computeCritic } from '../critic/train.js';
+import { computeCritic, readTrainingJob } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AppOptions } from '../http/app.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
@@ -45,12 +45,19 @@ function crowdApp(options: Partial<AppOptions> = {}, on?: Harness): Promise<Harn
 
 const status = async (h: Harness) => (await request(h.app).get('/api/critic/status').expect(200)).body as CriticStatus;
 
-/** A computer that trains as the server does, then reports the AUC it is given (to exercise the replacement rule). */
-function computerWithAuc(auc: number): CriticComputer {
+/**
+ * A computer that trains as the server does, then reports the AUCs it is
+ * given (to exercise the replacement rule): the new critic's 5-fold AUC, and
+ * optionally the two critics' AUCs on the solutions the current one never
+ * learned from (without: no such comparison, so the rule compares the
+ * 5-fold AUCs).
+ */
+function computerWithAuc(auc: number, unseen?: { auc: number; incumbentAuc: number }): CriticComputer {
   return {
     compute: async (job) => {
       const computed = await computeCritic(job);
-      return { ...computed, metrics: { ...computed.metrics, auc } };
+      const comparison = unseen && job.incumbent ? { incumbentId: job.incumbent.id, solutions: 12, ...unseen } : null;
+      return { ...computed, metrics: { ...computed.metrics, auc }, comparison };
     },
     close: () => Promise.resolve(),
   };
@@ -152,6 +159,53 @@ forEachEngine(() => {
       const close = await crowdApp({ criticComputer: computerWithAuc(0.86) }, h);
       const accepted = (await request(close.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
       expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2 });
+    });
+
+    it('compares a new critic with the current one on the solutions the current one never learned from, when there are such', async () => {
+      const h = await crowdApp({ criticComputer: computerWithAuc(0.9) });
+      const solutions = await insertEpisodeSolutions(h.app, 12, 7);
+      const next = h.app.locals.services.criticRetrainer.nextTraining();
+      await crowdRates(h, solutions, 2);
+      expect(await next).toMatchObject({ outcome: 'accepted', criticId: 1, auc: 0.9 });
+
+      // Critic 1 scores 0.70 on the solutions new to it: 0.80 replaces it, though below its own 5-fold 0.90.
+      const better = await crowdApp({ criticComputer: computerWithAuc(0.8, { auc: 0.8, incumbentAuc: 0.7 }) }, h);
+      const accepted = (await request(better.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(accepted).toMatchObject({ outcome: 'accepted', criticId: 2, auc: 0.8, reason: null });
+
+      // Critic 2 scores 0.95 on them and the new one 0.85: no replacement, and the reason says on what they were compared.
+      const worse = await crowdApp({ criticComputer: computerWithAuc(0.99, { auc: 0.85, incumbentAuc: 0.95 }) }, h);
+      const rejected = (await request(worse.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body as CriticTraining;
+      expect(rejected).toMatchObject({ outcome: 'rejected', criticId: null });
+      expect(rejected.reason).toBe("on the 12 labelled solutions critic 2 never learned from, its out-of-fold AUC 0.850 is worse than critic 2's 0.950 by more than 0.05");
+    });
+
+    it('scores the current critic, in the training itself, on the labelled solutions it never learned from', async () => {
+      const h = await crowdApp({ criticRetrain: { everyRatings: 0, minSolutions: 10, minVotes: 2, checkSeconds: 0, epochs: 20 } });
+      const repos = h.app.locals.repos;
+      const first = await insertEpisodeSolutions(h.app, 12, 7);
+      await crowdRates(h, first, 2);
+      const { job: initial } = await readTrainingJob(repos, { seed: 1, minVotes: 2, epochs: 20 });
+      expect(initial.incumbent).toBeUndefined();
+      expect((await computeCritic(initial)).comparison).toBeNull();
+      expect((await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body).toMatchObject({ outcome: 'accepted', criticId: 1 });
+
+      // More votes on the same solutions: nothing critic 1 did not learn from.
+      const { job: same } = await readTrainingJob(repos, { seed: 2, minVotes: 2, epochs: 20 });
+      expect(same.incumbent).toMatchObject({ id: 1, learnedFrom: first.map((s) => s.id) });
+      expect((await computeCritic(same)).comparison).toBeNull();
+
+      // Twelve new solutions, labelled after critic 1.
+      const second = await insertEpisodeSolutions(h.app, 12, 8);
+      await crowdRates(h, [...first, ...second], 2);
+      const { job } = await readTrainingJob(repos, { seed: 3, minVotes: 2, epochs: 20 });
+      expect(job.incumbent?.learnedFrom).toEqual(first.map((s) => s.id));
+      const comparison = (await computeCritic(job)).comparison;
+      expect(comparison).toMatchObject({ incumbentId: 1, solutions: 12 });
+      for (const auc of [comparison!.auc, comparison!.incumbentAuc]) {
+        expect(auc).toBeGreaterThanOrEqual(0);
+        expect(auc).toBeLessThanOrEqual(1);
+      }
     });
 
     it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {

@@ -4,13 +4,17 @@ import type { ComputedCritic } from '../critic/train.js';
 import { readTrainingJob, storeCritic } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AdminVia } from '../repositories/admin-log.js';
-import type { CriticTrainingRow, CriticTrainingTrigger } from '../repositories/critics.js';
+import type { CriticRow, CriticTrainingRow, CriticTrainingTrigger } from '../repositories/critics.js';
 import type { Store } from '../repositories/store.js';
 import { criticSummary } from './critics.js';
 
 /**
- * A new critic replaces the current one only if its 5-fold AUC is at most
- * this much below the current one's. Fold-to-fold noise of the AUC on ~30-100
+ * A new critic replaces the current one only if its AUC is at most this much
+ * below the current one's: on the labelled solutions the current one never
+ * learned from when there are enough (computeCritic's comparison; a first
+ * critic's own 5-fold AUC on 24 solutions, 0.688, kept every later critic
+ * out of a loop of 96 when the 5-fold AUCs were compared, docs/crowd-loop.md),
+ * else their own 5-fold AUCs. Fold-to-fold noise of the AUC on ~30-100
  * noisy labels is a few hundredths, so a stricter rule would keep an old
  * critic that learned from far fewer ratings; a looser one would let a bad
  * draw (a fold split that happens to be hard) replace a good critic.
@@ -249,18 +253,12 @@ export class CriticRetrainer {
         return finish('failed', { reason: (error as Error).message, watermark });
       }
       const current = await critics.latest();
-      const currentAuc = current ? (JSON.parse(current.metrics) as { auc: number | null }).auc : null;
       const auc = computed.metrics.auc;
       if (!Number.isFinite(auc)) {
         return finish('rejected', { reason: 'every labelled solution is in one class (all natural or all not): the AUC is undefined, and a critic cannot learn a boundary', computed, watermark });
       }
-      if (current && currentAuc !== null && Number.isFinite(currentAuc) && auc < currentAuc - CRITIC_AUC_TOLERANCE) {
-        return finish('rejected', {
-          reason: `its AUC ${auc.toFixed(3)} is worse than critic ${current.id}'s ${currentAuc.toFixed(3)} by more than ${CRITIC_AUC_TOLERANCE}`,
-          computed,
-          watermark,
-        });
-      }
+      const worse = current ? worseThanCurrent(current, computed) : null;
+      if (worse !== null) return finish('rejected', { reason: worse, computed, watermark });
       const stored = await storeCritic(this.repos, computed, { now: this.now(), watermark });
       return finish('accepted', { reason: null, criticId: stored.id, computed, watermark });
     } catch (error) {
@@ -268,6 +266,27 @@ export class CriticRetrainer {
       return finish('failed', { reason: (error as Error).message, watermark: previousWatermark });
     }
   }
+}
+
+/**
+ * Why a computed critic must not replace `current`, or null. On the labelled
+ * solutions `current` never learned from, when the training compared them
+ * there (and `current` is still the critic it compared with); else on the
+ * two critics' own 5-fold AUCs.
+ */
+function worseThanCurrent(current: CriticRow, computed: ComputedCritic): string | null {
+  const { comparison } = computed;
+  if (comparison !== null && comparison.incumbentId === current.id) {
+    if (comparison.auc >= comparison.incumbentAuc - CRITIC_AUC_TOLERANCE) return null;
+    return (
+      `on the ${comparison.solutions} labelled solutions critic ${current.id} never learned from, its out-of-fold AUC ${comparison.auc.toFixed(3)} ` +
+      `is worse than critic ${current.id}'s ${comparison.incumbentAuc.toFixed(3)} by more than ${CRITIC_AUC_TOLERANCE}`
+    );
+  }
+  const currentAuc = (JSON.parse(current.metrics) as { auc: number | null }).auc;
+  const auc = computed.metrics.auc;
+  if (currentAuc === null || !Number.isFinite(currentAuc) || auc >= currentAuc - CRITIC_AUC_TOLERANCE) return null;
+  return `its AUC ${auc.toFixed(3)} is worse than critic ${current.id}'s ${currentAuc.toFixed(3)} by more than ${CRITIC_AUC_TOLERANCE}`;
 }
 
 /** The lock name of automatic retraining (Store.exclusive). */

@@ -223,6 +223,14 @@ export class PgStore implements Store {
     labelledCount: (minVotes) => scalar<number>(this.pool, 'SELECT count(*) FROM solutions WHERE vote_count >= ?', [minVotes]),
     ratingsAfter: (watermark) => scalar<number>(this.pool, 'SELECT count(*) FROM ratings WHERE id > ? AND gold = 0', [watermark]),
     ratingWatermark: () => scalar<number>(this.pool, 'SELECT coalesce(max(id), 0) FROM ratings'),
+    labelledAt: async (watermark, minVotes) =>
+      (
+        await rows<{ solution_id: number }>(
+          this.pool,
+          'SELECT solution_id FROM ratings WHERE id <= ? AND gold = 0 GROUP BY solution_id HAVING count(*) >= ? ORDER BY solution_id',
+          [watermark, minVotes],
+        )
+      ).map((row) => row.solution_id),
     rated: (minVotes) =>
       rows<RatedSolutionRow>(
         this.pool,
