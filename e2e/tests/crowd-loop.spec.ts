@@ -1,4 +1,4 @@
-import { encodeGenome, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
+import { DEFAULT_NATURALNESS_WEIGHT, encodeGenome, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
 import { expect, test, type APIRequestContext, type Browser } from '@playwright/test';
 import { screenshot } from '../support/app.js';
 import { shownSolution } from '../support/rating.js';
@@ -131,8 +131,8 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   await expect(criticStatus).toContainText(/trained (just now|\d+ seconds ago|1 minute ago)/);
   await expect(useCritic).toBeEnabled();
   await useCritic.check();
-  await expect(page.getByLabel('Critic weight')).toHaveValue('0.5');
-  await expect(page.getByLabel('Weight naturalness')).toHaveValue('0.5');
+  await expect(page.getByLabel('Critic weight')).toHaveValue(String(DEFAULT_NATURALNESS_WEIGHT));
+  await expect(page.getByLabel('Weight naturalness')).toHaveValue(String(DEFAULT_NATURALNESS_WEIGHT));
   await expect(page.getByText(`Naturalness critic: critic-${report.id} from the crowd`)).toBeVisible();
 
   // Seeded from the crowd's top-rated compatible solutions.
@@ -154,7 +154,7 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
   const config = (run?.checkpoint?.config ?? run?.summary?.config) as { initialPopulation: string[]; fitness: { critic: unknown; weights: Record<string, number> } };
   expect(ids.length).toBeLessThan(small.population);
   expect(config.initialPopulation).toEqual([...genomes, own]);
-  expect(config.fitness.weights.naturalness).toBe(0.5);
+  expect(config.fitness.weights.naturalness).toBe(DEFAULT_NATURALNESS_WEIGHT);
   const full = (await (await request.get(`/api/critic/${report.id}`)).json()) as { model: unknown };
   expect(config.fitness.critic).toEqual(full.model);
 
@@ -166,7 +166,7 @@ test('raters rate, the server trains a critic by itself, the studio evolves with
 
   await page.getByRole('link', { name: `solution ${publishedId}`, exact: true }).click();
   await expect(page.getByRole('heading', { name: `Solution ${publishedId}` })).toBeVisible();
-  await expect(page.getByText(`Evolved with critic-${report.id} (naturalness weight 0.5)`)).toBeVisible();
+  await expect(page.getByText(`Evolved with critic-${report.id} (naturalness weight ${DEFAULT_NATURALNESS_WEIGHT})`)).toBeVisible();
   await expect(page.getByText(new RegExp(`^Critic #${report.id} predicts \\d+% natural$`))).toBeVisible();
   await screenshot(page, 'crowd-loop-solution');
 });

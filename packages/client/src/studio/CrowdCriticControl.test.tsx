@@ -1,4 +1,4 @@
-import { parseExperimentConfig } from '@crowdanim/core/schema';
+import { DEFAULT_NATURALNESS_WEIGHT, parseExperimentConfig } from '@crowdanim/core/schema';
 import { render, screen, waitFor } from '@testing-library/react';
 import userEvent from '@testing-library/user-event';
 import { useState } from 'react';
@@ -55,17 +55,17 @@ describe('Naturalness from the crowd', () => {
     expect(server.requests.map((r) => r.path)).toEqual(['/api/critic/status', '/api/critic']);
     expect(box().checked).toBe(false);
     expect(box().disabled).toBe(false);
-    expect(weight().value).toBe('0.5');
+    expect(weight().value).toBe(String(DEFAULT_NATURALNESS_WEIGHT));
     expect(last().config?.fitness.critic).toBeUndefined();
 
     await user.click(box());
     expect(box().checked).toBe(true);
     const config = last().config!;
     expect(config.fitness.critic).toEqual(report.model);
-    expect(config.fitness.weights.naturalness).toBe(0.5);
+    expect(config.fitness.weights.naturalness).toBe(DEFAULT_NATURALNESS_WEIGHT);
     // What the run and the server get: the critic by id and content.
     expect(parseExperimentConfig(last().input)).toEqual(config);
-    expect(screen.getByRole('spinbutton', { name: 'Weight naturalness' })).toHaveProperty('value', '0.5');
+    expect(screen.getByRole('spinbutton', { name: 'Weight naturalness' })).toHaveProperty('value', String(DEFAULT_NATURALNESS_WEIGHT));
     expect(hintWith('Naturalness critic:').textContent).toContain('critic-3 from the crowd');
 
     // While on, the weight is the config's naturalness weight.
@@ -155,7 +155,7 @@ describe('Naturalness from the crowd', () => {
 
     await user.click(box());
     expect(last().config?.fitness.critic).toEqual(report.model);
-    expect(last().config?.fitness.weights.naturalness).toBe(0.5);
+    expect(last().config?.fitness.weights.naturalness).toBe(DEFAULT_NATURALNESS_WEIGHT);
   });
 
   it("a config that already holds the crowd's critic (restored after a reload) shows the box ticked", async () => {

@@ -1,4 +1,4 @@
-import { criticModelSchema, type CriticModel, type CriticStatus } from '@crowdanim/core/schema';
+import { criticModelSchema, DEFAULT_NATURALNESS_WEIGHT, type CriticModel, type CriticStatus } from '@crowdanim/core/schema';
 import { useCallback, useEffect, useRef, useState } from 'react';
 import { ApiError } from '../api/client';
 import { getCriticStatus, getNewestCritic, type CrowdCritic } from '../api/critic';
@@ -12,17 +12,8 @@ import type { FormDraft } from './form-model';
  * config: the server re-simulates with that very model.
  */
 
-/**
- * The naturalness weight the control starts with. 0.5, as in the crowd
- * loop's experiment (`pnpm experiment:crowd-loop`, docs/crowd-loop.md):
- * weight 1 bought no clear naturalness over 0.5 (the runs overlap) and once
- * kept only 78% of the distance, while 0.5 made the search about twice as
- * natural (naturalness ratio 3.1-3.5 on the default judge) keeping 84-88%
- * of the distance. The default presets' other weights are about 1 (distance
- * per metre), so 0.5 of a score in 0..1 shapes the gait without outweighing
- * walking.
- */
-export const CROWD_CRITIC_WEIGHT = '0.5';
+/** The naturalness weight the control starts with: core's default, which explains the figure. */
+export const CROWD_CRITIC_WEIGHT = String(DEFAULT_NATURALNESS_WEIGHT);
 
 export type CrowdCriticSource =
   | { phase: 'loading' }

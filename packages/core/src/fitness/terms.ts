@@ -94,6 +94,20 @@ export const fitnessTerms = {
   },
 } as const satisfies Record<string, FitnessTermDefinition>;
 
+/**
+ * The weight the studio's "Naturalness from the crowd", `pnpm batch --critic`
+ * and `pnpm crowd:loop` give the naturalness term unless told. The term is
+ * the critic's score in [0, 1] beside `distance` in metres, 10-16 m for the
+ * default config's walks, and a critic's scores of walkers span about
+ * 0.3-0.7, so the weight has to be several metres for the crowd to change
+ * the gait at all: at 0.5 (the default until 2026-12-17) and at 4 the final
+ * walkers were no more natural than without a critic. At 7 they were 1.6-1.7
+ * times as natural to the hidden judge while the median walk stayed above
+ * 10 m; at 12 twice as natural, but walks shrank below 10 m
+ * (docs/crowd-loop.md, 2026-12-17).
+ */
+export const DEFAULT_NATURALNESS_WEIGHT = 7;
+
 export type FitnessTermId = keyof typeof fitnessTerms;
 export const FITNESS_TERM_IDS = Object.keys(fitnessTerms) as FitnessTermId[];
 export type FitnessTerms = Record<FitnessTermId, number>;

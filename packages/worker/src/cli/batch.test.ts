@@ -4,7 +4,7 @@ import { createServer as createHttpServer, type Server } from 'node:http';
 import { createServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { encodeGenome, FEATURE_COUNT, parseExperimentConfig, runExperiment, type ExperimentConfig } from '@crowdanim/core/sim';
+import { DEFAULT_NATURALNESS_WEIGHT, encodeGenome, FEATURE_COUNT, parseExperimentConfig, runExperiment, type ExperimentConfig } from '@crowdanim/core/sim';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startCrowdServer, type CrowdServer } from '../crowd/server-process.js';
 import { publishSolutions } from './server-api.js';
@@ -202,13 +202,13 @@ describe('pnpm batch --critic', () => {
     empty?.server.close();
   });
 
-  it('takes a server\'s newest critic or one by id into fitness.critic, naturalness weighted 0.5 unless told', async () => {
+  it('takes a server\'s newest critic or one by id into fitness.critic, naturalness weighted by the default unless told', async () => {
     const newest = batch([...tiny, '--critic', stub.url, '--out', 'critic-newest.json']);
     expect(await newest.code, newest.stderr()).toBe(0);
-    expect(newest.stderr()).toMatch(/critic: critic-7 from http:\/\/127\.0\.0\.1:\d+, 5-fold AUC 0\.875, 40 solutions, 120 ratings; naturalness weight 0\.5/);
+    expect(newest.stderr()).toMatch(new RegExp(`critic: critic-7 from http://127\\.0\\.0\\.1:\\d+, 5-fold AUC 0\\.875, 40 solutions, 120 ratings; naturalness weight ${DEFAULT_NATURALNESS_WEIGHT}\n`));
     const a = JSON.parse(readFileSync(join(dir, 'critic-newest.json'), 'utf8')) as Result;
     expect(a.config.fitness.critic).toEqual(criticModel('critic-7'));
-    expect(a.config.fitness.weights).toEqual({ naturalness: 0.5 });
+    expect(a.config.fitness.weights).toEqual({ naturalness: DEFAULT_NATURALNESS_WEIGHT });
     // Zero weights score every motion 0.5, and the term is in the result.
     expect(a.best.terms.naturalness).toBe(0.5);
 

@@ -39,13 +39,8 @@ export interface LoadedCritic {
   source: string;
 }
 
-/**
- * Why the weight of `naturalness` defaults to 0.5: the term is the critic's
- * score in [0, 1], next to `distance` in metres (10 m for a walk), so 0.5
- * makes it a preference among gaits that get about as far, not a reason
- * to stop walking; docs/crowd-loop.md has the runs behind the figure.
- */
-export const DEFAULT_NATURALNESS_WEIGHT = 0.5;
+/** The naturalness term's weight unless told (core explains the figure). */
+export { DEFAULT_NATURALNESS_WEIGHT } from '@crowdanim/core/sim';
 
 /** Checks a model, with a message that names what is wrong (a critic of other motion features first). */
 export function parseCriticModel(input: unknown, where: string): CriticModel {

@@ -14,13 +14,14 @@
  *      afterPublish hook) -> the server retrains its critic (the admin
  *      action) -> optimise again with the naturalness term, seeded from the
  *      crowd's best of this loop's publications and the round's best.
- * Round 0 of B runs A's seed, so B and A share their first round.
+ * Round 0 of B runs A's seed without a critic, so B and A share their first round.
  * The hidden naturalness of a final best is the judge's probability of a
  * "yes" (noise-free); the critic never sees the judge, only votes.
  *
  * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
  * --workers N, --generations N (per arm), --population N, --rounds N,
- * --publish N (8), --weight W, --keep (leave the temporary database).
+ * --publish N (8), --weight W (core's DEFAULT_NATURALNESS_WEIGHT), --critic-from-round R (1),
+ * --keep (leave the temporary database).
  * Ends with the documented key lines active_votes_saved,
  * active_accuracy_minus_fewest, judge_auc_ceiling,
  * critic_auc_unseen_vs_judge, naturalness_ratio, naturalness_gain,
@@ -37,6 +38,7 @@ import { parseArgs } from 'node:util';
 import {
   bytesToBase64,
   CriticScorer,
+  DEFAULT_NATURALNESS_WEIGHT,
   decodeClip,
   decodeGenome,
   ExperimentRun,
@@ -186,7 +188,8 @@ async function main(argv: string[]): Promise<number> {
       population: { type: 'string', default: '32' },
       rounds: { type: 'string', default: '4' },
       publish: { type: 'string', default: '8' },
-      weight: { type: 'string', default: '0.5' },
+      weight: { type: 'string', default: String(DEFAULT_NATURALNESS_WEIGHT) },
+      'critic-from-round': { type: 'string', default: '1' },
       keep: { type: 'boolean', default: false },
     },
     strict: true,
@@ -251,6 +254,9 @@ async function main(argv: string[]): Promise<number> {
           pollSeconds: 0.2,
           // The newest critic whatever its AUC, the loop's default (docs/crowd-loop.md has runs that left critics below 0.5 out).
           minCriticAuc: 0,
+          // Round 0 is A's first round, on fitness alone, even when an earlier seed left a critic: from random genomes a
+          // strongly weighted naturalness term found standing still before a gait (docs/crowd-loop.md).
+          criticFromRound: Number(values['critic-from-round']),
         },
         base,
       );

@@ -45,6 +45,8 @@ losing a round or publishing a genome twice.
   --carry N              the previous round's best genomes carried on (default a quarter)
   --min-critic-auc A     a critic whose 5-fold AUC is below A (or unknown, with A > 0)
                          is not used (default 0: the newest, whatever its AUC)
+  --critic-from-round R  rounds before R run on fitness alone, whatever critic the
+                         server has (default 0: every round takes the newest)
   --crowd-scope S        server (the crowd's best of the whole server, the default) or
                          loop (only of this loop's own publications)
   --admin-token TOKEN    POST /api/admin/critic/retrain after each round's votes
@@ -81,6 +83,7 @@ const OPTIONS = {
   carry: { type: 'string' },
   'crowd-scope': { type: 'string' },
   'min-critic-auc': { type: 'string' },
+  'critic-from-round': { type: 'string' },
   'admin-token': { type: 'string' },
   checkpoint: { type: 'string' },
   resume: { type: 'string' },
@@ -198,6 +201,7 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
       carry: values.carry === undefined ? quarter : integer('carry', values.carry, 0),
       crowdScope: scope,
       minCriticAuc: fraction('min-critic-auc', values['min-critic-auc'] ?? '0'),
+      criticFromRound: integer('critic-from-round', values['critic-from-round'] ?? '0', 0, 1000),
     },
     config,
   );

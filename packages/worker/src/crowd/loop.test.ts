@@ -4,7 +4,7 @@ import { createServer as createHttpServer } from 'node:http';
 import { createServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { bytesToBase64, encodeGenome, FEATURE_COUNT } from '@crowdanim/core/sim';
+import { bytesToBase64, DEFAULT_NATURALNESS_WEIGHT, encodeGenome, FEATURE_COUNT } from '@crowdanim/core/sim';
 import { afterAll, afterEach, describe, expect, it } from 'vitest';
 import { judge as coinJudge } from '../../test/fixtures/coin-judge.js';
 import { createPublisher } from '../cli/server-api.js';
@@ -54,6 +54,7 @@ const settings = (url: string, rounds: number): CrowdLoopSettings => ({
   pollSeconds: 0.1,
   // The coin judge's critic ranks at chance: the newest, whatever its AUC.
   minCriticAuc: 0,
+  criticFromRound: 0,
 });
 const tinyConfig = { population: 8, episodeSeconds: 1.5 };
 
@@ -164,6 +165,19 @@ describe('runCrowdLoop', () => {
       expect(round.config.initialPopulation.slice(2)).toEqual(round.seeded.carried.filter((g) => !crowd.includes(g)));
     }
     expectNothingTwice(state, onServer);
+
+    // A second loop on the same server, which now has a critic: with criticFromRound 1 its round 0 runs on fitness alone.
+    const later = await runCrowdLoop(
+      newCrowdLoop({ ...settings(s.url, 2), seed: 6, criticFromRound: 1 }, tinyConfig),
+      { checkpoint: join(dir, 'full-later.json'), adminToken: TOKEN, workers: 2 },
+      { afterPublish: async (round) => void (await simulateCrowd({ server: s.url, raters: 3, noise: 0, judge: coinJudge, seed: 10 + round })) },
+    );
+    const [l0, l1] = later.state.rounds as [CrowdLoopState['rounds'][0], CrowdLoopState['rounds'][0]];
+    expect(l0.critic).toBeNull();
+    expect(l0.config.fitness.critic).toBeUndefined();
+    expect(l0.config.fitness.weights.naturalness).toBeUndefined();
+    expect(l1.critic).not.toBeNull();
+    expect(l1.config.fitness.critic?.id).toBe(`critic-${l1.critic!.criticId}`);
   });
 
   it('after dying between a POST and its answer, finds the solution on the server instead of posting it again', HEAVY, async () => {
@@ -256,6 +270,7 @@ describe('pnpm crowd:loop', () => {
     [['--server', 'http://127.0.0.1:1', '--naturalness-weight', '0'], /--naturalness-weight must be a finite number above 0/],
     [['--server', 'http://127.0.0.1:1', '--crowd-scope', 'all'], /--crowd-scope must be server or loop/],
     [['--server', 'http://127.0.0.1:1', '--min-critic-auc', '1.5'], /--min-critic-auc must be a number from 0 to 1/],
+    [['--server', 'http://127.0.0.1:1', '--critic-from-round', 'first'], /--critic-from-round must be a whole number, got "first"/],
     [['--server', 'http://127.0.0.1:1', '--population', '2'], /population: Too small/],
     [['--server', 'http://127.0.0.1:1', '--admin-token', 'short'], /--admin-token .* at least 16 characters/],
     [['--resume', 'missing.json'], /missing\.json: no such file/],
@@ -305,7 +320,7 @@ describe('pnpm crowd:loop', () => {
       again.kill('SIGINT');
       expect(await again.code, again.stderr()).toBe(130);
       expect(again.stdout()).toMatch(/^round 1 \(resumed\): no critic: fitness only; seeds: 2 compatible of 2 top-rated from the crowd, 2 carried from round 0$/m);
-      expect(again.stdout()).toMatch(/^round 2: critic-\d+ \(AUC (?:[\d.]+|n\/a)\), naturalness weight 0\.5; seeds: /m);
+      expect(again.stdout()).toMatch(new RegExp(`^round 2: critic-\\d+ \\(AUC (?:[\\d.]+|n/a)\\), naturalness weight ${DEFAULT_NATURALNESS_WEIGHT}; seeds: `, 'm'));
       expect(again.stderr()).toMatch(/interrupted in round 2 \(optimising\); checkpoint .*cli\.json; continue with --resume/);
       expect(loadCrowdLoop(join(dir, 'cli.json')).rounds).toHaveLength(2);
 

@@ -78,6 +78,14 @@ export const crowdLoopSettingsSchema = z
     pollSeconds: z.number().positive().max(3600),
     /** A critic whose 5-fold AUC is below this (or unknown, when this is above 0) is not used; 0 takes the newest whatever its AUC. */
     minCriticAuc: z.number().min(0).max(1),
+    /**
+     * Rounds before this one optimise on fitness alone, whatever critic the
+     * server has (0: every round takes one). From random genomes a strongly
+     * weighted naturalness term pays for standing still steadily before a
+     * gait is found, and the rounds after build on that (docs/crowd-loop.md).
+     * Absent from checkpoints written before it existed: 0.
+     */
+    criticFromRound: z.int().min(0).max(1000).default(0),
   })
   .strict();
 export type CrowdLoopSettings = z.infer<typeof crowdLoopSettingsSchema>;
@@ -497,7 +505,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
   async function startRound(s: CrowdLoopState, say: (line: string) => void): Promise<CurrentRound> {
     const round = s.rounds.length;
     const previous = s.rounds.at(-1);
-    const critic = previous ? previous.criticAfter : await takeCritic(server, settings.minCriticAuc, say);
+    const critic = round < settings.criticFromRound ? null : previous ? previous.criticAfter : await takeCritic(server, settings.minCriticAuc, say);
     const plain = { ...s.config, seed: roundSeed(settings, round), generations: settings.generations };
     const config = parseExperimentConfig(critic ? withCritic(plain, critic.model, settings.naturalnessWeight) : plain);
     const carried = previous ? distinct(previous.hallOfFame).slice(0, settings.carry).map((b) => b.genome) : [];
