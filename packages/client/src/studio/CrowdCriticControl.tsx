@@ -112,7 +112,7 @@ export function CrowdCriticControl({ source, refreshing, onRefresh, draft, error
         </p>
       ) : (
         <p className="hint" id={`${id}-weight-hint`}>
-          the naturalness weight the critic gets (also the Weight naturalness field); 0.5 by default
+          the naturalness weight the critic gets (also the Weight naturalness field); {CROWD_CRITIC_WEIGHT} by default
         </p>
       )}
       <p className="hint">

@@ -100,6 +100,10 @@ describe('naturalness critic', () => {
     expect(a.metrics).toMatchObject({ folds: 5, trainSamples: 160, heldOutSamples: 160 });
     expect(b.model).toEqual(a.model);
     expect(b.metrics).toEqual(a.metrics);
+    // The out-of-fold scores, in the samples' order, are what the metrics were computed from.
+    expect(a.outOfFold).toHaveLength(samples.length);
+    expect(rocAuc(a.outOfFold, samples.map((s) => s.target >= 0.5))).toBe(a.metrics.auc);
+    expect(b.outOfFold).toEqual(a.outOfFold);
   });
 
   it('scores every sample out of fold: a critic told the labels of its own samples would do better', async () => {

@@ -171,9 +171,9 @@ function fitCritic(tf: Tf, train: readonly CriticSample[], rng: Rng, options: Fi
  * Bioinformatics 8:326, 2007): a fold that happens to hold more good
  * solutions leaves a training set with fewer, whose critic then scores
  * that fold lower. On a kept loop database of the steady judge (96 rated
- * solutions, 20% label noise) random folds gave a 5-fold AUC of 0.70-0.73
- * over 4 seeds and class-stratified folds 0.75-0.76, against the judge's own
- * 0.80 (docs/crowd-loop.md).
+ * solutions, 20% label noise) random folds gave a 5-fold AUC of 0.707-0.730
+ * over 4 seeds and these folds 0.724-0.757, against the judge's own 0.803
+ * (docs/crowd-loop.md).
  */
 export function stratifiedFolds(samples: readonly Pick<CriticSample, 'target'>[], folds: number, rng: Rng): number[] {
   const order = samples.map((_, i) => i);

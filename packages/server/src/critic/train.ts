@@ -53,7 +53,8 @@ export interface ComputedCritic {
    * The new critic against the incumbent on the labelled solutions the
    * incumbent never learned from (null without an incumbent, a critic of
    * other features, fewer than COMPARISON_MIN_SOLUTIONS such solutions, or
-   * one class among them): the AUC of each there, the new one's out of fold.
+   * fewer than COMPARISON_MIN_PER_CLASS of a class among them): the AUC of
+   * each there, the new one's out of fold.
    * A 5-fold AUC on a first critic's 24 solutions is a poor yardstick for
    * one on 96: compared so, a lucky 0.688 kept every later critic out of a
    * loop (docs/crowd-loop.md).
@@ -68,8 +69,10 @@ export interface CriticComparison {
   incumbentAuc: number;
 }
 
-/** Fewer unseen solutions than this, and the retrainer compares stored AUCs instead. */
+/** Fewer unseen solutions than this, or fewer than COMPARISON_MIN_PER_CLASS of either class, and the retrainer compares stored AUCs instead. */
 export const COMPARISON_MIN_SOLUTIONS = 10;
+/** With 9 good and 1 bad, one solution would decide the comparison. */
+export const COMPARISON_MIN_PER_CLASS = 3;
 
 export interface TrainedCritic {
   id: number;
@@ -88,7 +91,11 @@ export async function readTrainingJob(
   const rated = (await repos.critics.rated(options.minVotes)).map((row) => ({ id: row.id, config: row.config, clip: row.clip, voteSum: row.vote_sum, voteCount: row.vote_count }));
   const solutions = (await repos.critics.all()).map((row) => ({ id: row.id, config: row.config, clip: row.clip }));
   const latest = await repos.critics.latest();
-  const incumbent = latest ? { id: latest.id, model: latest.model, learnedFrom: await repos.critics.labelledAt(latest.rating_watermark, options.minVotes) } : undefined;
+  const learnedFrom = latest && latest.rating_watermark > 0 ? await repos.critics.labelledAt(latest.rating_watermark, options.minVotes) : [];
+  // What the newest critic learned from, told from its rating watermark and this vote threshold; when that does not
+  // account for every solution it was trained on (another threshold, a critic older than the watermark, ratings stored
+  // between its two reads), no incumbent: the retrainer then compares the stored 5-fold AUCs.
+  const incumbent = latest && learnedFrom.length === latest.solutions ? { id: latest.id, model: latest.model, learnedFrom } : undefined;
   return { job: { seed: options.seed, epochs: options.epochs, rated, solutions, incumbent }, watermark };
 }
 
@@ -138,6 +145,8 @@ function compareWithIncumbent(job: CriticTrainingJob, samples: readonly CriticSa
   const unseen = job.rated.flatMap((row, i) => (seen.has(row.id) ? [] : [i]));
   if (unseen.length < COMPARISON_MIN_SOLUTIONS) return null;
   const labels = unseen.map((i) => samples[i]!.target >= 0.5);
+  const good = labels.filter(Boolean).length;
+  if (Math.min(good, labels.length - good) < COMPARISON_MIN_PER_CLASS) return null;
   const scorer = new CriticScorer(parsed.data);
   const incumbentAuc = rocAuc(
     unseen.map((i) => scorer.score(samples[i]!.features)),

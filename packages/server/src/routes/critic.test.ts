@@ -1,4 +1,5 @@
-import { parseExperimentConfig, type CriticReport, type CriticStatus, type CriticTraining } from '@crowdanim/core';
+import { CriticScorer, parseExperimentConfig, rocAuc, type CriticModel, type CriticReport, type CriticStatus, type CriticTraining } from '@crowdanim/core';
+import { clipFeatures, storedConfig } from '../critic/margin.js';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { computeCritic, readTrainingJob } from '../critic/train.js';
@@ -191,21 +192,26 @@ forEachEngine(() => {
       expect((await request(h.app).post('/api/admin/critic/retrain').set('Authorization', adminAuth).expect(200)).body).toMatchObject({ outcome: 'accepted', criticId: 1 });
 
       // More votes on the same solutions: nothing critic 1 did not learn from.
+      await crowdRates(h, first, 1);
       const { job: same } = await readTrainingJob(repos, { seed: 2, minVotes: 2, epochs: 20 });
       expect(same.incumbent).toMatchObject({ id: 1, learnedFrom: first.map((s) => s.id) });
       expect((await computeCritic(same)).comparison).toBeNull();
 
-      // Twelve new solutions, labelled after critic 1.
+      // Twelve new solutions, labelled after critic 1 (the fewest-votes-first queue gives them out first; half of them good).
       const second = await insertEpisodeSolutions(h.app, 12, 8);
-      await crowdRates(h, [...first, ...second], 2);
+      await crowdRates(h, second, 2);
       const { job } = await readTrainingJob(repos, { seed: 3, minVotes: 2, epochs: 20 });
       expect(job.incumbent?.learnedFrom).toEqual(first.map((s) => s.id));
       const comparison = (await computeCritic(job)).comparison;
       expect(comparison).toMatchObject({ incumbentId: 1, solutions: 12 });
-      for (const auc of [comparison!.auc, comparison!.incumbentAuc]) {
-        expect(auc).toBeGreaterThanOrEqual(0);
-        expect(auc).toBeLessThanOrEqual(1);
-      }
+      // Critic 1's score of the twelve new ones, against their classes.
+      const critic1 = new CriticScorer(((await request(h.app).get('/api/critic/1').expect(200)).body as { model: CriticModel }).model);
+      const unseen = job.rated.filter((row) => !job.incumbent!.learnedFrom.includes(row.id));
+      expect(unseen.map((row) => row.id)).toEqual(second.map((s) => s.id));
+      const labels = unseen.map((row) => row.voteSum / row.voteCount >= 0.5);
+      expect(comparison!.incumbentAuc).toBe(rocAuc(unseen.map((row) => critic1.score(clipFeatures(storedConfig(row.config), row.clip))), labels));
+      expect(comparison!.auc).toBeGreaterThanOrEqual(0);
+      expect(comparison!.auc).toBeLessThanOrEqual(1);
     });
 
     it('rejects, with the reason, a critic whose labelled solutions are all in one class (its AUC is undefined)', async () => {

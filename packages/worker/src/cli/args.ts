@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { CONFIG_PRESETS, type ConfigPresetId } from '@crowdanim/core/schema';
+import { CONFIG_PRESETS, DEFAULT_NATURALNESS_WEIGHT, type ConfigPresetId } from '@crowdanim/core/schema';
 import { parseRedisUrl } from '../queue/protocol.js';
 
 /** Bad command-line input: the CLI prints the message and exits with 2. */
@@ -29,9 +29,9 @@ Experiment (override the --config file field by field):
   --critic URL|FILE      add the crowd's naturalness critic to the fitness: a server
                          (its newest critic), a critic's URL (.../api/critic/N), or a
                          JSON file with a critic report or model (fitness.critic)
-  --naturalness-weight W weight of the naturalness term with --critic (default 0.5:
-                         the critic's score is in 0..1 beside distance in metres, so it
-                         prefers the natural among gaits that get about as far)
+  --naturalness-weight W weight of the naturalness term with --critic (default
+                         ${DEFAULT_NATURALNESS_WEIGHT}: the critic's score is in 0..1 beside 10-16 m of walking,
+                         so it takes metres of weight to change the gait)
 
 Execution:
   --workers N            worker threads (default: one per core)
