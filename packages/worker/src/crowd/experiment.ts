@@ -175,6 +175,20 @@ async function comparePolicies(solutions: readonly PublishedSolution[], judge: J
   return outcomes;
 }
 
+/** A bad option: its message, and exit 2. */
+class ExperimentUsageError extends Error {}
+
+function numberOption(flag: string, text: string, accept: (value: number) => boolean, what: string): number {
+  const value = Number(text);
+  if (text.trim() === '' || !Number.isFinite(value) || !accept(value)) throw new ExperimentUsageError(`--${flag} must be ${what}, got "${text}"`);
+  return value;
+}
+
+function wholeOption(flag: string, text: string, min: number): number {
+  if (!/^\d+$/.test(text.trim()) || Number(text) < min) throw new ExperimentUsageError(`--${flag} must be a whole number of at least ${min}, got "${text}"`);
+  return Number(text);
+}
+
 async function main(argv: string[]): Promise<number> {
   const { values } = parseArgs({
     args: argv,
@@ -194,16 +208,19 @@ async function main(argv: string[]): Promise<number> {
     },
     strict: true,
   });
-  const judge = values.judge ? await loadJudge(values.judge) : defaultJudge;
-  const noise = Number(values.noise);
-  const votes = Number(values.votes);
-  const seeds = Number(values.seeds);
-  const generations = Number(values.generations);
-  const population = Number(values.population);
-  const rounds = Number(values.rounds);
+  const noise = numberOption('noise', values.noise, (p) => p >= 0 && p <= 0.5, 'a share from 0 to 0.5');
+  const votes = wholeOption('votes', values.votes, 1);
+  const seeds = wholeOption('seeds', values.seeds, 1);
+  const generations = wholeOption('generations', values.generations, 1);
+  const population = wholeOption('population', values.population, 4);
+  const rounds = wholeOption('rounds', values.rounds, 1);
   const perRound = Math.floor(generations / rounds);
-  const publishCount = Number(values.publish);
-  const weight = Number(values.weight);
+  if (perRound < 1) throw new ExperimentUsageError(`--generations ${generations} gives fewer than one generation to each of ${rounds} rounds`);
+  const publishCount = wholeOption('publish', values.publish, 1);
+  const weight = numberOption('weight', values.weight, (w) => w > 0, 'a number above 0');
+  const criticFromRound = wholeOption('critic-from-round', values['critic-from-round'], 0);
+  const workers = wholeOption('workers', values.workers, 1);
+  const judge = values.judge ? await loadJudge(values.judge) : defaultJudge;
   // The project's default config (version 2), which walks 10 m in a few thousand evaluations.
   const base = parseExperimentConfig({ population });
 
@@ -217,7 +234,7 @@ async function main(argv: string[]): Promise<number> {
     env: { CROWDANIM_ADMIN_TOKEN: adminToken, CROWDANIM_CRITIC_RETRAIN_RATINGS: '0', CROWDANIM_CRITIC_MIN_SOLUTIONS: '16', CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)) },
   });
   const url = server.url;
-  const pool = createNodePool({ workers: Number(values.workers) });
+  const pool = createNodePool({ workers });
   const started = performance.now();
   const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
   const unseen: UnseenSolution[] = [];
@@ -256,7 +273,7 @@ async function main(argv: string[]): Promise<number> {
           minCriticAuc: 0,
           // Round 0 is A's first round, on fitness alone, even when an earlier seed left a critic: from random genomes a
           // strongly weighted naturalness term found standing still before a gait (docs/crowd-loop.md).
-          criticFromRound: Number(values['critic-from-round']),
+          criticFromRound,
         },
         base,
       );
@@ -335,6 +352,10 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   main(process.argv.slice(2)).then(
     (code) => process.exit(code),
     (error: unknown) => {
+      if (error instanceof ExperimentUsageError || (error instanceof TypeError && 'code' in error && String(error.code).startsWith('ERR_PARSE_ARGS'))) {
+        console.error(`experiment:crowd-loop: ${error.message}`);
+        process.exit(2);
+      }
       console.error(`experiment: ${(error as Error).stack ?? String(error)}`);
       process.exit(1);
     },

@@ -14,6 +14,7 @@ import { simulateCrowd } from './simulate.js';
 
 const PACKAGE_DIR = new URL('../..', import.meta.url).pathname;
 const LOOP_CLI = new URL('./loop-cli.ts', import.meta.url).pathname;
+const EXPERIMENT = new URL('./experiment.ts', import.meta.url).pathname;
 const CROWD_CLI = new URL('./crowd-cli.ts', import.meta.url).pathname;
 const COIN_JUDGE = new URL('../../test/fixtures/coin-judge.ts', import.meta.url).pathname;
 const TOKEN = 'loop-test-admin-token-0123';
@@ -280,6 +281,18 @@ describe('pnpm crowd:loop', () => {
     [['--server', 'http://127.0.0.1:1', '--queue', 'redis://127.0.0.1:6379', '--workers', '2'], /--workers counts local threads; with --queue/],
   ])('refuses %j with exit 2 and a message', async (args, message) => {
     const child = spawnTs(LOOP_CLI, args);
+    expect(await child.code, child.stderr()).toBe(2);
+    expect(child.stderr()).toMatch(message);
+  });
+
+  it.each([
+    [['--weight', '0'], /^experiment:crowd-loop: --weight must be a number above 0, got "0"$/m],
+    [['--noise', '0.9'], /--noise must be a share from 0 to 0\.5, got "0\.9"/],
+    [['--critic-from-round', 'first'], /--critic-from-round must be a whole number of at least 0, got "first"/],
+    [['--generations', '2', '--rounds', '4'], /--generations 2 gives fewer than one generation to each of 4 rounds/],
+    [['--bogus'], /Unknown option '--bogus'/],
+  ])('pnpm experiment:crowd-loop refuses %j with exit 2 and a message, before starting anything', async (args, message) => {
+    const child = spawnTs(EXPERIMENT, args);
     expect(await child.code, child.stderr()).toBe(2);
     expect(child.stderr()).toMatch(message);
   });
