@@ -6,7 +6,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
-import { ConfigError, describeCrowdSeeds, ExperimentRun, parseExperimentConfig, seededPopulation, skeletonIdOf, type RunCheckpoint } from '@crowdanim/core/sim';
+import { ConfigError, DEFAULT_NATURALNESS_WEIGHT, describeCrowdSeeds, ExperimentRun, parseExperimentConfig, seededPopulation, skeletonIdOf, type RunCheckpoint } from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { createNodePool } from '../node/node-pool.js';
 import type { EvaluationPool } from '../pool.js';
@@ -15,7 +15,7 @@ import { driveRun } from '../run-driver.js';
 import { composeConfig, HELP, parseBatchArgs, UsageError, type BatchOptions } from './args.js';
 import { writeJsonAtomic } from './files.js';
 import { Progress } from './progress.js';
-import { CriticInputError, DEFAULT_NATURALNESS_WEIGHT, describeCritic, loadCritic, withCritic } from './critic-source.js';
+import { CriticInputError, describeCritic, loadCritic, withCritic } from './critic-source.js';
 import { ApiError, describeServerError, fetchCrowdSeeds, publishSolutions, ServerError } from './server-api.js';
 
 export const BATCH_CHECKPOINT_FORMAT = 'crowdanim-batch-checkpoint';

@@ -39,9 +39,6 @@ export interface LoadedCritic {
   source: string;
 }
 
-/** The naturalness term's weight unless told (core explains the figure). */
-export { DEFAULT_NATURALNESS_WEIGHT } from '@crowdanim/core/sim';
-
 /** Checks a model, with a message that names what is wrong (a critic of other motion features first). */
 export function parseCriticModel(input: unknown, where: string): CriticModel {
   const version = (input as { featureVersion?: unknown } | null)?.featureVersion;

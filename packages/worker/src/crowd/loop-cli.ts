@@ -11,9 +11,9 @@ import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { ConfigError } from '@crowdanim/core/sim';
+import { ConfigError, DEFAULT_NATURALNESS_WEIGHT } from '@crowdanim/core/sim';
 import { positiveNumber, UsageError } from '../cli/args.js';
-import { CriticInputError, DEFAULT_NATURALNESS_WEIGHT } from '../cli/critic-source.js';
+import { CriticInputError } from '../cli/critic-source.js';
 import { ApiError, describeServerError } from '../cli/server-api.js';
 import { CrowdLoopFileError, loadCrowdLoop, newCrowdLoop, runCrowdLoop, type CompletedRound, type CrowdLoopState, type RoundStart } from './loop.js';
 
