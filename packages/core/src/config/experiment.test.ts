@@ -14,24 +14,47 @@ function errorOf(input: unknown): ConfigError {
 }
 
 describe('ExperimentConfig', () => {
-  it('fills every default of version 2: the walker with a clocked observation, servo actuation, sep-CMA-ES, a 21:8:4 network', () => {
+  it('fills every default of version 3: natural-walk priors, an adaptive clock, a symmetric 21:8:5 network', () => {
     const config = parseExperimentConfig({});
     expect(config).toMatchObject({
-      version: 2,
+      version: 3,
       skeleton: 'walker-v1',
+      observation: 'gait',
+      network: { hidden: [8], symmetric: true },
+      control: { actuation: 'servo', servoGain: 10, clockHz: 1.1, clock: 'adaptive' },
+      fitness: { preset: 'natural-walk', weights: {} },
+      optimizer: { id: 'sep-cma-es' },
+      noise: 'seeded',
+      seed: 1,
+      population: 32,
+      generations: 188,
+      episodeSeconds: 10,
+      initialPopulation: [],
+    });
+    // One output per joint and the clock's speed.
+    expect(resolveExperiment(config).layout.sizes).toEqual([21, 8, 5]);
+    expect(resolveExperiment(config).steps).toBe(600);
+    expect(parseExperimentConfig(JSON.parse(JSON.stringify(config)))).toEqual(config);
+  });
+
+  it('reads a version 2 config with version 2\'s defaults, exactly as before version 3: steady-walk, a fixed 0.8 Hz clock, 21:8:4', () => {
+    const config = parseExperimentConfig({ version: 2 });
+    expect(config).toMatchObject({
+      version: 2,
       observation: 'gait',
       network: { hidden: [8] },
       control: { actuation: 'servo', servoGain: 10, clockHz: 0.8 },
       fitness: { preset: 'steady-walk', weights: {} },
       optimizer: { id: 'sep-cma-es' },
-      noise: 'seeded',
-      seed: 1,
       population: 32,
-      episodeSeconds: 10,
-      initialPopulation: [],
+      generations: 150,
     });
+    // Version 2 configs carry neither field: absent means a fixed clock and random starting networks.
+    expect('clock' in config.control).toBe(false);
+    expect('symmetric' in config.network).toBe(false);
     expect(resolveExperiment(config).layout.sizes).toEqual([21, 8, 4]);
-    expect(resolveExperiment(config).steps).toBe(600);
+    const given = parseExperimentConfig({ version: 2, fitness: { preset: 'walk' }, generations: 40, control: { clockHz: 1 } });
+    expect(given).toMatchObject({ fitness: { preset: 'walk' }, generations: 40, control: { clockHz: 1 } });
   });
 
   it('reads a version 1 config with version 1\'s defaults: the paper\'s walker, network 21:30:30:30:4, torques, DE', () => {
@@ -54,7 +77,7 @@ describe('ExperimentConfig', () => {
     expect(partial.optimizer).toEqual({ id: 'de', params: { F: 0.7, CR: 0.9 } });
     expect(partial.fitness.preset).toBe('walk');
     expect(parseExperimentConfig(JSON.parse(JSON.stringify(config)))).toEqual(config);
-    expect(errorOf({ version: 3 }).message).toContain('version');
+    expect(errorOf({ version: 4 }).message).toContain('version');
   });
 
   it('parsing is idempotent, so a stored config means the same thing when read back', () => {
@@ -94,7 +117,10 @@ describe('ExperimentConfig', () => {
     expect(parseExperimentConfig({ initialPopulation: [good] }).initialPopulation).toEqual([good]);
     const short = encodeGenome(new Float32Array(10));
     expect(errorOf({ initialPopulation: [good, short] }).message).toMatch(
-      /initialPopulation\[1\]: genome has 10 values but the network 21:8:4 needs 212/,
+      /initialPopulation\[1\]: genome has 10 values but the network 21:8:5 needs 221/,
+    );
+    expect(errorOf({ version: 2, initialPopulation: [short] }).message).toMatch(
+      /initialPopulation\[0\]: genome has 10 values but the network 21:8:4 needs 212/,
     );
     expect(errorOf({ version: 1, initialPopulation: [short] }).message).toMatch(
       /initialPopulation\[0\]: genome has 10 values but the network 21:30:30:30:4 needs 2644/,

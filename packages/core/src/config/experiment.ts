@@ -2,8 +2,9 @@ import { z } from 'zod';
 import { decodeGenome } from '../controller/genome.js';
 import { criticModelSchema } from '../critic/model.js';
 import { ACTUATIONS } from '../controller/actuation.js';
+import { CLOCK_MODES, controllerOutputs } from '../controller/clock.js';
 import { networkLayout, type NetworkLayout } from '../controller/layout.js';
-import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPresetId } from '../fitness/presets.js';
+import { FITNESS_PRESET_IDS, fitnessPresets, type FitnessPreset, type FitnessPresetId } from '../fitness/presets.js';
 import { FITNESS_TERM_IDS, type FitnessTermId } from '../fitness/terms.js';
 import { PHYSICS } from '../physics/constants.js';
 import { SCENARIO_COMBINES, scenariosSchema } from '../scenario/scenario.js';
@@ -20,13 +21,16 @@ import { formatPath, skeletonSpecSchema, type SkeletonSpec } from '../skeleton/s
  * Bounds keep any valid config cheap enough to re-simulate on the server.
  */
 /**
- * Version 2 changed the defaults (see CONFIG_DEFAULTS) and added `control`.
- * A config says its version; one without a version is read as the newest.
- * A version 1 config is read with version 1's defaults, so every config
- * stored before version 2 keeps its meaning bit for bit.
+ * Version 2 changed the defaults (see CONFIG_DEFAULTS) and added `control`;
+ * version 3 changed them again, for gaits a person would call walking: the
+ * `natural-walk` fitness with its priors, an adaptive clock, a symmetric
+ * network. A config says its version; one without a version is
+ * read as the newest. An older config is read with its own version's
+ * defaults, so every config stored before a version keeps its meaning bit
+ * for bit.
  */
-export const CONFIG_VERSION = 2;
-export const CONFIG_VERSIONS = [1, 2] as const;
+export const CONFIG_VERSION = 3;
+export const CONFIG_VERSIONS = [1, 2, 3] as const;
 export type ConfigVersion = (typeof CONFIG_VERSIONS)[number];
 export const LIMITS = {
   maxEpisodeSeconds: 60,
@@ -43,12 +47,29 @@ export const LIMITS = {
  * Version 1's are the paper's setting (21:30:30:30:4 torque network, its
  * observation, DE, distance). Version 2's find a gait fast: a clocked,
  * centred observation, target-angle (servo) actuation, separable CMA-ES, and a
- * fitness that pays for distance and for staying up (docs/gaits.md has the
- * measurements behind every choice).
+ * fitness that pays for distance and for staying up. Version 3's find a
+ * natural one: the natural-walk priors (effort, torso, crouch, pace, symmetry,
+ * nothing but the feet on the ground), a clock the network can speed up or
+ * slow down, symmetric networks (docs/gaits.md has the
+ * measurements behind every choice). `clock` and `symmetric` are absent from
+ * older versions' configs, which means fixed and not symmetric.
  */
 export const CONFIG_DEFAULTS = {
-  1: { observation: 'paper', hidden: [30, 30, 30], optimizer: 'de', population: 64, generations: 100, fitnessPreset: 'walk', actuation: 'torque' },
-  2: { observation: 'gait', hidden: [8], optimizer: 'sep-cma-es', population: 32, generations: 150, fitnessPreset: 'steady-walk', actuation: 'servo' },
+  1: { observation: 'paper', hidden: [30, 30, 30], optimizer: 'de', population: 64, generations: 100, fitnessPreset: 'walk', actuation: 'torque', clockHz: 0.8 },
+  2: { observation: 'gait', hidden: [8], optimizer: 'sep-cma-es', population: 32, generations: 150, fitnessPreset: 'steady-walk', actuation: 'servo', clockHz: 0.8 },
+  3: {
+    observation: 'gait',
+    hidden: [8],
+    optimizer: 'sep-cma-es',
+    population: 32,
+    generations: 188,
+    fitnessPreset: 'natural-walk',
+    actuation: 'servo',
+    clockHz: 1.1,
+    clock: 'adaptive',
+    symmetric: true,
+    starts: { count: 2, trial: 47 },
+  },
 } as const satisfies Record<ConfigVersion, object>;
 /**
  * Named starting points (the studio's presets, `pnpm batch --preset`).
@@ -56,9 +77,15 @@ export const CONFIG_DEFAULTS = {
  */
 export const CONFIG_PRESETS = {
   default: {
-    label: 'Walks in a minute (default)',
-    description: 'clocked observation, servo joints, separable CMA-ES, distance while staying up: finds a walking gait in a few thousand evaluations',
+    label: 'Walks naturally (default)',
+    description:
+      'natural-walk priors (effort, an upright torso, no crouch, a walking pace, left-right symmetry, only the feet on the ground), an adaptive gait clock, servo joints, separable CMA-ES: a walking gait in a few thousand evaluations',
     config: {},
+  },
+  fast: {
+    label: 'Walks fast (version 2)',
+    description: 'the version 2 defaults: distance while staying up, with no posture priors; finds motion fast, often with a pitching torso or a limp',
+    config: { version: 2 },
   },
   paper: {
     label: "The paper's setting",
@@ -70,6 +97,8 @@ export type ConfigPresetId = keyof typeof CONFIG_PRESETS;
 
 export const DEFAULT_HIDDEN_LAYERS: readonly number[] = CONFIG_DEFAULTS[CONFIG_VERSION].hidden;
 export const NOISE_KINDS = ['builtin', 'seeded', 'chaos'] as const;
+/** The most independent starts a run may have (optimizer.starts.count). */
+export const MAX_STARTS = 8;
 const NEWEST = CONFIG_DEFAULTS[CONFIG_VERSION];
 
 const controlSchema = z
@@ -80,6 +109,14 @@ const controlSchema = z
     servoGain: z.number().positive().max(100).default(10),
     /** The gait clock of observation `gait` (Hz): its sin and cos are inputs. */
     clockHz: z.number().positive().max(10).default(0.8),
+    /**
+     * `fixed` (absent means fixed): the clock runs at clockHz. `adaptive`: the
+     * network has one more output, u, and the clock's phase advances at
+     * clockHz · (1 + CLOCK_SPAN · u) (controller/clock.ts), so the controller
+     * sets its own cadence and can speed it up, slow it or reset it on a
+     * footfall, as a central pattern generator with feedback does.
+     */
+    clock: z.enum(CLOCK_MODES).optional(),
   })
   .strict();
 
@@ -92,6 +129,8 @@ const fitnessSchema = z
     weights: termWeightsSchema.default({}),
     /** End episodes when the pelvis drops below the skeleton's pelvisMinHeight; default from the preset. */
     terminate: z.boolean().optional(),
+    /** End episodes when a body other than the feet touches the ground; default from the preset (false for all but natural-walk). */
+    terminateOnContact: z.boolean().optional(),
     /** The naturalness critic the `naturalness` term scores with (carried in the config so re-simulation matches). */
     critic: criticModelSchema.optional(),
     /** With several scenarios: a genome's fitness is the mean of its episodes' (default), or the worst. */
@@ -108,12 +147,27 @@ const optimizerSchema = z
   .object({
     id: z.string().default(NEWEST.optimizer),
     params: z.record(z.string(), z.unknown()).default({}),
+    /**
+     * Several independent starts (absent or a count of 1 means one): `count` searches, each
+     * from a generation 0 of its own, run one after the other for `trial`
+     * generations each; the start with the best fitness then has the rest of
+     * the run (run/run.ts). Which start a search lands in decides most of
+     * where it ends (docs/gaits.md), and a few hundred evaluations tell a
+     * doomed start from a good one.
+     */
+    starts: z
+      .object({
+        count: z.int().min(1).max(MAX_STARTS),
+        trial: z.int().min(1),
+      })
+      .strict()
+      .optional(),
   })
   .strict();
 
 const baseSchema = z
   .object({
-    version: z.union([z.literal(1), z.literal(2)], { error: `version must be one of ${CONFIG_VERSIONS.join(', ')}` }).default(CONFIG_VERSION),
+    version: z.union([z.literal(1), z.literal(2), z.literal(3)], { error: `version must be one of ${CONFIG_VERSIONS.join(', ')}` }).default(CONFIG_VERSION),
     /** A built-in skeleton's id or short name ("walker" means the newest walker), or a whole SkeletonSpec. */
     skeleton: z.union([z.string(), skeletonSpecSchema]).default('walker-v1'),
     observation: z.enum(OBSERVATION_PRESETS).default(NEWEST.observation),
@@ -123,6 +177,15 @@ const baseSchema = z
           .array(z.int().min(1).max(LIMITS.maxLayerUnits))
           .max(LIMITS.maxHiddenLayers)
           .default([...NEWEST.hidden]),
+        /**
+         * A symmetric network (absent means no): every genome the run
+         * evaluates is the symmetric part of the optimiser's candidate, a
+         * network that is its own mirror image (gait/mirror.ts), which
+         * answers the mirrored state with the mirrored action, so the legs
+         * do alike half a cycle apart. Skeletons without mirrored bodies
+         * ignore it. Seeded genomes enter as their symmetric part.
+         */
+        symmetric: z.boolean().optional(),
       })
       .strict()
       .prefault({}),
@@ -143,10 +206,14 @@ const baseSchema = z
 
 const isRecord = (value: unknown): value is Record<string, unknown> => value !== null && typeof value === 'object' && !Array.isArray(value);
 
-/** Fills, in a version 1 config, the fields whose default changed in version 2 with version 1's defaults. */
+const isVersion = (value: unknown): value is ConfigVersion => (CONFIG_VERSIONS as readonly unknown[]).includes(value);
+
+/** Fills every field whose default depends on the version with its version's default (the newest for a config without one). */
 function withVersionDefaults(input: unknown): unknown {
-  if (!isRecord(input) || input.version !== 1) return input;
-  const v1 = CONFIG_DEFAULTS[1];
+  if (!isRecord(input)) return input;
+  const version = input.version === undefined ? CONFIG_VERSION : input.version;
+  if (!isVersion(version)) return input;
+  const defaults: (typeof CONFIG_DEFAULTS)[ConfigVersion] = CONFIG_DEFAULTS[version];
   const out: Record<string, unknown> = { ...input };
   const fill = (key: string, nested: string | undefined, value: unknown) => {
     if (nested === undefined) {
@@ -157,13 +224,17 @@ function withVersionDefaults(input: unknown): unknown {
     if (inner === undefined) out[key] = { [nested]: value };
     else if (isRecord(inner) && inner[nested] === undefined) out[key] = { ...inner, [nested]: value };
   };
-  fill('observation', undefined, v1.observation);
-  fill('network', 'hidden', [...v1.hidden]);
-  fill('optimizer', 'id', v1.optimizer);
-  fill('population', undefined, v1.population);
-  fill('generations', undefined, v1.generations);
-  fill('fitness', 'preset', v1.fitnessPreset);
-  fill('control', 'actuation', v1.actuation);
+  fill('observation', undefined, defaults.observation);
+  fill('network', 'hidden', [...defaults.hidden]);
+  fill('optimizer', 'id', defaults.optimizer);
+  fill('population', undefined, defaults.population);
+  fill('generations', undefined, defaults.generations);
+  fill('fitness', 'preset', defaults.fitnessPreset);
+  fill('control', 'actuation', defaults.actuation);
+  fill('control', 'clockHz', defaults.clockHz);
+  if ('clock' in defaults) fill('control', 'clock', defaults.clock);
+  if ('symmetric' in defaults) fill('network', 'symmetric', defaults.symmetric);
+  if ('starts' in defaults) fill('optimizer', 'starts', { ...defaults.starts });
   return out;
 }
 
@@ -238,7 +309,7 @@ export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSche
     }
   });
 
-  const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, spec.joints.length]);
+  const layout = networkLayout([observationSize(spec, config.observation), ...config.network.hidden, controllerOutputs(spec, config.control)]);
   if (spec.joints.length === 0) {
     ctx.addIssue({ code: 'custom', path: ['skeleton'], message: 'the skeleton has no joints, so there is nothing to control', input: config.skeleton });
     return z.NEVER;
@@ -256,7 +327,7 @@ export const experimentConfigSchema = z.preprocess(withVersionDefaults, baseSche
     if (problem) ctx.addIssue({ code: 'custom', path: ['initialPopulation', i], message: problem, input: text });
   });
 
-  return { ...config, skeleton, optimizer: { id: config.optimizer.id, params: params.data as Record<string, unknown> } };
+  return { ...config, skeleton, optimizer: { ...config.optimizer, params: params.data as Record<string, unknown> } };
 });
 
 function genomeProblem(text: string, layout: NetworkLayout): string | undefined {
@@ -306,19 +377,21 @@ export interface ResolvedExperiment {
   layout: NetworkLayout;
   weights: Partial<Record<FitnessTermId, number>>;
   terminate: boolean;
+  terminateOnContact: boolean;
   /** Physics steps per episode. */
   steps: number;
 }
 
 export function resolveExperiment(config: ExperimentConfig): ResolvedExperiment {
   const skeleton = skeletonSpecOf(config);
-  const preset = fitnessPresets[config.fitness.preset];
+  const preset: FitnessPreset = fitnessPresets[config.fitness.preset];
   return {
     config,
     skeleton,
-    layout: networkLayout([observationSize(skeleton, config.observation), ...config.network.hidden, skeleton.joints.length]),
+    layout: networkLayout([observationSize(skeleton, config.observation), ...config.network.hidden, controllerOutputs(skeleton, config.control)]),
     weights: { ...preset.weights, ...config.fitness.weights },
     terminate: config.fitness.terminate ?? preset.terminate,
+    terminateOnContact: config.fitness.terminateOnContact ?? preset.terminateOnContact ?? false,
     steps: Math.round(config.episodeSeconds / PHYSICS.timeStep),
   };
 }

@@ -62,7 +62,7 @@ describe('episode', () => {
   it('fitness is the weighted sum of the terms (walk = distance; steady-walk = distance + 0.1 s standing - 1 per fall)', () => {
     const result = runEpisode({ ...config, fitness: { preset: 'walk' } }, genomes[2]!);
     expect(result.fitness).toBe(result.terms.distance);
-    const steady = runEpisode(config, genomes[2]!);
+    const steady = runEpisode({ ...config, fitness: { preset: 'steady-walk' } }, genomes[2]!);
     expect(steady.fitness).toBe(steady.terms.distance + 0.1 * steady.terms.timeStanding + -1 * steady.terms.fell);
     expect(steady.terms.fell).toBe(steady.terminated ? 1 : 0);
     const mixed = parseExperimentConfig({ ...config, fitness: { preset: 'walk', weights: { energy: -0.5 } } });

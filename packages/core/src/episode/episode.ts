@@ -2,12 +2,15 @@ import { CLIP_FPS, encodeClip } from '../clip/codec.js';
 import { parseExperimentConfig, resolveExperiment, skeletonIdOf, type ResolvedExperiment } from '../config/experiment.js';
 import { checkGenome, type Genome } from '../controller/genome.js';
 import { ServoActuator } from '../controller/actuation.js';
+import { advanceClock } from '../controller/clock.js';
 import { ControllerKernel } from '../controller/kernel.js';
 import { combineTerms, computeTerms, type EpisodeStats, type FitnessTerms } from '../fitness/terms.js';
 import { motionFeatures } from '../critic/features.js';
 import { CriticScorer } from '../critic/model.js';
+import { bodyPlan, type BodyPlan } from '../gait/body-plan.js';
+import { mirrorMaps, type MirrorMaps } from '../gait/mirror.js';
 import { cos } from '../math/detmath.js';
-import { writeObservation } from '../observation/observation.js';
+import { wrapAngle, writeObservation } from '../observation/observation.js';
 import { PHYSICS } from '../physics/constants.js';
 import { CharacterWorld } from '../physics/world.js';
 import { schedulePushes, type ScheduledPush } from '../scenario/pushes.js';
@@ -81,6 +84,10 @@ export class EpisodeRunner {
   private readonly critic: CriticScorer | undefined;
   private readonly servo: ServoActuator | undefined;
   private readonly scenarios: PreparedScenario[];
+  private readonly plan: BodyPlan;
+  /** Present only when the asymmetry term is weighed: it costs a second network pass per step. */
+  private readonly mirror: { maps: MirrorMaps; actual: Float32Array; state: Float32Array } | undefined;
+  private readonly torques: Float64Array;
 
   constructor(experiment: ResolvedExperiment) {
     this.experiment = experiment;
@@ -91,6 +98,18 @@ export class EpisodeRunner {
     this.critic = critic ? new CriticScorer(critic) : undefined;
     this.frames = new Float32Array((Math.floor(experiment.steps / STEPS_PER_FRAME) + 1) * experiment.skeleton.bodies.length * 3);
     this.scenarios = (experiment.config.scenarios ?? [FLAT_SCENARIO]).map((scenario) => prepareScenario(scenario, experiment));
+    this.plan = bodyPlan(experiment.skeleton);
+    const joints = experiment.skeleton.joints.length;
+    this.torques = new Float64Array(joints);
+    // Without mirrored bodies there is no mirror image to compare with (the term stays 0).
+    this.mirror =
+      (experiment.weights.asymmetry ?? 0) !== 0 && this.plan.bodyPairs.length > 0
+        ? {
+            maps: mirrorMaps(experiment.skeleton, experiment.config.observation, this.plan),
+            actual: new Float32Array(experiment.layout.sizes.at(-1)!),
+            state: new Float32Array(experiment.layout.sizes[0]!),
+          }
+        : undefined;
   }
 
   /**
@@ -128,18 +147,25 @@ export class EpisodeRunner {
     // The critic judges the recorded motion, so its frames are kept even when no clip is wanted.
     const recordFrames = recordClip || this.critic !== undefined;
     const terminate = this.experiment.terminate && !options.ignoreTermination;
+    const terminateOnContact = this.experiment.terminateOnContact && !options.ignoreTermination;
     const world = new CharacterWorld(skeleton, prepared.ground);
     const pushes = prepared.pushes;
     let nextPush = 0;
     const pelvis = world.bodies[world.pelvisIndex]!;
     const pelvisSpawnAngle = world.spawnAngles[world.pelvisIndex]!;
-    const feet = world.footIndices.map((i) => world.bodies[i]!);
+    const footIndices = world.footIndices;
+    const feet = footIndices.map((i) => world.bodies[i]!);
     const footSpawnY = feet.map((f) => f.getWorldCenter().y);
     const jointCount = skeleton.joints.length;
-    const applied = options.torqueLog ? new Float64Array(jointCount) : undefined;
+    const applied = this.torques;
+    const joints = world.joints;
     const kernel = this.kernel;
     const servo = this.servo;
+    const mirror = this.mirror;
     const { clockHz } = config.control;
+    const adaptiveClock = config.control.clock === 'adaptive';
+    let phase = 0;
+    const { nonFeet, standingHeight } = this.plan;
 
     const start = pelvis.getWorldCenter();
     const stats: EpisodeStats = {
@@ -156,6 +182,16 @@ export class EpisodeRunner {
       standingSteps: 0,
       dt: PHYSICS.timeStep,
       naturalness: 0,
+      tiltSquares: 0,
+      spinSquares: 0,
+      crouchSum: 0,
+      nonFootContactSteps: 0,
+      positiveWork: 0,
+      asymmetrySum: 0,
+      flightSteps: 0,
+      plannedSeconds: config.episodeSeconds,
+      froudeSpeed: this.plan.froudeSpeed,
+      weight: this.plan.mass * -PHYSICS.gravity,
     };
     let frameCount = 0;
     if (recordFrames) frameCount = this.recordFrame(world, frameCount);
@@ -165,8 +201,25 @@ export class EpisodeRunner {
         const push = pushes[nextPush++]!;
         world.push(push.body, push.x, push.y);
       }
-      writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input, clockHz);
-      const outputs = kernel.forward(genome);
+      writeObservation(world, config.observation, s * PHYSICS.timeStep, config.episodeSeconds, kernel.input, clockHz, adaptiveClock ? phase : undefined);
+      let outputs = kernel.forward(genome);
+      if (mirror) {
+        // The same network on the mirrored state: a symmetric controller answers the mirrored action.
+        const { maps, actual, state } = mirror;
+        actual.set(outputs);
+        const input = kernel.input;
+        state.set(input);
+        for (let i = 0; i < state.length; i++) input[i] = maps.sign[i]! * state[maps.source[i]!]!;
+        const mirrored = kernel.forward(genome);
+        let squares = 0;
+        for (let j = 0; j < jointCount; j++) {
+          const d = mirrored[j]! - actual[maps.action[j]!]!;
+          squares += d * d;
+        }
+        stats.asymmetrySum += squares / jointCount;
+        outputs = actual;
+      }
+      if (adaptiveClock) phase = advanceClock(phase, clockHz, outputs[jointCount]!, PHYSICS.timeStep);
       if (servo) {
         servo.drive(world, outputs);
         world.step();
@@ -175,21 +228,40 @@ export class EpisodeRunner {
         stats.effortSum += world.applyControls(outputs, applied);
         world.step();
       }
-      if (applied) options.torqueLog!.set(applied, s * jointCount);
+      if (options.torqueLog) options.torqueLog.set(applied, s * jointCount);
       stats.steps = s + 1;
+      for (let j = 0; j < jointCount; j++) {
+        const power = applied[j]! * joints[j]!.getJointSpeed();
+        if (power > 0) stats.positiveWork += power * PHYSICS.timeStep;
+      }
 
       const centre = pelvis.getWorldCenter();
       if (centre.y > stats.pelvisMaxY) stats.pelvisMaxY = centre.y;
-      stats.uprightSum += cos(pelvis.getAngle() - pelvisSpawnAngle);
+      const tilt = pelvis.getAngle() - pelvisSpawnAngle;
+      stats.uprightSum += cos(tilt);
+      const wrapped = wrapAngle(tilt);
+      stats.tiltSquares += wrapped * wrapped;
+      const spin = pelvis.getAngularVelocity();
+      stats.spinSquares += spin * spin;
       for (let f = 0; f < feet.length; f++) {
         const rise = feet[f]!.getWorldCenter().y - footSpawnY[f]!;
         if (rise > stats.footMaxRise) stats.footMaxRise = rise;
       }
       // Height above the ground under the pelvis (on flat ground, y itself).
-      const standing = centre.y - world.groundHeight(centre.x) >= skeleton.pelvisMinHeight;
+      const height = centre.y - world.groundHeight(centre.x);
+      if (height < standingHeight) stats.crouchSum += 1 - height / standingHeight;
+      const standing = height >= skeleton.pelvisMinHeight;
       if (standing) stats.standingSteps++;
+      let contact = false;
+      for (let i = 0; i < nonFeet.length && !contact; i++) contact = world.touchesGround(nonFeet[i]!);
+      if (contact) stats.nonFootContactSteps++;
+      if (feet.length > 0) {
+        let grounded = false;
+        for (let f = 0; f < footIndices.length && !grounded; f++) grounded = world.touchesGround(footIndices[f]!);
+        if (!grounded) stats.flightSteps++;
+      }
       if (recordFrames && stats.steps % STEPS_PER_FRAME === 0) frameCount = this.recordFrame(world, frameCount);
-      if (terminate && !standing) {
+      if ((terminate && !standing) || (terminateOnContact && contact)) {
         stats.terminated = true;
         break;
       }

@@ -29,7 +29,35 @@ export interface EpisodeStats {
   dt: number;
   /** The naturalness critic's score of the episode's motion in [0, 1]; 0 when the config carries no critic. */
   naturalness: number;
+  /** Sum over steps of the squared pelvis angle from its spawn orientation, wrapped to [-π, π] (rad²). */
+  tiltSquares: number;
+  /** Sum over steps of the squared pelvis angular velocity ((rad/s)²). */
+  spinSquares: number;
+  /** Sum over steps of max(0, 1 − pelvis height above the ground / its standing height). */
+  crouchSum: number;
+  /** Steps after which a body other than the feet touched the ground. */
+  nonFootContactSteps: number;
+  /** Positive mechanical work of the joints: the sum over steps and joints of max(0, torque × joint speed) × dt (J). */
+  positiveWork: number;
+  /** Sum over steps of the mean squared difference between the controller's answer to the mirrored state and its mirrored action; 0 unless the asymmetry term is weighed. */
+  asymmetrySum: number;
+  /** Steps after which no foot touched the ground (a skeleton without feet never counts one). */
+  flightSteps: number;
+  /** The episode's planned length (s), whether or not it ended early. */
+  plannedSeconds: number;
+  /** The skeleton's Froude walking speed (m/s, gait/body-plan.ts). */
+  froudeSpeed: number;
+  /** The character's weight, mass × g (N). */
+  weight: number;
 }
+
+/**
+ * The pace band of the `offPace` term, as multiples of the Froude walking
+ * speed: a comfortable walk is near 1 (Froude number 0.25); below 0.7 is a
+ * dawdle, above 1.2 a walk turns into a jog (people break into a run near
+ * 1.4, Froude number 0.5).
+ */
+export const PACE_BAND = { low: 0.7, high: 1.2 } as const;
 
 /** A term's value for an episode. */
 export type TermFunction = (stats: EpisodeStats) => number;
@@ -89,8 +117,63 @@ export const fitnessTerms = {
   fell: {
     id: 'fell',
     unit: '0 or 1',
-    description: '1 when the episode ended by a fall (the pelvis dropped below its threshold), else 0; weight it negatively',
+    description:
+      '1 when the episode ended early: the pelvis dropped below its threshold, or (with terminateOnContact) a body other than the feet touched the ground; else 0; weight it negatively',
     compute: (s) => (s.terminated ? 1 : 0),
+  },
+  tilt: {
+    id: 'tilt',
+    unit: 'rad²',
+    description: 'torso stabilisation: the mean over steps of the squared pelvis angle from its spawn orientation; weight it negatively',
+    compute: (s) => meanPerStep(s.tiltSquares, s),
+  },
+  pelvisSpin: {
+    id: 'pelvisSpin',
+    unit: '(rad/s)²',
+    description: 'torso stabilisation: the mean over steps of the squared pelvis angular velocity (a torso that pitches every step); weight it negatively',
+    compute: (s) => meanPerStep(s.spinSquares, s),
+  },
+  crouch: {
+    id: 'crouch',
+    unit: '[0, 1]',
+    description: 'the mean over steps of how far the pelvis is below its standing height, as a share of it (0 standing tall, 0.5 at half height); weight it negatively',
+    compute: (s) => meanPerStep(s.crouchSum, s),
+  },
+  nonFootContact: {
+    id: 'nonFootContact',
+    unit: 's',
+    description: 'time with a body other than the feet (a knee, a shin of a footed leg, the torso, a tail) on the ground; weight it negatively, or end the episode on it with fitness.terminateOnContact',
+    compute: (s) => s.nonFootContactSteps * s.dt,
+  },
+  costOfTransport: {
+    id: 'costOfTransport',
+    unit: '1',
+    description: 'positive joint work over body weight times distance (distance counted as at least 1 m): the effort a metre costs, whatever the size; weight it negatively',
+    compute: (s) => s.positiveWork / (s.weight * Math.max(1, s.pelvisEndX - s.pelvisStartX)),
+  },
+  offPace: {
+    id: 'offPace',
+    unit: 'm',
+    description: `metres outside the pace band: short of ${PACE_BAND.low} or beyond ${PACE_BAND.high} times the Froude walking speed over the planned episode (an early end counts as standing still after it); weight it negatively`,
+    compute: (s) => {
+      const distance = s.pelvisEndX - s.pelvisStartX;
+      const low = PACE_BAND.low * s.froudeSpeed * s.plannedSeconds;
+      const high = PACE_BAND.high * s.froudeSpeed * s.plannedSeconds;
+      return distance < low ? low - distance : distance > high ? distance - high : 0;
+    },
+  },
+  flight: {
+    id: 'flight',
+    unit: 's',
+    description: 'time with every foot off the ground: walking always keeps a foot down, hopping and running do not; weight it negatively',
+    compute: (s) => s.flightSteps * s.dt,
+  },
+  asymmetry: {
+    id: 'asymmetry',
+    unit: '[0, 4]',
+    description:
+      'left–right symmetry of the controller: the mean over steps and joints of the squared difference between its answer to the mirrored state and its mirrored action (Yu, Turk & Liu 2018); computed only when weighed (a second network pass per step), else 0; weight it negatively',
+    compute: (s) => meanPerStep(s.asymmetrySum, s),
   },
 } as const satisfies Record<string, FitnessTermDefinition>;
 

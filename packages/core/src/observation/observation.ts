@@ -109,7 +109,9 @@ const clampGait = (value: number): number => (value > GAIT_CLAMP ? GAIT_CLAMP : 
 
 /**
  * Writes the observation of `world` at simulated time `t` into `out` (length
- * observationSize). `clockHz` is the gait clock's frequency (preset `gait` only).
+ * observationSize). `clockHz` is the gait clock's frequency (preset `gait`
+ * only); `phase` (rad), when given, is the clock's phase instead of
+ * 2π · clockHz · t (an adaptive clock, controller/clock.ts).
  */
 export function writeObservation(
   world: CharacterWorld,
@@ -118,9 +120,10 @@ export function writeObservation(
   episodeSeconds: number,
   out: Float32Array,
   clockHz = 1,
+  phase?: number,
 ): void {
   if (preset === 'gait') {
-    writeGaitObservation(world, t, clockHz, out);
+    writeGaitObservation(world, phase ?? TWO_PI * clockHz * t, out);
     return;
   }
   const { height, velocity, angularVelocity, angle } = OBSERVATION_RANGES;
@@ -147,7 +150,7 @@ export function writeObservation(
   for (const foot of world.footIndices) out[i++] = world.touchesGround(foot) ? 1 : 0;
 }
 
-function writeGaitObservation(world: CharacterWorld, t: number, clockHz: number, out: Float32Array): void {
+function writeGaitObservation(world: CharacterWorld, phase: number, out: Float32Array): void {
   const pelvisIndex = world.pelvisIndex;
   const pelvis = world.bodies[pelvisIndex]!;
   const centre = pelvis.getWorldCenter();
@@ -171,7 +174,6 @@ function writeGaitObservation(world: CharacterWorld, t: number, clockHz: number,
     out[i++] = clampGait((footCentre.x - centre.x) * 2);
     out[i++] = clampGait((footCentre.y - world.groundHeight(footCentre.x)) * 4);
   }
-  const phase = TWO_PI * clockHz * t;
   out[i++] = sin(phase);
   out[i++] = cos(phase);
 }

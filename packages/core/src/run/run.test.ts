@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseExperimentConfig, resolveExperiment } from '../config/experiment.js';
 import { encodeGenome, randomGenome } from '../controller/genome.js';
+import { runEpisode } from '../episode/episode.js';
 import { createRng } from '../rng/factory.js';
 import { continueRun, runExperiment } from './local.js';
 import { ExperimentRun } from './run.js';
@@ -34,11 +35,12 @@ describe('run', () => {
     }
   });
 
-  it('honours the initial population: its genomes are generation 0\'s first candidates', () => {
-    const layout = resolveExperiment(parseExperimentConfig(small)).layout;
+  it('honours the initial population: its genomes are generation 0\'s first candidates (as they are, without a symmetric network)', () => {
+    const plain = { ...small, network: { symmetric: false } };
+    const layout = resolveExperiment(parseExperimentConfig(plain)).layout;
     const seeds = [randomGenome(layout, createRng('seeded', 42)), randomGenome(layout, createRng('seeded', 43))];
     for (const id of ['de', 'ga']) {
-      const run = ExperimentRun.create({ ...small, optimizer: { id }, initialPopulation: seeds.map(encodeGenome) });
+      const run = ExperimentRun.create({ ...plain, optimizer: { id }, initialPopulation: seeds.map(encodeGenome) });
       const candidates = run.ask();
       expect(candidates.length).toBe(8);
       expect(Array.from(candidates[0]!)).toEqual(Array.from(seeds[0]!));
@@ -92,5 +94,49 @@ describe('learning', () => {
     console.log(`learning: walker DE best distance ${first.toFixed(3)} m (generation 0) -> ${last.toFixed(3)} m (after 30 generations)`);
     expect(last).toBeGreaterThan(first + 0.2);
     expect(last).toBeGreaterThan(first * 1.2);
+  });
+});
+
+describe('several starts (optimizer.starts)', () => {
+  const multi = { population: 6, generations: 9, episodeSeconds: 1, optimizer: { starts: { count: 3, trial: 2 } } } as const;
+  const evaluate = (run: ExperimentRun) => run.tell(run.ask().map((genome) => runEpisode(run.config, genome)));
+
+  it('gives each start its trial in turn, from a generation 0 of its own, then goes on with the best', () => {
+    const seeded = randomGenome(resolveExperiment(parseExperimentConfig({ ...multi, network: { symmetric: false } })).layout, createRng('seeded', 3));
+    const run = ExperimentRun.create({ ...multi, network: { symmetric: false }, initialPopulation: [encodeGenome(seeded)] });
+    const firsts: Float32Array[][] = [];
+    while (!run.done) {
+      if (run.generation % 2 === 0 && run.generation < 6) firsts.push(run.ask());
+      evaluate(run);
+    }
+    // Every start begins with the seeded genome, then random networks of its own.
+    for (const population of firsts) expect(Array.from(population[0]!)).toEqual(Array.from(seeded));
+    expect(Array.from(firsts[1]![1]!)).not.toEqual(Array.from(firsts[0]![1]!));
+    expect(Array.from(firsts[2]![1]!)).not.toEqual(Array.from(firsts[1]![1]!));
+    // The chosen start is the one whose trial saw the best fitness.
+    const trialBests = [0, 1, 2].map((s) => Math.max(run.history[2 * s]!.best, run.history[2 * s + 1]!.best));
+    const chosen = (run.checkpoint().optimizerState as { chosen: number }).chosen;
+    expect(chosen).toBe(trialBests.indexOf(Math.max(...trialBests)));
+    expect(run.history).toHaveLength(9);
+  });
+
+  it('resumes from a checkpoint during a trial or after the choice to the same end, and one start is the plain run', () => {
+    const straight = runExperiment(multi);
+    for (const stop of [3, 7]) {
+      const partial = ExperimentRun.create(multi);
+      while (partial.generation < stop) evaluate(partial);
+      const resumed = ExperimentRun.restore(JSON.parse(JSON.stringify(partial.checkpoint())));
+      while (!resumed.done) evaluate(resumed);
+      expect(resumed.history).toEqual(straight.history);
+      expect(resumed.best).toEqual(straight.best);
+    }
+    const one = { population: 6, generations: 3, episodeSeconds: 1, optimizer: { id: 'sep-cma-es' } };
+    expect(parseExperimentConfig({ version: 2, ...one }).optimizer).not.toHaveProperty('starts');
+    expect(parseExperimentConfig(one).optimizer.starts).toEqual({ count: 2, trial: 47 });
+    expect(() => parseExperimentConfig({ optimizer: { starts: { count: 9, trial: 5 } } })).toThrow(/optimizer\.starts\.count/);
+    // A count of 1 is the plain run: one optimiser state, whatever the trial.
+    const plain = runExperiment({ ...one, optimizer: { ...one.optimizer, starts: { count: 1, trial: 1 } } });
+    expect(plain.history).toEqual(runExperiment({ ...one, optimizer: { ...one.optimizer, starts: { count: 1, trial: 50 } } }).history);
+    expect(plain.checkpoint().optimizerState).toHaveProperty('strategy');
   });
 });

@@ -3,6 +3,8 @@ import { z } from 'zod';
 import { parseExperimentConfig, resolveExperiment, type ExperimentConfig, type ResolvedExperiment } from '../config/experiment.js';
 import { decodeGenome, encodeGenome, randomGenome, type Genome } from '../controller/genome.js';
 import type { FitnessTerms } from '../fitness/terms.js';
+import { bodyPlan } from '../gait/body-plan.js';
+import { genomeMirror, mirrorMaps, symmetrize, type GenomeMirror } from '../gait/mirror.js';
 import { sqrt } from '../math/detmath.js';
 import { getOptimizer, type AnyOptimizer } from '../optim/registry.js';
 import type { JsonValue } from '../optim/types.js';
@@ -104,8 +106,14 @@ export class ExperimentRun {
   private readonly optimizer: AnyOptimizer;
   private readonly params: unknown;
   private readonly rng: Rng;
+  /** The optimiser's state, or with several starts (config.optimizer.starts) a MultiStartState. */
   private state: JsonValue;
+  /** The genomes of the current generation, as evaluated. */
   private pending: Genome[] | undefined;
+  /** The optimiser's own candidates of the current generation: with a symmetric network, the genomes before they were made symmetric. */
+  private pendingCandidates: Genome[] | undefined;
+  /** With a symmetric network: the network's mirror image, whose symmetric part of each candidate is what is evaluated (gait/mirror.ts). */
+  private readonly mirror: GenomeMirror | undefined;
   private generationCount: number;
   private readonly historyList: GenerationStats[];
   private readonly fame: BestSolution[];
@@ -125,6 +133,7 @@ export class ExperimentRun {
     this.generationCount = args.generation;
     this.historyList = args.history;
     this.fame = args.hallOfFame;
+    this.mirror = mirrorOfSymmetricNetwork(this.experiment);
     this.state = args.state ?? this.initialState();
   }
 
@@ -171,8 +180,23 @@ export class ExperimentRun {
     return this.fame;
   }
 
-  /** Generation 0: the config's initialPopulation first, then random genomes from the run's Rng. */
+  /**
+   * Generation 0: the config's initialPopulation first, then random genomes
+   * from the run's Rng; with several starts, one such population per start,
+   * drawn one after the other.
+   */
   private initialState(): JsonValue {
+    const starts = this.experiment.config.optimizer.starts;
+    if (!starts || starts.count === 1) return this.initialOptimizerState();
+    const state: MultiStartState = { starts: [], bests: [], chosen: null };
+    for (let i = 0; i < starts.count; i++) {
+      state.starts.push(this.initialOptimizerState());
+      state.bests.push(null);
+    }
+    return state;
+  }
+
+  private initialOptimizerState(): JsonValue {
     const { config, layout } = this.experiment;
     const population: Genome[] = config.initialPopulation.map(decodeGenome);
     while (population.length < config.population) population.push(randomGenome(layout, this.rng));
@@ -185,13 +209,54 @@ export class ExperimentRun {
     });
   }
 
-  /** The candidates of the current generation (the same array until `tell`). */
+  /**
+   * With several starts: which start this generation belongs to. Each start
+   * has `trial` generations in turn; then the start with the best fitness
+   * (the first on ties) has every generation left.
+   */
+  private activeStart(state: MultiStartState): number {
+    const { count, trial } = this.experiment.config.optimizer.starts!;
+    const generation = this.generationCount;
+    if (generation < count * trial) return Math.floor(generation / trial);
+    if (state.chosen === null) {
+      let chosen = 0;
+      for (let i = 1; i < count; i++) if (fitnessOf(state.bests[i]!) > fitnessOf(state.bests[chosen]!)) chosen = i;
+      state.chosen = chosen;
+    }
+    return state.chosen;
+  }
+
+  /** The state the optimiser works on this generation, and how to put its next one back. */
+  private optimizerSlot(): { state: JsonValue; put: (next: JsonValue, best?: number) => void } {
+    const starts = this.experiment.config.optimizer.starts;
+    if (!starts || starts.count === 1) return { state: this.state, put: (next) => (this.state = next) };
+    const multi = this.state as MultiStartState;
+    const start = this.activeStart(multi);
+    return {
+      state: multi.starts[start]!,
+      put: (next, best) => {
+        multi.starts[start] = next;
+        if (best !== undefined && best > fitnessOf(multi.bests[start]!)) multi.bests[start] = best;
+      },
+    };
+  }
+
+  /**
+   * The genomes of the current generation to evaluate (the same array until
+   * `tell`): the optimiser's candidates, or with a symmetric network their
+   * symmetric parts. The optimiser searches the whole genome and learns of
+   * its own candidates; their mirror-antisymmetric parts change nothing it
+   * is scored on.
+   */
   ask(): Genome[] {
     if (this.done) throw new Error('the run has finished all its generations');
     if (!this.pending) {
-      const { state, candidates } = this.optimizer.ask(this.state, this.params, this.rng);
-      this.state = state;
-      this.pending = candidates;
+      const slot = this.optimizerSlot();
+      const { state, candidates } = this.optimizer.ask(slot.state, this.params, this.rng);
+      slot.put(state);
+      this.pendingCandidates = candidates;
+      const mirror = this.mirror;
+      this.pending = mirror ? candidates.map((genome) => symmetrize(genome, mirror)) : candidates;
     }
     return this.pending;
   }
@@ -204,8 +269,10 @@ export class ExperimentRun {
       throw new Error(`tell() got ${evaluations.length} evaluations for ${candidates.length} candidates`);
     }
     const fitness = evaluations.map((e) => e.fitness);
-    this.state = this.optimizer.tell(this.state, this.params, candidates, fitness, this.rng);
+    const slot = this.optimizerSlot();
+    const next = this.optimizer.tell(slot.state, this.params, this.pendingCandidates!, fitness, this.rng);
     this.pending = undefined;
+    this.pendingCandidates = undefined;
 
     let best = -Infinity;
     for (let i = 0; i < fitness.length; i++) {
@@ -213,6 +280,7 @@ export class ExperimentRun {
       if (f > best) best = f;
       this.considerForHallOfFame(candidates[i]!, evaluations[i]!);
     }
+    slot.put(next, best);
     const previous = this.historyList[this.historyList.length - 1];
     const stats: GenerationStats = {
       generation: this.generationCount,
@@ -256,6 +324,29 @@ export class ExperimentRun {
       hallOfFame: this.fame,
     });
   }
+}
+
+/**
+ * The run's state with several starts: each start's optimiser state, the
+ * best fitness each has seen (null: none yet, or -Infinity), and the start
+ * chosen to go on once every start has had its trial (null before).
+ */
+interface MultiStartState {
+  starts: JsonValue[];
+  bests: (number | null)[];
+  chosen: number | null;
+  [key: string]: JsonValue;
+}
+
+const fitnessOf = (stored: number | null): number => (stored === null ? -Infinity : stored);
+
+/** The network's mirror image for a config with a symmetric network on a skeleton with mirrored bodies, else undefined. */
+function mirrorOfSymmetricNetwork(experiment: ResolvedExperiment): GenomeMirror | undefined {
+  const { config, skeleton, layout } = experiment;
+  if (config.network.symmetric !== true) return undefined;
+  const plan = bodyPlan(skeleton);
+  if (plan.bodyPairs.length === 0) return undefined;
+  return genomeMirror(layout, mirrorMaps(skeleton, config.observation, plan));
 }
 
 function structuredCloneJson<T>(value: T): T {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseSkeletonSpec } from '../config/experiment.js';
 import { builtInSkeletons, getBuiltInSkeleton } from './registry.js';
+import { skeletonTemplates } from './templates.js';
 import { walkerV1 } from './walker.js';
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
@@ -36,6 +37,30 @@ describe('built-in skeletons', () => {
     expect(getBuiltInSkeleton('dinosaur').bodies.map((b) => b.name)).toEqual(
       expect.arrayContaining(['tail', 'body', 'neck', 'head', 'thigh_left', 'shin_right']),
     );
+  });
+
+  it('the templates are valid new layouts, not built-ins, each with mirrored legs and feet', () => {
+    expect(Object.keys(skeletonTemplates).sort()).toEqual(['bird-v1', 'footed_biped-v1', 'humanoid-v1', 'quadruped-v1']);
+    for (const spec of Object.values(skeletonTemplates)) {
+      expect(problems(spec)).toBe('valid');
+      expect(builtInSkeletons[spec.id]).toBeUndefined();
+      expect(spec.feet.length).toBeGreaterThanOrEqual(2);
+      for (const body of spec.bodies) {
+        const halfHeight = body.shape === 'box' ? body.height / 2 : body.length / 2 + body.radius;
+        expect(body.position.y - halfHeight, `${spec.id} ${body.name}`).toBeGreaterThan(0);
+      }
+      for (const foot of spec.feet) expect(spec.bodies.some((b) => b.name === foot.replace(/left|right/, (s) => (s === 'left' ? 'right' : 'left')))).toBe(true);
+    }
+    // A foot is the body at the end of its leg: the footed biped's shins are not feet, so kneeling on them is a contact.
+    expect(skeletonTemplates['footed_biped-v1']!.feet).toEqual(['foot_left', 'foot_right']);
+  });
+
+  it('checks a declared mirror pairing: known bodies, each in one pair', () => {
+    const spec = { ...clone(walkerV1), mirror: [['thigh_left', 'femur']] };
+    expect(problems(spec)).toMatch(/mirror\[0\]\[1\]: unknown body "femur"/);
+    const twice = { ...clone(walkerV1), mirror: [['thigh_left', 'shin_left'], ['shin_left', 'torso']] };
+    expect(problems(twice)).toMatch(/mirror\[1\]\[0\]: body "shin_left" is already in a mirrored pair/);
+    expect(problems({ ...clone(walkerV1), mirror: [['torso', 'shin_left']] })).toBe('valid');
   });
 
   it('an unknown name lists the built-ins', () => {

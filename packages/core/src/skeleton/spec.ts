@@ -99,6 +99,12 @@ const skeletonShape = z
     feet: z.array(z.string()).max(8).default([]),
     /** Episodes with termination end when the pelvis centre drops below this height (m). */
     pelvisMinHeight: z.number().finite().min(0),
+    /**
+     * Mirror-image body pairs `[left, right]` besides those the names already
+     * pair (`thigh_left` with `thigh_right`): the gait report and the
+     * symmetry prior compare each pair and the joints they hang from.
+     */
+    mirror: z.array(z.tuple([z.string(), z.string()])).max(16).optional(),
   })
   .strict();
 
@@ -116,6 +122,14 @@ export const skeletonSpecSchema = skeletonShape.superRefine((spec, ctx) => {
   };
   checkBody(spec.pelvis, ['pelvis']);
   spec.feet.forEach((foot, i) => checkBody(foot, ['feet', i]));
+  const mirrored = new Set<string>();
+  spec.mirror?.forEach((pair, i) => {
+    pair.forEach((name, side) => {
+      checkBody(name, ['mirror', i, side]);
+      if (mirrored.has(name)) ctx.addIssue({ code: 'custom', path: ['mirror', i, side], message: `body "${name}" is already in a mirrored pair` });
+      mirrored.add(name);
+    });
+  });
 
   const jointNames = new Set<string>();
   const parentOf = new Map<string, string>();
