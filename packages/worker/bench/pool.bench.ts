@@ -15,6 +15,11 @@
  * 3. The best non-falling 10 s distance of the hopper and of the dinosaur
  *    after 5,000 evaluations of the default config, median of 3 seeds.
  *
+ * 4. Natural gaits (bench/natural.ts): the defaults' best on walker seeds
+ *    1–10 read by core's gait report (`natural_seeds_of_10`,
+ *    `upright_natural_seeds_of_10`), and the skeleton templates after 5,000
+ *    evaluations (`new_layouts_natural`). BENCH_NATURAL=0 leaves this out.
+ *
  * 1b. The same generation through the BullMQ queue on a Redis of its own,
  *    two `worker:serve` processes of one thread each (bench/queue.bench.ts),
  *    and the shard round trip's overhead.
@@ -24,6 +29,7 @@
 import { parseExperimentConfig, randomGenome, resolveExperiment, createRng } from '@crowdanim/core/sim';
 import { createNodePool } from '../src/node/node-pool.js';
 import { queueFigures } from './queue.bench.js';
+import { newLayouts, naturalSeeds } from './natural.js';
 import { CAP_SECONDS, search, type Search } from './search.js';
 
 const POPULATION = 64;
@@ -33,6 +39,7 @@ const EVALUATION_CAP = 20_000;
 const TARGET_METRES = 10;
 const DISTANCE_BUDGET = 5_000;
 const DISTANCE_SEEDS = [1, 2, 3];
+const NATURAL_SEEDS = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
@@ -93,6 +100,25 @@ for (const skeleton of ['hopper', 'dinosaur']) {
   }
 }
 
+const withNatural = process.env.BENCH_NATURAL !== '0';
+const natural = withNatural ? await naturalSeeds(NATURAL_SEEDS) : [];
+const layouts = withNatural ? await newLayouts(DISTANCE_SEEDS, DISTANCE_BUDGET) : [];
+if (withNatural) {
+  console.log('\nthe defaults\' best on walker-v1, by seed (core\'s gait report; NATURAL_WALK criteria)');
+  console.log('| seed | distance (m) | pelvis height | phase | tilt (rad) | non-foot contact (s) | natural | also upright | what is missing |');
+  console.log('| ---: | ---: | ---: | ---: | ---: | ---: | --- | --- | --- |');
+  for (const n of natural) {
+    const r = n.report;
+    console.log(
+      `| ${n.seed} | ${n.distance.toFixed(2)}${n.fell ? ' (fell)' : ''} | ${r.pelvisHeight.mean.toFixed(2)} | ${r.phase === null ? '–' : r.phase.toFixed(2)} | ${r.tilt.mean.toFixed(2)} ± ${r.tilt.spread.toFixed(2)} | ${r.nonFootContactSeconds.toFixed(2)} | ${n.problems.length === 0 ? 'yes' : 'no'} | ${n.uprightProblems.length === 0 ? 'yes' : 'no'} | ${n.uprightProblems.join('; ') || '–'} |`,
+    );
+  }
+  console.log(`\nskeleton templates after ${DISTANCE_BUDGET} evaluations of the defaults`);
+  console.log('| skeleton | seed | best standing distance (m) | the best\'s distance (m) | fell | what the best misses for a natural walk (0.5 m/s) |');
+  console.log('| --- | ---: | ---: | ---: | --- | --- |');
+  for (const l of layouts) console.log(`| ${l.skeleton} | ${l.seed} | ${l.bestStanding.toFixed(2)} | ${l.distance.toFixed(2)} | ${l.fell ? 'yes' : 'no'} | ${l.problems.join('; ') || '–'} |`);
+}
+
 console.log(`eval_per_s_1_worker: ${one.toFixed(2)}`);
 console.log(`eval_per_s_2_workers: ${two.toFixed(2)}`);
 console.log(`ratio_2_workers: ${(two / one).toFixed(3)}`);
@@ -103,3 +129,13 @@ console.log(`evaluations_to_10m_median: ${median(outcomes.map((o) => (o.capped ?
 console.log(`seconds_to_10m_median: ${median(outcomes.map((o) => o.seconds)).toFixed(1)}`);
 console.log(`hopper_distance_5k: ${median(distances.hopper!).toFixed(2)}`);
 console.log(`dinosaur_distance_5k: ${median(distances.dinosaur!).toFixed(2)}`);
+if (withNatural) {
+  console.log(`natural_seeds_of_10: ${natural.filter((n) => n.problems.length === 0).length}`);
+  console.log(`upright_natural_seeds_of_10: ${natural.filter((n) => n.uprightProblems.length === 0).length}`);
+  // A layout moves when its median seed covers 5 m without a fall (the hopper's and dinosaur's rule).
+  const skeletons = [...new Set(layouts.map((l) => l.skeleton))];
+  const moving = skeletons.filter((id) => median(layouts.filter((l) => l.skeleton === id).map((l) => l.bestStanding)) >= 5);
+  console.log(`new_layouts_natural: ${moving.length}`);
+  console.log(`new_layouts_count: ${skeletons.length}`);
+  console.log(`new_layouts_natural_runs: ${layouts.filter((l) => l.problems.length === 0).length}`);
+}

@@ -13,6 +13,8 @@ export interface Search {
   seconds: number;
   /** Best non-falling distance within the evaluations the search ran. */
   best: number;
+  /** The run, after the evaluations it was given (its best is the best by fitness). */
+  run: ExperimentRun;
 }
 
 /**
@@ -42,8 +44,8 @@ export async function search(config: object, maxEvaluations: number, target: num
       if (reached && stopAtTarget) break;
     }
     return reached
-      ? { evaluations: reached.evaluations, capped: false, seconds: reached.seconds, best }
-      : { evaluations: maxEvaluations, capped: true, seconds: elapsed(), best };
+      ? { evaluations: reached.evaluations, capped: false, seconds: reached.seconds, best, run }
+      : { evaluations: maxEvaluations, capped: true, seconds: elapsed(), best, run };
   } finally {
     await pool.close();
   }

@@ -1,4 +1,4 @@
-import { decodeGenome, parseExperimentConfig, runEpisode, skeletonIdOf, builtInSkeletons } from '@crowdanim/core/sim';
+import { decodeClip, decodeGenome, describeGait, parseExperimentConfig, runEpisode, skeletonIdOf, skeletonSpecOf, builtInSkeletons } from '@crowdanim/core/sim';
 import { pino } from 'pino';
 import request from 'supertest';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -49,7 +49,20 @@ describe('the committed demo set', () => {
     if (demo.claim) {
       expect(episode.terms.distance).toBeGreaterThanOrEqual(demo.claim.minDistance);
       if (demo.claim.noFall) expect(episode.terminated).toBe(false);
+      const gait = describeGait(decodeClip(episode.clip), skeletonSpecOf(config), { terms: episode.terms });
+      if (demo.claim.onFeet) expect(gait.nonFootContacts).toEqual([]);
+      if (demo.claim.minPelvisHeight !== undefined) expect(gait.pelvisHeight.mean).toBeGreaterThanOrEqual(demo.claim.minPelvisHeight);
     }
+  });
+
+  it('is made with config version 3, but for the paper\'s setting, kept as the walker that falls', () => {
+    const paper = set.solutions.filter((s) => /the paper's setting/.test(s.name));
+    expect(paper).toHaveLength(1);
+    expect(parseExperimentConfig(paper[0]!.config).version).toBe(1);
+    expect(runEpisode(parseExperimentConfig(paper[0]!.config), decodeGenome(paper[0]!.genome)).terminated).toBe(true);
+    for (const s of set.solutions.filter((s) => s.claim)) expect(parseExperimentConfig(s.config).version, s.name).toBe(3);
+    // Every claim of walking says it stays on its feet and does not crouch.
+    for (const s of set.solutions.filter((s) => s.claim)) expect(s.claim, s.name).toMatchObject({ onFeet: true, minPelvisHeight: 0.8 });
   });
 });
 

@@ -16,8 +16,22 @@ export const demoSolutionSchema = z
     generation: z.int().nonnegative(),
     /** A gold check's known class: the server marks it when it loads the set. */
     gold: z.enum(['good', 'poor']).optional(),
-    /** What the motion promises (e.g. walks 10 m without falling); the demo set's test holds it to this. */
-    claim: z.object({ minDistance: z.number(), noFall: z.boolean() }).strict().optional(),
+    /**
+     * What the motion promises (e.g. walks 10 m without falling, on its feet,
+     * without a crouch); the demo set's test re-simulates it and holds it to
+     * this, the gait figures read by core's gait report.
+     */
+    claim: z
+      .object({
+        minDistance: z.number(),
+        noFall: z.boolean(),
+        /** No body but the feet touches the ground. */
+        onFeet: z.boolean().optional(),
+        /** The pelvis's mean height over its standing height, at least. */
+        minPelvisHeight: z.number().optional(),
+      })
+      .strict()
+      .optional(),
   })
   .strict();
 

@@ -5,13 +5,15 @@ import { drawShuffle } from '../services/tasks.js';
 /**
  * Stores `count` solutions of random genomes with their real clips (what a
  * critic learns from), without re-simulation through the API. Returns each
- * one's id and distance.
+ * one's id and distance. The default config is pinned to version 2, so the
+ * solutions (and what a critic learns of them) stay the same when the
+ * defaults change.
  */
 export async function insertEpisodeSolutions(
   app: CrowdApp,
   count: number,
   seed: number,
-  input: ExperimentConfigInput = { episodeSeconds: 1 },
+  input: ExperimentConfigInput = { version: 2, episodeSeconds: 1 },
 ): Promise<{ id: number; distance: number }[]> {
   const config = parseExperimentConfig(input);
   const layout = resolveExperiment(config).layout;

@@ -4,7 +4,8 @@
  */
 import { encodeGenome, parseExperimentConfig, resolveExperiment, runEpisode } from '@crowdanim/core/sim';
 
-export const FIXTURE_CONFIG = { skeleton: 'walker', network: { hidden: [4] }, episodeSeconds: 0.5, fitness: { terminate: false } };
+/** Pinned to config version 2, so that the fixture's network and motion stay what the tests were written for when the defaults change. */
+export const FIXTURE_CONFIG = { version: 2, skeleton: 'walker', network: { hidden: [4] }, episodeSeconds: 0.5, fitness: { terminate: false } };
 
 export interface UploadFixture {
   config: Record<string, unknown>;

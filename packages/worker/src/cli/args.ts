@@ -14,8 +14,9 @@ Evolves a controller headlessly on worker threads.
 
 Experiment (override the --config file field by field):
   --config FILE          a whole ExperimentConfig as JSON
-  --preset NAME          start from a named config instead: default (walks in a few
-                         thousand evaluations) or paper (Kenwright's exact setting)
+  --preset NAME          start from a named config instead: default (walks naturally
+                         in a few thousand evaluations), fast (config version 2: walks,
+                         with no posture priors) or paper (Kenwright's exact setting)
   --skeleton ID          walker | hopper | dinosaur, or a versioned id (walker-v1)
   --optimizer ID         sep-cma-es (the default) | openai-es | de | ga
   --population N         individuals per generation (4..4096)

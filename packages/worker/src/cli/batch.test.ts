@@ -77,7 +77,7 @@ describe('pnpm batch', () => {
     [['--skeleton', 'spider'], /skeleton: unknown skeleton "spider"/],
     [['--resume', 'missing.json'], /--resume .*missing\.json: no such file/],
     [['--publish', 'ftp://x'], /--publish must be an http\(s\) URL/],
-    [['--preset', 'fastest'], /--preset must be one of default, paper, got "fastest"/],
+    [['--preset', 'fastest'], /--preset must be one of default, fast, paper, got "fastest"/],
     [['--preset', 'paper', '--config', 'x.json'], /--preset and --config both give the starting config/],
   ])('rejects %j with exit 2 and a message naming it', async (args, message) => {
     const child = batch(args);
@@ -94,7 +94,16 @@ describe('pnpm batch', () => {
     const plain = batch(['--population', '8', '--generations', '1', '--episode-seconds', '1', '--workers', '1', '--out', 'default.json']);
     expect(await plain.code, plain.stderr()).toBe(0);
     const defaults = JSON.parse(readFileSync(join(dir, 'default.json'), 'utf8')) as { config: Record<string, unknown> };
-    expect(defaults.config).toMatchObject({ version: 2, observation: 'gait', network: { hidden: [8] }, control: { actuation: 'servo' }, optimizer: { id: 'sep-cma-es' } });
+    expect(defaults.config).toMatchObject({
+      version: 3,
+      observation: 'gait',
+      network: { hidden: [8], symmetric: true },
+      control: { actuation: 'servo', clock: 'adaptive' },
+      fitness: { preset: 'natural-walk' },
+      optimizer: { id: 'sep-cma-es' },
+    });
+    // The result carries the best's gait report.
+    expect(defaults).toMatchObject({ gait: { version: 1, legLength: expect.any(Number) as number } });
   });
 
   it('names the bad field of a --config file', async () => {

@@ -6,7 +6,25 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
-import { ConfigError, DEFAULT_NATURALNESS_WEIGHT, describeCrowdSeeds, ExperimentRun, parseExperimentConfig, seededPopulation, skeletonIdOf, type RunCheckpoint } from '@crowdanim/core/sim';
+import {
+  ConfigError,
+  decodeClip,
+  decodeGenome,
+  DEFAULT_NATURALNESS_WEIGHT,
+  describeCrowdSeeds,
+  describeGait,
+  describeGaitInWords,
+  ExperimentRun,
+  naturalWalkProblems,
+  parseExperimentConfig,
+  WALKING_PRESETS,
+  runEpisode,
+  seededPopulation,
+  skeletonIdOf,
+  skeletonSpecOf,
+  type GaitReport,
+  type RunCheckpoint,
+} from '@crowdanim/core/sim';
 import { z } from 'zod';
 import { createNodePool } from '../node/node-pool.js';
 import type { EvaluationPool } from '../pool.js';
@@ -33,8 +51,16 @@ const checkpointFileSchema = z.object({
   run: z.unknown(),
 });
 
+/** The gait report (core's describeGait) of the best's episode, re-simulated: its first scenario's clip. */
+export function bestGait(run: ExperimentRun): GaitReport | null {
+  const best = run.best;
+  if (!best) return null;
+  const episode = runEpisode(run.config, decodeGenome(best.genome));
+  return describeGait(decodeClip(episode.clip), skeletonSpecOf(run.config), { terms: episode.terms });
+}
+
 /** The result file: only what the run determines, so an interrupted and resumed run writes the same bytes. */
-export function resultOf(run: ExperimentRun) {
+export function resultOf(run: ExperimentRun, gait: GaitReport | null = bestGait(run)) {
   return {
     format: 'crowdanim-batch-result',
     version: 1,
@@ -42,6 +68,8 @@ export function resultOf(run: ExperimentRun) {
     history: run.history.map(({ generation, best, mean, std, diversity, evaluations }) => ({ generation, best, mean, std, diversity, evaluations })),
     best: run.best,
     top: run.hallOfFame,
+    /** The best's gait report, figures with their units (packages/core/src/gait/report.ts). */
+    gait,
   };
 }
 
@@ -223,11 +251,19 @@ export async function main(argv: string[]): Promise<number> {
     await pool.close();
   }
 
+  const gait = bestGait(run);
   if (job.options.out !== undefined) {
-    writeJsonAtomic(job.options.out, resultOf(run));
+    writeJsonAtomic(job.options.out, resultOf(run, gait));
     console.error(`batch: result written to ${job.options.out}`);
   }
   console.error(`batch: best fitness ${run.best?.fitness} (generation ${run.best?.generation})`);
+  if (gait) {
+    for (const line of describeGaitInWords(gait)) console.error(`batch: gait: ${line}`);
+    if (WALKING_PRESETS.has(run.config.fitness.preset)) {
+      const problems = naturalWalkProblems(gait, {}, run.best?.terms.fell === 1);
+      console.error(`batch: gait: ${problems.length === 0 ? 'a natural walk' : `not yet a natural walk: ${problems.join('; ')}`}`);
+    }
+  }
   if (job.options.publish !== undefined) {
     const distinct = run.hallOfFame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i).slice(0, job.options.top);
     try {

@@ -1,7 +1,8 @@
 /**
  * `pnpm seed:demo`: the gallery's demo content, made by this batch tool.
- * Runs a short batch for each entry of DEMO_RUNS (every built-in skeleton,
- * several presets and both optimisers) on worker threads and
+ * Runs a batch for each entry of DEMO_RUNS (every built-in skeleton and two
+ * of core's skeleton templates, several presets and both optimisers; config
+ * version 3 but for the paper's setting) on worker threads and
  *
  *   - by default rewrites packages/server/demo/solutions.json, the set a
  *     fresh server database starts with (the server re-simulates each one
@@ -16,14 +17,20 @@ import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import {
   createRng,
+  decodeClip,
   decodeGenome,
+  describeGait,
   encodeGenome,
   ExperimentRun,
   parseExperimentConfig,
   randomGenome,
   resolveExperiment,
+  NATURAL_WALK,
   runEpisode,
   skeletonIdOf,
+  skeletonSpecOf,
+  skeletonTemplates,
+  type GaitReport,
   type Genome,
   type NetworkLayout,
 } from '@crowdanim/core/sim';
@@ -38,7 +45,8 @@ export const DEMO_SET_VERSION = 1;
 const DEFAULT_OUT = new URL('../../../server/demo/solutions.json', import.meta.url).pathname;
 /** Short runs for poses and jumps; gaits get the budget they need to walk (a few thousand evaluations). */
 const SHORT = { population: 16, generations: 10, episodeSeconds: 8 } as const;
-const GAIT = { population: 32, generations: 190, episodeSeconds: 10 } as const;
+/** Config version 3's own budget: the studio's Start. */
+const GAIT = { population: 32, generations: 188, episodeSeconds: 10 } as const;
 
 /** A gold check's known class (packages/server/src/demo/schema.ts); the server marks these on load. */
 type GoldLabel = 'good' | 'poor';
@@ -49,19 +57,34 @@ export interface DemoClaim {
   minDistance: number;
   /** The episode ran its whole length without a fall. */
   noFall: boolean;
+  /** No body but the feet touches the ground (core's gait report). */
+  onFeet?: boolean;
+  /** The pelvis's mean height over its standing height, at least (core's gait report). */
+  minPelvisHeight?: number;
 }
 
-const WALKS: DemoClaim = { minDistance: 10, noFall: true };
-const MOVES_ON: DemoClaim = { minDistance: 5, noFall: true };
+/** Walks 10 m in 10 s without a fall, on its feet, without a crouch. */
+const WALKS: DemoClaim = { minDistance: 10, noFall: true, onFeet: true, minPelvisHeight: NATURAL_WALK.minPelvisHeight };
+const MOVES_ON: DemoClaim = { minDistance: 5, noFall: true, onFeet: true, minPelvisHeight: NATURAL_WALK.minPelvisHeight };
+
+/** Whether an episode keeps its claim, and if not what it misses. */
+export function claimProblems(claim: DemoClaim, episode: { terms: { distance: number }; terminated: boolean }, gait: GaitReport): string[] {
+  const problems: string[] = [];
+  if (episode.terms.distance < claim.minDistance) problems.push(`${episode.terms.distance.toFixed(2)} m, short of ${claim.minDistance} m`);
+  if (claim.noFall && episode.terminated) problems.push('it fell');
+  if (claim.onFeet && gait.nonFootContacts.length > 0) problems.push(`${gait.nonFootContacts.map((c) => c.body).join(', ')} touched the ground`);
+  if (claim.minPelvisHeight !== undefined && gait.pelvisHeight.mean < claim.minPelvisHeight) problems.push(`the pelvis averaged ${gait.pelvisHeight.mean.toFixed(2)} of its standing height`);
+  return problems;
+}
 
 export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: GoldLabel; claim?: DemoClaim }[] = [
   { name: 'walker walks, sep-CMA-ES seed 1', config: { ...GAIT, skeleton: 'walker', seed: 1 }, claim: WALKS },
   { name: 'walker walks, sep-CMA-ES seed 5', config: { ...GAIT, skeleton: 'walker', seed: 5 }, claim: WALKS },
   { name: 'walker walks, 1 Hz clock, seed 3', config: { ...GAIT, skeleton: 'walker', control: { clockHz: 1 }, seed: 3 }, claim: WALKS },
-  { name: 'walker walks, linear network, seed 1', config: { ...GAIT, skeleton: 'walker', network: { hidden: [] }, seed: 1 }, claim: WALKS },
+  { name: 'walker walks, seed 9', config: { ...GAIT, skeleton: 'walker', seed: 9 }, claim: WALKS },
   {
-    name: 'walker climbs stairs, seed 1',
-    config: { ...GAIT, skeleton: 'walker', seed: 1, scenarios: [{ name: 'stairs up', terrain: { kind: 'stairs', start: 1.5, stepHeight: 0.05, stepDepth: 0.6, count: 12 } }] },
+    name: 'walker climbs stairs, seed 3',
+    config: { ...GAIT, skeleton: 'walker', seed: 3, scenarios: [{ name: 'stairs up', terrain: { kind: 'stairs', start: 1.5, stepHeight: 0.05, stepDepth: 0.6, count: 12 } }] },
     claim: WALKS,
   },
   {
@@ -79,13 +102,16 @@ export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: 
     },
     claim: WALKS,
   },
+  // Characters nobody tuned for (core's skeleton templates), with the same defaults.
+  { name: 'quadruped walks, seed 1', config: { ...GAIT, skeleton: skeletonTemplates['quadruped-v1'], seed: 1 }, claim: MOVES_ON },
+  { name: 'bird walks, seed 2', config: { ...GAIT, skeleton: skeletonTemplates['bird-v1'], seed: 2 }, claim: MOVES_ON },
   { name: 'walker, the paper\'s setting, DE seed 1', config: { ...SHORT, version: 1, skeleton: 'walker', seed: 1 } },
   { name: 'walker, stand, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'stand' }, seed: 3 }, gold: 'good' },
   { name: 'walker, jump, sep-CMA-ES seed 4', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'jump' }, seed: 4 } },
-  { name: 'hopper hops, sep-CMA-ES seed 1', config: { ...GAIT, generations: 156, skeleton: 'hopper', seed: 1 }, claim: MOVES_ON },
+  { name: 'hopper hops, sep-CMA-ES seed 1', config: { ...GAIT, skeleton: 'hopper', seed: 1 }, claim: MOVES_ON },
   { name: 'hopper, jump, sep-CMA-ES seed 2', config: { ...SHORT, skeleton: 'hopper', fitness: { preset: 'jump' }, seed: 2 } },
   { name: 'hopper, stand, GA seed 3', config: { ...SHORT, skeleton: 'hopper', fitness: { preset: 'stand' }, optimizer: { id: 'ga' }, seed: 3 } },
-  { name: 'dinosaur walks, linear network, seed 2', config: { ...GAIT, generations: 156, skeleton: 'dinosaur', network: { hidden: [] }, seed: 2 }, claim: WALKS },
+  { name: 'dinosaur walks, seed 2', config: { ...GAIT, skeleton: 'dinosaur', seed: 2 }, claim: WALKS },
   { name: 'dinosaur, stand, sep-CMA-ES seed 2', config: { ...SHORT, skeleton: 'dinosaur', fitness: { preset: 'stand' }, seed: 2 }, gold: 'good' },
   { name: 'dinosaur, jump, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'dinosaur', fitness: { preset: 'jump' }, seed: 3 } },
 ];
@@ -147,11 +173,12 @@ async function main(argv: string[]): Promise<number> {
         ...(claim ? { claim } : {}),
       });
       const episode = runEpisode(run.config, decodeGenome(best.genome));
-      const kept = claim === undefined || (episode.terms.distance >= claim.minDistance && (!claim.noFall || !episode.terminated));
+      const gait = describeGait(decodeClip(episode.clip), skeletonSpecOf(run.config), { terms: episode.terms });
+      const missed = claim === undefined ? [] : claimProblems(claim, episode, gait);
       console.log(
-        `${name.padEnd(40)} fitness ${best.fitness.toFixed(4).padStart(9)}  ${episode.terms.distance.toFixed(2)} m${episode.terminated ? ', fell' : ''}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s${kept ? '' : '  CLAIM NOT MET'}`,
+        `${name.padEnd(40)} fitness ${best.fitness.toFixed(4).padStart(9)}  ${episode.terms.distance.toFixed(2)} m${episode.terminated ? ', fell' : ''}  generation ${best.generation}  ${((performance.now() - started) / 1000).toFixed(1)} s${missed.length === 0 ? '' : `  CLAIM NOT MET: ${missed.join('; ')}`}`,
       );
-      if (!kept) unmet.push(name);
+      if (missed.length > 0) unmet.push(name);
     }
   } finally {
     await pool.close();

@@ -105,7 +105,7 @@ describe('queue flags', () => {
     ['worker:serve', SERVE, [], 2, /worker:serve: --queue redis:\/\/HOST:PORT is required/],
     ['worker:serve', SERVE, ['--queue', 'redis://127.0.0.1:1', '--concurrency', '0'], 2, /--concurrency must be an integer of at least 1/],
     ['worker:serve', SERVE, ['--queue', 'redis://127.0.0.1:1'], 1, /worker:serve: cannot reach Redis at redis:\/\/127\.0\.0\.1:1 \(ECONNREFUSED\)/],
-  ])('%s %j exits %i with a message naming the problem', async (_name, script, args, exit, message) => {
+  ])('%s %s %j exits %i with a message naming the problem', async (_name, script, args, exit, message) => {
     const child = run(script, args);
     expect(await child.code, child.output()).toBe(exit);
     expect(child.output()).toMatch(message);
