@@ -11,8 +11,9 @@ const configs = [
   { skeleton: 'walker-v1', optimizer: { id: 'de' }, noise: 'seeded', seed: 11 },
   { skeleton: 'walker-v1', optimizer: { id: 'ga' }, noise: 'chaos', seed: 12, observation: 'extended' },
   { skeleton: 'hopper-v1', optimizer: { id: 'ga' }, noise: 'seeded', seed: 13, fitness: { preset: 'jump' } },
-  { skeleton: 'dinosaur-v1', optimizer: { id: 'de' }, noise: 'chaos', seed: 14 },
-  // The version 2 defaults (gait observation, servo joints) with both evolution strategies.
+  // Version 2 (a fixed clock, no priors), as stored before version 3.
+  { version: 2, skeleton: 'dinosaur-v1', optimizer: { id: 'de' }, noise: 'chaos', seed: 14 },
+  // The newest defaults (natural-walk priors, the adaptive clock, a symmetric network) with both evolution strategies.
   { skeleton: 'walker-v1', optimizer: { id: 'sep-cma-es' }, noise: 'seeded', seed: 15 },
   { skeleton: 'walker-v1', optimizer: { id: 'openai-es' }, noise: 'chaos', seed: 16 },
 ].map((c) => ({ ...c, population: 6, generations: 2, episodeSeconds: 2 }));

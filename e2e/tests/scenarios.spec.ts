@@ -74,7 +74,7 @@ async function expectStairsDrawn(canvas: Locator): Promise<void> {
 test('a stairs scenario: previewed, evolved, shown per scenario, published, and drawn on the solution, gallery and rating pages', async ({ page, browser }) => {
   test.setTimeout(240_000);
   await page.goto('/studio');
-  await expect(page.getByText('Config version 2')).toBeVisible();
+  await expect(page.getByText('Config version 3')).toBeVisible();
   await page.getByLabel('Population').fill('8');
   await page.getByLabel('Generations').fill('3');
   await page.getByLabel('Episode seconds').fill('3');

@@ -1,4 +1,4 @@
-import { bytesToGenome, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, type FitnessTermId } from '@crowdanim/core/schema';
+import { bytesToGenome, describeGait, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, WALKING_PRESETS, type FitnessTermId, type SkeletonSpec } from '@crowdanim/core/schema';
 import { lazy, Suspense, useEffect, useMemo, useState } from 'react';
 import { ApiError, genomeUrl, getGenomeBytes, getSolution } from '../api/client';
 import type { SolutionCriticScore, SolutionDetail } from '../api/types';
@@ -7,6 +7,7 @@ import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { downloadBlob } from '../download';
 import { SharePanel } from '../export/SharePanel';
+import { GaitReportView } from '../gait/GaitReport';
 import { Link, navigate } from '../router';
 import { formatDateTime, plural } from '../text/plural';
 import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
@@ -22,6 +23,9 @@ function describe(error: unknown): string {
 interface ConfigSummary {
   rows: [string, string][];
   weights: Partial<Record<FitnessTermId, number>>;
+  skeleton: SkeletonSpec;
+  /** The fitness preset the run optimised. */
+  preset: string;
   /** The naturalness critic the config carries (fitness.critic): its model id and the naturalness weight. */
   critic: { id: string; weight: number } | null;
 }
@@ -33,6 +37,8 @@ function summarise(config: unknown): ConfigSummary | null {
     const critic = parsed.fitness.critic ? { id: parsed.fitness.critic.id, weight: resolved.weights.naturalness ?? 0 } : null;
     return {
       weights: resolved.weights,
+      skeleton: resolved.skeleton,
+      preset: parsed.fitness.preset,
       critic,
       rows: [
         ['Skeleton', resolved.skeleton.id],
@@ -93,6 +99,10 @@ export function SolutionPage({ id }: { id: string }) {
   );
 
   const summary = useMemo(() => (detail ? summarise(detail.config) : null), [detail]);
+  const gait = useMemo(() => {
+    if (!detail || !scene || !summary || scene.clip.bodyNames.length !== summary.skeleton.bodies.length) return null;
+    return describeGait(scene.clip, summary.skeleton, { terms: detail.terms });
+  }, [detail, scene, summary]);
 
   const exportController = async () => {
     if (!detail) return;
@@ -200,6 +210,7 @@ export function SolutionPage({ id }: { id: string }) {
                 )}
               </dd>
             </dl>
+            {gait ? <GaitReportView report={gait} walking={WALKING_PRESETS.has(summary?.preset ?? '')} /> : null}
             <div className="actions">
               <button type="button" className="primary" onClick={() => navigate(`/studio?from=${detail.id}`)}>
                 Continue evolving from this

@@ -99,7 +99,7 @@ describe('ConfigForm', () => {
     expect(screen.getByRole('combobox', { name: 'Actuation' })).toHaveProperty('value', 'torque');
     expect(screen.getByText('Config version 1')).toBeTruthy();
 
-    const defaultButton = screen.getByRole('button', { name: 'Preset: Walks in a minute (default)' });
+    const defaultButton = screen.getByRole('button', { name: 'Preset: Walks naturally (default)' });
     expect(hintOf(defaultButton)).toBe(CONFIG_PRESETS.default.description);
     await user.click(defaultButton);
     expect(last().config).toEqual(parseExperimentConfig({}));
@@ -126,7 +126,7 @@ describe('ConfigForm', () => {
     const clock = screen.getByRole('spinbutton', { name: 'Clock (Hz)' });
     await user.clear(clock);
     await user.type(clock, '1.5');
-    expect(last().config?.control).toEqual({ actuation: 'torque', servoGain: 25, clockHz: 1.5 });
+    expect(last().config?.control).toEqual({ actuation: 'torque', servoGain: 25, clockHz: 1.5, clock: 'adaptive' });
     expect(evaluateDraft(draftFromConfig(last().config)).config).toEqual(last().config);
 
     await user.clear(gain);
@@ -283,7 +283,7 @@ describe('ConfigForm', () => {
     const sigma = screen.getByRole('spinbutton', { name: 'Sigma init' });
     expect(sigma.getAttribute('step')).toBe('0.01');
     expect(hintOf(sigma)).toBe('The starting step size. Default 0.2; more than 0, at most 5.');
-    expect(last().config?.optimizer).toEqual({ id: 'test-es', params: { sigmaInit: 0.2, lambdaScale: 1, antithetic: true, schedule: 'constant' } });
+    expect(last().config?.optimizer).toEqual({ id: 'test-es', params: { sigmaInit: 0.2, lambdaScale: 1, antithetic: true, schedule: 'constant' }, starts: { count: 2, trial: 47 } });
 
     await user.clear(sigma);
     await user.type(sigma, '0.5');

@@ -3,6 +3,7 @@ import { memo, useId, useMemo, type ChangeEvent } from 'react';
 import { Field, ParamControl } from './fields';
 import {
   ACTUATION_CHOICES,
+  CLOCK_CHOICES,
   BUILT_IN_SKELETONS,
   CONFIG_PRESET_IDS,
   CUSTOM,
@@ -67,7 +68,7 @@ function StartFrom({ version, disabled, onPick }: { version: unknown; disabled: 
 /** Memoised: its props stay the same while a run reports generation after generation, so the long form is not re-rendered each time. */
 export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, disabled = false, crowdCritic }: ConfigFormProps) {
   const set = <K extends keyof FormDraft>(key: K, value: FormDraft[K]) => onChange({ ...draft, [key]: value });
-  const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
+  const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz' | 'startsCount' | 'startsTrial') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
     set(key, e.currentTarget.value);
   const uploadId = useId();
 
@@ -176,6 +177,27 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
         <Field label="Clock (Hz)" field="clockHz" errors={errors} hint="the rhythm the gait observation gives the network (its sin and cos), gait observation only; more than 0, at most 10">
           {(p) => <input {...p} type="number" step="any" max="10" value={draft.clockHz} onChange={value('clockHz')} />}
         </Field>
+        <Field label="Clock speed" field="clock" errors={errors} hint="fixed: the clock runs at its rate; adaptive: the network's extra output sets its speed, from half to one and a half times the rate">
+          {(p) => (
+            <select {...p} value={draft.clock} onChange={(e) => set('clock', e.currentTarget.value)}>
+              <option value="">fixed (not set)</option>
+              {CLOCK_CHOICES.map((c) => (
+                <option key={c} value={c}>
+                  {c}
+                </option>
+              ))}
+            </select>
+          )}
+        </Field>
+        <Field label="Symmetric network" field="symmetric" errors={errors} hint="search only networks that are their own mirror image: the legs do alike half a cycle apart, in about half the dimensions">
+          {(p) => (
+            <select {...p} value={draft.symmetric} onChange={(e) => set('symmetric', e.currentTarget.value as FormDraft['symmetric'])}>
+              <option value="">no (not set)</option>
+              <option value="yes">yes</option>
+              <option value="no">no</option>
+            </select>
+          )}
+        </Field>
       </fieldset>
 
       <fieldset disabled={disabled}>
@@ -194,6 +216,15 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
         <Field label="Terminate on fall" field="terminate" errors={errors}>
           {(p) => (
             <select {...p} value={draft.terminate} onChange={(e) => set('terminate', e.currentTarget.value as FormDraft['terminate'])}>
+              <option value="">preset default</option>
+              <option value="yes">yes</option>
+              <option value="no">no</option>
+            </select>
+          )}
+        </Field>
+        <Field label="Terminate on non-foot contact" field="terminateOnContact" errors={errors} hint="end the episode when a body other than the feet touches the ground">
+          {(p) => (
+            <select {...p} value={draft.terminateOnContact} onChange={(e) => set('terminateOnContact', e.currentTarget.value as FormDraft['terminateOnContact'])}>
               <option value="">preset default</option>
               <option value="yes">yes</option>
               <option value="no">no</option>
@@ -262,6 +293,12 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
             {(p) => <ParamControl control={p} param={param} value={draft.params[param.name] ?? ''} onChange={(typed) => setParam(param.name, typed)} />}
           </Field>
         ))}
+        <Field label="Starts" field="startsCount" errors={errors} hint="independent searches, each from a generation 0 of its own, tried in turn; the best goes on (1 to 8; blank: the version's default)">
+          {(p) => <input {...p} type="number" step="1" min="1" max="8" value={draft.startsCount} onChange={value('startsCount')} />}
+        </Field>
+        <Field label="Generations per start" field="startsTrial" errors={errors} hint="how long each start is tried before the best one has the rest of the run">
+          {(p) => <input {...p} type="number" step="1" min="1" value={draft.startsTrial} onChange={value('startsTrial')} />}
+        </Field>
       </fieldset>
 
       <fieldset disabled={disabled}>

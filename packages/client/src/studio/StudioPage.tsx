@@ -1,10 +1,11 @@
 import { decodeClip } from '@crowdanim/core/clip';
-import { describeCrowdSeeds, parseExperimentConfig, resolveExperiment } from '@crowdanim/core/schema';
+import { describeCrowdSeeds, describeGait, parseExperimentConfig, resolveExperiment, WALKING_PRESETS } from '@crowdanim/core/schema';
 import { memo, useCallback, useEffect, useMemo, useState, useSyncExternalStore, type ChangeEvent } from 'react';
 import { ApiError, publishSolution } from '../api/client';
 import { ClipPlayer } from '../clip/ClipPlayer';
 import { makeScene, type Scene } from '../clip/scene';
 import { downloadJson } from '../download';
+import { GaitReportView } from '../gait/GaitReport';
 import { Link, useLocation } from '../router';
 import { readJson, STORAGE_KEYS, writeJson } from '../storage';
 import { bestEpisodeFacts, bestSummary, scenarioLines } from './best-summary';
@@ -68,6 +69,12 @@ export default function StudioPage() {
   const [publish, setPublish] = useState<PublishState>({ kind: 'none' });
   const evaluated = useMemo(() => evaluateDraft(draft), [draft]);
   const scene = useBestScene(snapshot);
+  const bestTerms = snapshot.best?.terms;
+  const gait = useMemo(() => {
+    if (!scene || !snapshot.config || !bestTerms) return null;
+    const skeleton = resolveExperiment(snapshot.config).skeleton;
+    return scene.clip.bodyNames.length === skeleton.bodies.length ? describeGait(scene.clip, skeleton, { terms: bestTerms }) : null;
+  }, [scene, snapshot.config, bestTerms]);
   // "Naturalness from the crowd": the server's newest critic, asked for when the studio opens (and on Refresh).
   const { source: criticSource, refreshing: criticRefreshing, refresh: refreshCritic } = useCrowdCritic();
   const crowdCritic = useMemo<CrowdCriticState>(
@@ -262,6 +269,14 @@ export default function StudioPage() {
               <dt>What the best did</dt>
               <dd data-testid="best-summary">{bestInWords ?? '–'}</dd>
             </div>
+            {gait ? (
+              <div className="fact">
+                <dt>Gait of the best</dt>
+                <dd>
+                  <GaitReportView report={gait} walking={WALKING_PRESETS.has(snapshot.config?.fitness.preset ?? '')} label="Gait of the best" />
+                </dd>
+              </div>
+            ) : null}
             {snapshot.config?.scenarios ? (
               <div className="fact">
                 <dt>Per scenario</dt>

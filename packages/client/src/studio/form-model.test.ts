@@ -1,6 +1,8 @@
-import { CONFIG_VERSION, parseExperimentConfig } from '@crowdanim/core/schema';
+import { CONFIG_VERSION, parseExperimentConfig, resolveExperiment, type ExperimentConfig } from '@crowdanim/core/schema';
 import { describe, expect, it } from 'vitest';
 import { defaultDraft, draftFromConfig, evaluateDraft, optimizerChoices, optimizerParams, paramStep, presetDraft, rangeText, withOptimizer } from './form-model';
+
+const resolveLayout = (config: ExperimentConfig) => resolveExperiment(config).layout.sizes;
 
 describe('config versions in the form model', () => {
   it('evaluates the default draft to the default config, at the newest version', () => {
@@ -48,13 +50,34 @@ describe('config versions in the form model', () => {
   it('gives the presets as whole drafts', () => {
     expect(presetDraft('default')).toEqual(defaultDraft());
     expect(presetDraft('paper')).toEqual(draftFromConfig({ version: 1 }));
+    expect(presetDraft('fast')).toEqual(draftFromConfig({ version: 2 }));
+  });
+
+  it('carries the clock speed, the symmetric network and ending on contact; a version 2 config keeps neither field', () => {
+    const draft = defaultDraft();
+    expect(draft).toMatchObject({ clock: 'adaptive', symmetric: 'yes', terminateOnContact: '' });
+    const changed = evaluateDraft({ ...draft, clock: 'fixed', symmetric: 'no', terminateOnContact: 'yes' });
+    expect(changed.config).toMatchObject({ control: { clock: 'fixed' }, network: { symmetric: false }, fitness: { terminateOnContact: true } });
+    expect(resolveLayout(changed.config!)).toEqual([21, 8, 4]);
+    const bad = evaluateDraft({ ...draft, clock: 'wobbly' });
+    expect(bad.errors.clock?.join(' ')).toMatch(/fixed|adaptive/);
+    expect(draft).toMatchObject({ startsCount: '2', startsTrial: '47' });
+    const one = evaluateDraft({ ...draft, startsCount: '1', startsTrial: '1' });
+    expect(one.config?.optimizer.starts).toEqual({ count: 1, trial: 1 });
+    expect(evaluateDraft({ ...draft, startsTrial: '' }).errors.startsTrial).toEqual(['required with starts']);
+    expect(evaluateDraft({ ...draft, startsCount: '12' }).errors.startsCount?.join(' ')).toMatch(/8/);
+    const v2 = evaluateDraft(draftFromConfig({ version: 2 }));
+    expect(v2.config).toEqual(parseExperimentConfig({ version: 2 }));
+    expect(v2.input.control).not.toHaveProperty('clock');
+    expect(v2.input.network).not.toHaveProperty('symmetric');
+    expect(v2.input.optimizer).not.toHaveProperty('starts');
   });
 
   it('keeps a version core does not know and reports it, rather than reading it as another version', () => {
-    const evaluated = evaluateDraft(draftFromConfig({ version: 3 }));
-    expect(evaluated.input.version).toBe(3);
+    const evaluated = evaluateDraft(draftFromConfig({ version: 4 }));
+    expect(evaluated.input.version).toBe(4);
     expect(evaluated.config).toBeNull();
-    expect(evaluated.errors.form?.join(' ')).toMatch(/^version: .*1, 2/);
+    expect(evaluated.errors.form?.join(' ')).toMatch(/^version: .*1, 2, 3/);
   });
 
   it('maps control errors to the control fields', () => {

@@ -1,6 +1,7 @@
 import {
   ACTUATIONS,
   builtInSkeletons,
+  CLOCK_MODES,
   CONFIG_PRESETS,
   CONFIG_VERSION,
   CONFIG_VERSIONS,
@@ -39,6 +40,7 @@ export const NOISES = NOISE_KINDS;
 export const PRESETS = FITNESS_PRESET_IDS;
 export const TERMS = FITNESS_TERM_IDS;
 export const ACTUATION_CHOICES = ACTUATIONS;
+export const CLOCK_CHOICES = CLOCK_MODES;
 export const CONFIG_PRESET_IDS = Object.keys(CONFIG_PRESETS) as ConfigPresetId[];
 
 const isConfigVersion = (value: unknown): value is ConfigVersion => (CONFIG_VERSIONS as readonly unknown[]).includes(value);
@@ -91,15 +93,25 @@ export interface FormDraft {
   servoGain: string;
   /** control.clockHz: the gait clock (Hz). */
   clockHz: string;
+  /** control.clock: '' leaves it out (a fixed clock), else fixed or adaptive. */
+  clock: string;
+  /** network.symmetric: '' leaves it out (not symmetric). */
+  symmetric: '' | 'yes' | 'no';
   fitnessPreset: string;
   /** '' follows the preset. */
   terminate: '' | 'yes' | 'no';
+  /** fitness.terminateOnContact: '' follows the preset. */
+  terminateOnContact: '' | 'yes' | 'no';
   /** '' follows the preset's weight. */
   weights: Record<FitnessTermId, string>;
   /** fitness.critic of a loaded config (a trained naturalness critic), carried through unchanged. */
   critic: unknown;
   optimizer: string;
   params: Record<string, string>;
+  /** optimizer.starts.count: '' leaves starts out (one start). */
+  startsCount: string;
+  /** optimizer.starts.trial: generations each start gets before the best goes on. */
+  startsTrial: string;
   noise: string;
   seed: string;
   population: string;
@@ -120,11 +132,16 @@ export type FieldKey =
   | 'actuation'
   | 'servoGain'
   | 'clockHz'
+  | 'clock'
+  | 'symmetric'
   | 'fitnessPreset'
   | 'terminate'
+  | 'terminateOnContact'
   | `weight.${FitnessTermId}`
   | 'optimizer'
   | `param.${string}`
+  | 'startsCount'
+  | 'startsTrial'
   | 'noise'
   | 'seed'
   | 'population'
@@ -199,13 +216,17 @@ export function draftFromConfig(value: unknown): FormDraft {
     skeleton = CUSTOM;
     customSkeleton = JSON.stringify(sk, null, 2);
   }
-  const network = (input.network ?? {}) as { hidden?: unknown };
+  const network = (input.network ?? {}) as { hidden?: unknown; symmetric?: unknown };
   const hidden = Array.isArray(network.hidden) ? network.hidden.join(',') : defaults.network.hidden.join(',');
-  const control = (input.control !== null && typeof input.control === 'object' ? input.control : {}) as { actuation?: unknown; servoGain?: unknown; clockHz?: unknown };
-  const fitness = (input.fitness ?? {}) as { preset?: unknown; weights?: unknown; terminate?: unknown; critic?: unknown; acrossScenarios?: unknown };
+  const control = (input.control !== null && typeof input.control === 'object' ? input.control : {}) as { actuation?: unknown; servoGain?: unknown; clockHz?: unknown; clock?: unknown };
+  const fitness = (input.fitness ?? {}) as { preset?: unknown; weights?: unknown; terminate?: unknown; terminateOnContact?: unknown; critic?: unknown; acrossScenarios?: unknown };
+  const yesNo = (value: unknown): '' | 'yes' | 'no' => (value === true ? 'yes' : value === false ? 'no' : '');
   const weightsIn = (fitness.weights !== null && typeof fitness.weights === 'object' ? fitness.weights : {}) as Record<string, unknown>;
   const weights = Object.fromEntries(TERMS.map((t) => [t, text(weightsIn[t])])) as Record<FitnessTermId, string>;
-  const optimizerIn = (input.optimizer ?? {}) as { id?: unknown; params?: unknown };
+  const optimizerIn = (input.optimizer ?? {}) as { id?: unknown; params?: unknown; starts?: unknown };
+  const startsIn = (optimizerIn.starts !== null && typeof optimizerIn.starts === 'object' ? optimizerIn.starts : optimizerIn.starts === undefined ? defaults.optimizer.starts : undefined) as
+    | { count?: unknown; trial?: unknown }
+    | undefined;
   const optimizer = typeof optimizerIn.id === 'string' ? optimizerIn.id : defaults.optimizer.id;
   const paramsIn = (optimizerIn.params !== null && typeof optimizerIn.params === 'object' ? optimizerIn.params : {}) as Record<string, unknown>;
   const pick = (key: string, fallback: unknown) => text(input[key] ?? fallback);
@@ -218,12 +239,17 @@ export function draftFromConfig(value: unknown): FormDraft {
     actuation: text(control.actuation ?? defaults.control.actuation),
     servoGain: text(control.servoGain ?? defaults.control.servoGain),
     clockHz: text(control.clockHz ?? defaults.control.clockHz),
+    clock: text(control.clock ?? defaults.control.clock),
+    symmetric: yesNo(network.symmetric ?? defaults.network.symmetric),
     fitnessPreset: text(fitness.preset ?? defaults.fitness.preset),
-    terminate: fitness.terminate === true ? 'yes' : fitness.terminate === false ? 'no' : '',
+    terminate: yesNo(fitness.terminate),
+    terminateOnContact: yesNo(fitness.terminateOnContact),
     weights,
     critic: fitness.critic,
     optimizer,
     params: paramsDraft(optimizer, paramsIn),
+    startsCount: text(startsIn?.count),
+    startsTrial: text(startsIn?.trial),
     noise: pick('noise', defaults.noise),
     seed: pick('seed', defaults.seed),
     population: pick('population', defaults.population),
@@ -269,16 +295,21 @@ function fieldOfPath(path: string, draft: FormDraft): FieldKey {
   if (path === 'observation' || path === 'noise' || path === 'seed' || path === 'population' || path === 'generations' || path === 'episodeSeconds') {
     return path;
   }
+  if (path === 'network.symmetric') return 'symmetric';
   if (path.startsWith('network')) return 'hidden';
   if (path === 'control.actuation') return 'actuation';
   if (path === 'control.servoGain') return 'servoGain';
   if (path === 'control.clockHz') return 'clockHz';
+  if (path === 'control.clock') return 'clock';
   if (path === 'fitness.preset') return 'fitnessPreset';
   if (path === 'fitness.terminate') return 'terminate';
+  if (path === 'fitness.terminateOnContact') return 'terminateOnContact';
   if (path.startsWith('fitness.critic')) return (TERMS as string[]).includes('naturalness') ? ('weight.naturalness' as FieldKey) : 'form';
   const weight = /^fitness\.weights\.(\w+)/.exec(path);
   if (weight && (TERMS as string[]).includes(weight[1]!)) return `weight.${weight[1] as FitnessTermId}`;
   if (path === 'optimizer.id') return 'optimizer';
+  if (path === 'optimizer.starts.count') return 'startsCount';
+  if (path === 'optimizer.starts.trial') return 'startsTrial';
   const param = /^optimizer\.params\.([^.[]+)/.exec(path);
   if (param) return optimizerParams(draft.optimizer).some((p) => p.name === param[1]) ? `param.${param[1]}` : 'optimizer';
   if (path.startsWith('optimizer')) return 'optimizer';
@@ -333,10 +364,11 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
 
   const hiddenText = draft.hidden.trim();
   const parts = hiddenText === '' ? [] : hiddenText.split(/[\s,:;]+/).filter(Boolean);
-  if (parts.every((p) => /^\d+$/.test(p))) input.network = { hidden: parts.map(Number) };
+  if (parts.every((p) => /^\d+$/.test(p))) input.network = { hidden: parts.map(Number), ...(draft.symmetric !== '' ? { symmetric: draft.symmetric === 'yes' } : {}) };
   else add(errors, 'hidden', 'layer sizes are whole numbers separated by commas, e.g. 30,30,30');
 
   const control: Record<string, unknown> = { actuation: draft.actuation };
+  if (draft.clock !== '') control.clock = draft.clock;
   for (const key of ['servoGain', 'clockHz'] as const) {
     const n = numberOf(draft[key]);
     if (n === undefined) add(errors, key, 'required');
@@ -354,6 +386,7 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
   }
   const fitness: Record<string, unknown> = { preset: draft.fitnessPreset, weights };
   if (draft.terminate !== '') fitness.terminate = draft.terminate === 'yes';
+  if (draft.terminateOnContact !== '') fitness.terminateOnContact = draft.terminateOnContact === 'yes';
   if (draft.critic !== undefined) fitness.critic = draft.critic;
   if (draft.acrossScenarios !== '') fitness.acrossScenarios = draft.acrossScenarios;
   input.fitness = fitness;
@@ -366,7 +399,17 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
     if ('error' in parsed) add(errors, `param.${name}`, parsed.error);
     else params[name] = parsed.value;
   }
-  input.optimizer = { id: draft.optimizer, params };
+  const optimizerInput: Record<string, unknown> = { id: draft.optimizer, params };
+  const count = numberOf(draft.startsCount);
+  const trial = numberOf(draft.startsTrial);
+  if (count !== undefined || trial !== undefined) {
+    if (count === undefined) add(errors, 'startsCount', 'required with generations per start');
+    else if (Number.isNaN(count)) add(errors, 'startsCount', 'must be a number');
+    if (trial === undefined) add(errors, 'startsTrial', 'required with starts');
+    else if (Number.isNaN(trial)) add(errors, 'startsTrial', 'must be a number');
+    optimizerInput.starts = { count, trial };
+  }
+  input.optimizer = optimizerInput;
   input.noise = draft.noise;
 
   for (const key of ['seed', 'population', 'generations', 'episodeSeconds'] as const) {
