@@ -52,7 +52,8 @@ async function rateEverything(browser: Browser, name: string): Promise<number> {
   await expect(page.getByRole('heading', { name: 'Does this motion look natural and life-like?' })).toBeVisible();
   let votes = 0;
   const nothingLeft = page.getByText('Nothing left to rate');
-  const yes = page.getByRole('button', { name: 'Yes' });
+  // Enabled: between two tasks the last clip stays on screen with its buttons disabled, and a key pressed then is ignored.
+  const yes = page.getByRole('button', { name: 'Yes', exact: true }).and(page.locator(':enabled'));
   for (;;) {
     await expect(nothingLeft.or(yes)).toBeVisible();
     if (await nothingLeft.isVisible()) break;

@@ -245,7 +245,7 @@ export function SolutionPage({ id }: { id: string }) {
       ) : null}
       {detail ? (
         <div className="solution-details">
-          <div className="table-scroll">
+          <div className="table-scroll" role="region" aria-label="Fitness terms" tabIndex={0}>
           <table className="terms">
             <caption>Fitness terms</caption>
             <thead>

@@ -23,9 +23,13 @@ export async function fetchFirstTask(): Promise<FirstTask> {
 
 let early: Promise<FirstTask> | undefined;
 let settled: FirstTask | undefined;
+/** Asked already in this page load: both entries call prefetchFirstTask, in either order, and the page may have taken the answer before the second call. */
+let requested = false;
 
+/** Starts the first task's request, once per page load (a later call, even after the page took the answer, does nothing). */
 export function prefetchFirstTask(): void {
-  if (early) return;
+  if (requested) return;
+  requested = true;
   const started = fetchFirstTask();
   early = started;
   // Whoever takes it handles its failure; until then it must not count as unhandled.

@@ -296,7 +296,7 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
         <Field label="Starts" field="startsCount" errors={errors} hint="independent searches, each from a generation 0 of its own, tried in turn; the best goes on (1 to 8; blank: the version's default)">
           {(p) => <input {...p} type="number" step="1" min="1" max="8" value={draft.startsCount} onChange={value('startsCount')} />}
         </Field>
-        <Field label="Generations per start" field="startsTrial" errors={errors} hint="how long each start is tried before the best one has the rest of the run">
+        <Field label="Trial length" field="startsTrial" errors={errors} hint="generations each start is tried before the best one has the rest of the run">
           {(p) => <input {...p} type="number" step="1" min="1" value={draft.startsTrial} onChange={value('startsTrial')} />}
         </Field>
       </fieldset>

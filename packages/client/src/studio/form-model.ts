@@ -403,7 +403,7 @@ export function evaluateDraft(draft: FormDraft): Evaluated {
   const count = numberOf(draft.startsCount);
   const trial = numberOf(draft.startsTrial);
   if (count !== undefined || trial !== undefined) {
-    if (count === undefined) add(errors, 'startsCount', 'required with generations per start');
+    if (count === undefined) add(errors, 'startsCount', 'required with a trial length');
     else if (Number.isNaN(count)) add(errors, 'startsCount', 'must be a number');
     if (trial === undefined) add(errors, 'startsTrial', 'required with starts');
     else if (Number.isNaN(trial)) add(errors, 'startsTrial', 'must be a number');
