@@ -48,7 +48,7 @@ import { redactUrl } from '../src/db/engine.js';
 import { createPgPool } from '../src/db/pg/pool.js';
 import { createRepositories } from '../src/repositories/index.js';
 import { startPostgres, type PostgresProcess } from '../src/test-support/postgres-server.js';
-import { drawShuffle } from '../src/services/tasks.js';
+import { drawShuffle } from '../src/services/rating-loop/index.js';
 
 const RATERS = Number(process.env.BENCH_RATERS ?? 16);
 const DURATION_S = Number(process.env.BENCH_DURATION_S ?? 10);

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { routeErrors } from './answers.js';
 import { ERROR_CODES } from './errors.js';
 import { openApiDocument } from './openapi.js';
+import { CURSOR_PATTERN, FLOAT32_BASE64_PATTERN } from './requests.js';
 import { apiRoutes, openApiPath, type RouteSpec } from './routes.js';
 
 type Operation = { operationId: string; parameters?: { name: string; in: string; required: boolean; schema: Record<string, unknown> }[]; responses: Record<string, { content?: Record<string, { schema: Record<string, unknown> }> }>; requestBody?: unknown };
@@ -38,7 +39,8 @@ describe('the OpenAPI document made from the contract', () => {
     const solution = document.paths['/api/solutions/{id}']!.get!.parameters!;
     expect(solution).toEqual([expect.objectContaining({ name: 'id', in: 'path', required: true, schema: { type: 'integer', minimum: 1, maximum: 999_999_999_999_999 } })]);
     const upload = document.components.schemas.Upload as { properties: Record<string, Record<string, unknown>>; required: string[] };
-    expect(upload.properties.genome).toMatchObject({ minLength: 1, pattern: '^[A-Za-z0-9+/]*={0,2}$' });
+    expect(upload.properties.genome).toMatchObject({ minLength: 8, pattern: FLOAT32_BASE64_PATTERN.source });
+    expect(list.find((p) => p.name === 'cursor')!.schema).toMatchObject({ maxLength: 200, pattern: CURSOR_PATTERN.source });
     expect(upload.properties.config).toEqual({ $ref: '#/components/schemas/ExperimentConfig' });
     expect(upload.required.sort()).toEqual(['config', 'fitness', 'genome']);
   });

@@ -49,12 +49,33 @@ export const animationParams = z.object({
 /** Base64 with its padding: A-Z a-z 0-9 + /, then at most two =. */
 export const BASE64_PATTERN = /^[A-Za-z0-9+/]*={0,2}$/;
 
+/**
+ * Canonical base64 of whole float32 values (a multiple of 4 bytes): groups
+ * of 16 characters (12 bytes), then 4 bytes (`…==`) or 8 bytes (`…=`) with
+ * the unused bits zero. What a genome upload must be.
+ */
+export const FLOAT32_BASE64_PATTERN = /^(?:[A-Za-z0-9+/]{16})*(?:[A-Za-z0-9+/]{5}[AQgw]==|[A-Za-z0-9+/]{10}[AEIMQUYcgkosw048]=)?$/;
+
+const CURSOR_NUMBER = String.raw`-?(?:0|[1-9][0-9]{0,20})(?:\.[0-9]{1,25})?(?:e[+-]?[0-9]{1,3})?`;
+const CURSOR_INTEGER = String.raw`(?:0|[1-9][0-9]{0,14})`;
+
+/**
+ * A page cursor: the key columns of the last row shown, `wilson_votes_fitness_id`
+ * (numbers as JavaScript writes them). Any cursor of this form is valid for
+ * every sort: a page starts after that position in the sort's order.
+ */
+export const CURSOR_PATTERN = new RegExp(`^${CURSOR_NUMBER}_${CURSOR_INTEGER}_${CURSOR_NUMBER}_${CURSOR_INTEGER}$`);
+
 /** POST /api/solutions. */
 export const uploadBodySchema = z
   .object({
     /** An ExperimentConfig; core's schema validates it (422 invalid_config when it is invalid). */
     config: documented(z.record(z.string(), z.unknown(), 'expected an ExperimentConfig object'), { $ref: '#/components/schemas/ExperimentConfig' }),
-    genome: z.string('expected a base64 string').min(1).regex(BASE64_PATTERN, 'expected base64 (A-Z a-z 0-9 + /, = padding)').describe('Base64 of the little-endian float32 genome (422 invalid_genome when its length does not fit the network).'),
+    genome: z
+      .string('expected a base64 string')
+      .min(8, 'expected the base64 of at least one float32 value (8 characters)')
+      .regex(FLOAT32_BASE64_PATTERN, 'expected canonical base64 of whole float32 values (A-Z a-z 0-9 + /, a multiple of 4 bytes, = padding)')
+      .describe('Canonical base64 of the little-endian float32 genome, a multiple of 4 bytes. Its length must also be the one the config\'s network implies, which a schema cannot say: 422 invalid_genome otherwise, naming both lengths.'),
     fitness: z.number('expected a number').describe('What the client\'s own simulation scored; the server re-simulates and requires it exactly (422 fitness_mismatch).'),
     parentId: z.int().min(1).max(MAX_ID).optional(),
     generation: z.int().nonnegative().max(1_000_000).optional(),
@@ -66,7 +87,12 @@ export const listQuerySchema = z.object({
   skeleton: z.string().min(1).max(100).optional().describe('A skeleton id or its short name (walker).'),
   sort: z.enum(SOLUTION_SORTS).default('rating'),
   limit: limitQuery(20),
-  cursor: z.string().min(1).max(400).optional().describe('nextCursor of the previous page.'),
+  cursor: z
+    .string()
+    .max(200)
+    .regex(CURSOR_PATTERN, 'expected a cursor wilson_votes_fitness_id, as nextCursor gives')
+    .optional()
+    .describe('nextCursor of the previous page: `wilson_votes_fitness_id`, the last row\'s key columns. Any cursor of this form is valid for every sort (the page starts after that position in the sort\'s order).'),
   flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude').describe('`include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed).'),
 });
 

@@ -1,6 +1,7 @@
 import { z } from 'zod';
 import { documented } from './documented.js';
 import { SOLUTION_SOURCES } from './enums.js';
+import { CURSOR_PATTERN } from './requests.js';
 
 /**
  * The HTTP API's JSON answers as zod schemas; contract.ts infers their
@@ -50,7 +51,7 @@ export const solutionSummarySchema = z
 
 export const solutionListSchema = z.object({
   items: z.array(solutionSummarySchema),
-  nextCursor: z.string().nullable().describe('The next page\'s cursor; null on the last page.'),
+  nextCursor: z.string().regex(CURSOR_PATTERN).nullable().describe('The next page\'s cursor (the `cursor` parameter\'s form); null on the last page.'),
 });
 
 /** What the newest critic predicts for a solution's stored clip. */

@@ -9,7 +9,7 @@ import { ThreadCriticComputer, type CriticComputer } from '../critic/thread-trai
 import { ResimFailedError } from '../resim/errors.js';
 import { DEFAULT_MIN_INTERVAL_S, type CriticRetrainSettings } from '../services/critic-retrainer.js';
 import { apiRouter, type ApiLimiters } from '../routes/api.js';
-import type { AssignmentPolicyId } from '../services/assignment.js';
+import type { AssignmentPolicyId } from '../services/rating-loop/index.js';
 import { createServices, type Services } from '../services/index.js';
 import type { Resimulator } from '../services/solutions.js';
 import { clientRouter } from './client.js';

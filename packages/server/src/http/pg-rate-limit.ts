@@ -1,5 +1,5 @@
 import type pg from 'pg';
-import { statement } from '../repositories/pg/store.js';
+import { statement } from '../repositories/pg/query.js';
 import { TokenBuckets } from './rate-limit.js';
 
 /**

@@ -70,41 +70,26 @@ export interface ListFilter {
   maxGlitchFlags?: number | undefined;
 }
 
-/** The counts a vote changes, for the general (rare) form of recordVote. */
-export interface VoteChange {
-  /** 1 when the vote counts in the average (the solution is not gold), else 0. */
-  counted: 0 | 1;
-  value: 0 | 1;
-  /** 1 when the task held a lease count on the solution (not a gold check). */
-  lease: 0 | 1;
-  glitch: 0 | 1;
-}
-
-interface QueueRow {
-  id: number;
-  load: number;
-  shuffle: number;
-}
-
-interface ActiveQueueRow extends QueueRow {
-  critic_margin: number;
-}
-
 export type { SolutionSort };
 
-/** Keyset position after which a page starts: the sort's key columns of the last row shown. */
-export type SortKey = { sort: 'rating'; wilson: number; votes: number; id: number } | { sort: 'fitness'; fitness: number; id: number } | { sort: 'recent'; id: number };
+/** Keyset position after which a page starts: the key columns of every sort, from the last row shown. */
+export interface SortKey {
+  wilson: number;
+  votes: number;
+  fitness: number;
+  id: number;
+}
 
 export const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: SortKey) => (number | string)[] }> = {
   rating: {
     order: 'wilson_lower DESC, vote_count DESC, id DESC',
     after: '(wilson_lower, vote_count, id) < (?, ?, ?)',
-    params: (k) => (k.sort === 'rating' ? [k.wilson, k.votes, k.id] : []),
+    params: (k) => [k.wilson, k.votes, k.id],
   },
   fitness: {
     order: 'fitness DESC, id DESC',
     after: '(fitness, id) < (?, ?)',
-    params: (k) => (k.sort === 'fitness' ? [k.fitness, k.id] : []),
+    params: (k) => [k.fitness, k.id],
   },
   recent: { order: 'id DESC', after: 'id < ?', params: (k) => [k.id] },
 };
@@ -145,27 +130,12 @@ export class SolutionsRepository {
   private readonly childrenStmt;
   private readonly insertPayloadStmt;
   private readonly insertTx;
-  private readonly recordVoteStmt;
-  private readonly recordVoteFlagsStmt;
-  private readonly recordVoteGeneralStmt;
-  private readonly pickGoldStmt;
   private readonly setGoldStmt;
   private readonly setHiddenStmt;
   private readonly setAggregatesStmt;
   private readonly setWeightedStmt;
   private readonly clearWeightedStmt;
   private readonly goldLabelsStmt;
-  private readonly leaseStmt;
-  private readonly releaseStmt;
-  private readonly firstFewestStmt;
-  private readonly fromFewestStmt;
-  private activeQueue:
-    | {
-        first: Statement<[{ rater: string; target: number; uncertain: number; except: number }], ActiveQueueRow>;
-        from: Statement<[{ rater: string; uncertain: number; load: number; margin: number; from: number; except: number }], number>;
-      }
-    | undefined;
-  private readonly eligible: string;
   private readonly countStmt;
   private readonly completeStmt;
   private readonly exportStmt;
@@ -191,26 +161,6 @@ export class SolutionsRepository {
     this.clipStmt = db.prepare<[number], Buffer>('SELECT clip FROM solution_payloads WHERE solution_id = ?').pluck();
     this.genomeStmt = db.prepare<[number], Buffer>('SELECT genome FROM solution_payloads WHERE solution_id = ?').pluck();
     this.childrenStmt = db.prepare<[number], number>('SELECT id FROM solutions WHERE parent_id = ? ORDER BY id').pluck();
-    // Two forms: the flags of the active-policy queue change rarely, and an
-    // UPDATE that does not SET them leaves that index alone.
-    this.recordVoteStmt = db.prepare<[number, number, number, number, number]>(
-      'UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ?, glitch_flags = glitch_flags + ? WHERE id = ?',
-    );
-    this.recordVoteFlagsStmt = db.prepare<[number, number, number, number, number, number, number]>(
-      `UPDATE solutions SET vote_sum = ?, vote_count = ?, open_leases = open_leases - 1, wilson_lower = ?, uncertain = ?, settled = ?,
-         glitch_flags = glitch_flags + ?
-       WHERE id = ?`,
-    );
-    // A vote on a gold solution, or on a gold check's task of a solution that
-    // is no longer gold: these move the load, which the common forms leave alone.
-    this.recordVoteGeneralStmt = db.prepare<[VoteChange & { id: number; wilson: number; uncertain: number; settled: number }]>(
-      `UPDATE solutions SET
-         vote_sum = vote_sum + @counted * @value, vote_count = vote_count + @counted,
-         gold_sum = gold_sum + (1 - @counted) * @value, gold_count = gold_count + (1 - @counted),
-         open_leases = open_leases - @lease, load = load + @counted - @lease,
-         wilson_lower = @wilson, uncertain = @uncertain, settled = @settled, glitch_flags = glitch_flags + @glitch
-       WHERE id = @id`,
-    );
     this.setGoldStmt = db.prepare<[number | null, number]>('UPDATE solutions SET gold = ? WHERE id = ?');
     this.setHiddenStmt = db.prepare<[number, number]>('UPDATE solutions SET hidden = ? WHERE id = ?');
     this.setAggregatesStmt = db.prepare<[{ id: number; sum: number; count: number; goldSum: number; goldCount: number; wilson: number; uncertain: number; settled: number }]>(
@@ -221,35 +171,6 @@ export class SolutionsRepository {
     this.setWeightedStmt = db.prepare<[number | null, number, number | null]>('UPDATE solutions SET weighted = ? WHERE id = ? AND weighted IS NOT ?');
     this.clearWeightedStmt = db.prepare<[]>('UPDATE solutions SET weighted = NULL WHERE weighted IS NOT NULL');
     this.goldLabelsStmt = db.prepare<[], [number, number]>('SELECT id, gold FROM solutions INDEXED BY solutions_gold WHERE gold IS NOT NULL').raw();
-    this.leaseStmt = db.prepare<[number, number]>(
-      'UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = ? WHERE id = ?',
-    );
-    this.releaseStmt = db.prepare<[number]>('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = ?');
-    // The queue: lowest load (votes + open leases) first; never the rater's
-    // own, never one the rater already rated. Among equal loads the pick
-    // starts at a random point of the shuffle order and wraps around.
-    // @except: the solution of the rater's other open task (0: none), so a task fetched ahead is never the same solution.
-    const eligible = `(contributor_id IS NULL OR contributor_id <> @rater) AND hidden = 0 AND id <> @except
-      AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = @rater AND r.solution_id = solutions.id)`;
-    this.eligible = eligible;
-    this.firstFewestStmt = db.prepare<[{ rater: string; target: number; except: number }], QueueRow>(
-      `SELECT id, load, shuffle FROM solutions INDEXED BY solutions_queue
-       WHERE load < @target AND gold IS NULL AND ${eligible}
-       ORDER BY load, shuffle LIMIT 1`,
-    );
-    this.fromFewestStmt = db
-      .prepare<[{ rater: string; load: number; from: number; except: number }], number>(
-        `SELECT id FROM solutions INDEXED BY solutions_queue
-         WHERE load = @load AND shuffle >= @from AND gold IS NULL AND ${eligible}
-         ORDER BY shuffle LIMIT 1`,
-      )
-      .pluck();
-    // Gold sets are small: a random pick among the rater's unrated ones.
-    this.pickGoldStmt = db
-      .prepare<[{ rater: string; except: number }], number>(
-        `SELECT id FROM solutions INDEXED BY solutions_gold WHERE gold IS NOT NULL AND ${eligible} ORDER BY random() LIMIT 1`,
-      )
-      .pluck();
     this.countStmt = db.prepare<[], number>('SELECT count(*) FROM solutions').pluck();
     this.completeStmt = db.prepare<[number], number>('SELECT count(*) FROM solutions WHERE vote_count >= ?').pluck();
     this.exportStmt = db.prepare<[number, number], ExportSolutionRow>(
@@ -282,35 +203,6 @@ export class SolutionsRepository {
 
   children(id: number): number[] {
     return this.childrenStmt.all(id);
-  }
-
-  /**
-   * Stores the counts after a vote, turning the voter's lease into it, with
-   * the new standing; `flagsChanged` when uncertain or settled differ from
-   * what the vote read.
-   */
-  recordVote(id: number, voteSum: number, voteCount: number, standing: VoteStanding, flagsChanged: boolean, glitch: 0 | 1): void {
-    const changes = flagsChanged
-      ? this.recordVoteFlagsStmt.run(voteSum, voteCount, standing.wilsonLower, standing.uncertain ? 1 : 0, standing.settled ? 1 : 0, glitch, id).changes
-      : this.recordVoteStmt.run(voteSum, voteCount, standing.wilsonLower, glitch, id).changes;
-    if (changes !== 1) throw new Error(`solution ${id} vanished while voting`);
-  }
-
-  /** Any vote (gold or counted, with or without a lease); `standing` is that of the counted votes after it. */
-  recordVoteGeneral(id: number, change: VoteChange, standing: VoteStanding): void {
-    const changes = this.recordVoteGeneralStmt.run({
-      id,
-      ...change,
-      wilson: standing.wilsonLower,
-      uncertain: standing.uncertain ? 1 : 0,
-      settled: standing.settled ? 1 : 0,
-    }).changes;
-    if (changes !== 1) throw new Error(`solution ${id} vanished while voting`);
-  }
-
-  /** A random gold solution this rater may rate (not theirs, not rated, not hidden). */
-  pickGold(rater: string, except = 0): number | undefined {
-    return this.pickGoldStmt.get({ rater, except });
   }
 
   /** Known class: 1 good, 0 poor, null not gold. */
@@ -348,71 +240,6 @@ export class SolutionsRepository {
   /** Every gold solution's class. */
   goldLabels(): Map<number, 0 | 1> {
     return new Map(this.goldLabelsStmt.all().map(([id, gold]) => [id, gold === 1 ? 1 : 0]));
-  }
-
-  /** One more open lease; its tie-break key is redrawn. */
-  lease(id: number, shuffle: number): void {
-    this.leaseStmt.run(shuffle, id);
-  }
-
-  releaseLease(id: number): void {
-    this.releaseStmt.run(id);
-  }
-
-  /**
-   * The eligible solution with the lowest load, the tie among equal loads
-   * broken by starting at the random point `from` of the shuffle order.
-   */
-  pickFewest(rater: string, target: number, from: number, except = 0): number | undefined {
-    const first = this.firstFewestStmt.get({ rater, target, except });
-    if (!first || first.shuffle >= from) return first?.id;
-    return this.fromFewestStmt.get({ rater, load: first.load, from, except }) ?? first.id;
-  }
-
-  /**
-   * Creates (true) or drops (false) the active policy's queue index
-   * (migration 005): it costs every lease an index write, so it exists only
-   * while the active policy runs.
-   */
-  useActiveQueue(enabled: boolean): void {
-    if (!enabled) {
-      this.activeQueue = undefined;
-      this.db.exec('DROP INDEX IF EXISTS solutions_active_queue');
-      return;
-    }
-    // Migration 006 added critic_margin to the order; an index of the old shape is replaced.
-    const columns = this.db.prepare<[], string>("SELECT name FROM pragma_index_info('solutions_active_queue') ORDER BY seqno").pluck().all();
-    if (columns.length > 0 && columns.join(',') !== 'settled,uncertain,load,critic_margin,shuffle') this.db.exec('DROP INDEX solutions_active_queue');
-    this.db.exec('CREATE INDEX IF NOT EXISTS solutions_active_queue ON solutions (settled, uncertain, load, critic_margin, shuffle)');
-    const eligible = this.eligible;
-    // No INDEXED BY: should a `fewest` server on the same file drop the index, these still run (slower).
-    this.activeQueue = {
-      first: this.db.prepare<[{ rater: string; target: number; uncertain: number; except: number }], ActiveQueueRow>(
-        `SELECT id, load, critic_margin, shuffle FROM solutions
-         WHERE settled = 0 AND uncertain = @uncertain AND load < @target AND gold IS NULL AND ${eligible}
-         ORDER BY load, critic_margin, shuffle LIMIT 1`,
-      ),
-      from: this.db
-        .prepare<[{ rater: string; uncertain: number; load: number; margin: number; from: number; except: number }], number>(
-          `SELECT id FROM solutions
-           WHERE settled = 0 AND uncertain = @uncertain AND load = @load AND critic_margin = @margin AND shuffle >= @from AND gold IS NULL AND ${eligible}
-           ORDER BY shuffle LIMIT 1`,
-        )
-        .pluck(),
-    };
-  }
-
-  /**
-   * As pickFewest, among unsettled solutions that are (or are not)
-   * uncertain, the critic's least sure first among equal loads (after
-   * useActiveQueue(true)).
-   */
-  pickActive(rater: string, target: number, uncertain: boolean, from: number, except = 0): number | undefined {
-    if (!this.activeQueue) throw new Error('pickActive() before useActiveQueue(true)');
-    const flag = uncertain ? 1 : 0;
-    const first = this.activeQueue.first.get({ rater, target, uncertain: flag, except });
-    if (!first || first.shuffle >= from) return first?.id;
-    return this.activeQueue.from.get({ rater, uncertain: flag, load: first.load, margin: first.critic_margin, from, except }) ?? first.id;
   }
 
   /** A page of the gallery: never hidden or gold solutions; flagged ones only when the filter keeps them. */

@@ -7,9 +7,9 @@
  * its log entry, a fit's results, a critic with its views of every
  * solution) are one method here rather than a transaction the caller opens,
  * so that no transaction is ever held open across an await on SQLite's one
- * connection. The rating loop's two operations (lease a task, record a
- * vote) are not here: each engine has its own (services/tasks.ts and
- * services/ratings.ts on SQLite's group commit, repositories/pg/rating-loop.ts).
+ * connection. The rating loop's operations (lease, release and vote) are
+ * not here: they are the rating loop's own, one file per engine
+ * (services/rating-loop/).
  */
 import type { AdminLogRepository, AdminVia } from './admin-log.js';
 import type { CriticsRepository } from './critics.js';

@@ -1,4 +1,5 @@
 import request from 'supertest';
+import { CURSOR_PATTERN } from '@crowdanim/core/api';
 import { describe, expect, it } from 'vitest';
 import { voteStanding } from '../domain/wilson.js';
 import { errorCode, insertSolution, makeApp, type Harness, forEachEngine } from '../test-support/harness.js';
@@ -74,7 +75,7 @@ forEachEngine(() => {
     it('rejects a bad query (400 invalid_request)', async () => {
       const h = await makeApp();
       await insertSolution(h.app);
-      for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'limit=1&limit=2']) {
+      for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'cursor=0', 'cursor=1_2_3', 'cursor=0.5_1_2_3_4', 'cursor=0.5_-1_2_3', 'limit=1&limit=2']) {
         const res = await request(h.app).get(`/api/solutions?${query}`);
         expect(res.status, query).toBe(400);
         expect(errorCode(res)).toBe('invalid_request');
@@ -83,9 +84,24 @@ forEachEngine(() => {
       await insertSolution(h.app);
       const cursor = ((await request(h.app).get('/api/solutions?sort=recent&limit=1')).body as Page).nextCursor!;
       expect(page.nextCursor).toBeNull();
-      const wrong = await request(h.app).get(`/api/solutions?sort=fitness&cursor=${cursor}`);
-      expect(wrong.status).toBe(400);
-      expect((wrong.body as { error: { message: string } }).error.message).toContain('sort=recent');
+      expect(cursor).toMatch(CURSOR_PATTERN);
+    });
+
+    it('takes any cursor of the documented form, in every sort, as a position in that sort', async () => {
+      const h = await makeApp();
+      for (let i = 0; i < 3; i++) await insertSolution(h.app);
+      const all = (await request(h.app).get('/api/solutions?sort=recent').expect(200)).body as Page;
+      const [newest, middle, oldest] = all.items.map((item) => item.id);
+      // A cursor made by hand: after the newest in id order.
+      const recent = (await request(h.app).get(`/api/solutions?sort=recent&cursor=0_0_0_${newest}`).expect(200)).body as Page;
+      expect(recent.items.map((item) => item.id)).toEqual([middle, oldest]);
+      // A recent page's cursor read by the fitness sort: the rows after that position in fitness order.
+      const first = (await request(h.app).get('/api/solutions?sort=recent&limit=1').expect(200)).body as Page;
+      const byFitness = await request(h.app).get(`/api/solutions?sort=fitness&cursor=${first.nextCursor}`);
+      expect(byFitness.status).toBe(200);
+      for (const query of ['cursor=1e-7_0_-2.5e%2B21_1', 'cursor=0_0_1e308_999999999999999', 'sort=rating&cursor=1_5_0_1']) {
+        expect((await request(h.app).get(`/api/solutions?${query}`)).status, query).toBe(200);
+      }
     });
   });
 

@@ -160,7 +160,11 @@ forEachEngine(() => {
         const noConfig = await rejected(h, auth, { genome: fixture.genome, fitness: 1 }, 400, 'invalid_request');
         expect((noConfig.body as { error: { message: string } }).error.message).toContain('config');
         await rejected(h, auth, body({ config: 'walker' }), 400, 'invalid_request');
-        await rejected(h, auth, body({ genome: 'not base64!' }), 400, 'invalid_request');
+        // What the document's genome pattern refuses: not base64, not whole float32 values, not canonical.
+        for (const genome of ['not base64!', '0', 'AAAA', Buffer.from([1, 2, 3]).toString('base64'), 'AAAAAB==', 'AAAAAA=', '']) {
+          const refused = await rejected(h, auth, body({ genome }), 400, 'invalid_request');
+          expect((refused.body as { error: { message: string } }).error.message, genome).toContain('genome');
+        }
         await rejected(h, auth, body({ fitness: '1.5' }), 400, 'invalid_request');
         await rejected(h, auth, body({ source: 'demo' }), 400, 'invalid_request');
         await rejected(h, auth, body({ generation: -1 }), 400, 'invalid_request');
@@ -173,7 +177,7 @@ forEachEngine(() => {
         const { auth } = await newRater(h.app);
         const short = await rejected(h, auth, body({ genome: base64Of(Array.from(fixture.genomeValues).slice(1)) }), 422, 'invalid_genome');
         expect((short.body as { error: { message: string } }).error.message).toContain(`needs ${fixture.genomeLength}`);
-        await rejected(h, auth, body({ genome: Buffer.from([1, 2, 3]).toString('base64') }), 422, 'invalid_genome');
+        await rejected(h, auth, body({ genome: base64Of([1, 2, 3]) }), 422, 'invalid_genome');
         // The paper's 21:30:30:30:4 network needs 2644 values, not the fixture's.
         await rejected(h, auth, body({ config: { ...FIXTURE_CONFIG, network: { hidden: [30, 30, 30] } } }), 422, 'invalid_genome');
       });

@@ -1,26 +1,19 @@
-import { z } from 'zod';
+import { CURSOR_PATTERN } from '@crowdanim/core/api';
 import type { SortKey } from '../repositories/solutions.js';
 
 /**
- * Page cursors: base64url of the sort's key columns of the last row shown
- * (keyset pagination, stable while votes arrive). Opaque to clients.
+ * Page cursors: the key columns of the last row shown,
+ * `wilson_votes_fitness_id` (keyset pagination, stable while votes arrive),
+ * in the form core's CURSOR_PATTERN documents. A cursor carries every
+ * sort's key, so any cursor of that form is a position in every sort.
  */
-const cursorSchema = z.discriminatedUnion('sort', [
-  z.object({ sort: z.literal('rating'), wilson: z.number().min(0).max(1), votes: z.int().nonnegative(), id: z.int().positive() }).strict(),
-  z.object({ sort: z.literal('fitness'), fitness: z.number(), id: z.int().positive() }).strict(),
-  z.object({ sort: z.literal('recent'), id: z.int().positive() }).strict(),
-]);
-
 export function encodeCursor(key: SortKey): string {
-  return Buffer.from(JSON.stringify(key), 'utf8').toString('base64url');
+  return `${key.wilson}_${key.votes}_${key.fitness}_${key.id}`;
 }
 
+/** The position a cursor names; undefined when it is not of the documented form. */
 export function decodeCursor(cursor: string): SortKey | undefined {
-  if (!/^[A-Za-z0-9_-]{1,400}$/.test(cursor)) return undefined;
-  try {
-    const parsed = cursorSchema.safeParse(JSON.parse(Buffer.from(cursor, 'base64url').toString('utf8')));
-    return parsed.success ? parsed.data : undefined;
-  } catch {
-    return undefined;
-  }
+  if (!CURSOR_PATTERN.test(cursor)) return undefined;
+  const [wilson, votes, fitness, id] = cursor.split('_').map(Number) as [number, number, number, number];
+  return { wilson, votes, fitness, id };
 }

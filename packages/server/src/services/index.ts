@@ -1,13 +1,8 @@
 import type { Logger } from 'pino';
-import { GroupCommit, type GroupCommitStats } from '../db/group-commit.js';
-import { PgRatingLoop } from '../repositories/pg/rating-loop.js';
-import { PgStore } from '../repositories/pg/store.js';
-import { SqliteStore } from '../repositories/sqlite-store.js';
 import type { Store } from '../repositories/store.js';
 import { AdminService } from './admin.js';
 import { AnimationExportService } from './animation-export.js';
 import { PosterService } from './poster.js';
-import type { AssignmentPolicyId } from './assignment.js';
 import { LeaderboardService } from './leaderboards.js';
 import { ReliabilityService } from './reliability.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
@@ -15,10 +10,11 @@ import { CriticRetrainer, type CriticRetrainSettings } from './critic-retrainer.
 import { CriticService } from './critics.js';
 import { ExportService } from './export.js';
 import { RaterService } from './raters.js';
-import { RatingService, type VoteResult } from './ratings.js';
 import { SolutionService, type Resimulator } from './solutions.js';
 import { StatsService } from './stats.js';
-import { TaskService, type Task } from './tasks.js';
+import { createRatingLoop, type AssignmentPolicyId, type LoopWrites, type TaskAssigner, type VoteRecorder } from './rating-loop/index.js';
+
+export type { LoopWrites, TaskAssigner, VoteRecorder };
 
 export interface ServiceSettings {
   targetVotes: number;
@@ -38,34 +34,6 @@ export interface ServiceSettings {
   criticRetrain: CriticRetrainSettings;
 }
 
-/**
- * Leases a task, or undefined when nothing is left for the rater: one
- * transaction. Plain: the rater's oldest open task, or a new one. `ahead`:
- * the task after it, the rater's second open task on another solution,
- * created when there is none (a rater holds at most two open tasks), so a
- * client can fetch the next clip while the current one is answered.
- */
-export interface TaskAssigner {
-  assign(raterId: string, ahead?: boolean): Promise<Task | undefined>;
-  /**
-   * Hands an unrated task back (the rater left): its lease slot is free at
-   * once instead of at expiry. 404 unknown, 403 another rater's, 409
-   * task_used once rated; released or expired already: nothing to do.
-   */
-  release(raterId: string, taskId: number): Promise<void>;
-}
-
-/** Records a vote with its counters: one transaction. */
-export interface VoteRecorder {
-  vote(raterId: string, taskId: number, value: 0 | 1, glitch?: boolean): Promise<VoteResult>;
-}
-
-/** The rating loop's writes: whether any is still under way, and how many commits they took. */
-export interface LoopWrites {
-  idle(): Promise<void>;
-  readonly stats: GroupCommitStats;
-}
-
 export interface Services {
   /** The storage both engines implement. */
   store: Store;
@@ -82,7 +50,7 @@ export interface Services {
   reliability: ReliabilityService;
   admin: AdminService;
   leaderboards: LeaderboardService;
-  /** The rating loop's writes (SQLite: the group commit they share). */
+  /** The rating loop's writes (services/rating-loop/; SQLite: the group commit they share). */
   writes: LoopWrites;
   /** Starts the background work (refit, ban refresh, critic retraining); resolves as ready() does. */
   start(): Promise<void>;
@@ -90,34 +58,6 @@ export interface Services {
   ready(): Promise<void>;
   /** The server's clock (ms since the epoch). */
   now: () => number;
-}
-
-/** The PostgreSQL rating loop: each lease and vote its own transaction with row locks (repositories/pg/rating-loop.ts). */
-function pgLoop(store: Store, settings: ServiceSettings, now: () => number, onVote: () => void): { tasks: TaskAssigner; ratings: VoteRecorder; writes: LoopWrites } {
-  if (!(store instanceof PgStore)) throw new Error(`no rating loop for the ${store.engine} engine`);
-  const loop = new PgRatingLoop(
-    store.pool,
-    { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate, simulation: settings.simulation },
-    now,
-    onVote,
-  );
-  return { tasks: loop, ratings: loop, writes: loop };
-}
-
-/** The SQLite rating loop: the synchronous repositories, every lease and vote a unit of one group commit. */
-function sqliteLoop(store: SqliteStore, settings: ServiceSettings, now: () => number, onVote: () => void): { tasks: TaskAssigner; ratings: VoteRecorder; writes: LoopWrites } {
-  // The rating loop's writes (task leases and votes) share commits.
-  const writes = new GroupCommit(store.db);
-  return {
-    tasks: new TaskService(
-      store.repos,
-      { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate },
-      now,
-      writes,
-    ),
-    ratings: new RatingService(store.repos, now, writes, settings.simulation, onVote),
-    writes,
-  };
 }
 
 export function createServices(
@@ -135,7 +75,12 @@ export function createServices(
   const solutions = new SolutionService(repos, resim, now, settings.glitchThreshold);
   let started: Promise<void> | undefined;
   const onVote = () => criticRetrainer.noteVotes(1);
-  const loop = repos instanceof SqliteStore ? sqliteLoop(repos, settings, now, onVote) : pgLoop(repos, settings, now, onVote);
+  const loop = createRatingLoop(
+    repos,
+    { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate, simulation: settings.simulation },
+    now,
+    onVote,
+  );
   return {
     store: repos,
     raters,

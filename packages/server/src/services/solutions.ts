@@ -12,7 +12,7 @@ import { criticView, LatestCriticScorer } from '../critic/margin.js';
 import { checkConfig } from './config-check.js';
 import { decodeCursor, encodeCursor } from './cursor.js';
 import { checkUploadedGenome } from './genome-check.js';
-import { drawShuffle } from './tasks.js';
+import { drawShuffle } from './rating-loop/index.js';
 
 /** Where a solution comes from (core's contract): the sources a client may name, and `demo`, the committed demo set's. */
 export type { SolutionSource };
@@ -74,11 +74,7 @@ function summary(row: SolutionListRow, glitchThreshold: number): SolutionSummary
   };
 }
 
-function sortKey(sort: SolutionSort, row: SolutionListRow): SortKey {
-  if (sort === 'rating') return { sort, wilson: row.wilson_lower, votes: row.vote_count, id: row.id };
-  if (sort === 'fitness') return { sort, fitness: row.fitness, id: row.id };
-  return { sort, id: row.id };
-}
+const sortKey = (row: SolutionListRow): SortKey => ({ wilson: row.wilson_lower, votes: row.vote_count, fitness: row.fitness, id: row.id });
 
 export class SolutionService {
   private readonly critic = new LatestCriticScorer();
@@ -213,9 +209,9 @@ export class SolutionService {
   async list(query: ListQuery): Promise<{ items: SolutionSummary[]; nextCursor: string | null }> {
     let after: SortKey | undefined;
     if (query.cursor !== undefined) {
+      // The route's schema checked the form; a cursor of that form is a position in every sort.
       after = decodeCursor(query.cursor);
-      if (!after) throw badRequest('cursor: not a cursor this server issued');
-      if (after.sort !== query.sort) throw badRequest(`cursor: it belongs to sort=${after.sort}, not sort=${query.sort}`);
+      if (!after) throw badRequest('cursor: expected wilson_votes_fitness_id, as nextCursor gives');
     }
     const skeleton = query.skeleton === undefined ? undefined : (resolveSkeletonId(query.skeleton) ?? query.skeleton);
     const filter = { skeleton, maxGlitchFlags: query.flagged ? undefined : this.glitchThreshold };
@@ -224,7 +220,7 @@ export class SolutionService {
     const last = page[page.length - 1];
     return {
       items: page.map((row) => summary(row, this.glitchThreshold)),
-      nextCursor: rows.length > query.limit && last ? encodeCursor(sortKey(query.sort, last)) : null,
+      nextCursor: rows.length > query.limit && last ? encodeCursor(sortKey(last)) : null,
     };
   }
 }

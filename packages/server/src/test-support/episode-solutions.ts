@@ -1,6 +1,6 @@
 import { createRng, genomeToBytes, parseExperimentConfig, randomGenome, resolveExperiment, runEpisode, type ExperimentConfigInput } from '@crowdanim/core';
 import type { CrowdApp } from '../http/app.js';
-import { drawShuffle } from '../services/tasks.js';
+import { drawShuffle } from '../services/rating-loop/index.js';
 
 /**
  * Stores `count` solutions of random genomes with their real clips (what a

@@ -13,8 +13,11 @@ import { openDatabase, type Db } from '../db/open.js';
 import { createApp, type AppOptions, type CrowdApp } from '../http/app.js';
 import { checkAnswersAgainstContract } from './contract-check.js';
 import type { Engine, Store } from '../repositories/store.js';
-import { drawShuffle } from '../services/tasks.js';
+import { drawShuffle } from '../services/rating-loop/index.js';
 import { openTestPgStore } from './pg-test-store.js';
+import type { Sql } from './sql.js';
+
+export type { Sql };
 
 export interface Clock {
   now: () => number;
@@ -27,16 +30,6 @@ export function manualClock(start = Date.UTC(2026, 0, 1)): Clock {
 }
 
 /** SQL on the harness's database: `?` placeholders in either engine; camelCase aliases must be quoted ("openTasks") for PostgreSQL. */
-export interface Sql {
-  all<T = Record<string, unknown>>(sql: string, ...params: unknown[]): Promise<T[]>;
-  one<T = Record<string, unknown>>(sql: string, ...params: unknown[]): Promise<T | undefined>;
-  /** The first column of the first row. */
-  value<T = unknown>(sql: string, ...params: unknown[]): Promise<T>;
-  /** The first column of every row. */
-  column<T = unknown>(sql: string, ...params: unknown[]): Promise<T[]>;
-  run(sql: string, ...params: unknown[]): Promise<void>;
-}
-
 export interface Harness extends Sql {
   app: CrowdApp;
   clock: Clock;

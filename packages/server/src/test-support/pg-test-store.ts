@@ -3,7 +3,7 @@ import { inject } from 'vitest';
 import { createPgPool, pgPlaceholders } from '../db/pg/pool.js';
 import { migratePg } from '../db/pg/migrate.js';
 import { PgStore } from '../repositories/pg/store.js';
-import type { Sql } from './harness.js';
+import type { Sql } from './sql.js';
 
 /** The test PostgreSQL server's URL (pg-global-setup.ts), or CROWDANIM_TEST_PG_URL for a script outside vitest. */
 export function testPgUrl(): string {

@@ -1,29 +1,27 @@
 import type pg from 'pg';
 import type { GroupCommitStats } from '../../db/group-commit.js';
 import { inTransaction } from '../../db/pg/pool.js';
-import type { AssignmentPolicyId } from '../../services/assignment.js';
-import type { LoopWrites, TaskAssigner, VoteRecorder } from '../../services/index.js';
-import type { VoteResult } from '../../services/ratings.js';
-import { drawShuffle, uniform, type Task } from '../../services/tasks.js';
-import { alreadyRated, assertReleasable, assertVotable, voteEffect } from '../../services/vote-rules.js';
-import type { TaskForVote, TaskRow } from '../tasks.js';
-import { rows, statement } from './store.js';
+import { rows, statement } from '../../repositories/pg/query.js';
+import type { LoopWrites, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
+import { TASK_FOR_VOTE_COLUMNS, type TaskForVote, type TaskRow } from './rows.js';
+import {
+  alreadyRated,
+  assertReleasable,
+  assertVotable,
+  drawShuffle,
+  drawsGold,
+  eligibleSql,
+  openLimit,
+  openTaskToGive,
+  POLICY_QUEUES,
+  releaseFreesLease,
+  SweepSchedule,
+  voteEffect,
+  type AssignmentQueue,
+} from './rules.js';
 
-export interface PgLoopSettings {
-  targetVotes: number;
-  leaseMs: number;
-  assignment: AssignmentPolicyId;
-  goldRate: number;
-  simulation: boolean;
-}
-
-/**
- * Never the rater's own, never one the rater rated, never hidden, never the
- * solution of the rater's other open task ($1 is the rater, $2 that solution or 0).
- */
-const ELIGIBLE = `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> $1) AND id <> $2
-  AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = $1 AND r.solution_id = solutions.id)`;
-/** The same with `?` placeholders, in the text's order: rater, except, rater. */
+/** Eligibility ($1 the rater, $2 the solution of the rater's other open task or 0), and the same with `?` placeholders (rater, except, rater). */
+const ELIGIBLE = eligibleSql('$1', '$2');
 const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[12]/g, '?');
 
 /**
@@ -45,16 +43,18 @@ const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[12]/g, '?');
  * Ties among equal loads start at a random point of the shuffle order and
  * wrap around, as on SQLite, in one ORDER BY.
  */
-export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
-  /** No open lease expires before this (ms): see TaskService. Valid for every instance, since every lease lasts leaseMs. */
-  private sweepAfter = -Infinity;
+export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, RatingLoop {
+  private readonly schedule = new SweepSchedule();
   private inFlight = 0;
   private idleWaiters: (() => void)[] = [];
   readonly stats: GroupCommitStats = { transactions: 0, units: 0 };
+  readonly tasks: TaskAssigner = this;
+  readonly ratings: VoteRecorder = this;
+  readonly writes: LoopWrites = this;
 
   constructor(
     private readonly pool: pg.Pool,
-    private readonly settings: PgLoopSettings,
+    private readonly settings: RatingLoopSettings,
     private readonly now: () => number,
     /** Called after each vote's commit. */
     private readonly onVote: () => void = () => {},
@@ -63,22 +63,24 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
   assign(raterId: string, ahead = false): Promise<Task | undefined> {
     return this.track(async () => {
       const now = this.now();
-      if (now >= this.sweepAfter) await this.sweep(now);
+      if (this.schedule.due(now)) await this.sweep(now);
       return inTransaction(this.pool, async (client) => {
         await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
-        const open = await rows<{ id: number; solution_id: number; expires_at: number }>(
-          client,
-          'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT ?',
-          [raterId, now, ahead ? 2 : 1],
+        const open = openTaskToGive(
+          await rows<{ id: number; solution_id: number; expires_at: number }>(
+            client,
+            'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT ?',
+            [raterId, now, openLimit(ahead)],
+          ),
+          ahead,
         );
-        const given = open[ahead ? 1 : 0];
-        if (given) return { taskId: given.id, solutionId: given.solution_id, expiresAt: given.expires_at };
-        const except = open[0]?.solution_id ?? 0;
-        const solutionId = await this.pick(client, raterId, except);
+        if (open.given) return { taskId: open.given.id, solutionId: open.given.solution_id, expiresAt: open.given.expires_at };
+        const solutionId = await this.pick(client, raterId, open.except);
         if (solutionId === undefined) return undefined;
         const expiresAt = now + this.settings.leaseMs;
-        if (this.settings.goldRate > 0 && uniform() < this.settings.goldRate) {
-          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except]));
+        this.schedule.leased(expiresAt);
+        if (drawsGold(this.settings.goldRate)) {
+          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, open.except]));
           if (gold.rows[0]) {
             const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1);
             return { taskId, solutionId: gold.rows[0].id, expiresAt };
@@ -96,9 +98,9 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     return this.track(() =>
       inTransaction(this.pool, async (client) => {
         const task = (await rows<TaskRow>(client, 'SELECT * FROM tasks WHERE id = ? FOR UPDATE', [taskId]))[0];
-        if (!assertReleasable(task, raterId, taskId)) return;
+        if (!assertReleasable(task, raterId, taskId) || !task) return;
         await client.query(statement('UPDATE tasks SET released = 1 WHERE id = $1', [taskId]));
-        if (task?.gold === 0) await client.query(statement('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = $1', [task.solution_id]));
+        if (releaseFreesLease(task)) await client.query(statement('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = $1', [task.solution_id]));
       }),
     );
   }
@@ -107,14 +109,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     return this.track(async () => {
       const now = this.now();
       const result = await inTransaction(this.pool, async (client) => {
-        const task = (
-          await rows<TaskForVote>(
-            client,
-            `SELECT t.*, s.vote_sum, s.vote_count, s.uncertain, s.settled, s.gold AS solution_gold, s.gold_sum, s.gold_count
-             FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`,
-            [taskId],
-          )
-        )[0];
+        const task = (await rows<TaskForVote>(client, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`, [taskId]))[0];
         assertVotable(task, raterId, taskId, now);
         const effect = voteEffect(task, value);
         const inserted = await client.query(statement(
@@ -123,7 +118,6 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
           [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0]));
         if (inserted.rowCount !== 1) throw alreadyRated(task.solution_id);
         await client.query(statement('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]));
-        const counted = effect.goldVote ? 0 : 1;
         const lease = effect.leaseHeld ? 1 : 0;
         await client.query(statement(
           `UPDATE solutions SET vote_sum = $1, vote_count = $2, gold_sum = gold_sum + $3::int * $4::int, gold_count = gold_count + $3,
@@ -132,10 +126,10 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
           [
             effect.voteSum,
             effect.voteCount,
-            1 - counted,
+            1 - effect.counted,
             value,
             lease,
-            counted,
+            effect.counted,
             effect.standing.wilsonLower,
             effect.standing.uncertain ? 1 : 0,
             effect.standing.settled ? 1 : 0,
@@ -179,7 +173,6 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
       expiresAt,
       gold,
     ]);
-    if (expiresAt < this.sweepAfter) this.sweepAfter = expiresAt;
     return inserted[0]!.id;
   }
 
@@ -193,21 +186,24 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
    */
   private async pick(client: pg.PoolClient, raterId: string, except: number): Promise<number | undefined> {
     const from = drawShuffle();
-    if (this.settings.assignment === 'fewest') return this.pickIn(client, raterId, except, from, undefined);
-    // `active`: uncertain unsettled solutions first, the critic's least sure first among equal loads; then the rest of the unsettled.
-    return (await this.pickIn(client, raterId, except, from, 1)) ?? (await this.pickIn(client, raterId, except, from, 0));
+    for (const queue of POLICY_QUEUES[this.settings.assignment]) {
+      const picked = await this.pickIn(client, raterId, except, from, queue);
+      if (picked !== undefined) return picked;
+    }
+    return undefined;
   }
 
-  /** One policy queue (`uncertain` undefined: fewest's; 1 or 0: active's), the tie at the lowest load broken at `from`. */
-  private async pickIn(client: pg.PoolClient, raterId: string, except: number, from: number, uncertain: 0 | 1 | undefined): Promise<number | undefined> {
+  /** One policy queue, the tie at the lowest load broken at `from`. */
+  private async pickIn(client: pg.PoolClient, raterId: string, except: number, from: number, queue: AssignmentQueue): Promise<number | undefined> {
+    const uncertain = queue.kind === 'active' ? (queue.uncertain ? 1 : 0) : undefined;
     const target = this.settings.targetVotes;
-    const queue = uncertain === undefined ? '' : 'settled = 0 AND uncertain = ? AND ';
+    const flags = uncertain === undefined ? '' : 'settled = 0 AND uncertain = ? AND ';
     const queueParams = uncertain === undefined ? [] : [uncertain];
     const order = uncertain === undefined ? 'load, shuffle' : 'load, critic_margin, shuffle';
     const eligible = `gold IS NULL AND ${ELIGIBLE_Q}`;
     const [lowest] = await rows<{ id: number; load: number; critic_margin: number }>(
       client,
-      `SELECT id, load, critic_margin FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1`,
+      `SELECT id, load, critic_margin FROM solutions WHERE ${flags}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1`,
       [...queueParams, target, raterId, except, raterId],
     );
     if (!lowest) return undefined;
@@ -215,13 +211,13 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
     const marginParams = uncertain === undefined ? [] : [lowest.critic_margin];
     const [atFrom] = await rows<{ id: number }>(
       client,
-      `SELECT id FROM solutions WHERE ${queue}load = ? AND ${margin}shuffle >= ? AND load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
+      `SELECT id FROM solutions WHERE ${flags}load = ? AND ${margin}shuffle >= ? AND load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
       [...queueParams, lowest.load, ...marginParams, from, target, raterId, except, raterId],
     );
     if (atFrom) return atFrom.id;
     const [any] = await rows<{ id: number }>(
       client,
-      `SELECT id FROM solutions WHERE ${queue}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
+      `SELECT id FROM solutions WHERE ${flags}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
       [...queueParams, target, raterId, except, raterId],
     );
     return any?.id;
@@ -244,6 +240,6 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites {
       return earliest[0]?.next ?? null;
     });
     // A lease made later anywhere expires at least leaseMs after now.
-    if (next !== undefined) this.sweepAfter = Math.min(next ?? Infinity, now + this.settings.leaseMs);
+    if (next !== undefined) this.schedule.swept(next ?? undefined, now + this.settings.leaseMs);
   }
 }
