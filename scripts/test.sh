@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite: type check, lint (eslint.config.js), then every
+# The whole test suite: type check, lint (eslint.config.js), the docs check
+# (scripts/check-docs.mjs: relative links and pnpm scripts), then every
 # package's vitest tests and the Playwright e2e tests, ending with
 # "N passed, N failed".
 set -u
@@ -12,6 +13,11 @@ if ! pnpm typecheck; then
 fi
 if ! pnpm lint; then
   echo "lint failed (pnpm lint names each problem)"
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+if ! node scripts/check-docs.mjs --self-test || ! pnpm --silent docs:check; then
+  echo "docs check failed (scripts/check-docs.mjs names each problem)"
   echo "0 passed, 1 failed"
   exit 1
 fi

@@ -183,11 +183,10 @@ export const fitnessTerms = {
  * the critic's score in [0, 1] beside `distance` in metres, 10-16 m for the
  * default config's walks, and a critic's scores of walkers span about
  * 0.3-0.7, so the weight has to be several metres for the crowd to change
- * the gait much: at 0.5 (the default until 2026-12-17) the final walkers
- * were 0.93-1.65 times as natural to the hidden steady judge over five runs
- * (0.995 in 200 generations), at 4 1.03 times; at 7 1.66-1.72 times while
- * the median walk stayed above 10 m; at 12 twice, but walks shrank below
- * 10 m (docs/crowd-loop.md, 2026-12-17).
+ * the gait much: at 0.5 the final walkers were 0.93-1.65 times as natural
+ * to the hidden steady judge over five runs (0.995 in 200 generations), at
+ * 4 1.03 times; at 7 1.66-1.72 times while the median walk stayed above
+ * 10 m; at 12 twice, but walks shrank below 10 m (docs/crowd-loop.md).
  */
 export const DEFAULT_NATURALNESS_WEIGHT = 7;
 
