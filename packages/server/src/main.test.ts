@@ -46,6 +46,14 @@ describe('the server command', () => {
     expect(flag.out.stderr).toContain('unknown argument "--dbfile"');
   });
 
+  it('exits 1 with one line naming the PostgreSQL URL, without its password, when the database is unreachable', async () => {
+    const down = runServer([], { CROWDANIM_DB: 'postgres://crowd:hunter2@127.0.0.1:1/crowd' });
+    expect((await down.exited).code).toBe(1);
+    const said = down.out.stderr.split('\n').filter((line) => line.startsWith('crowdanim server:'));
+    expect(said).toEqual(['crowdanim server: could not start: cannot reach PostgreSQL at postgres://crowd:***@127.0.0.1:1/crowd (ECONNREFUSED): start it, or check CROWDANIM_DB']);
+    expect(down.out.stderr + down.out.stdout).not.toContain('hunter2');
+  });
+
   it('starts on an empty database with the demo set, serves the API and a page, and stops on SIGTERM after finishing in-flight requests', async () => {
     const db = tempDb();
     const server = await start(['--db', db], {});

@@ -7,8 +7,7 @@ import { Checkpointer } from './db/checkpointer.js';
 import { isPostgresUrl, redactUrl } from './db/engine.js';
 import { migrate } from './db/migrate.js';
 import { openDatabase, type Db } from './db/open.js';
-import { migratePg } from './db/pg/migrate.js';
-import { createPgPool } from './db/pg/pool.js';
+import { openPgPool } from './db/pg/open.js';
 import { PgStore } from './repositories/pg/store.js';
 import type { Store } from './repositories/store.js';
 import { createApp, type AppOptions, type CrowdApp } from './http/app.js';
@@ -32,15 +31,8 @@ export interface RunningServer {
 /** The database: an SQLite file with its checkpoint thread, or a PostgreSQL pool; migrated either way. */
 async function openStore(settings: Settings, logger: Logger): Promise<{ db: Db | undefined; store: Store | undefined; checkpointer: Checkpointer | undefined }> {
   if (isPostgresUrl(settings.dbFile)) {
-    const pool = createPgPool(settings.dbFile);
-    try {
-      // Under an advisory lock: instances starting together migrate one at a time.
-      const applied = await migratePg(pool);
-      if (applied.length > 0) logger.info({ migrations: applied, db: redactUrl(settings.dbFile) }, 'migrations applied');
-    } catch (error) {
-      await pool.end();
-      throw error;
-    }
+    const { pool, applied } = await openPgPool(settings.dbFile);
+    if (applied.length > 0) logger.info({ migrations: applied, db: redactUrl(settings.dbFile) }, 'migrations applied');
     return { db: undefined, store: new PgStore(pool), checkpointer: undefined };
   }
   const db = openDatabase(settings.dbFile);

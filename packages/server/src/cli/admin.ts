@@ -1,14 +1,14 @@
 import { parseArgs } from 'node:util';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
-import { SqliteStore } from '../repositories/sqlite-store.js';
+import type { Store } from '../repositories/store.js';
 import { computeCritic } from '../critic/train.js';
 import { AdminService } from '../services/admin.js';
 import { CriticRetrainer } from '../services/critic-retrainer.js';
 import { ReliabilityService } from '../services/reliability.js';
-import { commandSettings, openCommandDatabase, UsageError } from './database.js';
+import { commandSettings, openCommandStore, UsageError } from './database.js';
 
-export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE]
+export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE|URL]
   gold <solutionId> good|poor|none   mark a gold check (known good or poor), or unmark it
   hide <solutionId> | unhide <solutionId>
   ban <raterId> | unban <raterId>
@@ -17,7 +17,8 @@ export const ADMIN_USAGE = `usage: pnpm crowd:admin <command> [--db FILE]
                                      POST /api/admin/critic/retrain; kept only if its AUC
                                      is within 0.05 of the current critic's)
   log [--limit N]                    the newest admin actions
-The database is --db FILE, else CROWDANIM_DB, else the server's default. Every
+The database is --db (an SQLite file or a postgres:// URL), else CROWDANIM_DB,
+else the server's default. Every
 action is recorded in the admin log (via "cli"); a running server sees gold and
 hidden at once and a ban within 5 seconds.`;
 
@@ -45,7 +46,7 @@ export async function runAdmin(
   err: (line: string) => void = console.error,
   env = process.env,
 ): Promise<number> {
-  let db;
+  let repos: Store | undefined;
   try {
     const { values, positionals } = parseArgs({
       args: [...argv],
@@ -88,8 +89,7 @@ export async function runAdmin(
       }
     })();
 
-    db = openCommandDatabase(values.db, env);
-    const repos = new SqliteStore(db);
+    repos = await openCommandStore(values.db, env);
     // The same threshold as the server's (CROWDANIM_RELIABILITY_THRESHOLD).
     const reliability = new ReliabilityService(repos, { threshold: commandSettings(values.db, env).reliabilityThreshold, refitMs: 0 });
     const admin = new AdminService(repos, reliability, Date.now);
@@ -123,6 +123,6 @@ export async function runAdmin(
     err(`crowd:admin: ${error instanceof ApiError ? error.message : (error as Error).message}`);
     return 1;
   } finally {
-    db?.close();
+    await repos?.close();
   }
 }

@@ -5,6 +5,8 @@ import { PassThrough } from 'node:stream';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { openDatabase } from '../db/open.js';
+import { createApp } from '../http/app.js';
+import { openTestPgStore, testPgUrl } from '../test-support/pg-test-store.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { insertSolution, makeSqliteApp, newRater, snapshot, sqliteSql } from '../test-support/harness.js';
 import { runAdmin } from './admin.js';
@@ -196,5 +198,43 @@ describe('pnpm crowd:export', () => {
       expect(await runExport(args.includes('--db') ? args : [...args, '--db', file], new PassThrough(), err.push)).toBe(2);
       expect(err.lines.join('\n')).toContain(message);
     }
+  });
+});
+
+describe('the commands on PostgreSQL', () => {
+  it('crowd:admin, crowd:export and clip:export take a postgres:// URL for --db', async () => {
+    const opened = await openTestPgStore();
+    const app = createApp({ store: opened.store, now: Date.now, clientDir: '/nonexistent/client/dist', goldRate: 0, criticRetrain: { everyRatings: 0 } });
+    await app.locals.services.ready();
+    const first = await insertSolution(app);
+    const rater = await newRater(app);
+    const task = (await request(app).post('/api/tasks').set('Authorization', rater.auth)).body as { taskId: number };
+    await request(app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', rater.auth).send({ value: 1, glitch: false }).expect(201);
+    // The test's own schema, as a server on that database would have it (search_path in the URL's options).
+    const url = new URL(testPgUrl());
+    url.searchParams.set('options', `-c search_path=${opened.schema}`);
+    const db = url.toString();
+
+    const out = capture();
+    expect(await runAdmin(['gold', String(first), 'good', '--db', db], out.push)).toBe(0);
+    expect(await runAdmin(['log', '--db', db], out.push)).toBe(0);
+    expect(out.lines.join('\n')).toContain(`gold solution:${first}`);
+    expect(await opened.sql.value('SELECT gold FROM solutions WHERE id = ?', first)).toBe(1);
+
+    const stdout = new PassThrough();
+    const chunks: Buffer[] = [];
+    stdout.on('data', (chunk: Buffer) => chunks.push(chunk));
+    expect(await runExport(['votes', '--db', db], stdout)).toBe(0);
+    expect(JSON.parse(Buffer.concat(chunks).toString('utf8'))).toEqual([expect.objectContaining({ value: 1, gold: true })]);
+
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-cli-pg-'));
+    const { id: simulated } = (await insertEpisodeSolutions(app, 1, 3))[0]!;
+    expect(await runClipExport(['--id', String(simulated), '--db', db, '--format', 'bvh', '--out', join(dir, 'a.bvh')], () => {})).toBe(0);
+    expect(readFileSync(join(dir, 'a.bvh'), 'utf8')).toMatch(/^HIERARCHY/);
+
+    const down = capture();
+    expect(await runAdmin(['log', '--db', 'postgres://crowd:hunter2@127.0.0.1:1/crowd'], () => {}, down.push)).toBe(1);
+    expect(down.lines).toEqual(['crowd:admin: cannot reach PostgreSQL at postgres://crowd:***@127.0.0.1:1/crowd (ECONNREFUSED): start it, or check CROWDANIM_DB']);
+    await opened.store.close();
   });
 });

@@ -5,13 +5,13 @@ import { ConfigError, decodeClip, decodeGenome, parseExperimentConfig, runEpisod
 import { readFileSync } from 'node:fs';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
-import { createRepositories } from '../repositories/index.js';
-import { openCommandDatabase, UsageError, userFile } from './database.js';
+import type { Store } from '../repositories/store.js';
+import { openCommandStore, UsageError, userFile } from './database.js';
 
 export const CLIP_EXPORT_FORMATS = ['gltf', 'bvh', 'json'] as const;
 
-export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE] | --result FILE) --format gltf|bvh|json --out FILE
-  --id N         a solution of the server's database (--db FILE, else CROWDANIM_DB): its stored clip
+export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE|URL] | --result FILE) --format gltf|bvh|json --out FILE
+  --id N         a solution of the server's database (--db FILE or postgres:// URL, else CROWDANIM_DB): its stored clip
   --result FILE  a pnpm batch result file: its best genome, re-simulated with its config
   --format       gltf (glTF 2.0, one file), bvh (Biovision, cm and degrees) or json (the decoded clip)
   --out FILE     where to write (atomically: a temporary file renamed at the end)
@@ -26,7 +26,7 @@ const batchResultSchema = z.object({
 
 /** `pnpm clip:export`: a clip as an animation file. Exit code 0, 2 bad arguments or input, 1 failure. */
 export async function runClipExport(argv: readonly string[], out: (line: string) => void = console.log, err: (line: string) => void = console.error, env = process.env): Promise<number> {
-  let db;
+  let store: Store | undefined;
   try {
     let values;
     try {
@@ -56,10 +56,9 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     if (values.id !== undefined) {
       if (!/^[1-9][0-9]{0,14}$/.test(values.id)) throw new UsageError(`--id "${values.id}": a solution id is a positive integer`);
       const id = Number(values.id);
-      db = openCommandDatabase(values.db, env);
-      const repos = createRepositories(db);
-      const row = repos.solutions.get(id);
-      const stored = repos.solutions.clip(id);
+      store = await openCommandStore(values.db, env);
+      const row = await store.solutions.get(id);
+      const stored = await store.solutions.clip(id);
       if (!row || !stored) throw new ApiError(404, 'not_found', `no solution ${id}`);
       clip = decodeClip(new Uint8Array(stored));
       spec = skeletonSpecOf(parseExperimentConfig(JSON.parse(row.config)));
@@ -101,6 +100,6 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     err(`clip:export: ${(error as Error).message}`);
     return 1;
   } finally {
-    db?.close();
+    await store?.close();
   }
 }

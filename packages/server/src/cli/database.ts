@@ -4,6 +4,10 @@ import { loadSettings, SettingsError, type Settings } from '../config/env.js';
 import { isPostgresUrl } from '../db/engine.js';
 import { migrate } from '../db/migrate.js';
 import { openDatabase, type Db } from '../db/open.js';
+import { openPgPool } from '../db/pg/open.js';
+import { PgStore } from '../repositories/pg/store.js';
+import { SqliteStore } from '../repositories/sqlite-store.js';
+import type { Store } from '../repositories/store.js';
 
 /** A command-line mistake: the message goes to stderr and the exit code is 2. */
 export class UsageError extends Error {
@@ -20,12 +24,18 @@ export function commandSettings(dbArgument: string | undefined, env: NodeJS.Proc
   }
 }
 
-/** The server's existing database (--db, else CROWDANIM_DB, else the default), migrated. */
-export function openCommandDatabase(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Db {
+/**
+ * The server's existing database as a store, on either engine: an SQLite
+ * file (--db FILE) or a postgres:// URL (--db URL, or CROWDANIM_DB),
+ * migrated. The caller closes it.
+ */
+export async function openCommandStore(dbArgument: string | undefined, env: NodeJS.ProcessEnv = process.env): Promise<Store> {
   const file = commandSettings(dbArgument, env).dbFile;
-  if (isPostgresUrl(file)) {
-    throw new UsageError('this command works on an SQLite file; on PostgreSQL use the server\'s HTTP admin API, or copy the database to a file first (pnpm crowd:migrate-db --from URL --to FILE.db)');
-  }
+  if (isPostgresUrl(file)) return new PgStore((await openPgPool(file)).pool);
+  return new SqliteStore(openSqliteFile(file));
+}
+
+function openSqliteFile(file: string): Db {
   if (file !== ':memory:' && !existsSync(file)) {
     throw new UsageError(`there is no database at ${file}: pass --db FILE (or set CROWDANIM_DB) to the server's database`);
   }

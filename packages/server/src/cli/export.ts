@@ -3,17 +3,17 @@ import { rename, rm } from 'node:fs/promises';
 import { finished } from 'node:stream/promises';
 import type { Writable } from 'node:stream';
 import { parseArgs } from 'node:util';
-import { SqliteStore } from '../repositories/sqlite-store.js';
+import type { Store } from '../repositories/store.js';
 import { ExportService, GOLD_SOLUTION_COLUMNS, GOLD_VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
 import { writeExport } from '../services/export-stream.js';
-import { openCommandDatabase, UsageError, userFile } from './database.js';
+import { openCommandStore, UsageError, userFile } from './database.js';
 
-export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes [--format json|csv] [--out FILE] [--db FILE]
+export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes [--format json|csv] [--out FILE] [--db FILE|URL]
   solutions   every solution with its aggregates (plain, weighted, glitch flags), gold checks marked
   votes       every vote (pseudonymous rater, solution, value, time, simulated, glitch, gold)
   --format    json (default) or csv, as GET /api/export/*
   --out FILE  write there (atomically: a temporary file renamed at the end); default stdout
-  --db FILE   the database (else CROWDANIM_DB, else the server's default)`;
+  --db FILE|URL  the database: an SQLite file or a postgres:// URL (else CROWDANIM_DB, else the server's default)`;
 
 /** `pnpm crowd:export`: the same streams as GET /api/export/*, from the database. Exit code 0, 2 bad arguments, 1 failure. */
 export async function runExport(
@@ -22,7 +22,7 @@ export async function runExport(
   err: (line: string) => void = console.error,
   env = process.env,
 ): Promise<number> {
-  let db;
+  let store: Store | undefined;
   try {
     let parsed;
     try {
@@ -45,8 +45,8 @@ export async function runExport(
     if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}"\n${EXPORT_USAGE}`);
     if (values.format !== 'json' && values.format !== 'csv') throw new UsageError(`--format must be json or csv, not "${values.format}"`);
     const format: ExportFormat = values.format;
-    db = openCommandDatabase(values.db, env);
-    const exports = new ExportService(new SqliteStore(db));
+    store = await openCommandStore(values.db, env);
+    const exports = new ExportService(store);
     // The operator's export: gold checks included and marked (the API's leaves them out).
     const columns = what === 'solutions' ? GOLD_SOLUTION_COLUMNS : GOLD_VOTE_COLUMNS;
     const scope = { gold: true };
@@ -74,6 +74,6 @@ export async function runExport(
     err(`crowd:export: ${(error as Error).message}`);
     return error instanceof UsageError ? 2 : 1;
   } finally {
-    db?.close();
+    await store?.close();
   }
 }
