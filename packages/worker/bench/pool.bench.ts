@@ -5,7 +5,7 @@
  *    no early termination) on 1 and on 2 worker threads, median of 3. The
  *    workload is the paper's network (config version 1, 21:30:30:30:4), so
  *    the figure stays comparable with earlier measurements.
- * 2. Evaluations until the default config (`{}`: config version 2) first
+ * 2. Evaluations until the default config (`{}`: config version 3) first
  *    produces a 10 s walker episode without a fall that covers 10 m, for 5
  *    seeds, each capped at 20,000 evaluations (a capped seed counts as
  *    20,000), counted candidate by candidate; with the wall time on 2
