@@ -31,7 +31,7 @@ export interface RunningServer {
 /** The database: an SQLite file with its checkpoint thread, or a PostgreSQL pool; migrated either way. */
 async function openStore(settings: Settings, logger: Logger): Promise<{ db: Db | undefined; store: Store | undefined; checkpointer: Checkpointer | undefined }> {
   if (isPostgresUrl(settings.dbFile)) {
-    const { pool, applied } = await openPgPool(settings.dbFile);
+    const { pool, applied } = await openPgPool(settings.dbFile, (error) => logger.warn({ err: error }, 'a PostgreSQL connection broke; the next query opens another'));
     if (applied.length > 0) logger.info({ migrations: applied, db: redactUrl(settings.dbFile) }, 'migrations applied');
     return { db: undefined, store: new PgStore(pool), checkpointer: undefined };
   }

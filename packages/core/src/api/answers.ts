@@ -30,6 +30,7 @@ export function commonErrors(route: RouteSpec): Record<number, { description: st
   }
   add(429, `rate limit reached (per IP address${route.auth === 'rater' || route.auth === 'activeRater' ? ', per rater' : ''}${route.limit ? `, ${ROUTE_LIMIT_NAMES[route.limit]}` : ''}); see Retry-After`, ['rate_limited']);
   add(500, 'a fault of the server (logged; the message says nothing more)', ['internal']);
+  add(503, 'the database cannot be reached right now (PostgreSQL restarting, the network down): nothing was changed that was not acknowledged; see Retry-After', ['database_unavailable']);
   return errors;
 }
 

@@ -40,6 +40,7 @@ export const ERROR_CODES = [
   // 500
   'internal',
   // 503
+  'database_unavailable',
   'server_busy',
   'resimulation_timeout',
   'resimulation_unavailable',

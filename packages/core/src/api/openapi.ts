@@ -84,7 +84,7 @@ function operation(writer: SchemaWriter, operationId: string, route: RouteSpec):
   }
   for (const [status, error] of Object.entries(routeErrors(route))) {
     const response = describeCodes(error.description, error.codes);
-    if (Number(status) === 429 || route.retryAfter?.includes(Number(status))) response.headers = retryAfterHeader;
+    if (Number(status) === 429 || Number(status) === 503 || route.retryAfter?.includes(Number(status))) response.headers = retryAfterHeader;
     responses[status] = response;
   }
   const security = route.auth === 'rater' || route.auth === 'activeRater' ? [{ bearer: [] }] : route.auth === 'admin' ? [{ admin: [] }] : route.auth === 'optionalRater' ? [{}, { bearer: [] }] : undefined;
@@ -117,7 +117,7 @@ export function openApiDocument(options: OpenApiOptions): Json {
       title: 'crowdanim crowd server',
       version: options.version,
       description:
-        'Stores solutions (re-simulated and verified on upload), hands out rating tasks, records votes and aggregates them. Errors are `{ error: { code, message } }`; every route may answer 429 (with Retry-After) and 500. A method a path does not serve answers 405 with an Allow header.',
+        'Stores solutions (re-simulated and verified on upload), hands out rating tasks, records votes and aggregates them. Errors are `{ error: { code, message } }`; every route may answer 429 and 503 (with Retry-After) and 500. A method a path does not serve answers 405 with an Allow header.',
     },
     servers: [{ url: '/' }],
     components: {

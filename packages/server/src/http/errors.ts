@@ -1,6 +1,10 @@
 import type { ErrorRequestHandler, RequestHandler } from 'express';
 import type { Logger } from 'pino';
+import { isDatabaseUnavailable } from '../db/pg/pool.js';
 import { ApiError } from '../errors.js';
+
+/** Seconds a client waits before asking again while the database is out of reach (a restart takes a few). */
+const DATABASE_RETRY_S = 2;
 
 /** What body-parser's error types mean to a client. */
 const BODY_ERRORS: Record<string, { status: number; code: string; message: string }> = {
@@ -31,6 +35,12 @@ export function errorHandler(logger: Logger): ErrorRequestHandler {
     if (error instanceof ApiError) {
       for (const [name, value] of Object.entries(error.headers)) res.setHeader(name, value);
       send(res, error.status, error.code, error.message);
+      return;
+    }
+    if (isDatabaseUnavailable(error)) {
+      logger.warn({ err: error, method: req.method, url: req.originalUrl }, 'database unavailable');
+      res.setHeader('Retry-After', String(DATABASE_RETRY_S));
+      send(res, 503, 'database_unavailable', `the database cannot be reached right now; retry in ${DATABASE_RETRY_S} s`);
       return;
     }
     const type = typeof error === 'object' && error !== null && 'type' in error ? String((error as { type: unknown }).type) : '';

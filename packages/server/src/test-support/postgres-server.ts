@@ -9,7 +9,7 @@
  * installation is an error that says how to install it
  * (scripts/ensure-postgres.sh).
  */
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { chmodSync, chownSync, existsSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
 import { createServer, type AddressInfo } from 'node:net';
 import { tmpdir, userInfo } from 'node:os';
@@ -19,6 +19,8 @@ export interface PostgresProcess {
   /** postgres://postgres@127.0.0.1:PORT/postgres */
   url: string;
   port: number;
+  /** `pg_ctl restart -m fast`: every session is ended, the server is back once this resolves. */
+  restart(): Promise<void>;
   stop(): Promise<void>;
 }
 
@@ -59,6 +61,15 @@ export async function startPostgres(): Promise<PostgresProcess> {
     if (result.error || result.status !== 0) throw new Error(`${command} failed (${result.status}): ${result.error?.message ?? ''}${result.stderr}${result.stdout}`);
     return result;
   };
+  const runAsync = (command: string, args: string[]) =>
+    new Promise<void>((resolve, reject) => {
+      const [file, argv] = asRoot ? ['runuser', ['-u', 'postgres', '--', join(bin, command), ...args]] : [join(bin, command), args];
+      const child = spawn(file, argv, { stdio: ['ignore', 'ignore', 'pipe'] });
+      let stderr = '';
+      child.stderr.on('data', (chunk: Buffer) => (stderr += chunk.toString()));
+      child.on('error', reject);
+      child.on('exit', (code) => (code === 0 ? resolve() : reject(new Error(`${command} failed (${code}): ${stderr}`))));
+    });
   const dir = mkdtempSync(join(tmpdir(), 'crowdanim-pg-'));
   const data = join(dir, 'data');
   if (asRoot) {
@@ -77,6 +88,8 @@ export async function startPostgres(): Promise<PostgresProcess> {
     return {
       url: `postgres://postgres@127.0.0.1:${port}/postgres`,
       port,
+      // Asynchronous, so that a test's own load goes on while the server is down.
+      restart: () => runAsync('pg_ctl', ['-D', data, '-m', 'fast', '-w', '-t', '30', '-o', options, 'restart']),
       stop: () =>
         (stopped ??= (async () => {
           try {

@@ -20,8 +20,8 @@ function unreachable(url: string, error: unknown): unknown {
  * applied. A database that cannot be reached fails with one line naming
  * the URL without its password; the pool is closed on any failure.
  */
-export async function openPgPool(url: string): Promise<{ pool: pg.Pool; applied: number[] }> {
-  const pool = createPgPool(url);
+export async function openPgPool(url: string, onIdleError?: (error: Error) => void): Promise<{ pool: pg.Pool; applied: number[] }> {
+  const pool = createPgPool(url, onIdleError ? { onIdleError } : {});
   try {
     return { pool, applied: await migratePg(pool) };
   } catch (error) {
