@@ -57,14 +57,17 @@ export const BASE64_PATTERN = /^[A-Za-z0-9+/]*={0,2}$/;
 export const FLOAT32_BASE64_PATTERN = /^(?:[A-Za-z0-9+/]{16})*(?:[A-Za-z0-9+/]{5}[AQgw]==|[A-Za-z0-9+/]{10}[AEIMQUYcgkosw048]=)?$/;
 
 const CURSOR_NUMBER = String.raw`-?(?:0|[1-9][0-9]{0,20})(?:\.[0-9]{1,25})?(?:e[+-]?[0-9]{1,3})?`;
-const CURSOR_INTEGER = String.raw`(?:0|[1-9][0-9]{0,14})`;
+/** An id: below 10^15, a safe integer and a BIGINT. */
+const CURSOR_ID = String.raw`(?:0|[1-9][0-9]{0,14})`;
+/** A vote count: below 10^9, within PostgreSQL's INTEGER. */
+const CURSOR_COUNT = String.raw`(?:0|[1-9][0-9]{0,8})`;
 
 /**
  * A page cursor: the key columns of the last row shown, `wilson_votes_fitness_id`
  * (numbers as JavaScript writes them). Any cursor of this form is valid for
  * every sort: a page starts after that position in the sort's order.
  */
-export const CURSOR_PATTERN = new RegExp(`^${CURSOR_NUMBER}_${CURSOR_INTEGER}_${CURSOR_NUMBER}_${CURSOR_INTEGER}$`);
+export const CURSOR_PATTERN = new RegExp(`^${CURSOR_NUMBER}_${CURSOR_COUNT}_${CURSOR_NUMBER}_${CURSOR_ID}$`);
 
 /** POST /api/solutions. */
 export const uploadBodySchema = z

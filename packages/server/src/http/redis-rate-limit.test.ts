@@ -49,11 +49,11 @@ describe('RedisRateLimiter', () => {
     const redisClient = client();
     const limiter = new RedisRateLimiter(redisClient, 'expiry', 3, 1500);
     expect(await limiter.take('x')).toBe(0);
-    const ttl = await redisClient.pttl('crowdanim:rate:expiry:x');
+    const ttl = await redisClient.pttl('crowdanim:bucket:expiry:x');
     expect(ttl).toBeGreaterThan(0);
     expect(ttl).toBeLessThanOrEqual(1500);
     const off = new RedisRateLimiter(redisClient, 'off', 0, 1000);
     for (let i = 0; i < 5; i++) expect(await off.take('y')).toBe(0);
-    expect(await redisClient.exists('crowdanim:rate:off:y')).toBe(0);
+    expect(await redisClient.exists('crowdanim:bucket:off:y')).toBe(0);
   });
 });

@@ -57,7 +57,8 @@ export class RedisRateLimiter extends TokenBuckets {
     now: () => number = Date.now,
   ) {
     super(limit, windowMs, now);
-    this.prefix = `crowdanim:rate:${name}:`;
+    // Not rate-limiter-flexible's crowdanim:rate:<name>:<key> strings: an instance of an older version may still write those.
+    this.prefix = `crowdanim:bucket:${name}:`;
     if (!('crowdanimTakeToken' in client)) client.defineCommand('crowdanimTakeToken', { numberOfKeys: 1, lua: TAKE_SCRIPT });
     const defined = (client as unknown as { crowdanimTakeToken: TakeCommand }).crowdanimTakeToken;
     this.command = defined.bind(client);

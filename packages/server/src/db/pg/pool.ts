@@ -27,13 +27,14 @@ export interface PgPoolOptions {
 /**
  * Whether an error means the database is out of reach right now rather than
  * that the statement failed: the connection was refused, reset or ended
- * (PostgreSQL restarting: 57P01-57P03; connection failures: class 08), or
+ * (PostgreSQL restarting: 57P01-57P03; connection failures: 08000-08007, not
+ * 08P01, a protocol violation such as a statement's wrong parameter count), or
  * node-postgres gave up on it. Such a request is worth retrying later (503).
  */
 export function isDatabaseUnavailable(error: unknown): boolean {
   if (!(error instanceof Error)) return false;
   const code = (error as { code?: unknown }).code;
-  if (typeof code === 'string' && /^(ECONNREFUSED|ECONNRESET|EPIPE|ETIMEDOUT|EHOSTUNREACH|ENETUNREACH|ENOTFOUND|EAI_AGAIN|57P0[123]|08...)$/.test(code)) return true;
+  if (typeof code === 'string' && /^(ECONNREFUSED|ECONNRESET|EPIPE|ETIMEDOUT|EHOSTUNREACH|ENETUNREACH|ENOTFOUND|EAI_AGAIN|57P0[123]|0800[01346]|08007)$/.test(code)) return true;
   return /^(Connection terminated|Client has encountered a connection error|timeout exceeded when trying to connect|Client was closed and is not queryable)/.test(error.message);
 }
 
