@@ -152,8 +152,10 @@ export function RatePage() {
     // Shown from the first render already: take it, so a later load asks the server again.
     if (!(first && takeFirstTask())) void loadTask();
     void voteQueue.pending().then((left) => setWaiting(left.length));
+    // The counter itself (a ref object, not a DOM node): a load still under way when the page goes sees it moved.
+    const loads = generation;
     return () => {
-      generation.current++;
+      loads.current++;
     };
   }, [loadTask, first]);
 
