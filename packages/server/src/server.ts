@@ -91,6 +91,7 @@ export async function startServer(settings: Settings, logger: Logger, extra: Par
       clientDir: settings.clientDir,
       simulation: settings.simulation,
       goldRate: settings.goldRate,
+      pairShare: settings.pairShare,
       glitchThreshold: settings.glitchThreshold,
       reliabilityThreshold: settings.reliabilityThreshold,
       refitSeconds: settings.refitSeconds,
@@ -139,6 +140,7 @@ export async function startServer(settings: Settings, logger: Logger, extra: Par
           listening.closeIdleConnections();
         });
         app.locals.services.reliability.stop();
+        app.locals.services.comparisons.stop();
         app.locals.services.raters.stop();
         await app.locals.services.criticRetrainer.stop();
         await app.locals.services.writes.idle();

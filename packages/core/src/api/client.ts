@@ -1,5 +1,6 @@
 import type {
   AdminLogEntry,
+  ComparisonFitSummary,
   CriticReport,
   CriticStatus,
   CriticTraining,
@@ -7,8 +8,13 @@ import type {
   GoldLabel,
   Leaderboards,
   NewRater,
+  PairVoteBody,
+  PairVoteResult,
   RaterProfile,
   RefitSummary,
+  SingleTaskAssignment,
+  SingleVoteBody,
+  SingleVoteResult,
   SolutionDetail,
   SolutionList,
   SolutionSummary,
@@ -197,9 +203,13 @@ export interface ApiClient {
 
   /** The rater's open task or a new one; null when nothing is left to rate (204). */
   /** POST /api/tasks; `ahead`: the task after the open one (prefetching the next clip). null: nothing left (204). */
-  requestTask(options?: CallOptions & { ahead?: boolean }): Promise<TaskAssignment | null>;
+  requestTask(options?: CallOptions & { ahead?: boolean; pairs?: false }): Promise<SingleTaskAssignment | null>;
+  /** With `pairs: true` the task may be a pair (`kind: 'pair'`): a share CROWDANIM_PAIR_SHARE of new tasks are. */
+  requestTask(options: CallOptions & { ahead?: boolean; pairs: boolean }): Promise<TaskAssignment | null>;
   /** POST /api/tasks/:taskId/release: hands an unrated task back. */
   releaseTask(taskId: number, options?: CallOptions): Promise<void>;
+  rate(taskId: number, vote: SingleVoteBody, options?: CallOptions): Promise<SingleVoteResult>;
+  rate(taskId: number, vote: PairVoteBody, options?: CallOptions): Promise<PairVoteResult>;
   rate(taskId: number, vote: VoteBody, options?: CallOptions): Promise<VoteResult>;
 
   /** The newest critic, or null before the first (404). */
@@ -210,6 +220,7 @@ export interface ApiClient {
   admin: {
     retrainCritic(options?: CallOptions): Promise<CriticTraining>;
     refitReliability(options?: CallOptions): Promise<RefitSummary>;
+    refitComparisons(options?: CallOptions): Promise<ComparisonFitSummary>;
     setGold(id: number, label: GoldLabel | null, options?: CallOptions): Promise<AdminLogEntry>;
     setHidden(id: number, hidden: boolean, options?: CallOptions): Promise<AdminLogEntry>;
     setBanned(raterId: string, banned: boolean, options?: CallOptions): Promise<AdminLogEntry>;
@@ -337,17 +348,19 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
     genome: (id, o) => bytes({ operation: 'getGenome', method: 'GET', path: `/api/solutions/${segment(id)}/genome`, options: o }),
     upload: (body, o) => json({ operation: 'uploadSolution', method: 'POST', path: '/api/solutions', body, options: o }),
 
-    async requestTask(o) {
-      const request: Request = { operation: 'requestTask', method: 'POST', path: '/api/tasks', query: o?.ahead ? 'ahead=1' : undefined, options: o };
+    async requestTask(o?: CallOptions & { ahead?: boolean; pairs?: boolean }): Promise<never> {
+      const query = [o?.ahead ? 'ahead=1' : '', o?.pairs ? 'pairs=1' : ''].filter(Boolean).join('&') || undefined;
+      const request: Request = { operation: 'requestTask', method: 'POST', path: '/api/tasks', query, options: o };
       const response = await send(request);
-      if (response.status === 204) return null;
-      return read<TaskAssignment>(request, response);
+      if (response.status === 204) return null as never;
+      return read<TaskAssignment>(request, response) as Promise<never>;
     },
     async releaseTask(taskId, o) {
       const request: Request = { operation: 'releaseTask', method: 'POST', path: `/api/tasks/${segment(taskId)}/release`, options: o };
       await (await send(request)).body?.cancel();
     },
-    rate: (taskId, vote, o) => json({ operation: 'rateTask', method: 'POST', path: `/api/tasks/${segment(taskId)}/rating`, body: vote, options: o }),
+    rate: (taskId: number, vote: VoteBody, o?: CallOptions): Promise<never> =>
+      json({ operation: 'rateTask', method: 'POST', path: `/api/tasks/${segment(taskId)}/rating`, body: vote, options: o }),
 
     async newestCritic(o) {
       try {
@@ -363,6 +376,7 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
     admin: {
       retrainCritic: (o) => json({ operation: 'retrainCritic', method: 'POST', path: '/api/admin/critic/retrain', options: { timeoutMs: 30 * 60_000, ...o } }),
       refitReliability: (o) => json({ operation: 'refitReliability', method: 'POST', path: '/api/admin/reliability/refit', options: o }),
+      refitComparisons: (o) => json({ operation: 'refitComparisons', method: 'POST', path: '/api/admin/comparisons/refit', options: o }),
       setGold: (id, label, o) => json({ operation: 'markGold', method: 'POST', path: `/api/admin/solutions/${segment(id)}/gold`, body: { label }, options: o }),
       setHidden: (id, hidden, o) => json({ operation: 'setHidden', method: 'POST', path: `/api/admin/solutions/${segment(id)}/hidden`, body: { hidden }, options: o }),
       setBanned: (raterId, banned, o) => json({ operation: 'banRater', method: 'POST', path: `/api/admin/raters/${segment(raterId)}/ban`, body: { banned }, options: o }),

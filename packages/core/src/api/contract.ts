@@ -5,6 +5,9 @@ import type { raterUpdateSchema, uploadBodySchema, voteBodySchema } from './requ
 import type {
   adminLogEntrySchema,
   aggregateSchema,
+  comparisonScoreSchema,
+  comparisonFitSummarySchema,
+  comparisonTallySchema,
   criticMetricsSchema,
   criticReportSchema,
   criticStatusSchema,
@@ -38,6 +41,10 @@ export type SolutionDetail = z.output<typeof solutionDetailSchema>;
 export type SolutionCriticScore = z.output<typeof solutionCriticScoreSchema>;
 export type GoldLabel = (typeof GOLD_LABELS)[number];
 export type VoteBody = z.input<typeof voteBodySchema>;
+/** A single task's vote: 1 natural and life-like, 0 not. */
+export type SingleVoteBody = { value: 0 | 1; glitch?: boolean };
+/** A pair task's vote: the more natural side, or tie. */
+export type PairVoteBody = { choice: 'left' | 'right' | 'tie' };
 export type RaterProfile = z.output<typeof raterProfileSchema>;
 export type RaterUpdate = z.input<typeof raterUpdateSchema>;
 export type Leaderboards = z.output<typeof leaderboardsSchema>;
@@ -47,6 +54,14 @@ export type UploadBody = z.input<typeof uploadBodySchema>;
 export type UploadResult = z.output<typeof uploadResultSchema>;
 export type TaskAssignment = z.output<typeof taskAssignmentSchema>;
 export type VoteResult = z.output<typeof voteResultSchema>;
+/** A single task's answer (no `kind`). */
+export type SingleTaskAssignment = Exclude<TaskAssignment, { kind: 'pair' }>;
+export type PairTaskAssignment = Extract<TaskAssignment, { kind: 'pair' }>;
+export type SingleVoteResult = Exclude<VoteResult, { kind: 'pair' }>;
+export type PairVoteResult = Extract<VoteResult, { kind: 'pair' }>;
+export type ComparisonScore = z.output<typeof comparisonScoreSchema>;
+export type ComparisonTally = z.output<typeof comparisonTallySchema>;
+export type ComparisonFitSummary = z.output<typeof comparisonFitSummarySchema>;
 export type ErrorBody = z.output<typeof errorBodySchema>;
 export type { ErrorCode };
 export type CriticMetricsReport = z.output<typeof criticMetricsSchema>;

@@ -3,8 +3,8 @@
  * only calls the API can name them without loading a schema.
  */
 
-/** The gallery's orders: Wilson lower bound of the crowd's average, the optimiser's fitness, newest first. */
-export const SOLUTION_SORTS = ['rating', 'fitness', 'recent'] as const;
+/** The gallery's orders: Wilson lower bound of the crowd's average, the optimiser's fitness, newest first, the Bradley–Terry score from pair votes. */
+export const SOLUTION_SORTS = ['rating', 'fitness', 'recent', 'comparison'] as const;
 export type SolutionSort = (typeof SOLUTION_SORTS)[number];
 
 /** Where an uploaded solution comes from; `demo` is the server's own seeded set. */

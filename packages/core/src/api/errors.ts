@@ -25,6 +25,7 @@ export const ERROR_CODES = [
   'task_used',
   'task_expired',
   'already_rated',
+  'wrong_task_kind',
   // 413
   'payload_too_large',
   // 415

@@ -34,7 +34,7 @@ describe('the OpenAPI document made from the contract', () => {
   it('documents the constraints the server enforces on parameters', () => {
     const list = document.paths['/api/solutions']!.get!.parameters!;
     expect(list.find((p) => p.name === 'limit')).toMatchObject({ in: 'query', required: false, schema: { type: 'integer', minimum: 1, maximum: 100, default: 20 } });
-    expect(list.find((p) => p.name === 'sort')!.schema).toMatchObject({ enum: ['rating', 'fitness', 'recent'] });
+    expect(list.find((p) => p.name === 'sort')!.schema).toMatchObject({ enum: ['rating', 'fitness', 'recent', 'comparison'] });
     expect(list.find((p) => p.name === 'skeleton')!.schema).toMatchObject({ minLength: 1, maxLength: 100 });
     const solution = document.paths['/api/solutions/{id}']!.get!.parameters!;
     expect(solution).toEqual([expect.objectContaining({ name: 'id', in: 'path', required: true, schema: { type: 'integer', minimum: 1, maximum: 999_999_999_999_999 } })]);

@@ -63,11 +63,14 @@ const CURSOR_ID = String.raw`(?:0|[1-9][0-9]{0,14})`;
 const CURSOR_COUNT = String.raw`(?:0|[1-9][0-9]{0,8})`;
 
 /**
- * A page cursor: the key columns of the last row shown, `wilson_votes_fitness_id`
- * (numbers as JavaScript writes them). Any cursor of this form is valid for
- * every sort: a page starts after that position in the sort's order.
+ * A page cursor: the key columns of the last row shown,
+ * `wilson_votes_fitness_id_comparison` (numbers as JavaScript writes them;
+ * `comparison` the Bradley–Terry score, `-1e9` without one). Any cursor of
+ * this form is valid for every sort: a page starts after that position in
+ * the sort's order. The four-part form of servers before pair votes is
+ * still valid (its comparison key is `-1e9`).
  */
-export const CURSOR_PATTERN = new RegExp(`^${CURSOR_NUMBER}_${CURSOR_COUNT}_${CURSOR_NUMBER}_${CURSOR_ID}$`);
+export const CURSOR_PATTERN = new RegExp(`^${CURSOR_NUMBER}_${CURSOR_COUNT}_${CURSOR_NUMBER}_${CURSOR_ID}(?:_${CURSOR_NUMBER})?$`);
 
 /** POST /api/solutions. */
 export const uploadBodySchema = z
@@ -93,29 +96,48 @@ export const listQuerySchema = z.object({
   cursor: z
     .string()
     .max(200)
-    .regex(CURSOR_PATTERN, 'expected a cursor wilson_votes_fitness_id, as nextCursor gives')
+    .regex(CURSOR_PATTERN, 'expected a cursor wilson_votes_fitness_id_comparison, as nextCursor gives')
     .optional()
-    .describe('nextCursor of the previous page: `wilson_votes_fitness_id`, the last row\'s key columns. Any cursor of this form is valid for every sort (the page starts after that position in the sort\'s order).'),
+    .describe('nextCursor of the previous page: `wilson_votes_fitness_id_comparison`, the last row\'s key columns. Any cursor of this form is valid for every sort (the page starts after that position in the sort\'s order).'),
   flagged: z.enum(['include', 'exclude'], 'expected "include" or "exclude"').default('exclude').describe('`include` keeps solutions flagged as glitches (left out by default; hidden and gold ones are never listed).'),
 });
 
-/** POST /api/tasks: `ahead=1` asks for the task after the open one, to fetch its clip while the open one is answered. */
+/** POST /api/tasks: `ahead=1` asks for the task after the open one, to fetch its clip while the open one is answered; `pairs=1` says the client can show pair tasks. */
 export const taskQuerySchema = z.object({
   ahead: z
     .enum(['0', '1'], 'expected 0 or 1')
     .default('0')
     .describe("`1`: the task after the rater's open one, a second open task on another solution (created when there is none; a rater holds at most two), so a client can fetch the next clip while the rater answers the current one. Without it the call gives the oldest open task."),
+  pairs: z
+    .enum(['0', '1'], 'expected 0 or 1')
+    .default('0')
+    .describe('`1`: this client can show pair tasks ("which of these two is more natural?"); a share CROWDANIM_PAIR_SHARE of its new tasks are pairs. Without it every task is a single solution, as for clients that predate pairs.'),
 });
 
 /** POST /api/raters: no body for a person; `{ "simulated": true }` on a simulated-crowd server. */
 export const raterBodySchema = z.object({ simulated: z.boolean().optional() }).strict().optional();
 
-/** POST /api/tasks/:taskId/rating: 1 natural and life-like, 0 not. */
+/** On a pair task: the more natural side, or `tie` ("can't tell"). */
+export const PAIR_CHOICES = ['left', 'right', 'tie'] as const;
+export type PairChoice = (typeof PAIR_CHOICES)[number];
+
+/**
+ * POST /api/tasks/:taskId/rating. On a single task `value`: 1 natural and
+ * life-like, 0 not (`glitch` flags a physics exploit). On a pair task
+ * `choice`: the more natural of the two, or `tie`. Exactly one of the two;
+ * the wrong one for the task's kind is 409 wrong_task_kind.
+ */
 export const voteBodySchema = z
   .object({
-    value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1'),
-    glitch: z.boolean('expected true or false').optional().describe('The motion exploits the physics (flying, jittering through the ground).'),
+    value: z.union([z.literal(0), z.literal(1)], 'expected 0 or 1').optional().describe('On a single task: 1 natural and life-like, 0 not.'),
+    glitch: z.boolean('expected true or false').optional().describe('On a single task: the motion exploits the physics (flying, jittering through the ground).'),
+    choice: z.enum(PAIR_CHOICES, 'expected left, right or tie').optional().describe('On a pair task: the more natural side, or tie when the rater cannot tell.'),
   })
+  .strict()
+  .refine((vote) => (vote.value === undefined) !== (vote.choice === undefined), {
+    message: 'give value (0 or 1) for a single task or choice (left, right or tie) for a pair task: exactly one of the two',
+  })
+  .refine((vote) => vote.glitch === undefined || vote.choice === undefined, { message: 'glitch goes with value on a single task, not with choice' })
   .meta({ id: 'Vote' });
 
 /** 2-32 characters: letters, digits, spaces and . _ - (no markup, no control characters), starting with a letter or digit. */

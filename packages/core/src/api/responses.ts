@@ -34,6 +34,23 @@ const aggregateShape = {
 };
 export const aggregateSchema = z.object(aggregateShape);
 
+/**
+ * A solution's Bradley–Terry score from the pair votes on its skeleton:
+ * P(A looks more natural than B) = σ(score(A) − score(B)), a MAP fit with a
+ * standard-normal-like prior (variance 4) so that an unbeaten solution has a
+ * finite score; `sd` is its Laplace standard error. Refreshed in the
+ * background after pair votes, like `weighted`.
+ */
+export const comparisonScoreSchema = z
+  .object({
+    score: z.number().describe('Log-odds scale, 0 = the skeleton\'s average; the comparison sort\'s key.'),
+    sd: z.number().min(0).describe('Its standard error (large with few comparisons).'),
+    wins: count,
+    losses: count,
+    ties: count.describe('"Can\'t tell" answers: half a win and half a loss in the score.'),
+  })
+  .meta({ id: 'ComparisonScore' });
+
 export const solutionSummarySchema = z
   .object({
     id,
@@ -45,6 +62,7 @@ export const solutionSummarySchema = z
     weighted: share.nullable().describe('Reliability-weighted probability that the solution is good (a Dawid–Skene fit over every vote, refreshed in the background); null before the first fit that saw a vote on it.'),
     glitchFlags: count.describe('Raters who flagged the motion as a physics glitch.'),
     flagged: z.boolean().describe('Flagged by at least the server\'s threshold of raters: out of the gallery\'s default views.'),
+    comparison: comparisonScoreSchema.nullable().describe('Its score from pair votes ("which of these two is more natural?"); null before its first pair vote.'),
     createdAt: timestamp,
   })
   .meta({ id: 'SolutionSummary' });
@@ -79,7 +97,7 @@ export const uploadResultSchema = z.object({
   terms: z.record(z.string(), z.number()),
 });
 
-export const taskAssignmentSchema = z
+const singleTaskSchema = z
   .object({
     taskId: id,
     solutionId: id,
@@ -87,7 +105,34 @@ export const taskAssignmentSchema = z
   })
   .meta({ id: 'Task' });
 
-export const voteResultSchema = z.object({ solutionId: id, ...aggregateShape }).meta({ id: 'VoteResult' });
+/** Two solutions of one skeleton, played in sync: which one looks more natural? */
+const pairTaskSchema = z
+  .object({
+    taskId: id,
+    kind: z.literal('pair'),
+    left: id.describe('The solution shown on the left (above on a phone).'),
+    right: id.describe('The solution shown on the right (below on a phone).'),
+    expiresAt: timestamp,
+  })
+  .meta({ id: 'PairTask' });
+
+/** A single task (no `kind`, as before pairs), or with `pairs=1` a pair task (`kind: "pair"`). */
+export const taskAssignmentSchema = z.union([singleTaskSchema, pairTaskSchema]);
+
+/** A solution's pair comparisons so far (ties count half to each side in its score). */
+export const comparisonTallySchema = z.object({
+  solutionId: id,
+  wins: count,
+  losses: count,
+  ties: count,
+});
+
+export const voteResultSchema = z
+  .union([
+    z.object({ solutionId: id, ...aggregateShape }),
+    z.object({ kind: z.literal('pair'), left: comparisonTallySchema, right: comparisonTallySchema }).meta({ id: 'PairVoteResult' }),
+  ])
+  .meta({ id: 'VoteResult' });
 
 export const raterProfileSchema = z
   .object({
@@ -181,6 +226,13 @@ export const criticMetricsSchema = z
     trainSamples: count,
     heldOutSamples: count,
     folds: count,
+    binarySamples: count.optional().describe('Labelled solutions with binary votes: what auc and accuracy are computed over (absent for critics from before pair votes).'),
+    pairAccuracy: share
+      .nullable()
+      .optional()
+      .describe('Share of the held-out decisive pair votes (both solutions in the held-out fold) whose chosen side it scores higher; null when there were none.'),
+    trainPairs: count.optional().describe('Pair votes it learned from.'),
+    heldOutPairs: count.optional().describe('Decisive pair votes behind pairAccuracy.'),
   })
   .meta({ id: 'CriticMetrics' });
 
@@ -227,6 +279,7 @@ export const criticStatusSchema = z
       everyRatings: count.describe('CROWDANIM_CRITIC_RETRAIN_RATINGS: new ratings since the last critic that start a retraining.'),
       minSolutions: count.describe('CROWDANIM_CRITIC_MIN_SOLUTIONS: labelled solutions a critic needs.'),
       minVotes: count.describe('CROWDANIM_CRITIC_MIN_VOTES: votes that make a solution labelled.'),
+      minPairVotes: count.optional().describe('Pair votes that make a solution labelled too (gold pairs not counted).'),
       labelledSolutions: count,
       ratingsSinceLast: count.describe('Ratings (gold checks not counted) since the newest critic was trained (all of them without one).'),
       solutionsNeeded: count.describe('Labelled solutions still missing (0 once there are enough).'),
@@ -238,7 +291,7 @@ export const criticStatusSchema = z
   .meta({ id: 'CriticStatus' });
 
 /** A row of GET /api/export/solutions (JSON; CSV has the same columns, `terms` as JSON text). */
-export const exportedSolutionSchema = solutionSummarySchema.omit({ flagged: true }).extend({
+export const exportedSolutionSchema = solutionSummarySchema.omit({ flagged: true, comparison: true }).extend({
   hidden: z.boolean(),
   source: z.enum(SOLUTION_SOURCES),
   generation: count.nullable(),
@@ -256,3 +309,24 @@ export const exportedVoteSchema = z.object({
   simulated: z.boolean(),
   glitch: z.boolean(),
 });
+
+/** A row of GET /api/export/pair-votes: the rater as the same pseudonym as in /api/export/votes. */
+export const exportedPairVoteSchema = z.object({
+  id,
+  rater: z.string(),
+  left: id,
+  right: id,
+  choice: z.enum(['left', 'right', 'tie']),
+  createdAt: timestamp,
+  simulated: z.boolean(),
+});
+
+/** POST /api/admin/comparisons/refit: what the Bradley–Terry fit saw. */
+export const comparisonFitSummarySchema = z
+  .object({
+    pairVotes: count.describe('Pair votes fitted (gold pairs left out).'),
+    solutions: count.describe('Solutions that got a score.'),
+    skeletons: count.describe('Skeletons fitted apart (pairs never cross skeletons).'),
+    ms: z.number().min(0),
+  })
+  .meta({ id: 'ComparisonFitSummary' });

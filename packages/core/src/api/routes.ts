@@ -24,8 +24,10 @@ import {
   adminLogSchema,
   criticReportSchema,
   criticStatusSchema,
+  comparisonFitSummarySchema,
   criticTrainingSchema,
   exportedSolutionSchema,
+  exportedPairVoteSchema,
   exportedVoteSchema,
   healthSchema,
   leaderboardsSchema,
@@ -108,22 +110,29 @@ export const apiRoutes = {
     auth: 'activeRater',
     query: taskQuerySchema,
     success: {
-      201: { description: 'the task (the same one until it is rated or expires); a share CROWDANIM_GOLD_RATE are gold checks', schema: taskAssignmentSchema },
+      201: {
+        description:
+          'the task (the same one until it is rated or expires); a share CROWDANIM_GOLD_RATE are gold checks; with pairs=1 a share CROWDANIM_PAIR_SHARE are pair tasks (`kind: "pair"`, two solutions of one skeleton)',
+        schema: taskAssignmentSchema,
+      },
       204: { description: 'nothing is left for this rater' },
     },
   },
   rateTask: {
     method: 'post',
     path: '/api/tasks/:taskId/rating',
-    summary: "rate the task's solution: 1 natural and life-like, 0 not",
+    summary: "rate the task: on a single task `value` (1 natural and life-like, 0 not); on a pair task `choice` (the more natural side, or tie)",
     auth: 'activeRater',
     params: taskIdParams,
     body: voteBodySchema,
-    success: { 201: { description: "recorded; the solution's new aggregate", schema: voteResultSchema } },
+    success: { 201: { description: "recorded; the solution's new aggregate (a pair: both solutions' comparison tallies)", schema: voteResultSchema } },
     errors: {
       403: { description: 'the task was issued to another rater', codes: ['forbidden'] },
       404: { description: 'no such task', codes: ['not_found'] },
-      409: { description: 'the task was rated already, its lease expired, or this rater rated its solution before', codes: ['task_used', 'task_expired', 'already_rated'] },
+      409: {
+        description: 'the task was rated already, its lease expired, this rater rated its solution before, or the vote is of the other kind (value on a pair task, choice on a single one)',
+        codes: ['task_used', 'task_expired', 'already_rated', 'wrong_task_kind'],
+      },
     },
   },
   releaseTask: {
@@ -323,6 +332,14 @@ export const apiRoutes = {
     query: exportQuerySchema,
     success: { 200: exportRows(exportedVoteSchema) },
   },
+  exportPairVotes: {
+    method: 'get',
+    path: '/api/export/pair-votes',
+    summary: 'every pair vote (pseudonymous rater, left, right, choice, time), streamed (votes on gold pairs left out)',
+    auth: 'none',
+    query: exportQuerySchema,
+    success: { 200: exportRows(exportedPairVoteSchema) },
+  },
   markGold: {
     method: 'post',
     path: '/api/admin/solutions/:id/gold',
@@ -359,6 +376,13 @@ export const apiRoutes = {
     summary: 'refit the reliability-weighted estimates now (they also refresh every CROWDANIM_REFIT_S)',
     auth: 'admin',
     success: { 200: { description: 'what the fit saw', schema: refitSummarySchema } },
+  },
+  refitComparisons: {
+    method: 'post',
+    path: '/api/admin/comparisons/refit',
+    summary: 'refit the Bradley–Terry scores from pair votes now (they also refresh in the background, every 2 s at most while pair votes arrive)',
+    auth: 'admin',
+    success: { 200: { description: 'what the fit saw', schema: comparisonFitSummarySchema } },
   },
   retrainCritic: {
     method: 'post',

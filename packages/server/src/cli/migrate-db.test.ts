@@ -50,7 +50,7 @@ beforeAll(async () => {
   source = join(dir, 'crowd.db');
   // A crowd with something in every table: solutions (a child, a gold one, a hidden one), raters with a name, votes with a glitch flag,
   // a lease still open, admin actions, a critic with its views, a training attempt, export and leaderboard keys.
-  const h = await makeSqliteApp({ db: openDatabase(source), goldRate: 0, targetVotes: 3, adminToken: ADMIN });
+  const h = await makeSqliteApp({ db: openDatabase(source), goldRate: 0, targetVotes: 3, adminToken: ADMIN, pairShare: 1 });
   const admin = `Bearer ${ADMIN}`;
   const ids = [await insertSolution(h.app, { fitness: 1 }), await insertSolution(h.app, { fitness: 2 }), await insertSolution(h.app, { fitness: 3 })];
   ids.push(await insertSolution(h.app, { parentId: ids[0]!, fitness: 4 }));
@@ -62,6 +62,13 @@ beforeAll(async () => {
       await request(h.app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', rater.auth).send({ value: (r + k) % 2, glitch: r === 1 }).expect(201);
     }
   }
+  // Pair votes, and their Bradley–Terry scores.
+  for (const rater of raters.slice(0, 2)) {
+    const pair = (await request(h.app).post('/api/tasks?pairs=1').set('Authorization', rater.auth).expect(201)).body as { taskId: number; kind?: string };
+    expect(pair.kind).toBe('pair');
+    await request(h.app).post(`/api/tasks/${pair.taskId}/rating`).set('Authorization', rater.auth).send({ choice: 'left' }).expect(201);
+  }
+  await request(h.app).post('/api/admin/comparisons/refit').set('Authorization', admin).expect(200);
   await request(h.app).post('/api/tasks').set('Authorization', raters[3]!.auth).expect(201);
   await request(h.app).post(`/api/admin/solutions/${ids[2]}/gold`).set('Authorization', admin).send({ label: 'good' }).expect(200);
   await request(h.app).post(`/api/admin/solutions/${ids[1]}/hidden`).set('Authorization', admin).send({ hidden: true }).expect(200);
@@ -99,7 +106,7 @@ describe('pnpm crowd:migrate-db', () => {
     const err = capture();
     expect(await runMigrateDb(['--from', source, '--to', url], out.push, err.push)).toBe(0);
     expect(err.lines).toEqual([]);
-    expect(out.lines.join('\n')).toMatch(/solutions 4, solution_payloads 4, tasks 9, ratings 8, admin_log 2, critic_trainings 1; verified/);
+    expect(out.lines.join('\n')).toMatch(/solutions 4, solution_payloads 4, tasks 11, ratings 8, pair_votes 2, admin_log 2, critic_trainings 1; verified/);
 
     const back = join(dir, 'back.db');
     const out2 = capture();
@@ -119,7 +126,7 @@ describe('pnpm crowd:migrate-db', () => {
       expect((await request(app).get(`/api/solutions/${(detail as { id: number }).id}`).expect(200)).body).toEqual(detail);
       const rater = await newRater(app);
       const task = (await request(app).post('/api/tasks').set('Authorization', rater.auth).expect(201)).body as { taskId: number };
-      expect(task.taskId).toBe(10);
+      expect(task.taskId).toBe(12);
       await request(app).post(`/api/tasks/${task.taskId}/rating`).set('Authorization', rater.auth).send({ value: 1 }).expect(201);
       expect((await pool.query('SELECT max(id) AS id FROM ratings')).rows).toEqual([{ id: 9 }]);
       await app.locals.services.reliability.stop();

@@ -12,6 +12,14 @@ export class SettingsError extends Error {
   override readonly name = 'SettingsError';
 }
 
+/**
+ * Half of a pair-capable client's tasks are pairs: pairs carry information
+ * when every clip is bad (or every one good), single votes give the
+ * absolute scale (natural or not) that comparisons lack, and the critic
+ * learns from both in one model.
+ */
+export const DEFAULT_PAIR_SHARE = 0.5;
+
 const int = (min: number, max: number) =>
   z
     .string()
@@ -64,6 +72,7 @@ const envSchema = z.object({
   CROWDANIM_LOG_LEVEL: z.enum(LOG_LEVELS, `must be one of ${LOG_LEVELS.join(', ')}`).optional(),
   CROWDANIM_SHUTDOWN_TIMEOUT_MS: int(0, 600_000).default(10_000),
   CROWDANIM_GOLD_RATE: fraction.default(0.1),
+  CROWDANIM_PAIR_SHARE: fraction.default(DEFAULT_PAIR_SHARE),
   CROWDANIM_GLITCH_FLAGS: int(1, 1000).default(3),
   CROWDANIM_RELIABILITY_THRESHOLD: fraction.default(0.6),
   CROWDANIM_REFIT_S: int(0, 86_400).default(30),
@@ -120,6 +129,8 @@ export interface Settings {
   shutdownTimeoutMs: number;
   /** Share of tasks that are gold checks. */
   goldRate: number;
+  /** Share of new tasks that are pairs, for clients that can show them (CROWDANIM_PAIR_SHARE). */
+  pairShare: number;
   /** Glitch flags that take a solution out of the gallery's default views. */
   glitchThreshold: number;
   /** Gold accuracy or reliability below which a rater's votes are down-weighted. */
@@ -223,6 +234,7 @@ export function loadSettings(env: NodeJS.ProcessEnv, argv: readonly string[] = [
     logLevel: e.CROWDANIM_LOG_LEVEL ?? (env.NODE_ENV === 'test' ? 'silent' : 'info'),
     shutdownTimeoutMs: e.CROWDANIM_SHUTDOWN_TIMEOUT_MS,
     goldRate: e.CROWDANIM_GOLD_RATE,
+    pairShare: e.CROWDANIM_PAIR_SHARE,
     glitchThreshold: e.CROWDANIM_GLITCH_FLAGS,
     reliabilityThreshold: e.CROWDANIM_RELIABILITY_THRESHOLD,
     refitSeconds: e.CROWDANIM_REFIT_S,

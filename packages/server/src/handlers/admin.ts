@@ -28,3 +28,8 @@ export const adminLog = (services: Services) => async (input: LogInput, _req: Re
 export const refitReliability = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
   res.json(await services.reliability.refit());
 };
+
+/** Refits the Bradley–Terry scores from pair votes now (they refresh in the background too). */
+export const refitComparisons = (services: Services) => async (_input: unknown, _req: Request, res: Response) => {
+  res.json(await services.comparisons.refit());
+};

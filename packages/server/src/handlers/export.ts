@@ -1,7 +1,7 @@
 import type { Request, Response } from 'express';
 import type { Input } from '../http/validate.js';
 import type { exportQuerySchema } from '@crowdanim/core/api';
-import { SOLUTION_COLUMNS, VOTE_COLUMNS } from '../services/export.js';
+import { PAIR_VOTE_COLUMNS, SOLUTION_COLUMNS, VOTE_COLUMNS } from '../services/export.js';
 import { writeExport, type ExportChunk } from '../services/export-stream.js';
 import type { Services } from '../services/index.js';
 
@@ -20,3 +20,6 @@ export const exportSolutions = (services: Services) => (input: ExportInput, _req
 
 export const exportVotes = (services: Services) => (input: ExportInput, _req: Request, res: Response) =>
   stream(res, input.query.format, 'votes', VOTE_COLUMNS, (after) => services.exports.voteChunk(after));
+
+export const exportPairVotes = (services: Services) => (input: ExportInput, _req: Request, res: Response) =>
+  stream(res, input.query.format, 'pair-votes', PAIR_VOTE_COLUMNS, (after) => services.exports.pairVoteChunk(after));

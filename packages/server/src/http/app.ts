@@ -1,3 +1,4 @@
+import { DEFAULT_PAIR_SHARE } from '../config/env.js';
 import express, { type Express } from 'express';
 import type { Logger } from 'pino';
 import { DEFAULT_CLIENT_DIR } from '../config/paths.js';
@@ -53,6 +54,8 @@ export interface AppOptions {
   now?: () => number;
   /** Share of tasks that are gold checks, 0..1 (default 0.1). */
   goldRate?: number;
+  /** Share of new tasks that are pairs for clients that can show them (`pairs=1`), 0..1 (default DEFAULT_PAIR_SHARE). */
+  pairShare?: number;
   /** Glitch flags that take a solution out of the gallery's default views (default 3). */
   glitchThreshold?: number;
   /** Gold accuracy or reliability below which a rater's votes are down-weighted (default 0.6). */
@@ -107,6 +110,7 @@ export function createApp(options: AppOptions): CrowdApp {
       assignment: options.assignment ?? 'fewest',
       simulation: options.simulation ?? false,
       goldRate: options.goldRate ?? 0.1,
+      pairShare: options.pairShare ?? DEFAULT_PAIR_SHARE,
       glitchThreshold: options.glitchThreshold ?? 3,
       reliabilityThreshold: options.reliabilityThreshold ?? 0.6,
       refitSeconds: options.refitSeconds ?? 0,

@@ -2,6 +2,7 @@ import type { Db } from '../db/open.js';
 import { AdminLogRepository } from './admin-log.js';
 import { CriticsRepository } from './critics.js';
 import { MetaRepository } from './meta.js';
+import { PairVotesRepository } from './pair-votes.js';
 import { RatersRepository } from './raters.js';
 import { RatingsRepository } from './ratings.js';
 import { SolutionsRepository } from './solutions.js';
@@ -16,6 +17,7 @@ export interface Repositories {
   ratings: RatingsRepository;
   critics: CriticsRepository;
   adminLog: AdminLogRepository;
+  pairVotes: PairVotesRepository;
 }
 
 export function createRepositories(db: Db): Repositories {
@@ -28,5 +30,6 @@ export function createRepositories(db: Db): Repositories {
     ratings: new RatingsRepository(db),
     critics: new CriticsRepository(db),
     adminLog: new AdminLogRepository(db),
+    pairVotes: new PairVotesRepository(db),
   };
 }

@@ -48,6 +48,11 @@ export interface SolutionRow {
   weighted: number | null;
   critic_score: number | null;
   critic_id: number | null;
+  pair_wins: number;
+  pair_losses: number;
+  pair_ties: number;
+  bt_score: number | null;
+  bt_sd: number | null;
 }
 
 export interface SolutionListRow {
@@ -61,6 +66,11 @@ export interface SolutionListRow {
   created_at: number;
   weighted: number | null;
   glitch_flags: number;
+  pair_wins: number;
+  pair_losses: number;
+  pair_ties: number;
+  bt_score: number | null;
+  bt_sd: number | null;
 }
 
 /** What the gallery's lists leave out unless asked: flagged solutions (hidden and gold ones always). */
@@ -78,7 +88,12 @@ export interface SortKey {
   votes: number;
   fitness: number;
   id: number;
+  /** The Bradley–Terry score, NO_COMPARISON without one. */
+  comparison: number;
 }
+
+/** The comparison sort's key of a solution without pair votes: after every scored one (scores are log-odds, far above). */
+export const NO_COMPARISON = -1e9;
 
 export const ORDER: Record<SolutionSort, { order: string; after: string; params: (key: SortKey) => (number | string)[] }> = {
   rating: {
@@ -92,11 +107,18 @@ export const ORDER: Record<SolutionSort, { order: string; after: string; params:
     params: (k) => [k.fitness, k.id],
   },
   recent: { order: 'id DESC', after: 'id < ?', params: (k) => [k.id] },
+  // COALESCE: NULLs sort last in both engines (PostgreSQL puts them first in DESC).
+  comparison: {
+    order: `COALESCE(bt_score, ${NO_COMPARISON}) DESC, id DESC`,
+    after: `(COALESCE(bt_score, ${NO_COMPARISON}), id) < (?, ?)`,
+    params: (k) => [k.comparison, k.id],
+  },
 };
 
-export const LIST_COLUMNS = 'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags';
+export const LIST_COLUMNS =
+  'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags, pair_wins, pair_losses, pair_ties, bt_score, bt_sd';
 export const DETAIL_COLUMNS =
-  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id';
+  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id, s.pair_wins, s.pair_losses, s.pair_ties, s.bt_score, s.bt_sd';
 
 /** What the solutions export reads: a solution row without contributor, leases or config. */
 export type ExportSolutionRow = Pick<

@@ -47,6 +47,7 @@ export class SqliteStore implements Store {
   readonly tasks;
   readonly critics;
   readonly adminLog;
+  readonly pairVotes;
   private readonly running = new Set<string>();
 
   constructor(readonly db: Db) {
@@ -58,6 +59,7 @@ export class SqliteStore implements Store {
     this.tasks = asAsync(this.repos.tasks);
     this.critics = asAsync(this.repos.critics);
     this.adminLog = asAsync(this.repos.adminLog);
+    this.pairVotes = asAsync(this.repos.pairVotes);
   }
 
   get open(): boolean {

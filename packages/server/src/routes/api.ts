@@ -1,9 +1,9 @@
 import { apiRoutes, type OperationId, type RouteAuth, type RouteLimit, type RouteSpec } from '@crowdanim/core/api';
 import express, { type RequestHandler, type Router } from 'express';
-import { exportSolutions, exportVotes } from '../handlers/export.js';
+import { exportPairVotes, exportSolutions, exportVotes } from '../handlers/export.js';
 import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
-import { adminLog, banRater, markGold, refitReliability, setHidden } from '../handlers/admin.js';
+import { adminLog, banRater, markGold, refitComparisons, refitReliability, setHidden } from '../handlers/admin.js';
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
 import { getAnimation, getClip, getPoster, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
@@ -92,10 +92,12 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
     getAnimation: getAnimation(services),
     exportSolutions: exportSolutions(services),
     exportVotes: exportVotes(services),
+    exportPairVotes: exportPairVotes(services),
     markGold: markGold(services),
     setHidden: setHidden(services),
     banRater: banRater(services),
     refitReliability: refitReliability(services),
+    refitComparisons: refitComparisons(services),
     retrainCritic: retrainCritic(services),
     adminLog: adminLog(services),
   };

@@ -91,12 +91,14 @@ forEachEngine(() => {
         expect((await rejection(anonymous.critic(1))).status).toBe(404);
         for (const path of ['/api/critic/model.json', '/api/critic/weights.bin']) expect((await raw(`${base}${path}`)).status, path).toBe(404);
 
-        for (const path of ['/api/export/solutions', '/api/export/votes', '/api/export/solutions?format=csv', '/api/export/votes?format=csv']) expect((await raw(`${base}${path}`)).status, path).toBe(200);
+        for (const path of ['/api/export/solutions', '/api/export/votes', '/api/export/pair-votes', '/api/export/solutions?format=csv', '/api/export/votes?format=csv'])
+          expect((await raw(`${base}${path}`)).status, path).toBe(200);
 
         const admin = anonymous.withToken(ADMIN_TOKEN);
         expect((await admin.admin.setHidden(id, false)).action).toBeTruthy();
         expect((await admin.admin.setBanned(rater.raterId, false)).target).toContain(rater.raterId);
         expect((await admin.admin.refitReliability()).votes).toBe(1);
+        expect((await admin.admin.refitComparisons()).pairVotes).toBe(0);
         expect((await admin.admin.retrainCritic()).outcome).toBe('rejected');
         expect((await admin.admin.setGold(id, 'good')).action).toBeTruthy();
         expect((await admin.admin.log({ limit: 10 })).items.map((entry) => entry.action)).toEqual(['gold', 'critic_retrain', 'unban', 'unhide']);

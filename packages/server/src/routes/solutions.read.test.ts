@@ -75,7 +75,7 @@ forEachEngine(() => {
     it('rejects a bad query (400 invalid_request)', async () => {
       const h = await makeApp();
       await insertSolution(h.app);
-      for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'cursor=0', 'cursor=1_2_3', 'cursor=0.5_1_2_3_4', 'cursor=0.5_-1_2_3', 'limit=1&limit=2']) {
+      for (const query of ['limit=101', 'limit=0', 'limit=abc', 'sort=best', 'cursor=%%%', 'cursor=bm9wZQ', 'cursor=0', 'cursor=1_2_3', 'cursor=0.5_1_2_3_4_5', 'cursor=0.5_1_2_3_x', 'cursor=0.5_-1_2_3', 'limit=1&limit=2']) {
         const res = await request(h.app).get(`/api/solutions?${query}`);
         expect(res.status, query).toBe(400);
         expect(errorCode(res)).toBe('invalid_request');

@@ -35,6 +35,8 @@ export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 
 /** The operator's export (pnpm crowd:export) adds the gold checks. */
 export const GOLD_SOLUTION_COLUMNS = [...SOLUTION_COLUMNS, 'gold', 'goldVotes', 'goldAverage'] as const;
 export const GOLD_VOTE_COLUMNS = [...VOTE_COLUMNS, 'gold'] as const;
+export const PAIR_VOTE_COLUMNS = ['id', 'rater', 'left', 'right', 'choice', 'createdAt', 'simulated'] as const;
+export const GOLD_PAIR_VOTE_COLUMNS = [...PAIR_VOTE_COLUMNS, 'gold'] as const;
 
 /**
  * Everything for research, streamed in id order: solutions with their
@@ -109,6 +111,28 @@ export class ExportService {
         createdAt: new Date(row.created_at).toISOString(),
         simulated: row.simulated === 1,
         glitch: row.glitch === 1,
+        ...(scope.gold ? { gold: row.gold === 1 } : {}),
+      });
+    }
+    return { records, lastId };
+  }
+
+  /** Pair votes after `afterId`, the rater under the same pseudonym as in the votes; without `scope.gold`, votes on gold pairs are left out. */
+  async pairVoteChunk(afterId: number, scope: ExportScope = { gold: false }): Promise<{ records: ExportRecord[]; lastId: number }> {
+    const key = await this.key();
+    const records: ExportRecord[] = [];
+    let lastId = afterId;
+    for (const row of await this.repos.pairVotes.exportChunk(afterId, CHUNK)) {
+      lastId = Number(row.id);
+      if (!scope.gold && row.gold === 1) continue;
+      records.push({
+        id: Number(row.id),
+        rater: createHmac('sha256', key).update(row.rater_id).digest('hex').slice(0, 16),
+        left: Number(row.left_id),
+        right: Number(row.right_id),
+        choice: row.choice,
+        createdAt: new Date(Number(row.created_at)).toISOString(),
+        simulated: row.simulated === 1,
         ...(scope.gold ? { gold: row.gold === 1 } : {}),
       });
     }

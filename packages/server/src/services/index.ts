@@ -4,6 +4,7 @@ import { AdminService } from './admin.js';
 import { AnimationExportService } from './animation-export.js';
 import { PosterService } from './poster.js';
 import { LeaderboardService } from './leaderboards.js';
+import { ComparisonService } from './comparisons.js';
 import { ReliabilityService } from './reliability.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import { CriticRetrainer, type CriticRetrainSettings } from './critic-retrainer.js';
@@ -24,6 +25,8 @@ export interface ServiceSettings {
   simulation: boolean;
   /** Share of tasks that are gold checks (0..1). */
   goldRate: number;
+  /** Share of new tasks that are pairs, for clients that can show them (0..1). */
+  pairShare: number;
   /** Glitch flags that take a solution out of the gallery's default views. */
   glitchThreshold: number;
   /** Gold accuracy or reliability below which a rater is down-weighted. */
@@ -48,6 +51,8 @@ export interface Services {
   posters: PosterService;
   criticRetrainer: CriticRetrainer;
   reliability: ReliabilityService;
+  /** The Bradley–Terry scores from pair votes. */
+  comparisons: ComparisonService;
   admin: AdminService;
   leaderboards: LeaderboardService;
   /** The rating loop's writes (services/rating-loop/; SQLite: the group commit they share). */
@@ -71,13 +76,15 @@ export function createServices(
   const leaderboards = new LeaderboardService(repos, now);
   const raters = new RaterService(repos, now, settings.simulation, () => leaderboards.invalidate());
   const reliability = new ReliabilityService(repos, { threshold: settings.reliabilityThreshold, refitMs: settings.refitSeconds * 1000 }, logger);
+  // Comparison scores are cheap to fit and a rater expects to see a pair vote count soon: every 2 s at most, off with the reliability fit's 0.
+  const comparisons = new ComparisonService(repos, { refitMs: settings.refitSeconds > 0 ? Math.min(settings.refitSeconds * 1000, 2000) : 0 }, logger);
   const criticRetrainer = new CriticRetrainer(repos, criticComputer, settings.criticRetrain, now, logger);
   const solutions = new SolutionService(repos, resim, now, settings.glitchThreshold);
   let started: Promise<void> | undefined;
   const onVote = () => criticRetrainer.noteVotes(1);
   const loop = createRatingLoop(
     repos,
-    { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate, simulation: settings.simulation },
+    { targetVotes: settings.targetVotes, leaseMs: settings.leaseSeconds * 1000, assignment: settings.assignment, goldRate: settings.goldRate, simulation: settings.simulation, pairShare: settings.pairShare },
     now,
     onVote,
   );
@@ -94,11 +101,13 @@ export function createServices(
     critics: new CriticService(repos, () => waitingFor(criticRetrainer)),
     criticRetrainer,
     reliability,
+    comparisons,
     admin: new AdminService(repos, reliability, now, logger, () => raters.refreshBans()),
     leaderboards,
     writes: loop.writes,
     start: () => {
       reliability.start();
+      comparisons.start();
       raters.start();
       started ??= Promise.all([raters.ready(), criticRetrainer.start()]).then(() => undefined);
       return started;

@@ -1,10 +1,10 @@
-import type { SolutionSource } from '@crowdanim/core/api';
+import type { ComparisonScore, SolutionSource } from '@crowdanim/core/api';
 import type { SolutionDetail, SolutionSummary, UploadResult } from '@crowdanim/core/schema';
 import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { wilsonInterval } from '../domain/wilson.js';
 import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
-import type { NewSolutionRow, SolutionListRow, SolutionSort, SortKey } from '../repositories/solutions.js';
+import { NO_COMPARISON, type NewSolutionRow, type SolutionListRow, type SolutionSort, type SortKey } from '../repositories/solutions.js';
 import type { Store } from '../repositories/store.js';
 import { ResimBusyError, ResimRejectedError, ResimTimeoutError } from '../resim/errors.js';
 import type { ResimJob, ResimResult } from '../resim/pool.js';
@@ -70,11 +70,24 @@ function summary(row: SolutionListRow, glitchThreshold: number): SolutionSummary
     weighted: row.weighted,
     glitchFlags: row.glitch_flags,
     flagged: row.glitch_flags >= glitchThreshold,
+    comparison: comparisonOf(row),
     createdAt: iso(row.created_at),
   };
 }
 
-const sortKey = (row: SolutionListRow): SortKey => ({ wilson: row.wilson_lower, votes: row.vote_count, fitness: row.fitness, id: row.id });
+/** The Bradley–Terry score with its tallies; null before the first pair vote (or before the first fit that saw it). */
+function comparisonOf(row: Pick<SolutionListRow, 'pair_wins' | 'pair_losses' | 'pair_ties' | 'bt_score' | 'bt_sd'>): ComparisonScore | null {
+  if (row.bt_score === null || row.bt_sd === null) return null;
+  return { score: row.bt_score, sd: row.bt_sd, wins: row.pair_wins, losses: row.pair_losses, ties: row.pair_ties };
+}
+
+const sortKey = (row: SolutionListRow): SortKey => ({
+  wilson: row.wilson_lower,
+  votes: row.vote_count,
+  fitness: row.fitness,
+  id: row.id,
+  comparison: row.bt_score ?? NO_COMPARISON,
+});
 
 export class SolutionService {
   private readonly critic = new LatestCriticScorer();

@@ -132,6 +132,7 @@ const TABLES = [
   ['solution_payloads', 'solution_id'],
   ['tasks', 'id'],
   ['ratings', 'id'],
+  ['pair_votes', 'id'],
   ['meta', 'key'],
   ['schema_migrations', 'version'],
   ['admin_log', 'id'],

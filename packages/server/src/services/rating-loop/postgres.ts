@@ -2,7 +2,8 @@ import type pg from 'pg';
 import type { GroupCommitStats } from '../../db/group-commit.js';
 import { inTransaction } from '../../db/pg/pool.js';
 import { rows, statement } from '../../repositories/pg/query.js';
-import type { LoopWrites, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
+import type { LoopWrites, PairChoice, PairVoteResult, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
+import { assertKind, choosePartner, drawsPair, FIRST_CANDIDATES, PARTNER_CANDIDATES, pairOutcome, placeSides, type PairCandidate } from './pair-rules.js';
 import { TASK_FOR_VOTE_COLUMNS, type TaskForVote, type TaskRow } from './rows.js';
 import {
   alreadyRated,
@@ -13,6 +14,7 @@ import {
   eligibleSql,
   openLimit,
   openTaskToGive,
+  pairEligibleSql,
   POLICY_QUEUES,
   releaseFreesLease,
   SweepSchedule,
@@ -20,9 +22,19 @@ import {
   type AssignmentQueue,
 } from './rules.js';
 
-/** Eligibility ($1 the rater, $2 the solution of the rater's other open task or 0), and the same with `?` placeholders (rater, except, rater). */
-const ELIGIBLE = eligibleSql('$1', '$2');
-const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[12]/g, '?');
+/** Eligibility ($1 the rater, $2 and $3 the solutions of the rater's other open task or 0), and the same with `?` placeholders (rater, except, except2, rater). */
+const ELIGIBLE = eligibleSql('$1', '$2', '$3');
+const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[123]/g, '?');
+/** A pair side's eligibility: $1 the rater, $2 and $3 the solutions to avoid. */
+const PAIR_ELIGIBLE = pairEligibleSql('$1', '$2', '$3');
+
+type Except = { except: number; except2: number };
+
+interface TallyRow {
+  pair_wins: number;
+  pair_losses: number;
+  pair_ties: number;
+}
 
 /**
  * The rating loop on PostgreSQL, correct with any number of instances on
@@ -60,37 +72,100 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     private readonly onVote: () => void = () => {},
   ) {}
 
-  assign(raterId: string, ahead = false): Promise<Task | undefined> {
+  assign(raterId: string, ahead = false, pairs = false): Promise<Task | undefined> {
     return this.track(async () => {
       const now = this.now();
       if (this.schedule.due(now)) await this.sweep(now);
       return inTransaction(this.pool, async (client) => {
         await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
         const open = openTaskToGive(
-          await rows<{ id: number; solution_id: number; expires_at: number }>(
+          await rows<TaskRow>(
             client,
-            'SELECT id, solution_id, expires_at FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ? ORDER BY id LIMIT ?',
+            `SELECT * FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ?${pairs ? '' : ' AND other_solution_id IS NULL'} ORDER BY id LIMIT ?`,
             [raterId, now, openLimit(ahead)],
           ),
           ahead,
         );
-        if (open.given) return { taskId: open.given.id, solutionId: open.given.solution_id, expiresAt: open.given.expires_at };
-        const solutionId = await this.pick(client, raterId, open.except);
-        if (solutionId === undefined) return undefined;
+        if (open.given) return taskAnswer(open.given);
+        const except: Except = { except: open.except, except2: open.except2 };
         const expiresAt = now + this.settings.leaseMs;
+        if (drawsPair(this.settings.pairShare, pairs)) {
+          const pair = await this.assignPair(client, raterId, now, expiresAt, except);
+          if (pair) return pair;
+        }
+        const solutionId = await this.pick(client, raterId, except);
+        if (solutionId === undefined) return undefined;
         this.schedule.leased(expiresAt);
         if (drawsGold(this.settings.goldRate)) {
-          const gold = await client.query<{ id: number }>(statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, open.except]));
+          const gold = await client.query<{ id: number }>(
+            statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except.except, except.except2]),
+          );
           if (gold.rows[0]) {
-            const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1);
+            const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1, null);
             return { taskId, solutionId: gold.rows[0].id, expiresAt };
           }
         }
-        const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0);
+        const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0, null);
         await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
         return { taskId, solutionId, expiresAt };
       });
     });
+  }
+
+  /**
+   * A new pair task (see the SQLite engine's assignPair): both sides locked
+   * with FOR UPDATE SKIP LOCKED and their pair load re-checked against the
+   * target, as a single lease locks its solution.
+   */
+  private async assignPair(client: pg.PoolClient, raterId: string, now: number, expiresAt: number, except: Except): Promise<Task | undefined> {
+    const target = this.settings.targetVotes;
+    const firsts = await rows<PairCandidate & { skeleton: string }>(
+      client,
+      `SELECT id, skeleton, parent_id, pair_load, bt_score, bt_sd, critic_score FROM solutions
+       WHERE gold IS NULL AND pair_load < ? AND ${PAIR_ELIGIBLE.replaceAll(/\$[123]/g, '?')}
+       ORDER BY pair_load, shuffle < ?, shuffle LIMIT ${FIRST_CANDIDATES} FOR UPDATE SKIP LOCKED`,
+      [target, raterId, except.except, except.except2, drawShuffle()],
+    );
+    for (const first of firsts) {
+      const candidates = await rows<PairCandidate>(
+        client,
+        `SELECT id, parent_id, pair_load, bt_score, bt_sd, critic_score FROM solutions
+         WHERE gold IS NULL AND skeleton = ? AND pair_load < ? AND id <> ? AND ${PAIR_ELIGIBLE.replaceAll(/\$[123]/g, '?')}
+           AND NOT EXISTS (SELECT 1 FROM pair_votes p WHERE p.rater_id = ? AND p.left_id = ? AND p.right_id = solutions.id)
+           AND NOT EXISTS (SELECT 1 FROM pair_votes p WHERE p.rater_id = ? AND p.left_id = solutions.id AND p.right_id = ?)
+         ORDER BY pair_load LIMIT ${PARTNER_CANDIDATES} FOR UPDATE SKIP LOCKED`,
+        [first.skeleton, target, first.id, raterId, except.except, except.except2, raterId, first.id, raterId, first.id],
+      );
+      const partner = choosePartner(first, candidates);
+      if (!partner) continue;
+      this.schedule.leased(expiresAt);
+      const gold = drawsGold(this.settings.goldRate) ? await this.pickGoldPair(client, raterId, first.skeleton, except) : undefined;
+      const sides = gold ?? placeSides(first.id, partner.id);
+      const taskId = await this.insertTask(client, raterId, sides.left, now, expiresAt, gold ? 1 : 0, sides.right);
+      if (!gold) {
+        await client.query(
+          statement('UPDATE solutions SET pair_leases = pair_leases + 1, pair_load = pair_load + 1, shuffle = $1 WHERE id = ANY($2::bigint[])', [drawShuffle(), [sides.left, sides.right]]),
+        );
+      }
+      return { taskId, solutionId: sides.left, otherSolutionId: sides.right, expiresAt };
+    }
+    return undefined;
+  }
+
+  /** A poor gold and a good gold of one skeleton that the rater has not compared, in a random order. */
+  private async pickGoldPair(client: pg.PoolClient, raterId: string, skeleton: string, except: Except): Promise<{ left: number; right: number } | undefined> {
+    const [pair] = await rows<{ poor: number; good: number }>(
+      client,
+      `SELECT p.id AS poor, g.id AS good FROM solutions p JOIN solutions g ON g.skeleton = p.skeleton AND g.gold = 1
+       WHERE p.gold = 0 AND p.skeleton = ?
+         AND p.hidden = 0 AND g.hidden = 0
+         AND (p.contributor_id IS NULL OR p.contributor_id <> ?) AND (g.contributor_id IS NULL OR g.contributor_id <> ?)
+         AND p.id NOT IN (?, ?) AND g.id NOT IN (?, ?)
+         AND NOT EXISTS (SELECT 1 FROM pair_votes v WHERE v.rater_id = ? AND ((v.left_id = p.id AND v.right_id = g.id) OR (v.left_id = g.id AND v.right_id = p.id)))
+       ORDER BY random() LIMIT 1`,
+      [skeleton, raterId, raterId, except.except, except.except2, except.except, except.except2, raterId],
+    );
+    return pair ? placeSides(pair.poor, pair.good) : undefined;
   }
 
   /** See TaskAssigner.release: the task row locked, as a vote locks it. */
@@ -100,7 +175,14 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
         const task = (await rows<TaskRow>(client, 'SELECT * FROM tasks WHERE id = ? FOR UPDATE', [taskId]))[0];
         if (!assertReleasable(task, raterId, taskId) || !task) return;
         await client.query(statement('UPDATE tasks SET released = 1 WHERE id = $1', [taskId]));
-        if (releaseFreesLease(task)) await client.query(statement('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = $1', [task.solution_id]));
+        if (!releaseFreesLease(task)) return;
+        if (task.other_solution_id === null) {
+          await client.query(statement('UPDATE solutions SET open_leases = open_leases - 1, load = load - 1 WHERE id = $1', [task.solution_id]));
+        } else {
+          await client.query(
+            statement('UPDATE solutions SET pair_leases = pair_leases - 1, pair_load = pair_load - 1 WHERE id = ANY($1::bigint[])', [[task.solution_id, task.other_solution_id]]),
+          );
+        }
       }),
     );
   }
@@ -111,6 +193,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
       const result = await inTransaction(this.pool, async (client) => {
         const task = (await rows<TaskForVote>(client, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`, [taskId]))[0];
         assertVotable(task, raterId, taskId, now);
+        assertKind(task, 'single');
         const effect = voteEffect(task, value);
         const inserted = await client.query(statement(
           `INSERT INTO ratings (rater_id, solution_id, task_id, value, created_at, simulated, gold, glitch) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
@@ -143,6 +226,49 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     });
   }
 
+  votePair(raterId: string, taskId: number, choice: PairChoice): Promise<PairVoteResult> {
+    return this.track(async () => {
+      const now = this.now();
+      const result = await inTransaction(this.pool, async (client) => {
+        const task = (await rows<TaskRow>(client, 'SELECT * FROM tasks WHERE id = ? FOR UPDATE', [taskId]))[0];
+        assertVotable(task, raterId, taskId, now);
+        assertKind(task, 'pair');
+        const left = task.solution_id;
+        const right = task.other_solution_id!;
+        await client.query(
+          statement('INSERT INTO pair_votes (rater_id, task_id, left_id, right_id, choice, created_at, simulated, gold) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)', [
+            raterId,
+            taskId,
+            left,
+            right,
+            choice,
+            now,
+            this.settings.simulation ? 1 : 0,
+            task.gold === 1 ? 1 : 0,
+          ]),
+        );
+        await client.query(statement('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]));
+        const tally = async (id: number, delta: { wins: number; losses: number; ties: number } | undefined) => {
+          const [row] = delta
+            ? await rows<TallyRow>(
+                client,
+                `UPDATE solutions SET pair_leases = pair_leases - 1, pair_wins = pair_wins + ?, pair_losses = pair_losses + ?, pair_ties = pair_ties + ?
+                 WHERE id = ? RETURNING pair_wins, pair_losses, pair_ties`,
+                [delta.wins, delta.losses, delta.ties, id],
+              )
+            : await rows<TallyRow>(client, 'SELECT pair_wins, pair_losses, pair_ties FROM solutions WHERE id = ?', [id]);
+          if (!row) throw new Error(`solution ${id} vanished while voting`);
+          return { solutionId: id, wins: row.pair_wins, losses: row.pair_losses, ties: row.pair_ties };
+        };
+        // A gold pair scores the rater and leaves the tallies alone.
+        const outcome = task.gold === 1 ? undefined : pairOutcome(choice);
+        return { kind: 'pair' as const, left: await tally(left, outcome?.left), right: await tally(right, outcome?.right) };
+      });
+      this.onVote();
+      return result;
+    });
+  }
+
   /** Resolves once no lease or vote of this instance is under way. */
   idle(): Promise<void> {
     if (this.inFlight === 0) return Promise.resolve();
@@ -165,14 +291,12 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     }
   }
 
-  private async insertTask(client: pg.PoolClient, raterId: string, solutionId: number, now: number, expiresAt: number, gold: 0 | 1): Promise<number> {
-    const inserted = await rows<{ id: number }>(client, 'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at, gold) VALUES (?, ?, ?, ?, ?) RETURNING id', [
-      raterId,
-      solutionId,
-      now,
-      expiresAt,
-      gold,
-    ]);
+  private async insertTask(client: pg.PoolClient, raterId: string, solutionId: number, now: number, expiresAt: number, gold: 0 | 1, other: number | null): Promise<number> {
+    const inserted = await rows<{ id: number }>(
+      client,
+      'INSERT INTO tasks (rater_id, solution_id, issued_at, expires_at, gold, other_solution_id) VALUES (?, ?, ?, ?, ?, ?) RETURNING id',
+      [raterId, solutionId, now, expiresAt, gold, other],
+    );
     return inserted[0]!.id;
   }
 
@@ -184,7 +308,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
    * each step takes only a row no other transaction holds (SKIP LOCKED), and
    * PostgreSQL re-checks the row's load against the target once locked.
    */
-  private async pick(client: pg.PoolClient, raterId: string, except: number): Promise<number | undefined> {
+  private async pick(client: pg.PoolClient, raterId: string, except: Except): Promise<number | undefined> {
     const from = drawShuffle();
     for (const queue of POLICY_QUEUES[this.settings.assignment]) {
       const picked = await this.pickIn(client, raterId, except, from, queue);
@@ -194,7 +318,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   }
 
   /** One policy queue, the tie at the lowest load broken at `from`. */
-  private async pickIn(client: pg.PoolClient, raterId: string, except: number, from: number, queue: AssignmentQueue): Promise<number | undefined> {
+  private async pickIn(client: pg.PoolClient, raterId: string, { except, except2 }: Except, from: number, queue: AssignmentQueue): Promise<number | undefined> {
     const uncertain = queue.kind === 'active' ? (queue.uncertain ? 1 : 0) : undefined;
     const target = this.settings.targetVotes;
     const flags = uncertain === undefined ? '' : 'settled = 0 AND uncertain = ? AND ';
@@ -204,7 +328,7 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     const [lowest] = await rows<{ id: number; load: number; critic_margin: number }>(
       client,
       `SELECT id, load, critic_margin FROM solutions WHERE ${flags}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1`,
-      [...queueParams, target, raterId, except, raterId],
+      [...queueParams, target, raterId, except, except2, raterId],
     );
     if (!lowest) return undefined;
     const margin = uncertain === undefined ? '' : 'critic_margin = ? AND ';
@@ -212,13 +336,13 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     const [atFrom] = await rows<{ id: number }>(
       client,
       `SELECT id FROM solutions WHERE ${flags}load = ? AND ${margin}shuffle >= ? AND load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
-      [...queueParams, lowest.load, ...marginParams, from, target, raterId, except, raterId],
+      [...queueParams, lowest.load, ...marginParams, from, target, raterId, except, except2, raterId],
     );
     if (atFrom) return atFrom.id;
     const [any] = await rows<{ id: number }>(
       client,
       `SELECT id FROM solutions WHERE ${flags}load < ? AND ${eligible} ORDER BY ${order} LIMIT 1 FOR UPDATE SKIP LOCKED`,
-      [...queueParams, target, raterId, except, raterId],
+      [...queueParams, target, raterId, except, except2, raterId],
     );
     return any?.id;
   }
@@ -229,12 +353,20 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
       const lock = await client.query<{ locked: boolean }>(statement('SELECT pg_try_advisory_xact_lock(hashtext(current_schema() || $1)) AS locked', ['crowdanim:lease-sweep']));
       if (!lock.rows[0]!.locked) return undefined;
       await client.query(statement(
+        // One UPDATE of solutions per statement: a row updated by two of its CTEs would keep only one change.
         `WITH released AS (
-           UPDATE tasks SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= $1 RETURNING solution_id, gold
-         ), counts AS (
-           SELECT solution_id, count(*)::int AS n FROM released WHERE gold = 0 GROUP BY solution_id
+           UPDATE tasks SET released = 1 WHERE used = 0 AND released = 0 AND expires_at <= $1 RETURNING solution_id, other_solution_id, gold
+         ), sides AS (
+           SELECT solution_id AS id, CASE WHEN other_solution_id IS NULL THEN 1 ELSE 0 END AS single, CASE WHEN other_solution_id IS NULL THEN 0 ELSE 1 END AS pair
+           FROM released WHERE gold = 0
+           UNION ALL
+           SELECT other_solution_id, 0, 1 FROM released WHERE gold = 0 AND other_solution_id IS NOT NULL
+         ), totals AS (
+           SELECT id, sum(single)::int AS singles, sum(pair)::int AS pairs FROM sides GROUP BY id
          )
-         UPDATE solutions s SET open_leases = s.open_leases - counts.n, load = s.load - counts.n FROM counts WHERE s.id = counts.solution_id`,
+         UPDATE solutions s SET open_leases = s.open_leases - totals.singles, load = s.load - totals.singles,
+           pair_leases = s.pair_leases - totals.pairs, pair_load = s.pair_load - totals.pairs
+         FROM totals WHERE s.id = totals.id`,
         [now]));
       const earliest = await rows<{ next: number | null }>(client, 'SELECT min(expires_at) AS next FROM tasks WHERE used = 0 AND released = 0');
       return earliest[0]?.next ?? null;
@@ -242,4 +374,11 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     // A lease made later anywhere expires at least leaseMs after now.
     if (next !== undefined) this.schedule.swept(next ?? undefined, now + this.settings.leaseMs);
   }
+}
+
+/** An open task as the lease answers it. */
+function taskAnswer(task: TaskRow): Task {
+  const answer: Task = { taskId: Number(task.id), solutionId: Number(task.solution_id), expiresAt: Number(task.expires_at) };
+  if (task.other_solution_id !== null) answer.otherSolutionId = Number(task.other_solution_id);
+  return answer;
 }

@@ -9,6 +9,8 @@ export interface TaskRow {
   released: number;
   /** 1 for a gold check: it holds no lease count on its solution. */
   gold: number;
+  /** A pair task's right-hand solution (solution_id is the left one); null for a single task (migration 008). */
+  other_solution_id: number | null;
 }
 
 /** A task with its solution's current vote counts and flags (what a vote needs). */

@@ -13,6 +13,7 @@ const task = (fields: Partial<TaskForVote> = {}): TaskForVote => ({
   used: 0,
   released: 0,
   gold: 0,
+  other_solution_id: null,
   vote_sum: 2,
   vote_count: 3,
   uncertain: 1,
@@ -71,12 +72,17 @@ describe('the rating loop’s rules, without a database', () => {
     expect(voteEffect(task({ vote_sum: 1, vote_count: 2, uncertain: 1, settled: 0 }), 0).flagsChanged).toBe(false);
   });
 
-  it('gives the open task again, or the solution a new one must avoid', () => {
-    const open = [{ id: 1, solution_id: 10 }, { id: 2, solution_id: 11 }];
+  it('gives the open task again, or the solutions a new one must avoid', () => {
+    const open = [
+      { id: 1, solution_id: 10, other_solution_id: null },
+      { id: 2, solution_id: 11, other_solution_id: null },
+    ];
     expect(openTaskToGive(open, false)).toEqual({ given: open[0] });
     expect(openTaskToGive(open, true)).toEqual({ given: open[1] });
-    expect(openTaskToGive(open.slice(0, 1), true)).toEqual({ given: undefined, except: 10 });
-    expect(openTaskToGive([], false)).toEqual({ given: undefined, except: 0 });
+    expect(openTaskToGive(open.slice(0, 1), true)).toEqual({ given: undefined, except: 10, except2: 0 });
+    expect(openTaskToGive([], false)).toEqual({ given: undefined, except: 0, except2: 0 });
+    // An open pair: the task fetched ahead avoids both of its solutions.
+    expect(openTaskToGive([{ id: 3, solution_id: 12, other_solution_id: 13 }], true)).toEqual({ given: undefined, except: 12, except2: 13 });
   });
 
   it('draws gold checks at the configured share, never at 0', () => {
@@ -96,12 +102,13 @@ describe('the rating loop’s rules, without a database', () => {
   });
 
   it('writes eligibility with the placeholders each engine uses', () => {
-    const sql = eligibleSql('$1', '$2');
+    const sql = eligibleSql('$1', '$2', '$3');
     expect(sql).toContain('hidden = 0');
     expect(sql).toContain('contributor_id <> $1');
     expect(sql).toContain('id <> $2');
+    expect(sql).toContain('id <> $3');
     expect(sql).toContain('r.rater_id = $1');
-    expect(eligibleSql('@rater', '@except')).not.toContain('$');
+    expect(eligibleSql('@rater', '@except', '@except2')).not.toContain('$');
   });
 
   it('sweeps when a lease may have expired, and not before', () => {

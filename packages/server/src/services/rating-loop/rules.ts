@@ -40,15 +40,20 @@ export const POLICY_QUEUES: Record<AssignmentPolicyId, readonly AssignmentQueue[
 };
 
 /**
- * Which solutions a rater may be given, as an SQL condition on a row of
- * `solutions` (both engines' dialects read it): never hidden, never the
- * rater's own, never one the rater rated, never `except` (the solution of
- * the rater's other open task; 0: none), so a task fetched ahead is never
- * the same solution. `rater` and `except` are the placeholders to use.
+ * Which solutions a rater may be given as a single task, as an SQL
+ * condition on a row of `solutions` (both engines' dialects read it): never
+ * hidden, never the rater's own, never one the rater rated, never `except`
+ * or `except2` (the solutions of the rater's other open task; 0: none), so
+ * a task fetched ahead never shows the same solution. `rater`, `except` and
+ * `except2` are the placeholders to use.
  */
-export const eligibleSql = (rater: string, except: string): string =>
-  `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> ${rater}) AND id <> ${except}
+export const eligibleSql = (rater: string, except: string, except2: string): string =>
+  `${pairEligibleSql(rater, except, except2)}
   AND NOT EXISTS (SELECT 1 FROM ratings r WHERE r.rater_id = ${rater} AND r.solution_id = solutions.id)`;
+
+/** The same for a side of a pair: a solution the rater rated alone may still be compared (a rater never gets the same two twice, pair-rules.ts). */
+export const pairEligibleSql = (rater: string, except: string, except2: string): string =>
+  `hidden = 0 AND (contributor_id IS NULL OR contributor_id <> ${rater}) AND id <> ${except} AND id <> ${except2}`;
 
 /** A rater holds at most this many open tasks: the one shown and the one fetched ahead. */
 export const MAX_OPEN_TASKS = 2;
@@ -56,11 +61,14 @@ export const MAX_OPEN_TASKS = 2;
 /**
  * What the rater's open tasks (oldest first, at most `openLimit(ahead)`)
  * answer: the task to give again, or, when a new one is needed, the
- * solution it must not be on (0: none).
+ * solutions it must not be on (those of the open task; 0: none).
  */
-export function openTaskToGive<T extends { solution_id: number }>(open: readonly T[], ahead: boolean): { given: T } | { given: undefined; except: number } {
+export function openTaskToGive<T extends { solution_id: number; other_solution_id: number | null }>(
+  open: readonly T[],
+  ahead: boolean,
+): { given: T } | { given: undefined; except: number; except2: number } {
   const given = open[ahead ? 1 : 0];
-  return given ? { given } : { given: undefined, except: open[0]?.solution_id ?? 0 };
+  return given ? { given } : { given: undefined, except: open[0]?.solution_id ?? 0, except2: open[0]?.other_solution_id ?? 0 };
 }
 
 /** How many open tasks a lease reads: the first, or with `ahead` the first two. */
@@ -83,7 +91,7 @@ export const drawsGold = (goldRate: number): boolean => goldRate > 0 && uniform(
  * Whether a vote on a task may be recorded: only by the rater it was issued
  * to, only once, only before its lease expires.
  */
-export function assertVotable(task: TaskForVote | undefined, raterId: string, taskId: number, now: number): asserts task is TaskForVote {
+export function assertVotable<T extends TaskRow>(task: T | undefined, raterId: string, taskId: number, now: number): asserts task is T {
   if (!task) throw notFound(`no task ${taskId}`);
   if (task.rater_id !== raterId) throw forbidden(`task ${taskId} was issued to another rater`);
   if (task.used === 1) throw conflict('task_used', `task ${taskId} has already been rated`);
@@ -105,7 +113,7 @@ export function assertReleasable(task: TaskRow | undefined, raterId: string, tas
 }
 
 /** Whether handing `task` back frees a lease count on its solution (gold checks hold none). */
-export const releaseFreesLease = (task: TaskRow): boolean => task.gold === 0;
+export const releaseFreesLease = (task: Pick<TaskRow, 'gold'>): boolean => task.gold === 0;
 
 export const alreadyRated = (solutionId: number) => conflict('already_rated', `this rater has already rated solution ${solutionId}`);
 
