@@ -51,12 +51,14 @@ async function main(argv: string[]): Promise<number> {
       ...(numbers.epochs !== undefined ? { epochs: numbers.epochs } : {}),
       now: Date.now,
     });
-    const { auc, accuracy, folds } = trained.metrics;
+    const { auc, accuracy, folds, pairAccuracy, heldOutPairs } = trained.metrics;
     console.log(
       `critic ${trained.id}: ${trained.solutions} rated solutions (${trained.ratings} ratings); held-out metrics from ${folds}-fold cross-validation (each solution scored by a critic trained without it), the stored critic trained on all`,
     );
-    console.log(`critic_auc: ${auc.toFixed(3)}`);
+    // NaN as before when the binary labels are of one class (or none): the AUC is undefined.
+    console.log(`critic_auc: ${auc === null ? 'NaN' : auc.toFixed(3)}`);
     console.log(`critic_accuracy: ${accuracy.toFixed(3)}`);
+    if (pairAccuracy !== null) console.log(`critic_pair_accuracy: ${pairAccuracy.toFixed(3)} (${heldOutPairs} held-out pair votes)`);
     return 0;
   } catch (error) {
     console.error(`critic:train: ${(error as Error).message}`);

@@ -9,7 +9,7 @@ import { createRng } from '../rng/factory.js';
 import { getBuiltInSkeleton } from '../skeleton/registry.js';
 import { FEATURE_COUNT, FEATURE_NAMES, framesOf, motionFeatures, type FrameSource } from './features.js';
 import { CriticScorer, criticLayout, rocAuc } from './model.js';
-import { stratifiedFolds, trainCritic, type CriticSample } from './train.js';
+import { stratifiedFolds, trainCritic, type CriticPair, type CriticSample } from './train.js';
 
 const walker = getBuiltInSkeleton('walker');
 const feature = (values: Float32Array, name: (typeof FEATURE_NAMES)[number]) => values[FEATURE_NAMES.indexOf(name)]!;
@@ -68,6 +68,36 @@ function crowd(count: number, seed: number): CriticSample[] {
     const natural = features[1]! - 0.8 * features[9]! > 0.1;
     return { features, target: natural ? 0.7 + 0.3 * rng.next() : 0.3 * rng.next(), votes: 10 };
   });
+}
+
+/** The crowd's hidden naturalness of a sample (what `crowd` thresholds at 0.1). */
+const naturalness = (s: CriticSample) => s.features[1]! - 0.8 * s.features[9]!;
+
+/**
+ * `count` pair votes between random samples of `samples`, as raters would
+ * answer "which looks more natural?": the side with the higher hidden
+ * naturalness wins with probability sigma(8 * difference), a tie when the two
+ * are within 0.02.
+ */
+function pairVotes(samples: readonly CriticSample[], count: number, seed: number): CriticPair[] {
+  const rng = createRng('seeded', seed);
+  return Array.from({ length: count }, () => {
+    const a = Math.floor(rng.next() * samples.length);
+    const b = (a + 1 + Math.floor(rng.next() * (samples.length - 1))) % samples.length;
+    const d = naturalness(samples[a]!) - naturalness(samples[b]!);
+    const outcome = Math.abs(d) < 0.02 ? 0.5 : rng.next() < 1 / (1 + Math.exp(-8 * d)) ? 1 : 0;
+    return { a, b, outcome };
+  });
+}
+
+/** Share of decisive pairs a scorer orders as the crowd did (equal scores half). */
+function orderedRight(pairs: readonly CriticPair[], score: (i: number) => number): number {
+  const decisive = pairs.filter((p) => p.outcome !== 0.5);
+  const right = decisive.reduce((sum, p) => {
+    const [better, worse] = p.outcome > 0.5 ? [p.a, p.b] : [p.b, p.a];
+    return sum + (score(better) > score(worse) ? 1 : score(better) === score(worse) ? 0.5 : 0);
+  }, 0);
+  return right / decisive.length;
 }
 
 describe('naturalness critic', () => {
@@ -161,5 +191,105 @@ describe('naturalness critic', () => {
     const again = runEpisode(JSON.parse(JSON.stringify(config)), genome);
     expect(again.fitness).toBe(result.fitness);
     expect(runEpisode({ episodeSeconds: 3 }, genome).terms.naturalness).toBe(0);
+  });
+});
+
+describe('naturalness critic from pair preferences', () => {
+  it('learns the hidden rule from pairs alone (no binary vote): held-out pair accuracy, no AUC, the same model for the same Rng', async () => {
+    const samples = crowd(120, 6).map((s) => ({ ...s, votes: 0 }));
+    const pairs = pairVotes(samples, 400, 7);
+    const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 60, pairs });
+    const b = await trainCritic(samples, createRng('seeded', 9), { epochs: 60, pairs });
+    console.log(`pair critic: held-out pair accuracy ${a.metrics.pairAccuracy?.toFixed(3)} over ${a.metrics.heldOutPairs} pairs`);
+    expect(a.metrics).toMatchObject({ auc: null, binarySamples: 0, trainPairs: 400, trainSamples: 120, folds: 5 });
+    expect(a.metrics.pairAccuracy).toBeGreaterThan(0.8);
+    // Nothing binary to judge by: accuracy is the pair accuracy.
+    expect(a.metrics.accuracy).toBe(a.metrics.pairAccuracy);
+    // About a fifth of the pairs have both samples in one fold; ties are never held out.
+    const decisive = pairs.filter((p) => p.outcome !== 0.5).length;
+    expect(a.metrics.heldOutPairs).toBeGreaterThan(0.1 * decisive);
+    expect(a.metrics.heldOutPairs).toBeLessThan(0.35 * decisive);
+    // Bit for bit the same with the same Rng, and not with another.
+    expect(b.model).toEqual(a.model);
+    expect(b.metrics).toEqual(a.metrics);
+    expect(b.outOfFold).toEqual(a.outOfFold);
+    const other = await trainCritic(samples, createRng('seeded', 10), { epochs: 60, pairs });
+    expect(other.model.weights).not.toBe(a.model.weights);
+    // The linear critic's output bias (the genome's last value) gets no gradient from pairs: it stays 0, so
+    // the average training solution scores 0.5 rather than wherever a random level would put it.
+    const genome = decodeGenome(a.model.weights);
+    expect(genome[genome.length - 1]).toBe(0);
+    // The returned critic ranks unseen solutions by the hidden rule.
+    const fresh = crowd(60, 8);
+    const scorer = new CriticScorer(a.model);
+    expect(rocAuc(fresh.map((s) => scorer.score(s.features)), fresh.map((s) => s.target >= 0.5))).toBeGreaterThan(0.85);
+  });
+
+  it('trains when every binary label is in one class, as long as there are pairs: auc null, the pairs rank it', async () => {
+    // Every binary-labelled solution is good; the pairs carry the order.
+    const samples = crowd(100, 11).map((s) => ({ ...s, target: 0.8, votes: 5 }));
+    const pairs = pairVotes(samples, 300, 12);
+    const { model, metrics } = await trainCritic(samples, createRng('seeded', 4), { epochs: 60, pairs });
+    expect(metrics.auc).toBeNull();
+    expect(metrics.binarySamples).toBe(100);
+    expect(metrics.pairAccuracy).toBeGreaterThan(0.75);
+    // Accuracy stays about the binary labels: the critic learnt the level (all good) from them.
+    expect(metrics.accuracy).toBeGreaterThan(0.9);
+    const scorer = new CriticScorer(model);
+    const fresh = crowd(60, 13);
+    expect(rocAuc(fresh.map((s) => scorer.score(s.features)), fresh.map((s) => s.target >= 0.5))).toBeGreaterThan(0.8);
+    // Without the pairs the same labels give no AUC and no pair metric, and still train (the server rejects that critic).
+    const alone = await trainCritic(samples, createRng('seeded', 4), { epochs: 5 });
+    expect(alone.metrics).toMatchObject({ auc: null, pairAccuracy: null, trainPairs: 0, heldOutPairs: 0 });
+  });
+
+  it('holds out the pairs of a fold: pairs that no feature explains give a held-out pair accuracy near chance', async () => {
+    // Random outcomes: the critic can fit them in sample, never out of fold.
+    const samples = crowd(60, 14).map((s) => ({ ...s, votes: 0 }));
+    const rng = createRng('seeded', 15);
+    const pairs = pairVotes(samples, 400, 16).map((p) => ({ ...p, outcome: rng.next() < 0.5 ? 1 : 0 }));
+    const { model, metrics } = await trainCritic(samples, createRng('seeded', 17), { epochs: 100, l2: 0, pairs });
+    const scorer = new CriticScorer(model);
+    const inSample = orderedRight(pairs, (i) => scorer.score(samples[i]!.features));
+    expect(metrics.pairAccuracy).toBeLessThan(0.62);
+    expect(inSample).toBeGreaterThan(metrics.pairAccuracy! + 0.05);
+  });
+
+  it('combines binary votes and pairs in one model; ties are targets of 0.5, never held out', async () => {
+    const samples = crowd(80, 18);
+    const ties = pairVotes(samples, 200, 19).map((p) => ({ ...p, outcome: 0.5 }));
+    const tied = await trainCritic(samples, createRng('seeded', 5), { epochs: 40, pairs: ties });
+    expect(tied.metrics).toMatchObject({ pairAccuracy: null, heldOutPairs: 0, trainPairs: 200, binarySamples: 80 });
+    // Ties pull every pair's scores together: the scores spread less than without them.
+    const plain = await trainCritic(samples, createRng('seeded', 5), { epochs: 40 });
+    const spread = (model: typeof plain.model) => {
+      const scorer = new CriticScorer(model);
+      const scores = samples.map((s) => scorer.score(s.features));
+      return Math.max(...scores) - Math.min(...scores);
+    };
+    expect(spread(tied.model)).toBeLessThan(spread(plain.model));
+    // A few binary labels and many pairs: the pairs, in the same model, rank unseen solutions better than the labels alone.
+    const few = samples.map((s, i) => (i < 16 ? s : { ...s, votes: 0 }));
+    const fresh = crowd(60, 21);
+    const freshAuc = (model: typeof plain.model) => {
+      const scorer = new CriticScorer(model);
+      return rocAuc(fresh.map((s) => scorer.score(s.features)), fresh.map((s) => s.target >= 0.5));
+    };
+    const labelsOnly = await trainCritic(few, createRng('seeded', 5), { epochs: 40 });
+    const both = await trainCritic(few, createRng('seeded', 5), { epochs: 40, pairs: pairVotes(samples, 300, 20) });
+    expect(labelsOnly.metrics).toMatchObject({ binarySamples: 16, trainSamples: 80, pairAccuracy: null });
+    expect(both.metrics).toMatchObject({ binarySamples: 16, trainPairs: 300 });
+    expect(both.metrics.pairAccuracy).toBeGreaterThan(0.75);
+    expect(freshAuc(both.model)).toBeGreaterThan(freshAuc(labelsOnly.model) + 0.1);
+  });
+
+  it('says what is wrong with a pair, and needs binary votes or pairs', async () => {
+    const samples = crowd(10, 2);
+    const rng = () => createRng('seeded', 1);
+    await expect(trainCritic(samples, rng(), { pairs: [{ a: 0, b: 10, outcome: 1 }] })).rejects.toThrow('pair 0: 10 is not a sample index (0..9)');
+    await expect(trainCritic(samples, rng(), { pairs: [{ a: 3, b: 3, outcome: 1 }] })).rejects.toThrow('pair 0: a solution compared with itself (3)');
+    await expect(trainCritic(samples, rng(), { pairs: [{ a: 0, b: 1, outcome: 2 }] })).rejects.toThrow('pair 0: outcome must be in [0, 1], got 2');
+    await expect(trainCritic(samples, rng(), { pairs: [{ a: 0, b: 1, outcome: 1, weight: 0 }] })).rejects.toThrow('pair 0: weight must be a number > 0');
+    await expect(trainCritic(samples.map((s) => ({ ...s, votes: 0 })), rng())).rejects.toThrow('a critic needs binary votes or pair votes to learn from');
   });
 });

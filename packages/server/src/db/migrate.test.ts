@@ -24,9 +24,11 @@ describe('migrations', () => {
       { version: 5, name: 'active_queue_on_demand', applied_at: 42 },
       { version: 6, name: 'critic_export_and_margin', applied_at: 42 },
       { version: 7, name: 'critic_retraining', applied_at: 42 },
+      { version: 8, name: 'pair_votes', applied_at: 42 },
+      { version: 9, name: 'critic_pair_watermark', applied_at: 42 },
     ]);
     const tables = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name").pluck().all();
-    expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks', 'critics', 'admin_log', 'critic_trainings']));
+    expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks', 'critics', 'admin_log', 'critic_trainings', 'pair_votes']));
   });
 
   it('refuse a database newer than this server', () => {

@@ -16,6 +16,7 @@ import type { CriticsRepository } from './critics.js';
 import type { MetaRepository } from './meta.js';
 import type { RatersRepository } from './raters.js';
 import type { FitVote, RatingsRepository } from './ratings.js';
+import type { PairVotesRepository } from './pair-votes.js';
 import type { NewSolutionRow, SolutionsRepository } from './solutions.js';
 import type { TasksRepository } from './tasks.js';
 
@@ -29,6 +30,7 @@ export type RatersStore = Async<
 export type SolutionsStore = Async<Pick<SolutionsRepository, 'insert' | 'exists' | 'get' | 'clip' | 'genome' | 'children' | 'list' | 'count' | 'countComplete' | 'exportChunk'>>;
 export type RatingsStore = Async<Pick<RatingsRepository, 'count' | 'countSimulated' | 'exportChunk' | 'countsForRater' | 'daysForRater'>>;
 export type TasksStore = Async<Pick<TasksRepository, 'countOpen'>>;
+export type PairVotesStore = Async<Pick<PairVotesRepository, 'exportChunk' | 'allForFit' | 'watermark' | 'count' | 'storeScores'>>;
 export type CriticsStore = Async<
   Pick<
     CriticsRepository,
@@ -40,6 +42,9 @@ export type CriticsStore = Async<
     | 'ratingWatermark'
     | 'labelledAt'
     | 'rated'
+    | 'pairVotes'
+    | 'pairWatermark'
+    | 'pairVotesAfter'
     | 'all'
     | 'latestTraining'
     | 'training'
@@ -89,6 +94,8 @@ export interface NewCritic {
   metrics: string;
   tfjsWeights: Uint8Array;
   ratingWatermark: number;
+  /** The newest pair vote's id when its samples were read (0 when not given). */
+  pairWatermark?: number | undefined;
   /** Its model JSON and tfjs model.json once its id is known (it is named by it). */
   named: (id: number) => { model: string; tfjsModel: string };
   /** [solution id, score, margin]. */
@@ -106,6 +113,7 @@ export interface Store {
   readonly tasks: TasksStore;
   readonly critics: CriticsStore;
   readonly adminLog: AdminLogStore;
+  readonly pairVotes: PairVotesStore;
 
   /** Applies an admin change and writes its log entry (one transaction); returns the entry's id. 404 for an unknown target. */
   adminAct(change: AdminChange, entry: AdminLogEntryInput): Promise<number>;

@@ -2,7 +2,7 @@ import { CriticScorer, parseExperimentConfig, rocAuc, type CriticModel, type Cri
 import { clipFeatures, storedConfig } from '../critic/margin.js';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
-import { computeCritic, readTrainingJob } from '../critic/train.js';
+import { computeCritic, readTrainingJob, type CriticComparison } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AppOptions } from '../http/app.js';
 import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
@@ -202,7 +202,7 @@ forEachEngine(() => {
       await crowdRates(h, second, 2);
       const { job } = await readTrainingJob(repos, { seed: 3, minVotes: 2, epochs: 20 });
       expect(job.incumbent?.learnedFrom).toEqual(first.map((s) => s.id));
-      const comparison = (await computeCritic(job)).comparison;
+      const comparison = (await computeCritic(job)).comparison as CriticComparison | null;
       expect(comparison).toMatchObject({ incumbentId: 1, solutions: 12 });
       // Critic 1's score of the twelve new ones, against their classes.
       const critic1 = new CriticScorer(((await request(h.app).get('/api/critic/1').expect(200)).body as { model: CriticModel }).model);

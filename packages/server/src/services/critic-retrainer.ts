@@ -1,10 +1,11 @@
 import type { CriticStatus, CriticTraining } from '@crowdanim/core/schema';
 import type { Logger } from 'pino';
-import type { ComputedCritic } from '../critic/train.js';
-import { readTrainingJob, storeCritic } from '../critic/train.js';
+import type { CriticMetrics } from '@crowdanim/core';
+import type { ComputedCritic, CriticTrainingJob } from '../critic/train.js';
+import { MIN_CRITIC_PAIR_VOTES, readTrainingJob, storeCritic } from '../critic/train.js';
 import type { CriticComputer } from '../critic/thread-trainer.js';
 import type { AdminVia } from '../repositories/admin-log.js';
-import type { CriticRow, CriticTrainingRow, CriticTrainingTrigger } from '../repositories/critics.js';
+import type { CriticRow, CriticTrainingRow, CriticTrainingTrigger, VoteWatermarks } from '../repositories/critics.js';
 import type { Store } from '../repositories/store.js';
 import { criticSummary } from './critics.js';
 
@@ -21,12 +22,30 @@ import { criticSummary } from './critics.js';
  */
 export const CRITIC_AUC_TOLERANCE = 0.05;
 
+/**
+ * The floor: a critic whose held-out AUC, or held-out pair accuracy, is
+ * below 0.5 by more than this ranks the crowd's judgements backwards, and is
+ * rejected whatever the current critic (also when there is none), once the
+ * figure rests on enough evidence (FLOOR_MIN_PER_CLASS, FLOOR_MIN_PAIRS).
+ * Early critics of a loop came out at 5-fold AUC 0.10-0.13 on 16-24
+ * solutions (docs/crowd-loop.md) and, as a fitness term, steered the search
+ * away from what the crowd calls natural. 0.1 below chance: a critic with
+ * no signal lands there by bad luck only rarely (the AUC's standard error on
+ * 8 + 8 solutions is about 0.15, the pair accuracy's on 20 pairs about 0.11),
+ * and one that ranks the right way (AUC 0.7) almost never.
+ */
+export const CRITIC_FLOOR_MARGIN = 0.1;
+/** The AUC floor applies with at least this many labelled solutions of each class (with fewer the AUC takes a handful of values). */
+export const FLOOR_MIN_PER_CLASS = 5;
+/** The pair-accuracy floor applies with at least this many held-out decisive pair votes. */
+export const FLOOR_MIN_PAIRS = 20;
+
 export interface CriticRetrainSettings {
-  /** New ratings (gold checks not counted) since the last attempt that start one; 0 turns automatic retraining off. */
+  /** New ratings and pair votes (gold checks not counted) since the last attempt that start one; 0 turns automatic retraining off. */
   everyRatings: number;
   /** Labelled solutions a critic needs (at least MIN_CRITIC_SOLUTIONS). */
   minSolutions: number;
-  /** Votes that make a solution labelled. */
+  /** Votes that make a solution labelled (as MIN_CRITIC_PAIR_VOTES pair votes do). */
   minVotes: number;
   /** Period of the background check for ratings written by other processes, in seconds (0: only after votes here). */
   checkSeconds: number;
@@ -181,10 +200,12 @@ export class CriticRetrainer {
 
   async status(): Promise<CriticStatus> {
     const { critics } = this.repos;
-    const [latest, lastTraining, labelled] = await Promise.all([critics.latest(), critics.latestTraining(), critics.labelledCount(this.settings.minVotes)]);
+    const [latest, lastTraining, labelled] = await Promise.all([critics.latest(), critics.latestTraining(), critics.labelledCount(this.settings.minVotes, MIN_CRITIC_PAIR_VOTES)]);
+    // Pair votes are ratings here: each is one rater's judgement a retraining learns from.
+    const votesAfter = async (marks: VoteWatermarks) => (await critics.ratingsAfter(marks.ratings)) + (await critics.pairVotesAfter(marks.pairs));
     const [sinceAttempt, sinceLast] = await Promise.all([
-      critics.ratingsAfter(this.attemptWatermark(latest?.rating_watermark, lastTraining)),
-      critics.ratingsAfter(latest?.rating_watermark ?? 0),
+      votesAfter(this.attemptWatermark(latest, lastTraining)),
+      votesAfter({ ratings: latest?.rating_watermark ?? 0, pairs: latest?.pair_watermark ?? 0 }),
     ]);
     return {
       critic: latest ? criticSummary(latest) : null,
@@ -193,6 +214,7 @@ export class CriticRetrainer {
         everyRatings: this.settings.everyRatings,
         minSolutions: this.settings.minSolutions,
         minVotes: this.settings.minVotes,
+        minPairVotes: MIN_CRITIC_PAIR_VOTES,
         labelledSolutions: labelled,
         ratingsSinceLast: sinceLast,
         solutionsNeeded: Math.max(0, this.settings.minSolutions - labelled),
@@ -203,17 +225,21 @@ export class CriticRetrainer {
     };
   }
 
-  /** Where the ratings counted towards the next automatic attempt start: the newest critic's or the last attempt's samples. */
-  private attemptWatermark(criticWatermark: number | undefined, lastTraining: CriticTrainingRow | undefined): number {
-    return Math.max(criticWatermark ?? 0, lastTraining?.outcome === 'running' ? 0 : (lastTraining?.rating_watermark ?? 0));
+  /** Where the ratings and pair votes counted towards the next automatic attempt start: the newest critic's or the last attempt's samples. */
+  private attemptWatermark(critic: CriticRow | undefined, lastTraining: CriticTrainingRow | undefined): VoteWatermarks {
+    const last = lastTraining?.outcome === 'running' ? undefined : lastTraining;
+    return {
+      ratings: Math.max(critic?.rating_watermark ?? 0, last?.rating_watermark ?? 0),
+      pairs: Math.max(critic?.pair_watermark ?? 0, last?.pair_watermark ?? 0),
+    };
   }
 
   private async attempt(trigger: CriticTrainingTrigger, via: AdminVia): Promise<CriticTraining> {
     const { critics } = this.repos;
     const [latestCritic, latestTraining] = await Promise.all([critics.latest(), critics.latestTraining()]);
-    const previousWatermark = this.attemptWatermark(latestCritic?.rating_watermark, latestTraining);
+    const previous = this.attemptWatermark(latestCritic, latestTraining);
     const id = await critics.startTraining(trigger, this.now());
-    const finish = async (outcome: 'accepted' | 'rejected' | 'failed', fields: { reason: string | null; criticId?: number; computed?: ComputedCritic; watermark: number }) => {
+    const finish = async (outcome: 'accepted' | 'rejected' | 'failed', fields: { reason: string | null; criticId?: number; computed?: ComputedCritic; marks: VoteWatermarks }) => {
       const metrics = fields.computed?.metrics;
       await critics.finishTraining({
         id,
@@ -221,11 +247,12 @@ export class CriticRetrainer {
         outcome,
         reason: fields.reason,
         criticId: fields.criticId ?? null,
-        auc: metrics && Number.isFinite(metrics.auc) ? metrics.auc : null,
+        auc: metrics && metrics.auc !== null && Number.isFinite(metrics.auc) ? metrics.auc : null,
         accuracy: metrics?.accuracy ?? null,
         solutions: fields.computed?.solutions ?? 0,
         ratings: fields.computed?.ratings ?? 0,
-        watermark: fields.watermark,
+        watermark: fields.marks.ratings,
+        pairWatermark: fields.marks.pairs,
       });
       const training = trainingReport((await critics.training(id))!);
       const log = { criticTraining: { ...training, via } };
@@ -238,55 +265,104 @@ export class CriticRetrainer {
       return training;
     };
     try {
-      const labelled = await critics.labelledCount(this.settings.minVotes);
+      const labelled = await critics.labelledCount(this.settings.minVotes, MIN_CRITIC_PAIR_VOTES);
       if (labelled < this.settings.minSolutions) {
         return finish('rejected', {
           reason: `a critic needs ${this.settings.minSolutions} labelled solutions (each with at least ${this.settings.minVotes} votes); there are ${labelled}`,
-          watermark: previousWatermark,
+          marks: previous,
         });
       }
-      const { job, watermark } = await readTrainingJob(this.repos, { seed: id, minVotes: this.settings.minVotes, epochs: this.settings.epochs });
+      const { job, watermark, pairWatermark } = await readTrainingJob(this.repos, { seed: id, minVotes: this.settings.minVotes, epochs: this.settings.epochs });
+      const marks = { ratings: watermark, pairs: pairWatermark };
       let computed: ComputedCritic;
       try {
         computed = await this.computer.compute(job);
       } catch (error) {
-        return finish('failed', { reason: (error as Error).message, watermark });
+        return finish('failed', { reason: (error as Error).message, marks });
       }
       const current = await critics.latest();
-      const auc = computed.metrics.auc;
-      if (!Number.isFinite(auc)) {
-        return finish('rejected', { reason: 'every labelled solution is in one class (all natural or all not): the AUC is undefined, and a critic cannot learn a boundary', computed, watermark });
-      }
+      const unjudged = withoutEvidence(computed.metrics);
+      if (unjudged !== null) return finish('rejected', { reason: unjudged, computed, marks });
+      const floor = belowFloor(computed.metrics, job);
+      if (floor !== null) return finish('rejected', { reason: floor, computed, marks });
       const worse = current ? worseThanCurrent(current, computed) : null;
-      if (worse !== null) return finish('rejected', { reason: worse, computed, watermark });
-      const stored = await storeCritic(this.repos, computed, { now: this.now(), watermark });
-      return finish('accepted', { reason: null, criticId: stored.id, computed, watermark });
+      if (worse !== null) return finish('rejected', { reason: worse, computed, marks });
+      const stored = await storeCritic(this.repos, computed, { now: this.now(), watermark, pairWatermark });
+      return finish('accepted', { reason: null, criticId: stored.id, computed, marks });
     } catch (error) {
       this.logger?.error({ err: error }, 'critic retraining failed');
-      return finish('failed', { reason: (error as Error).message, watermark: previousWatermark });
+      return finish('failed', { reason: (error as Error).message, marks: previous });
     }
   }
 }
 
 /**
+ * Why a computed critic cannot be judged at all, or null: its held-out
+ * metrics need binary labels of both classes (AUC) or held-out pair votes
+ * (pair accuracy).
+ */
+function withoutEvidence(metrics: CriticMetrics): string | null {
+  if ((metrics.auc !== null && Number.isFinite(metrics.auc)) || metrics.pairAccuracy !== null) return null;
+  if (metrics.trainPairs === 0) return 'every labelled solution is in one class (all natural or all not): the AUC is undefined, and a critic cannot learn a boundary';
+  return (
+    `every labelled solution with binary votes is in one class (or there are none), and none of the ${metrics.trainPairs} pair votes ` +
+    'had both of its solutions in one fold (or all were ties): nothing held out to judge the critic by'
+  );
+}
+
+/** Why a computed critic ranks the crowd backwards (below the floor, CRITIC_FLOOR_MARGIN), or null. */
+export function belowFloor(metrics: CriticMetrics, job: Pick<CriticTrainingJob, 'rated'>): string | null {
+  const floor = 0.5 - CRITIC_FLOOR_MARGIN;
+  const binary = job.rated.filter((row) => row.voteCount > 0);
+  const good = binary.filter((row) => row.voteSum / row.voteCount >= 0.5).length;
+  const poor = binary.length - good;
+  if (metrics.auc !== null && Math.min(good, poor) >= FLOOR_MIN_PER_CLASS && metrics.auc < floor) {
+    return `its out-of-fold AUC ${metrics.auc.toFixed(3)} on ${good} natural and ${poor} not natural solutions is below the floor of ${floor.toFixed(2)}: it ranks the crowd's classes backwards`;
+  }
+  if (metrics.pairAccuracy !== null && metrics.heldOutPairs >= FLOOR_MIN_PAIRS && metrics.pairAccuracy < floor) {
+    return `its held-out pair accuracy ${metrics.pairAccuracy.toFixed(3)} on ${metrics.heldOutPairs} pair votes is below the floor of ${floor.toFixed(2)}: it orders the crowd's pairs backwards`;
+  }
+  return null;
+}
+
+/**
  * Why a computed critic must not replace `current`, or null. On the labelled
  * solutions `current` never learned from, when the training compared them
- * there (and `current` is still the critic it compared with); else on the
- * two critics' own 5-fold AUCs.
+ * there (and `current` is still the critic it compared with): by AUC on
+ * their binary labels, or by pair accuracy on the pair votes between them
+ * when their labels were too few or of one class. Else on the two critics'
+ * own 5-fold AUCs, or their held-out pair accuracies when either has no
+ * AUC; with neither in common the new critic (trained on more votes) is kept.
  */
 function worseThanCurrent(current: CriticRow, computed: ComputedCritic): string | null {
   const { comparison } = computed;
+  const tolerance = CRITIC_AUC_TOLERANCE;
   if (comparison !== null && comparison.incumbentId === current.id) {
-    if (comparison.auc >= comparison.incumbentAuc - CRITIC_AUC_TOLERANCE) return null;
+    if ('pairs' in comparison) {
+      if (comparison.pairAccuracy >= comparison.incumbentPairAccuracy - tolerance) return null;
+      return (
+        `on the ${comparison.pairs} pair votes between the ${comparison.solutions} labelled solutions critic ${current.id} never learned from, ` +
+        `its out-of-fold pair accuracy ${comparison.pairAccuracy.toFixed(3)} is worse than critic ${current.id}'s ${comparison.incumbentPairAccuracy.toFixed(3)} by more than ${tolerance}`
+      );
+    }
+    if (comparison.auc >= comparison.incumbentAuc - tolerance) return null;
     return (
       `on the ${comparison.solutions} labelled solutions critic ${current.id} never learned from, its out-of-fold AUC ${comparison.auc.toFixed(3)} ` +
-      `is worse than critic ${current.id}'s ${comparison.incumbentAuc.toFixed(3)} by more than ${CRITIC_AUC_TOLERANCE}`
+      `is worse than critic ${current.id}'s ${comparison.incumbentAuc.toFixed(3)} by more than ${tolerance}`
     );
   }
-  const currentAuc = (JSON.parse(current.metrics) as { auc: number | null }).auc;
-  const auc = computed.metrics.auc;
-  if (currentAuc === null || !Number.isFinite(currentAuc) || auc >= currentAuc - CRITIC_AUC_TOLERANCE) return null;
-  return `its AUC ${auc.toFixed(3)} is worse than critic ${current.id}'s ${currentAuc.toFixed(3)} by more than ${CRITIC_AUC_TOLERANCE}`;
+  const stored = JSON.parse(current.metrics) as { auc?: number | null; pairAccuracy?: number | null };
+  const { auc, pairAccuracy } = computed.metrics;
+  const currentAuc = stored.auc;
+  if (typeof currentAuc === 'number' && Number.isFinite(currentAuc) && auc !== null && Number.isFinite(auc)) {
+    if (auc >= currentAuc - tolerance) return null;
+    return `its AUC ${auc.toFixed(3)} is worse than critic ${current.id}'s ${currentAuc.toFixed(3)} by more than ${tolerance}`;
+  }
+  const currentPairs = stored.pairAccuracy;
+  if (typeof currentPairs === 'number' && pairAccuracy !== null && pairAccuracy < currentPairs - tolerance) {
+    return `its held-out pair accuracy ${pairAccuracy.toFixed(3)} is worse than critic ${current.id}'s ${currentPairs.toFixed(3)} by more than ${tolerance}`;
+  }
+  return null;
 }
 
 /** The lock name of automatic retraining (Store.exclusive). */

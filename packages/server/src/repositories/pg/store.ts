@@ -10,6 +10,7 @@ import { pgCriticsStore } from './critics.js';
 import { pgMetaStore } from './meta.js';
 import { first, flag, rows } from './query.js';
 import { pgRatersStore } from './raters.js';
+import { pgPairVotesStore } from './pair-votes.js';
 import { pgRatingsStore } from './ratings.js';
 import { pgSolutionsStore } from './solutions.js';
 import { pgTasksStore } from './tasks.js';
@@ -34,6 +35,7 @@ export class PgStore implements Store {
   readonly tasks;
   readonly critics;
   readonly adminLog;
+  readonly pairVotes;
 
   constructor(readonly pool: pg.Pool) {
     this.meta = pgMetaStore(pool);
@@ -43,6 +45,7 @@ export class PgStore implements Store {
     this.tasks = pgTasksStore(pool);
     this.critics = pgCriticsStore(pool);
     this.adminLog = pgAdminLogStore(pool);
+    this.pairVotes = pgPairVotesStore(pool);
   }
 
   get open(): boolean {
@@ -148,9 +151,9 @@ export class PgStore implements Store {
     return inTransaction(this.pool, async (client) => {
       const { id } = (await first<{ id: number }>(
         client,
-        `INSERT INTO critics (created_at, ratings, solutions, auc, accuracy, metrics, model, tfjs_model, tfjs_weights, rating_watermark)
-         VALUES (?, ?, ?, ?, ?, ?, '{}', NULL, ?, ?) RETURNING id`,
-        [critic.createdAt, critic.ratings, critic.solutions, critic.auc, critic.accuracy, critic.metrics, Buffer.from(critic.tfjsWeights), critic.ratingWatermark],
+        `INSERT INTO critics (created_at, ratings, solutions, auc, accuracy, metrics, model, tfjs_model, tfjs_weights, rating_watermark, pair_watermark)
+         VALUES (?, ?, ?, ?, ?, ?, '{}', NULL, ?, ?, ?) RETURNING id`,
+        [critic.createdAt, critic.ratings, critic.solutions, critic.auc, critic.accuracy, critic.metrics, Buffer.from(critic.tfjsWeights), critic.ratingWatermark, critic.pairWatermark ?? 0],
       ))!;
       const { model, tfjsModel } = critic.named(id);
       await client.query('UPDATE critics SET model = $1, tfjs_model = $2 WHERE id = $3', [model, tfjsModel, id]);
