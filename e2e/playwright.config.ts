@@ -1,13 +1,16 @@
 import { readFileSync } from 'node:fs';
 import { defineConfig } from '@playwright/test';
-import { BASE_URL, CROWD_LOOP_CRITIC, CROWD_LOOP_PORT, CROWD_LOOP_URL, PORT, temporaryDatabase } from './support/servers.js';
+import { BASE_URL, CROWD_LOOP_CRITIC, CROWD_LOOP_PORT, CROWD_LOOP_URL, PAIRS_PORT, PORT, temporaryDatabase } from './support/servers.js';
 
 /**
  * The real server (packages/server) on a fresh temporary database, serving
  * the built client (packages/client/dist: run `pnpm build` first), driven by
  * Debian's Chromium: Playwright's own browser download cannot work here.
  * A second server, with a critic that retrains after a dozen ratings, is
- * the crowd loop's (tests/crowd-loop.spec.ts).
+ * the crowd loop's (tests/crowd-loop.spec.ts); a third, whose every task is
+ * a pair, the pair tasks' (tests/pairs.spec.ts). The three start together.
+ * The other two give single tasks only (the server's default makes half of
+ * them pairs).
  */
 const launch = JSON.parse(readFileSync(new URL('../scripts/chromium.json', import.meta.url), 'utf8')) as { executablePath: string; args: string[] };
 
@@ -48,6 +51,7 @@ export default defineConfig({
       CROWDANIM_RATE_RATER_CREATION: '0',
       // Gold checks are random; the tests count votes (server tests cover gold checks).
       CROWDANIM_GOLD_RATE: '0',
+      CROWDANIM_PAIR_SHARE: '0',
     }),
     server(CROWD_LOOP_PORT, {
       CROWDANIM_DB: temporaryDatabase('crowd-loop'),
@@ -62,6 +66,17 @@ export default defineConfig({
       CROWDANIM_CRITIC_RETRAIN_RATINGS: String(CROWD_LOOP_CRITIC.retrainRatings),
       CROWDANIM_CRITIC_MIN_SOLUTIONS: String(CROWD_LOOP_CRITIC.minSolutions),
       CROWDANIM_CRITIC_MIN_VOTES: String(CROWD_LOOP_CRITIC.minVotes),
+      CROWDANIM_PAIR_SHARE: '0',
+    }),
+    server(PAIRS_PORT, {
+      CROWDANIM_DB: temporaryDatabase('pairs'),
+      CROWDANIM_DEMO: '1',
+      CROWDANIM_PAIR_SHARE: '1',
+      CROWDANIM_GOLD_RATE: '0',
+      CROWDANIM_LEASE_S: '90',
+      CROWDANIM_RATE_IP: '0',
+      CROWDANIM_RATE_RATER: '0',
+      CROWDANIM_RATE_RATER_CREATION: '0',
     }),
   ],
 });

@@ -7,16 +7,16 @@ export const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, is
  * A finger drag across `target`, as real touch events (Chrome DevTools
  * Protocol Input.dispatchTouchEvent): the page sees touchstart/move/end and
  * the pointer events Chromium derives from them (pointerType "touch").
- * Right and left cross 60 % of its width; up crosses 60 % of its height.
+ * Right and left cross 60 % of its width; up and down 60 % of its height.
  */
-export async function swipe(page: Page, target: Locator, direction: 'right' | 'left' | 'up'): Promise<void> {
+export async function swipe(page: Page, target: Locator, direction: 'right' | 'left' | 'up' | 'down'): Promise<void> {
   const box = await target.boundingBox();
   if (!box) throw new Error('the swipe target is not on screen');
-  const vertical = direction === 'up';
+  const vertical = direction === 'up' || direction === 'down';
   const from = vertical
-    ? { x: box.x + box.width / 2, y: box.y + box.height * 0.8 }
+    ? { x: box.x + box.width / 2, y: box.y + box.height * (direction === 'up' ? 0.8 : 0.2) }
     : { x: box.x + box.width * (direction === 'right' ? 0.2 : 0.8), y: box.y + box.height / 2 };
-  const delta = vertical ? { x: 0, y: -box.height * 0.6 } : { x: (direction === 'right' ? 1 : -1) * box.width * 0.6, y: 0 };
+  const delta = vertical ? { x: 0, y: (direction === 'up' ? -1 : 1) * box.height * 0.6 } : { x: (direction === 'right' ? 1 : -1) * box.width * 0.6, y: 0 };
   const cdp = await page.context().newCDPSession(page);
   try {
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });

@@ -28,4 +28,12 @@ export const CROWD_LOOP_CRITIC = {
   minVotes: 1,
 } as const;
 
+/**
+ * The pair tasks' server (tests/pairs.spec.ts): every new task is a pair
+ * (CROWDANIM_PAIR_SHARE=1). The shared server gives single tasks only
+ * (share 0), so the other specs' Yes / No flows stay as they were.
+ */
+export const PAIRS_PORT = Number(process.env.E2E_PAIRS_PORT ?? PORT + 2);
+export const PAIRS_URL = `http://127.0.0.1:${PAIRS_PORT}`;
+
 export const temporaryDatabase = (name: string): string => join(mkdtempSync(join(tmpdir(), `crowdanim-${name}-`)), `${name}.db`);

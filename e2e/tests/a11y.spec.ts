@@ -1,5 +1,5 @@
-import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
+import { seriousViolations } from '../support/axe.js';
 import { PHONE } from '../support/phone.js';
 
 /**
@@ -21,13 +21,6 @@ const TARGETS: Target[] = [
   { name: 'leaderboards', path: () => '/leaderboards', ready: (page) => expect(page.getByRole('table', { name: 'Top raters' })).toBeVisible() },
   { name: 'studio', path: () => '/studio', ready: (page) => expect(page.getByRole('button', { name: 'Start' })).toBeEnabled() },
 ];
-
-async function seriousViolations(page: Page): Promise<string[]> {
-  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice']).analyze();
-  return results.violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.impact} ${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`);
-}
 
 for (const [profile, options] of [
   ['desktop', { viewport: { width: 1280, height: 800 } }],

@@ -144,7 +144,8 @@ test('the animation fills the phone width without a layout shift when the next o
 test('the next animation is fetched while the current one plays, and appears the moment a vote is sent', async ({ page }) => {
   const answered: string[] = [];
   page.on('response', (r) => answered.push(new URL(r.url()).pathname));
-  const isAhead = (r: Response) => r.request().method() === 'POST' && r.url().endsWith('/api/tasks?ahead=1');
+  // The page asks with pairs=1 too (it can show pairs; this server gives single tasks only).
+  const isAhead = (r: Response) => r.request().method() === 'POST' && new URL(r.url()).pathname === '/api/tasks' && new URL(r.url()).searchParams.get('ahead') === '1';
   const aheadAnswer = page.waitForResponse(isAhead);
   await openRatePage(page);
   const ahead = (await (await aheadAnswer).json()) as { solutionId: number };
@@ -152,7 +153,7 @@ test('the next animation is fetched while the current one plays, and appears the
   // From here the usual way to the next animation (a plain POST /api/tasks, then its clip) is cut off.
   const blocked: string[] = [];
   await page.route(
-    (url) => (url.pathname === '/api/tasks' && url.search === '') || url.pathname === `/api/solutions/${ahead.solutionId}/clip`,
+    (url) => (url.pathname === '/api/tasks' && !url.searchParams.has('ahead')) || url.pathname === `/api/solutions/${ahead.solutionId}/clip`,
     (route) => {
       blocked.push(route.request().url());
       return route.abort('internetdisconnected');

@@ -91,6 +91,8 @@ const server = spawn('node', ['--import', 'tsx', 'src/main.ts'], {
     // Five first visits from one address create five raters.
     CROWDANIM_RATE_RATER_CREATION: '0',
     CROWDANIM_GOLD_RATE: '0',
+    // Single tasks only (the server's default makes half of them pairs): the figures time one clip and a Yes, as before pairs.
+    CROWDANIM_PAIR_SHARE: '0',
   },
   stdio: ['ignore', 'ignore', 'inherit'],
 });

@@ -1,6 +1,6 @@
 import { ApiError, createApiClient, type ApiClient, type CallOptions, type ListQuery } from '@crowdanim/core/api-client';
 import { readJson, removeKey, STORAGE_KEYS, writeJson } from '../storage';
-import type { Leaderboards, PublishBody, PublishResult, Rater, RaterProfile, SolutionDetail, SolutionList, Task, VoteResult } from './types';
+import type { Leaderboards, PairChoice, PublishBody, PublishResult, Rater, RaterProfile, SolutionDetail, SolutionList, Task, VoteResult } from './types';
 
 /**
  * The web client's calls to its own server, through core's typed client
@@ -89,13 +89,17 @@ export const animationUrl = (id: number | string, format: 'gltf' | 'bvh'): strin
 /** The server's poster of a solution (one frame, 1200 × 630 PNG; the link previews' og:image). */
 export const posterUrl = (id: number | string): string => anonymous.urls.poster(id);
 
-/** The rater's open task or a new one (`ahead`: the one after it); null when nothing is left to rate (204). */
-export const requestTask = (options?: { ahead?: boolean }): Promise<Task | null> => withRater((api) => api.requestTask(options));
+/** The rater's open task or a new one (`ahead`: the one after it), single or pair; null when nothing is left to rate (204). */
+// `pairs`: this client shows pair tasks (issue #28); the server decides the mix (CROWDANIM_PAIR_SHARE).
+export const requestTask = (options?: { ahead?: boolean }): Promise<Task | null> => withRater((api) => api.requestTask({ ...options, pairs: true }));
 
 /** Hands an unrated task back; `keepalive` lets the request outlive the page (sent while it is being left). */
 export const releaseTask = (taskId: number): Promise<void> => withRater((api) => api.releaseTask(taskId, { keepalive: true }));
 
 export const vote = (taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> => withRater((api) => api.rate(taskId, glitch ? { value, glitch } : { value }));
+
+/** A pair task's answer: the more natural side, or tie ("can't tell"). */
+export const votePair = (taskId: number, choice: PairChoice): Promise<VoteResult> => withRater((api) => api.rate(taskId, { choice }));
 
 export const getOwnProfile = (): Promise<RaterProfile> => withRater((api) => api.ownProfile());
 

@@ -1,7 +1,7 @@
 import { useCallback, useEffect, useId, useRef, useState } from 'react';
 import { drawScene, fitCanvas, markCanvas, observeSize } from './render';
 import { distanceAt, type Scene } from './scene';
-import { Playback, SPEEDS } from './playback';
+import { frameAt, LONGEST_STEP_S, Playback, SPEEDS, type SharedClock } from './playback';
 import { prefersReducedMotion } from './reduced-motion';
 import { onAnimationFrame } from './ticker';
 
@@ -20,19 +20,24 @@ export interface ClipPlayerProps {
   placeholder?: string;
   /** The id of an element describing the motion in words (the canvas's aria-describedby). */
   describedBy?: string;
+  /**
+   * A clock shared with other players (a pair task's two clips): this player
+   * shows the clock's instant instead of keeping its own, and plays while
+   * the clock does (its owner renders the one Play/Pause button and re-renders
+   * the players when it toggles).
+   */
+  clock?: SharedClock;
 }
 
 /** The performance mark of the first clip frame drawn on the page (the bench's rate_first_clip_ms reads it). */
 export const FIRST_FRAME_MARK = 'crowdanim:first-clip-frame';
 let firstFrameMarked = false;
 
-const LONGEST_STEP_S = 0.1;
-
 /**
  * Replays a clip at real speed (clip.fps frames per second of wall time,
  * times the speed), looping, on a canvas that follows the pelvis.
  */
-export function ClipPlayer({ scene, label, controls = false, info = false, autoplay = true, size = 'large', placeholder, describedBy }: ClipPlayerProps) {
+export function ClipPlayer({ scene, label, controls = false, info = false, autoplay = true, size = 'large', placeholder, describedBy, clock: shared }: ClipPlayerProps) {
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const clockRef = useRef<Playback | null>(null);
   const drawnRef = useRef(-1);
@@ -69,36 +74,42 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
     [scene],
   );
 
-  // A new scene starts a new clock (keeping the play state and speed).
+  // A new scene starts a new clock (keeping the play state and speed); a shared clock's instant is drawn as it is.
   useEffect(() => {
     if (!scene) {
       clockRef.current = null;
       return;
     }
-    const clock = new Playback(scene.clip.frames.length, scene.clip.fps, playingRef.current);
-    clock.speed = speedRef.current;
-    clockRef.current = clock;
-    draw(0);
-    if (tracksFrame) setFrame(0);
-  }, [scene, draw, tracksFrame]);
+    const { frames, fps } = scene.clip;
+    const start = shared ? frameAt(shared.time, frames.length, fps) : 0;
+    clockRef.current = shared ? null : new Playback(frames.length, fps, playingRef.current);
+    if (clockRef.current) clockRef.current.speed = speedRef.current;
+    draw(start);
+    if (tracksFrame) setFrame(start);
+  }, [scene, draw, tracksFrame, shared]);
 
+  const running = shared ? shared.playing : playing;
   useEffect(() => {
     const clock = clockRef.current;
-    if (clock) clock.playing = playing && clock.frameCount > 1;
-    if (!playing || !scene) return;
+    if (clock) clock.playing = running && clock.frameCount > 1;
+    if (!running || !scene) return;
     let last: number | undefined;
     return onAnimationFrame((now) => {
-      const c = clockRef.current;
-      if (!c) return;
-      if (last !== undefined) c.advance(Math.min(LONGEST_STEP_S, (now - last) / 1000));
-      last = now;
-      const f = c.frame;
+      let f: number;
+      if (shared) f = frameAt(shared.at(now), scene.clip.frames.length, scene.clip.fps);
+      else {
+        const c = clockRef.current;
+        if (!c) return;
+        if (last !== undefined) c.advance(Math.min(LONGEST_STEP_S, (now - last) / 1000));
+        last = now;
+        f = c.frame;
+      }
       if (f !== drawnRef.current) {
         draw(f);
         if (tracksFrame) setFrame(f);
       }
     });
-  }, [playing, scene, draw, tracksFrame]);
+  }, [running, scene, draw, tracksFrame, shared]);
 
   useEffect(() => {
     if (clockRef.current) clockRef.current.speed = speed;
@@ -140,7 +151,7 @@ export function ClipPlayer({ scene, label, controls = false, info = false, autop
           <span>distance {distance.toFixed(2)} m</span>
         </p>
       ) : null}
-      {reduced && !controls ? (
+      {reduced && !controls && !shared ? (
         <div className="player-controls">
           <button type="button" onClick={() => setPlaying((p) => !p)} disabled={!scene}>
             {playing ? 'Pause' : 'Play'}

@@ -3,12 +3,13 @@ import { useEffect, useId, useMemo, useState } from 'react';
 import { ApiError, listSolutions } from '../api/client';
 import { SOLUTION_SORTS, type SolutionSort, type SolutionSummary } from '../api/types';
 import { Link, navigate, useLocation } from '../router';
-import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
+import { Badge, formatAverage, formatComparison, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
 import { Preview } from './Preview';
 
 const PAGE_SIZE = 24;
 
-const SORT_LABELS: Record<SolutionSort, string> = { rating: 'rating', fitness: 'fitness', recent: 'recent' };
+/** `comparison`: the Bradley–Terry score from pair votes ("which of these two looks more natural?"). */
+const SORT_LABELS: Record<SolutionSort, string> = { rating: 'rating', fitness: 'fitness', recent: 'recent', comparison: 'compared' };
 
 /** The gallery: every published solution with a looping preview, sortable and filterable by skeleton. */
 export function BrowsePage() {
@@ -126,6 +127,7 @@ export function BrowsePage() {
               <span className="card-meta">
                 fitness {formatFitness(item.fitness)}
                 {item.weighted !== null ? ` · weighted ${formatWeighted(item.weighted)}` : ''}
+                {item.comparison ? ` · compared ${formatComparison(item.comparison)}` : ''}
               </span>
             </Link>
           </li>

@@ -22,6 +22,8 @@ const summary = (id: number, average: number | null, votes: number) => ({
   weighted: average,
   glitchFlags: id === 2 ? 3 : 0,
   flagged: id === 2,
+  // Solution 1 has been compared in pairs; the others not yet.
+  comparison: id === 1 ? { score: 0.4213, sd: 0.3071, wins: 3, losses: 1, ties: 2 } : null,
   createdAt: new Date(0).toISOString(),
 });
 
@@ -43,7 +45,7 @@ function serve() {
     if (url.pathname === '/api/solutions/7') {
       return {
         status: 200,
-        body: { ...summary(7, 0.75, 4), config: criticConfig, terms: { ...terms, naturalness: 0.64 }, source: 'browser', generation: 3, parentId: null, children: [], hidden: false, critic: { criticId: 4, score: 0.714 } },
+        body: { ...summary(7, 0.75, 4), comparison: { score: -0.004, sd: 1.2, wins: 1, losses: 1, ties: 0 }, config: criticConfig, terms: { ...terms, naturalness: 0.64 }, source: 'browser', generation: 3, parentId: null, children: [], hidden: false, critic: { criticId: 4, score: 0.714 } },
       };
     }
     return undefined;
@@ -81,6 +83,20 @@ describe('BrowsePage', () => {
     fireEvent.click(screen.getByRole('checkbox', { name: 'Show glitches' }));
     await waitFor(() => expect(server.requests.some((r) => r.path.includes('flagged=include'))).toBe(true));
   });
+
+  it('sorts by the pair comparisons\' score and shows it on the solutions that have one', async () => {
+    const server = serve();
+    window.history.replaceState(null, '', '/');
+    render(<BrowsePage />);
+    const sort = screen.getByRole('combobox', { name: 'Sort by' });
+    expect(within(sort).getAllByRole('option').map((o) => o.textContent)).toEqual(['rating', 'fitness', 'recent', 'compared']);
+    const first = await screen.findByRole('link', { name: /Solution 1\b/ });
+    expect(within(first).getByText(/compared \+0\.42 ± 0\.31/)).toBeTruthy();
+    expect(within(screen.getByRole('link', { name: /Solution 2\b/ })).queryByText(/compared/)).toBeNull();
+    fireEvent.change(sort, { target: { value: 'comparison' } });
+    await waitFor(() => expect(server.requests.some((r) => r.path.includes('sort=comparison'))).toBe(true));
+    expect(window.location.search).toBe('?sort=comparison');
+  });
 });
 
 describe('SolutionPage', () => {
@@ -110,6 +126,8 @@ describe('SolutionPage', () => {
     expect(screen.getByRole('slider', { name: 'Position' })).toBeTruthy();
     expect(screen.getByRole('combobox', { name: 'Speed' })).toBeTruthy();
 
+    // Never compared in a pair: no comparison fact.
+    expect(screen.queryByText('Pair comparisons', { selector: 'dt' })).toBeNull();
     // No critic yet, and none in its config: nothing said about critics.
     expect(screen.queryByText(/predicts/)).toBeNull();
     expect(screen.queryByText(/Evolved with/)).toBeNull();
@@ -127,6 +145,8 @@ describe('SolutionPage', () => {
     expect(within(line).getByText('Critic #4 predicts 71% natural')).toBeTruthy();
     expect(screen.getByText('Evolved with critic-3 (naturalness weight 0.5)')).toBeTruthy();
     expect(screen.getByText('Naturalness critic', { selector: 'dt' }).nextElementSibling?.textContent).toBe('critic-3');
+    // Its pair comparisons: a score that rounds to zero has no sign.
+    expect(screen.getByText('Pair comparisons', { selector: 'dt' }).nextElementSibling?.textContent).toMatch(/^Score 0\.00 ± 1\.20 \(1 win, 1 loss, 0 ties\)/);
     const table = screen.getByRole('table', { name: 'Fitness terms' });
     const row = within(table).getByRole('rowheader', { name: 'naturalness' }).parentElement!;
     expect([...row.querySelectorAll('td')].map((td) => td.textContent)).toEqual(['0.640', '0.5', '0.320']);

@@ -2,6 +2,7 @@ import { act, fireEvent, render, screen, waitFor } from '@testing-library/react'
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { voteQueue } from '../offline/votes';
 import { fakeFetch, walkerClip, type FakeResponse } from '../../test/fixtures';
+import { STACKED_QUERY } from './pair';
 import { RatePage, UNDO_MS } from './RatePage';
 
 interface Server {
@@ -11,10 +12,9 @@ interface Server {
   rejectToken?: string;
 }
 
-/** The contract's answers: raters, tasks (201 or 204), ratings (201, 409), clips. */
+/** The contract's answers: raters, tasks (201 or 204), ratings (201, 409), clips (solution id + 10 frames each, so a test can tell them apart). */
 function serve(server: Server) {
   let raters = 0;
-  const clip = walkerClip(12, 30);
   const fake = fakeFetch(({ method, path, headers }) => {
     if (method === 'POST' && path === '/api/raters') {
       raters++;
@@ -24,9 +24,11 @@ function serve(server: Server) {
     if (method === 'POST' && path.startsWith('/api/tasks')) {
       if (!auth?.startsWith('Bearer ') || auth === `Bearer ${server.rejectToken}`) return { status: 401, body: { error: { code: 'unauthorized', message: 'bad token' } } };
     }
-    if (method === 'POST' && path === '/api/tasks') return server.tasks.shift() ?? { status: 204 };
+    // The page shows pairs: its plain task request carries pairs=1 (a fetch ahead, ?ahead=1&pairs=1, finds no route here).
+    if (method === 'POST' && path === '/api/tasks?pairs=1') return server.tasks.shift() ?? { status: 204 };
     if (method === 'POST' && /^\/api\/tasks\/\d+\/rating$/.test(path)) return server.ratings.shift();
-    if (method === 'GET' && /^\/api\/solutions\/\d+\/clip$/.test(path)) return { status: 200, bytes: clip };
+    const clip = /^\/api\/solutions\/(\d+)\/clip$/.exec(path);
+    if (method === 'GET' && clip) return { status: 200, bytes: walkerClip(Number(clip[1]) + 10, 30) };
     return undefined;
   });
   vi.stubGlobal('fetch', vi.fn(fake.fetch));
@@ -38,6 +40,12 @@ const task = (taskId: number, solutionId: number): FakeResponse => ({
   body: { taskId, solutionId, expiresAt: new Date(Date.now() + 600_000).toISOString() },
 });
 const rated = (solutionId: number, votes: number): FakeResponse => ({ status: 201, body: { solutionId, average: 1, votes, good: true } });
+const pairTask = (taskId: number, left: number, right: number): FakeResponse => ({
+  status: 201,
+  body: { taskId, kind: 'pair', left, right, expiresAt: new Date(Date.now() + 600_000).toISOString() },
+});
+const tally = (solutionId: number, wins: number, losses: number, ties: number) => ({ solutionId, wins, losses, ties });
+const pairRated = (left: number, right: number): FakeResponse => ({ status: 201, body: { kind: 'pair', left: tally(left, 1, 0, 0), right: tally(right, 0, 1, 0) } });
 
 const yes = () => screen.getByRole('button', { name: 'Yes' }) as HTMLButtonElement;
 const whenVotable = () => waitFor(() => expect(yes().disabled).toBe(false));
@@ -190,5 +198,125 @@ describe('RatePage', () => {
     expect(localStorage.getItem('crowdanim.voteQueue')).toBeNull();
     // The offline attempts never reached the server; the one that did is the only vote.
     expect(server.requests.filter((r) => r.path === '/api/tasks/1/rating' && r.method === 'POST').length).toBe(1);
+  });
+});
+
+/** The viewport as an upright phone (STACKED_QUERY matches) or a wide screen; other media queries (reduced motion) do not match. */
+function viewport(stacked: boolean) {
+  vi.spyOn(window, 'matchMedia').mockImplementation(
+    (query: string) =>
+      ({ matches: stacked && query === STACKED_QUERY, media: query, addEventListener: () => undefined, removeEventListener: () => undefined }) as unknown as MediaQueryList,
+  );
+}
+
+const button = (name: string) => screen.getByRole('button', { name }) as HTMLButtonElement;
+const ratingBodies = (requests: { path: string; body: unknown }[]) => requests.filter((r) => r.path.endsWith('/rating')).map((r) => [r.path, r.body]);
+const press = (key: string) => act(() => void fireEvent.keyDown(window, { key }));
+
+describe('RatePage with pair tasks', () => {
+  it('shows a pair side by side on a wide screen, named and described per side, and answers by button and by key', async () => {
+    viewport(false);
+    const server = serve({ tasks: [pairTask(1, 7, 8), pairTask(2, 9, 11), pairTask(3, 12, 13)], ratings: [pairRated(7, 8), pairRated(9, 11), pairRated(12, 13)] });
+    render(<RatePage />);
+    await screen.findByRole('heading', { name: 'Which of these two looks more natural?' });
+    await waitFor(() => expect(button('Left').disabled).toBe(false));
+    const left = screen.getByRole('img', { name: 'Left animation' });
+    const right = screen.getByRole('img', { name: 'Right animation' });
+    expect(screen.queryByRole('img', { name: 'Animation to rate' })).toBeNull();
+    // Each canvas is described by its own clip's summary (17 and 18 frames at 30 fps).
+    expect(document.getElementById(left.getAttribute('aria-describedby')!)!.textContent).toMatch(/^In 0\.6 s it moves/);
+    expect(document.getElementById(right.getAttribute('aria-describedby')!)!.textContent).toMatch(/^In 0\.6 s it moves/);
+    expect(left.getAttribute('aria-describedby')).not.toBe(right.getAttribute('aria-describedby'));
+    expect(['Left', "Can't tell", 'Right'].map((name) => button(name).getAttribute('aria-keyshortcuts'))).toEqual(['ArrowLeft L', 'C', 'ArrowRight R']);
+    expect(screen.queryByRole('button', { name: 'Yes' })).toBeNull();
+    const stage = left.closest('.rate-stage')!;
+    expect([stage.getAttribute('data-left-solution-id'), stage.getAttribute('data-right-solution-id'), stage.getAttribute('data-solution-id')]).toEqual(['7', '8', null]);
+
+    fireEvent.click(button('Left'));
+    await screen.findByText('Your votes: 1');
+    await waitFor(() => expect(button('Left').disabled).toBe(false));
+    // The single task's keys mean nothing on a pair.
+    press('y');
+    press('g');
+    press('c');
+    await screen.findByText('Your votes: 2');
+    await waitFor(() => expect(button('Right').disabled).toBe(false));
+    press('ArrowRight');
+    await screen.findByText('Nothing left to rate');
+    expect(ratingBodies(server.requests)).toEqual([
+      ['/api/tasks/1/rating', { choice: 'left' }],
+      ['/api/tasks/2/rating', { choice: 'tie' }],
+      ['/api/tasks/3/rating', { choice: 'right' }],
+    ]);
+    expect(localStorage.getItem('crowdanim.votes')).toBe('3');
+  });
+
+  it('stacks the pair on an upright phone: Top and Bottom, their keys, and a swipe up or down that can be undone', async () => {
+    viewport(true);
+    const server = serve({ tasks: [pairTask(1, 7, 8), pairTask(2, 9, 11)], ratings: [pairRated(7, 8), pairRated(9, 11)] });
+    render(<RatePage />);
+    await waitFor(() => expect(button('Top').disabled).toBe(false));
+    expect(screen.getByRole('img', { name: 'Top animation' })).toBeTruthy();
+    expect(screen.getByRole('img', { name: 'Bottom animation' })).toBeTruthy();
+    expect(button('Bottom').getAttribute('aria-keyshortcuts')).toBe('ArrowDown B');
+    expect(screen.getByText(/Swipe toward the more natural one \(up or down\)/)).toBeTruthy();
+    const stage = screen.getByRole('img', { name: 'Top animation' }).closest('.rate-stage')!;
+    const drag = (dx: number, dy: number) => {
+      fireEvent.pointerDown(stage, { pointerId: 1, isPrimary: true, button: 0, clientX: 100, clientY: 300 });
+      fireEvent.pointerMove(stage, { pointerId: 1, isPrimary: true, clientX: 100 + dx / 2, clientY: 300 + dy / 2 });
+      fireEvent.pointerUp(stage, { pointerId: 1, isPrimary: true, clientX: 100 + dx, clientY: 300 + dy });
+    };
+    vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout'] });
+    // Sideways is not this layout's swipe.
+    act(() => drag(200, 4));
+    expect(button('Top').disabled).toBe(false);
+    act(() => drag(3, 200));
+    expect(screen.getByRole('status').textContent).toBe('You answered Bottom. It is sent in a few seconds unless you undo it.');
+    expect(button('Bottom').disabled).toBe(true);
+    press('u');
+    expect(screen.getByRole('status').textContent).toContain('Vote undone');
+    act(() => void vi.advanceTimersByTime(UNDO_MS + 1000));
+    expect(ratingBodies(server.requests)).toEqual([]);
+
+    act(() => drag(-3, -200));
+    expect(screen.getByRole('status').textContent).toContain('You answered Top.');
+    act(() => void vi.advanceTimersByTime(UNDO_MS));
+    vi.useRealTimers();
+    await screen.findByText('Your votes: 1');
+    await waitFor(() => expect(button('Top').disabled).toBe(false));
+    // The keys follow the layout: B is the bottom clip, the API's right.
+    press('b');
+    await screen.findByText('Nothing left to rate');
+    expect(ratingBodies(server.requests)).toEqual([
+      ['/api/tasks/1/rating', { choice: 'left' }],
+      ['/api/tasks/2/rating', { choice: 'right' }],
+    ]);
+  });
+
+  it('queues a pair vote cast offline and sends it once when the network returns; a single task after a pair has Yes and No', async () => {
+    viewport(false);
+    let online = false;
+    const server = serve({ tasks: [pairTask(1, 7, 8), task(2, 9)], ratings: [pairRated(7, 8)] });
+    const fake = vi.mocked(fetch).getMockImplementation()!;
+    vi.stubGlobal(
+      'fetch',
+      vi.fn((input: string, init?: RequestInit) => (!online && String(input).endsWith('/rating') ? Promise.reject(new TypeError('Failed to fetch')) : fake(input, init))),
+    );
+    render(<RatePage />);
+    await waitFor(() => expect(button('Right').disabled).toBe(false));
+    fireEvent.click(button('Right'));
+    await screen.findByText(/your vote is saved on this device/);
+    expect(screen.getByText('(1 waiting for the network)')).toBeTruthy();
+    expect(JSON.parse(localStorage.getItem('crowdanim.voteQueue')!).votes).toEqual([{ taskId: 1, choice: 'right', castAt: expect.any(String) }]);
+
+    online = true;
+    act(() => void window.dispatchEvent(new Event('online')));
+    await screen.findByText('Your votes: 1');
+    await whenVotable();
+    expect(screen.getByRole('heading', { name: 'Does this motion look natural and life-like?' })).toBeTruthy();
+    expect(screen.getByRole('img', { name: 'Animation to rate' })).toBeTruthy();
+    expect(screen.queryByRole('button', { name: 'Left' })).toBeNull();
+    expect(localStorage.getItem('crowdanim.voteQueue')).toBeNull();
+    expect(server.requests.filter((r) => r.path === '/api/tasks/1/rating').map((r) => r.body)).toEqual([{ choice: 'right' }]);
   });
 });

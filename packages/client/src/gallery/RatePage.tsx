@@ -1,8 +1,7 @@
-import { useCallback, useEffect, useId, useLayoutEffect, useRef, useState } from 'react';
+import { useCallback, useEffect, useId, useLayoutEffect, useMemo, useRef, useState } from 'react';
 import { ApiError, requestTask } from '../api/client';
-import type { Task } from '../api/types';
+import type { PairChoice, Task } from '../api/types';
 import { ClipPlayer } from '../clip/ClipPlayer';
-import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { describeMotion, motionFacts } from '../clip/summary';
 import type { QueuedVote, VoteOutcome } from '../offline/vote-queue';
@@ -10,7 +9,10 @@ import { isNetworkFailure } from '../offline/network';
 import { voteQueue } from '../offline/votes';
 import { Link } from '../router';
 import { peekFirstTask, takeFirstTask, type FirstTask } from './first-task';
+import { choiceWord, PAIR_QUESTION, pairKeyChoice, pairLayout, useStacked } from './pair';
+import { PairClips } from './PairClips';
 import { fetchTaskAhead, releasePrefetch, releaseQuietly, stillAnswerable, type Prefetch } from './task-ahead';
+import { isPair, loadTaskScenes } from './task-kind';
 import type { SwipeVerdict } from './swipe';
 import { useSwipe } from './useSwipe';
 import { readVoteCount } from './votes';
@@ -34,9 +36,13 @@ export const AHEAD_AFTER_MS = 1500;
  */
 type Phase = 'loading' | 'task' | 'held' | 'sending' | 'offline' | 'empty' | 'failed';
 
+/** A vote as cast, before it is queued: a single task's value (and glitch flag), or a pair task's choice. */
+type Answer = { value: 0 | 1; glitch: boolean } | { choice: PairChoice };
+
 interface Held {
-  value: 0 | 1;
-  glitch: boolean;
+  answer: Answer;
+  /** How the rater saw the answer ("Yes", "Top"): the undo status says it in their words. */
+  word: string;
   until: number;
 }
 
@@ -60,19 +66,24 @@ function settledNotice(outcome: VoteOutcome): string | null {
 }
 
 /**
- * One animation at a time: the server assigns a task (POST /api/tasks), the
- * rater answers Yes or No (buttons; Y / N / → / ←; or a swipe, right for
- * Yes, left for No, undoable for a few seconds) or flags a physics glitch (a
- * No with the flag; G), the next one follows. Votes go through the offline
- * queue, so one cast without a network is sent, once, when it returns.
- * Imports core's clip entry point and zod-free skeleton data only.
+ * One task at a time: the server assigns a task (POST /api/tasks?pairs=1).
+ * On a single animation the rater answers Yes or No (buttons; Y / N / → /
+ * ←; or a swipe, right for Yes, left for No, undoable for a few seconds) or
+ * flags a physics glitch (a No with the flag; G). On a pair (two clips of
+ * one skeleton on one clock) the rater picks the more natural one or can't
+ * tell (buttons; ← L / → R / C, or ↑ T / ↓ B when stacked; or a swipe toward
+ * the chosen clip, undoable the same way). The next task follows. Votes go
+ * through the offline queue, so one cast without a network is sent, once,
+ * when it returns. Imports core's clip entry point and zod-free skeleton
+ * data only.
  */
 export function RatePage() {
   // The early request's answer when it is already here: the first render shows the clip, with no effect and second render first.
   const [first] = useState(peekFirstTask);
   const [phase, setPhase] = useState<Phase>(first?.kind ?? 'loading');
   const [task, setTask] = useState<Task | null>(first?.kind === 'task' ? first.task : null);
-  const [scene, setScene] = useState<Scene | null>(first?.kind === 'task' ? first.scene : null);
+  /** The task's scenes: one, or a pair's two (left first); empty before the first has loaded. */
+  const [scenes, setScenes] = useState<Scene[]>(first?.kind === 'task' ? first.scenes : []);
   const [error, setError] = useState<string | null>(null);
   const [notice, setNotice] = useState<string | null>(null);
   const [votes, setVotes] = useState(readVoteCount);
@@ -86,6 +97,8 @@ export function RatePage() {
   /** The last task a vote was cast on (sent or queued): the one whose successor `ahead` may hold. */
   const answered = useRef<number | null>(null);
   const summaryId = useId();
+  const stacked = useStacked();
+  const layout = useMemo(() => pairLayout(stacked), [stacked]);
 
   const showTask = useCallback(async (mine: number, answer: FirstTask) => {
     if (answer.kind === 'offline') {
@@ -96,12 +109,12 @@ export function RatePage() {
     }
     if (answer.kind === 'empty') {
       setTask(null);
-      setScene(null);
+      setScenes([]);
       setPhase('empty');
       return;
     }
     setTask(answer.task);
-    setScene(answer.scene);
+    setScenes(answer.scenes);
     setPhase('task');
   }, []);
 
@@ -127,7 +140,7 @@ export function RatePage() {
           // Too little of its lease left: handed back first, or the plain request would give that very task again.
           if (fetched) await releaseQuietly(fetched.task.taskId);
           const next = await requestTask();
-          answer = next ? { kind: 'task', task: next, scene: await loadSolutionScene(next.solutionId) } : { kind: 'empty' };
+          answer = next ? { kind: 'task', task: next, scenes: await loadTaskScenes(next) } : { kind: 'empty' };
         }
       }
       if (mine !== generation.current) {
@@ -206,7 +219,7 @@ export function RatePage() {
 
   const busyRef = useRef(false);
   const commit = useCallback(
-    async (value: 0 | 1, glitch: boolean) => {
+    async (answer: Answer) => {
       if (!task || busyRef.current) return;
       busyRef.current = true;
       setPhase('sending');
@@ -214,7 +227,7 @@ export function RatePage() {
       setNotice(null);
       try {
         answered.current = task.taskId;
-        await voteQueue.add({ taskId: task.taskId, value, glitch, castAt: new Date().toISOString() });
+        await voteQueue.add({ taskId: task.taskId, ...answer, castAt: new Date().toISOString() });
         await loadTask();
       } finally {
         busyRef.current = false;
@@ -223,17 +236,19 @@ export function RatePage() {
     [task, loadTask],
   );
 
+  /** A vote on the task on screen: at once, or (swiped) held for its undo time. The answer must be of the task's kind. */
   const cast = useCallback(
-    (value: 0 | 1, glitch = false, swiped = false) => {
-      if (phase !== 'task' || !task) return;
+    (answer: Answer, swiped = false) => {
+      if (phase !== 'task' || !task || isPair(task) !== ('choice' in answer)) return;
       if (!swiped) {
-        void commit(value, glitch);
+        void commit(answer);
         return;
       }
-      setHeld({ value, glitch, until: Date.now() + UNDO_MS });
+      const word = 'choice' in answer ? choiceWord(answer.choice, layout) : answerWord(answer.value, answer.glitch);
+      setHeld({ answer, word, until: Date.now() + UNDO_MS });
       setPhase('held');
     },
-    [phase, task, commit],
+    [phase, task, commit, layout],
   );
 
   // A held vote is sent when its undo time is over.
@@ -241,7 +256,7 @@ export function RatePage() {
     if (!held) return;
     const timer = window.setTimeout(() => {
       setHeld(null);
-      void commit(held.value, held.glitch);
+      void commit(held.answer);
     }, Math.max(0, held.until - Date.now()));
     return () => window.clearTimeout(timer);
   }, [held, commit]);
@@ -253,8 +268,13 @@ export function RatePage() {
     setNotice('Vote undone: answer again when you are ready.');
   }, [held]);
 
-  const onSwipe = useCallback((verdict: SwipeVerdict) => cast(verdict === 'yes' ? 1 : 0, false, true), [cast]);
-  const swipe = useSwipe(onSwipe, phase === 'task');
+  const pair = task !== null && isPair(task);
+  // A pair's swipe goes toward the chosen clip: right or left side by side, down or up when stacked ('yes' is the positive direction).
+  const onSwipe = useCallback(
+    (verdict: SwipeVerdict) => cast(pair ? { choice: verdict === 'yes' ? 'right' : 'left' } : { value: verdict === 'yes' ? 1 : 0, glitch: false }, true),
+    [cast, pair],
+  );
+  const swipe = useSwipe(onSwipe, phase === 'task', pair && stacked ? 'y' : 'x');
 
   // A layout effect: the keys work from the very commit that enables the buttons (a passive
   // effect runs a moment later, and a key pressed in between was lost).
@@ -270,29 +290,38 @@ export function RatePage() {
         }
         return;
       }
-      if (key === 'y' || key === 'Y' || key === 'ArrowRight') {
+      let answer: Answer | null = null;
+      if (pair) {
+        const choice = pairKeyChoice(key, layout);
+        if (choice) answer = { choice };
+      } else if (key === 'y' || key === 'Y' || key === 'ArrowRight') answer = { value: 1, glitch: false };
+      else if (key === 'n' || key === 'N' || key === 'ArrowLeft') answer = { value: 0, glitch: false };
+      else if (key === 'g' || key === 'G') answer = { value: 0, glitch: true };
+      if (answer) {
         event.preventDefault();
-        cast(1);
-      } else if (key === 'n' || key === 'N' || key === 'ArrowLeft') {
-        event.preventDefault();
-        cast(0);
-      } else if (key === 'g' || key === 'G') {
-        event.preventDefault();
-        cast(0, true);
+        cast(answer);
       }
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [phase, cast, undo]);
+  }, [phase, cast, undo, pair, layout]);
 
   const canVote = phase === 'task';
-  const shown = phase === 'task' || phase === 'held' || (scene !== null && (phase === 'loading' || phase === 'sending'));
-  const summary = scene ? describeMotion(motionFacts(scene)) : null;
+  const shown = phase === 'task' || phase === 'held' || (scenes.length > 0 && (phase === 'loading' || phase === 'sending'));
+  const summaries = useMemo(() => scenes.map((s) => describeMotion(motionFacts(s))), [scenes]);
+  const summary = summaries[0] ?? null;
   const lean = swipe.progress;
+  // The stage leans with a swipe: sideways (and tilted) for a single clip, along the pair's axis toward the chosen clip.
+  const leanStyle =
+    lean === 0
+      ? undefined
+      : { transform: pair ? `translate${stacked ? 'Y' : 'X'}(${(lean * 16).toFixed(1)}px)` : `translateX(${(lean * 24).toFixed(1)}px) rotate(${(lean * 2).toFixed(2)}deg)` };
+  const placeholder = phase === 'failed' ? 'Could not load the animation.' : phase === 'offline' ? 'Waiting for the network…' : 'Loading…';
+  const castChoice = (choice: PairChoice) => cast({ choice });
 
   return (
-    <section className="page rate-page" aria-labelledby="rate-question">
-      <h1 id="rate-question">{RATE_QUESTION}</h1>
+    <section className={`page rate-page${pair ? ' rate-pair' : ''}`} aria-labelledby="rate-question">
+      <h1 id="rate-question">{pair ? PAIR_QUESTION : RATE_QUESTION}</h1>
       <p className="vote-count">
         Your votes: {votes}
         {waiting > 0 ? <span className="vote-waiting"> ({waiting} waiting for the network)</span> : null}
@@ -312,51 +341,73 @@ export function RatePage() {
         <>
           <div
             className={`rate-stage${phase === 'task' ? '' : ' rate-stage-waiting'}`}
-            style={lean !== 0 ? { transform: `translateX(${(lean * 24).toFixed(1)}px) rotate(${(lean * 2).toFixed(2)}deg)` } : undefined}
-            data-swipe={lean > 0 ? 'yes' : lean < 0 ? 'no' : undefined}
-            data-solution-id={task && (phase === 'task' || phase === 'held') ? task.solutionId : undefined}
+            style={leanStyle}
+            data-swipe={lean > 0 ? (pair ? 'right' : 'yes') : lean < 0 ? (pair ? 'left' : 'no') : undefined}
+            data-solution-id={task && !pair && (phase === 'task' || phase === 'held') ? task.solutionId : undefined}
+            data-left-solution-id={task && pair && (phase === 'task' || phase === 'held') ? task.left : undefined}
+            data-right-solution-id={task && pair && (phase === 'task' || phase === 'held') ? task.right : undefined}
             {...swipe.handlers}
           >
-            <ClipPlayer
-              scene={scene}
-              label="Animation to rate"
-              describedBy={summary ? summaryId : undefined}
-              placeholder={phase === 'failed' ? 'Could not load the animation.' : phase === 'offline' ? 'Waiting for the network…' : 'Loading…'}
-            />
-            {lean !== 0 ? (
+            {pair ? (
+              <PairClips scenes={scenes} layout={layout} summaries={summaries} ids={[`${summaryId}l`, `${summaryId}r`]} shown={shown} lean={lean} placeholder={placeholder} />
+            ) : (
+              <ClipPlayer scene={scenes[0] ?? null} label="Animation to rate" describedBy={summary ? summaryId : undefined} placeholder={placeholder} />
+            )}
+            {lean !== 0 && !pair ? (
               <span className={`swipe-badge swipe-badge-${lean > 0 ? 'yes' : 'no'}`} style={{ opacity: Math.abs(lean) }} aria-hidden="true">
                 {lean > 0 ? 'Yes' : 'No'}
               </span>
             ) : null}
           </div>
-          <p className="hint swipe-hint">Swipe the animation right for Yes, left for No; a swiped vote can be undone for a few seconds.</p>
-          <p id={summaryId} className="motion-summary">
-            {summary && shown ? summary : ' '}
+          <p className="hint swipe-hint">
+            {pair
+              ? `Swipe toward the more natural one (${stacked ? 'up or down' : 'left or right'}); a swiped vote can be undone for a few seconds.`
+              : 'Swipe the animation right for Yes, left for No; a swiped vote can be undone for a few seconds.'}
           </p>
+          {pair ? null : (
+            <p id={summaryId} className="motion-summary">
+              {summary && shown ? summary : ' '}
+            </p>
+          )}
           {/* Hidden (not removed) until the animation is on screen: nobody rates what they have not seen; the space stays reserved. */}
-          <div className="vote-buttons" style={shown ? undefined : { visibility: 'hidden' }}>
-            <button type="button" className="vote vote-no" onClick={() => cast(0)} disabled={!canVote} aria-keyshortcuts="N ArrowLeft">
-              No
-            </button>
-            <button type="button" className="vote vote-yes" onClick={() => cast(1)} disabled={!canVote} aria-keyshortcuts="Y ArrowRight">
-              Yes
-            </button>
-            <button
-              type="button"
-              className="vote vote-glitch"
-              onClick={() => cast(0, true)}
-              disabled={!canVote}
-              aria-keyshortcuts="G"
-              aria-label="Glitch: No, and flag a physics exploit"
-              title="The motion exploits the physics (flying, jittering through the ground): counts as No and flags it"
-            >
-              Glitch
-            </button>
-          </div>
+          {pair ? (
+            // In the order of the clips: the left (top) one's button first, "can't tell" between them.
+            <div className="vote-buttons vote-buttons-pair" style={shown ? undefined : { visibility: 'hidden' }}>
+              <button type="button" className="vote vote-side" onClick={() => castChoice('left')} disabled={!canVote} aria-keyshortcuts={layout.keys.left}>
+                {layout.left}
+              </button>
+              <button type="button" className="vote vote-tie" onClick={() => castChoice('tie')} disabled={!canVote} aria-keyshortcuts={layout.keys.tie}>
+                Can&apos;t tell
+              </button>
+              <button type="button" className="vote vote-side" onClick={() => castChoice('right')} disabled={!canVote} aria-keyshortcuts={layout.keys.right}>
+                {layout.right}
+              </button>
+            </div>
+          ) : (
+            <div className="vote-buttons" style={shown ? undefined : { visibility: 'hidden' }}>
+              <button type="button" className="vote vote-no" onClick={() => cast({ value: 0, glitch: false })} disabled={!canVote} aria-keyshortcuts="N ArrowLeft">
+                No
+              </button>
+              <button type="button" className="vote vote-yes" onClick={() => cast({ value: 1, glitch: false })} disabled={!canVote} aria-keyshortcuts="Y ArrowRight">
+                Yes
+              </button>
+              <button
+                type="button"
+                className="vote vote-glitch"
+                onClick={() => cast({ value: 0, glitch: true })}
+                disabled={!canVote}
+                aria-keyshortcuts="G"
+                aria-label="Glitch: No, and flag a physics exploit"
+                title="The motion exploits the physics (flying, jittering through the ground): counts as No and flags it"
+              >
+                Glitch
+              </button>
+            </div>
+          )}
           <div className="rate-status">
             <p role="status" className="rate-status-text">
               {held
-                ? `You answered ${answerWord(held.value, held.glitch)}. It is sent in a few seconds unless you undo it.`
+                ? `You answered ${held.word}. It is sent in a few seconds unless you undo it.`
                 : phase === 'offline'
                   ? waiting > 0
                     ? 'No connection: your vote is saved on this device and is sent when the network is back.'
@@ -388,8 +439,17 @@ export function RatePage() {
             </p>
           ) : null}
           <p className="hint keys-hint">
-            Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No, <kbd>G</kbd> for a physics glitch (flying, jittering
-            through the ground), <kbd>U</kbd> to undo a swiped vote.
+            {pair ? (
+              <>
+                Keys: {stacked ? <kbd>↑</kbd> : <kbd>←</kbd>} or <kbd>{stacked ? 'T' : 'L'}</kbd> for {layout.left}, {stacked ? <kbd>↓</kbd> : <kbd>→</kbd>} or{' '}
+                <kbd>{stacked ? 'B' : 'R'}</kbd> for {layout.right}, <kbd>C</kbd> when you can&apos;t tell, <kbd>U</kbd> to undo a swiped vote.
+              </>
+            ) : (
+              <>
+                Keys: <kbd>Y</kbd> or <kbd>→</kbd> for Yes, <kbd>N</kbd> or <kbd>←</kbd> for No, <kbd>G</kbd> for a physics glitch (flying, jittering
+                through the ground), <kbd>U</kbd> to undo a swiped vote.
+              </>
+            )}
           </p>
         </>
       )}

@@ -10,7 +10,7 @@ import { SharePanel } from '../export/SharePanel';
 import { GaitReportView } from '../gait/GaitReport';
 import { Link, navigate } from '../router';
 import { formatDateTime, plural } from '../text/plural';
-import { Badge, formatAverage, formatFitness, formatVotes, formatWeighted, GlitchBadge } from './format';
+import { Badge, formatAverage, formatComparison, formatFitness, formatTally, formatVotes, formatWeighted, GlitchBadge } from './format';
 
 /** The Export section (its options, plan and the export worker's client) is a chunk of its own: the rating pages never load it. */
 const ExportPanel = lazy(() => import('../export/ExportPanel'));
@@ -168,6 +168,15 @@ export function SolutionPage({ id }: { id: string }) {
                 {formatWeighted(detail.weighted)}
                 <span className="hint"> (votes weighted by each rater&apos;s fitted reliability)</span>
               </dd>
+              {detail.comparison ? (
+                <>
+                  <dt>Pair comparisons</dt>
+                  <dd>
+                    Score {formatComparison(detail.comparison)} ({formatTally(detail.comparison)})
+                    <span className="hint"> (Bradley–Terry, from &ldquo;which of these two looks more natural?&rdquo; votes)</span>
+                  </dd>
+                </>
+              ) : null}
               <dt>Glitch flags</dt>
               <dd>
                 {detail.glitchFlags} <GlitchBadge flags={detail.glitchFlags} flagged={detail.flagged} />

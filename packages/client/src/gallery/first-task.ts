@@ -1,11 +1,11 @@
 import { requestTask } from '../api/client';
 import type { Task } from '../api/types';
-import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
 import { voteQueue } from '../offline/votes';
+import { loadTaskScenes } from './task-kind';
 
-/** The rating page's first answer: a task with its clip's scene, nothing left, or votes that wait for the network. */
-export type FirstTask = { kind: 'task'; task: Task; scene: Scene } | { kind: 'empty' } | { kind: 'offline' };
+/** The rating page's first answer: a task with its clips' scenes (one, or a pair's two), nothing left, or votes that wait for the network. */
+export type FirstTask = { kind: 'task'; task: Task; scenes: Scene[] } | { kind: 'empty' } | { kind: 'offline' };
 
 /**
  * The task and clip of /rate, asked for as soon as the early entry runs
@@ -18,7 +18,7 @@ export async function fetchFirstTask(): Promise<FirstTask> {
   if ((await voteQueue.flush()) === 'offline') return { kind: 'offline' };
   const task = await requestTask();
   if (!task) return { kind: 'empty' };
-  return { kind: 'task', task, scene: await loadSolutionScene(task.solutionId) };
+  return { kind: 'task', task, scenes: await loadTaskScenes(task) };
 }
 
 let early: Promise<FirstTask> | undefined;

@@ -1,3 +1,4 @@
+import type { ComparisonScore } from '../api/types';
 import { plural } from '../text/plural';
 
 /** Shared wording of ratings (the e2e tests read these texts). */
@@ -14,6 +15,18 @@ export function Badge({ good }: { good: boolean | null }) {
 
 /** The reliability-weighted estimate, as a percentage chance of "good". */
 export const formatWeighted = (weighted: number | null): string => (weighted === null ? 'not fitted yet' : `${Math.round(weighted * 100)}% good`);
+
+/** "+0.42 ± 0.31": the Bradley–Terry score from pair votes (log-odds, 0 = the skeleton's average) and its standard error. */
+export function formatComparison(comparison: ComparisonScore): string {
+  const size = Math.abs(comparison.score).toFixed(2);
+  // No "-0.00": a score that rounds to zero has no sign.
+  const sign = size === '0.00' ? '' : comparison.score > 0 ? '+' : '-';
+  return `${sign}${size} ± ${comparison.sd.toFixed(2)}`;
+}
+
+/** "3 wins, 1 loss, 2 ties": a solution's pair comparisons ("can't tell" is a tie). */
+export const formatTally = (tally: { wins: number; losses: number; ties: number }): string =>
+  `${plural(tally.wins, 'win')}, ${plural(tally.losses, 'loss', 'losses')}, ${plural(tally.ties, 'tie')}`;
 
 export function GlitchBadge({ flags, flagged }: { flags: number; flagged: boolean }) {
   if (flags === 0) return null;

@@ -42,3 +42,16 @@ describe('swipeProgress', () => {
     expect(swipeProgress(at(0, 0, 0), at(30, 80, 10), 390)).toBe(0);
   });
 });
+
+describe('the y axis (a pair stacked on a phone)', () => {
+  it('a drag down is toward the bottom clip (yes, +y), up toward the top one; sideways drags cast nothing', () => {
+    expect(swipeVerdict(at(200, 100, 0), at(205, 230, 1000), 450, 'y')).toBe('yes');
+    expect(swipeVerdict(at(200, 400, 0), at(195, 270, 1000), 450, 'y')).toBe('no');
+    expect(swipeVerdict(at(100, 300, 0), at(300, 310, 1000), 450, 'y')).toBeNull();
+    // The distance follows the stage's height there: 60 px of a 150 px tall stage (50 px needed) counts, slowly.
+    expect(swipeVerdict(at(0, 0, 0), at(0, 60, 2000), 150, 'y')).toBe('yes');
+    expect(swipeVerdict(at(0, 0, 0), at(0, 45, 2000), 150, 'y')).toBeNull();
+    expect(swipeProgress(at(0, 0, 0), at(2, -60, 10), 450, 'y')).toBeCloseTo(-0.5);
+    expect(swipeProgress(at(0, 0, 0), at(60, 2, 10), 450, 'y')).toBe(0);
+  });
+});

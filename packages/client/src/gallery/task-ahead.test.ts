@@ -4,13 +4,15 @@ import { fetchTaskAhead, releasePrefetch, stillAnswerable, MIN_LEASE_LEFT_MS } f
 
 const expiresIn = (ms: number) => new Date(Date.now() + ms).toISOString();
 
-/** A server whose ahead answer is `ahead` and whose clips answer `clip`; it records every request. */
-function serve(ahead: FakeResponse, clip: FakeResponse = { status: 200, bytes: walkerClip(12, 30) }) {
+/** A server whose ahead answer is `ahead` and whose clips answer `clip` (per solution id); it records every request. */
+function serve(ahead: FakeResponse, clip: FakeResponse | ((solutionId: number) => FakeResponse) = { status: 200, bytes: walkerClip(12, 30) }) {
   localStorage.setItem('crowdanim.rater', JSON.stringify({ raterId: 'r1', token: 'token-1' }));
   const fake = fakeFetch(({ method, path }) => {
-    if (method === 'POST' && path === '/api/tasks?ahead=1') return ahead;
+    // This client shows pairs: every task request says so.
+    if (method === 'POST' && path === '/api/tasks?ahead=1&pairs=1') return ahead;
     if (method === 'POST' && /^\/api\/tasks\/\d+\/release$/.test(path)) return { status: 204 };
-    if (method === 'GET' && /^\/api\/solutions\/\d+\/clip$/.test(path)) return clip;
+    const clipOf = /^\/api\/solutions\/(\d+)\/clip$/.exec(path);
+    if (method === 'GET' && clipOf) return typeof clip === 'function' ? clip(Number(clipOf[1])) : clip;
     return undefined;
   });
   vi.stubGlobal('fetch', vi.fn(fake.fetch));
@@ -31,9 +33,29 @@ describe('fetchTaskAhead', () => {
     expect((await prefetch.task)?.taskId).toBe(8);
     expect(prefetch.known?.taskId).toBe(8);
     const ready = await prefetch.ready;
-    expect(ready?.task.solutionId).toBe(3);
-    expect(ready?.scene.clip.frames.length).toBeGreaterThan(0);
-    expect(server.requests.map((r) => `${r.method} ${r.path}`)).toEqual(['POST /api/tasks?ahead=1', 'GET /api/solutions/3/clip']);
+    expect(ready?.task).toMatchObject({ solutionId: 3 });
+    expect(ready?.scenes.map((s) => s.clip.frames.length)).toEqual([12]);
+    expect(server.requests.map((r) => `${r.method} ${r.path}`)).toEqual(['POST /api/tasks?ahead=1&pairs=1', 'GET /api/solutions/3/clip']);
+  });
+
+  it('brings a pair task with both clips, left first', async () => {
+    const server = serve({ status: 201, body: { taskId: 8, kind: 'pair', left: 4, right: 6, expiresAt: expiresIn(600_000) } }, (id) => ({
+      status: 200,
+      bytes: walkerClip(id * 2, 30),
+    }));
+    const ready = await fetchTaskAhead(7).ready;
+    expect(ready?.task).toMatchObject({ kind: 'pair', left: 4, right: 6 });
+    // Frame counts tell the clips apart: the left one (solution 4) first.
+    expect(ready?.scenes.map((s) => s.clip.frames.length)).toEqual([8, 12]);
+    expect(server.requests.filter((r) => r.method === 'GET').map((r) => r.path).sort()).toEqual(['/api/solutions/4/clip', '/api/solutions/6/clip']);
+  });
+
+  it('hands back a pair task when either clip could not be loaded', async () => {
+    const server = serve({ status: 201, body: { taskId: 9, kind: 'pair', left: 4, right: 6, expiresAt: expiresIn(600_000) } }, (id) =>
+      id === 6 ? { status: 404, body: { error: { code: 'not_found', message: 'gone' } } } : { status: 200, bytes: walkerClip(12, 30) },
+    );
+    expect(await fetchTaskAhead(7).ready).toBeNull();
+    expect(releases(server.requests)).toEqual(['/api/tasks/9/release']);
   });
 
   it('is empty when nothing else is left (204) or the server answers with the current task', async () => {

@@ -1,7 +1,7 @@
 import { releaseTask, requestTask } from '../api/client';
 import type { Task } from '../api/types';
-import { loadSolutionScene } from '../clip/load';
 import type { Scene } from '../clip/scene';
+import { loadTaskScenes } from './task-kind';
 
 /**
  * A task fetched ahead is shown only with this much of its lease left (ms):
@@ -15,10 +15,11 @@ export const MIN_LEASE_LEFT_MS = 30_000;
 
 export interface TaskAhead {
   task: Task;
-  scene: Scene;
+  /** Its clips' scenes: one, or a pair's two (left first). */
+  scenes: Scene[];
 }
 
-/** The task after `after` on its way: its id as soon as the server answers, its clip's scene later. */
+/** The task after `after` on its way: its id as soon as the server answers, its clips' scenes later. */
 export interface Prefetch {
   after: number;
   /** The task once the server has answered (set synchronously, for a release while the page is being left). */
@@ -33,12 +34,12 @@ export function releaseQuietly(taskId: number): Promise<void> {
 }
 
 /**
- * Starts fetching the task after `current` and its clip's scene (POST
- * /api/tasks?ahead=1) while the current one plays, so the next animation
- * is on screen the moment a vote is sent. `ready` is null when there is
- * none or the fetch failed (the page then asks the usual way, which
- * reports the failure); a task whose clip could not be loaded is handed
- * back.
+ * Starts fetching the task after `current` and its clips' scenes (POST
+ * /api/tasks?ahead=1, with pairs=1: it may be a pair) while the current one
+ * plays, so the next animation is on screen the moment a vote is sent.
+ * `ready` is null when there is none or the fetch failed (the page then
+ * asks the usual way, which reports the failure); a task whose clips could
+ * not be loaded (either of a pair) is handed back.
  */
 export function fetchTaskAhead(current: number): Prefetch {
   const prefetch: Prefetch = { after: current, known: null, task: Promise.resolve(null), ready: Promise.resolve(null) };
@@ -49,7 +50,7 @@ export function fetchTaskAhead(current: number): Prefetch {
   prefetch.ready = prefetch.task.then(async (task) => {
     if (!task) return null;
     try {
-      return { task, scene: await loadSolutionScene(task.solutionId) };
+      return { task, scenes: await loadTaskScenes(task) };
     } catch {
       await releaseQuietly(task.taskId);
       return null;

@@ -184,6 +184,31 @@ describe('VoteQueue', () => {
     expect(await queueOf(memory('not json at all'), async () => undefined).pending()).toEqual([]);
   });
 
+  it('keeps a pair vote cast offline and sends it, once, with its choice, in order with single votes', async () => {
+    let online = false;
+    const sent: QueuedVote[] = [];
+    const queue = queueOf(memory(), async (v) => {
+      if (!online) return offline();
+      sent.push(v);
+    });
+    const pair: QueuedVote = { taskId: 12, choice: 'tie', castAt: '2026-12-17T10:00:01.000Z' };
+    await queue.add(vote(11));
+    await queue.add(pair);
+    // One vote per task, whatever its kind.
+    await queue.add({ taskId: 12, choice: 'left', castAt: '2026-12-17T10:00:02.000Z' });
+    expect(await queue.flush()).toBe('offline');
+    online = true;
+    expect(await queue.flush()).toBe('done');
+    expect(await queue.flush()).toBe('done');
+    expect(sent).toEqual([vote(11), pair]);
+  });
+
+  it('reads pair votes back from storage and drops ones outside the schema', async () => {
+    const pair = { taskId: 5, choice: 'right', castAt: '2026-12-17T10:00:00.000Z' };
+    const stored = memory({ version: 1, votes: [pair, { taskId: 6, choice: 'both', castAt: 'x' }, { taskId: 7, choice: 'left' }, { taskId: 8, castAt: 'x' }, vote(9)] });
+    expect(await queueOf(stored, async () => undefined).pending()).toEqual([pair, vote(9)]);
+  });
+
   it('survives a reload: the localStorage store gives a new queue the votes of the old one', async () => {
     await queueOf(localVoteStore, offline).add(vote(11));
     const sent: number[] = [];

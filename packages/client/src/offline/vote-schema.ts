@@ -6,13 +6,19 @@ import { z } from 'zod';
  * something is stored), so the rating route loads no zod to find the queue
  * empty.
  */
-export const queuedVoteSchema = z.object({
-  taskId: z.number().int().positive(),
-  value: z.union([z.literal(0), z.literal(1)]),
-  glitch: z.boolean(),
-  /** ISO time the rater cast it. */
-  castAt: z.string(),
-});
+const taskId = z.number().int().positive();
+/** ISO time the rater cast it. */
+const castAt = z.string();
+
+/**
+ * A single task's vote (`value`, `glitch`) or a pair task's (`choice`). The
+ * stored format stays version 1: a queue written before pairs holds single
+ * votes only, which still parse.
+ */
+export const queuedVoteSchema = z.union([
+  z.object({ taskId, value: z.union([z.literal(0), z.literal(1)]), glitch: z.boolean(), castAt }),
+  z.object({ taskId, choice: z.enum(['left', 'right', 'tie']), castAt }),
+]);
 export type QueuedVote = z.infer<typeof queuedVoteSchema>;
 
 const storedQueueSchema = z.object({ version: z.literal(1), votes: z.array(z.unknown()) });

@@ -1,12 +1,12 @@
-import { vote } from '../api/client';
+import { vote, votePair } from '../api/client';
 import { readVoteCount, writeVoteCount } from '../gallery/votes';
 import { STORAGE_KEYS } from '../storage';
 import { localVoteStore, VoteQueue } from './vote-queue';
 
-/** This page's queue: localStorage, sent with the API client's vote(), checked with zod (loaded only when something is stored). */
+/** This page's queue: localStorage, sent with the API client's vote() or votePair(), checked with zod (loaded only when something is stored). */
 export const voteQueue = new VoteQueue(
   localVoteStore,
-  (v) => vote(v.taskId, v.value, v.glitch),
+  (v) => ('choice' in v ? votePair(v.taskId, v.choice) : vote(v.taskId, v.value, v.glitch)),
   async (raw) => (await import('./vote-schema')).parseStoredQueue(raw),
 );
 
