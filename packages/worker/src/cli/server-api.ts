@@ -33,12 +33,17 @@ export const serverClient = (base: string, token?: string): ApiClient => createA
  * /api/solutions?skeleton=&sort=rating following nextCursor, as the studio
  * does. `describeCrowdSeeds` says what it left out.
  */
-export async function fetchCrowdSeeds(base: string, config: ExperimentConfig, max: number, options: { only?: (id: number) => boolean } = {}): Promise<CrowdSeeds> {
+export async function fetchCrowdSeeds(
+  base: string,
+  config: ExperimentConfig,
+  max: number,
+  options: { only?: (id: number) => boolean; sort?: 'rating' | 'comparison' } = {},
+): Promise<CrowdSeeds> {
   const api = serverClient(base);
   return collectCrowdSeeds(
     config,
     {
-      list: (skeleton, cursor, limit) => api.listSolutions({ skeleton, sort: 'rating', limit, cursor: cursor ?? undefined }),
+      list: (skeleton, cursor, limit) => api.listSolutions({ skeleton, sort: options.sort ?? 'rating', limit, cursor: cursor ?? undefined }),
       config: async (id) => (await api.solution(id)).config,
       genome: (id) => api.genome(id),
     },

@@ -18,7 +18,13 @@
  * The hidden naturalness of a final best is the judge's probability of a
  * "yes" (noise-free); the critic never sees the judge, only votes.
  *
- * Options: --judge FILE, --noise P (0.2), --votes N (10), --seeds N (3),
+ * Options: --judge FILE, --noise P (0.2), --votes MODE[,MODE...] (binary;
+ * binary | pairwise | mixed: the crowd answers single tasks, pair tasks, or
+ * both at the server's default CROWDANIM_PAIR_SHARE; a number is the
+ * older form of --target-votes), --ratings N[,N...] (each mode's budget of
+ * ratings over all seeds; default target x publish x rounds x seeds),
+ * --target-votes N (10), --tau T (1, the pair answers' temperature),
+ * --config-version V (default the newest; 2 leaves the crowd more to fix), --seeds N (3),
  * --workers N, --generations N (per arm), --population N, --rounds N,
  * --publish N (8), --weight W (core's DEFAULT_NATURALNESS_WEIGHT), --critic-from-round R (1),
  * --keep (leave the temporary database).
@@ -58,7 +64,7 @@ import { parseCriticModel } from '../cli/critic-source.js';
 import { newestCritic, publishSolutions, serverClient } from '../cli/server-api.js';
 import { judge as defaultJudge } from './default-judge.js';
 import { newCrowdLoop, runCrowdLoop } from './loop.js';
-import { startCrowdServer } from './server-process.js';
+import { startCrowdServer, type CrowdServer } from './server-process.js';
 import { loadJudge, simulateCrowd, type Judge } from './simulate.js';
 
 function hiddenNaturalness(judge: Judge, config: ExperimentConfig, genome: string): { naturalness: number; distance: number } {
@@ -175,6 +181,24 @@ async function comparePolicies(solutions: readonly PublishedSolution[], judge: J
   return outcomes;
 }
 
+const VOTE_MODES = ['binary', 'pairwise', 'mixed'] as const;
+type VoteMode = (typeof VOTE_MODES)[number];
+
+/** One arm B: how its crowd votes and how many ratings it may spend over all seeds. */
+interface ArmB {
+  mode: VoteMode;
+  budget: number;
+  /** Its name in the tables: B alone, or with its mode and budget when there are several. */
+  name: string;
+}
+
+interface ArmOutcome {
+  arm: ArmB;
+  url: string;
+  ratings: number;
+  critic: Awaited<ReturnType<typeof newestCritic>>;
+}
+
 /** A bad option: its message, and exit 2. */
 class ExperimentUsageError extends Error {}
 
@@ -195,7 +219,11 @@ async function main(argv: string[]): Promise<number> {
     options: {
       judge: { type: 'string' },
       noise: { type: 'string', default: '0.2' },
-      votes: { type: 'string', default: '10' },
+      votes: { type: 'string', default: 'binary' },
+      ratings: { type: 'string' },
+      'target-votes': { type: 'string', default: '10' },
+      tau: { type: 'string', default: '1' },
+      'config-version': { type: 'string' },
       seeds: { type: 'string', default: '3' },
       workers: { type: 'string', default: '2' },
       generations: { type: 'string', default: '200' },
@@ -209,7 +237,14 @@ async function main(argv: string[]): Promise<number> {
     strict: true,
   });
   const noise = numberOption('noise', values.noise, (p) => p >= 0 && p <= 0.5, 'a share from 0 to 0.5');
-  const votes = wholeOption('votes', values.votes, 1);
+  // `--votes N` (a number) is the older spelling of --target-votes.
+  const votesIsCount = /^\d+$/.test(values.votes.trim());
+  const votes = wholeOption(votesIsCount ? 'votes' : 'target-votes', votesIsCount ? values.votes : values['target-votes'], 1);
+  const modes = (votesIsCount ? 'binary' : values.votes).split(',').map((m) => m.trim());
+  for (const mode of modes) {
+    if (!VOTE_MODES.includes(mode as VoteMode)) throw new ExperimentUsageError(`--votes must be binary, pairwise or mixed (or a comma list of them), got "${mode}"`);
+  }
+  const tau = numberOption('tau', values.tau, (t) => t > 0, 'a number above 0');
   const seeds = wholeOption('seeds', values.seeds, 1);
   const generations = wholeOption('generations', values.generations, 1);
   const population = wholeOption('population', values.population, 4);
@@ -220,32 +255,34 @@ async function main(argv: string[]): Promise<number> {
   const weight = numberOption('weight', values.weight, (w) => w > 0, 'a number above 0');
   const criticFromRound = wholeOption('critic-from-round', values['critic-from-round'], 0);
   const workers = wholeOption('workers', values.workers, 1);
+  const defaultBudget = votes * publishCount * rounds * seeds;
+  const budgets = (values.ratings ?? String(defaultBudget)).split(',').map((b) => wholeOption('ratings', b, rounds * seeds));
+  // One arm B per mode and budget, each on its own server, side by side in one table: as many budgets as modes pair up
+  // (--votes mixed,pairwise,binary --ratings 960,320,960), otherwise every mode runs at every budget.
+  const combos: [string, number][] = budgets.length === modes.length && modes.length > 1 ? modes.map((m, i) => [m, budgets[i]!]) : modes.flatMap((m) => budgets.map((b) => [m, b] as [string, number]));
+  const arms: ArmB[] = combos.map(([mode, budget]) => ({ mode: mode as VoteMode, budget, name: combos.length === 1 ? 'B' : `B ${mode} ${budget}` }));
   const judge = values.judge ? await loadJudge(values.judge) : defaultJudge;
-  // The project's default config (version 2), which walks 10 m in a few thousand evaluations.
-  const base = parseExperimentConfig({ population });
+  // The project's default config (the newest version unless --config-version says otherwise).
+  // --config-version 2: the defaults before the natural-walk priors, which leave the crowd more to fix.
+  const configVersion = values['config-version'] === undefined ? undefined : wholeOption('config-version', values['config-version'], 1);
+  const base = parseExperimentConfig(configVersion === undefined ? { population } : { version: configVersion, population });
 
   const dir = mkdtempSync(join(tmpdir(), 'crowdanim-loop-'));
-  const db = join(dir, 'loop.db');
   const adminToken = randomBytes(24).toString('hex');
-  // The loop asks for a retraining after each round's votes; the server's own threshold is off so that it trains at those points only.
-  const server = await startCrowdServer({
-    db,
-    votes,
-    env: { CROWDANIM_ADMIN_TOKEN: adminToken, CROWDANIM_CRITIC_RETRAIN_RATINGS: '0', CROWDANIM_CRITIC_MIN_SOLUTIONS: '16', CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)) },
-  });
-  const url = server.url;
   const pool = createNodePool({ workers });
   const started = performance.now();
-  const rows: { seed: number; arm: 'A' | 'B'; naturalness: number; distance: number }[] = [];
+  const rows: { seed: number; arm: string; naturalness: number; distance: number }[] = [];
   const unseen: UnseenSolution[] = [];
   // Genomes the crowd saw: a round seeds the next with its best, published ones included, so they come back.
   const published = new Set<string>();
   const distinctFame = <T extends { fitness: number }>(fame: readonly T[]) => fame.filter((s, i, all) => all.findIndex((o) => o.fitness === s.fitness) === i);
   const elapsed = () => `${((performance.now() - started) / 1000).toFixed(0)} s`;
+  const servers: CrowdServer[] = [];
+  const outcomes: ArmOutcome[] = [];
   try {
     console.log(
       `budget: ${population * perRound * rounds} evaluations per arm and seed (population ${population} x ${perRound * rounds} generations); B in ${rounds} rounds of ${perRound}, ` +
-        `publishing ${publishCount} a round for ${votes} votes each, naturalness weight ${weight}`,
+        `publishing ${publishCount} a round for up to ${votes} votes each, naturalness weight ${weight}; arms B: ${arms.map((a) => `${a.mode} at ${a.budget} ratings`).join(', ')}`,
     );
     for (let seed = 1; seed <= seeds; seed++) {
       const a = ExperimentRun.create({ ...base, generations: perRound * rounds, seed });
@@ -253,76 +290,122 @@ async function main(argv: string[]): Promise<number> {
       rows.push({ seed, arm: 'A', ...hiddenNaturalness(judge, a.config, a.best!.genome) });
       for (const solution of distinctFame(a.hallOfFame)) unseen.push({ config: a.config, genome: solution.genome });
       console.log(`seed ${seed} A: best ${a.best!.fitness.toFixed(3)}, distance ${a.best!.terms.distance.toFixed(2)} m, ${elapsed()}`);
-
-      const loop = newCrowdLoop(
-        {
-          server: url,
-          rounds,
-          generations: perRound,
-          publishTop: publishCount,
-          votes,
-          waitMinutes: 10,
-          seed,
-          naturalnessWeight: weight,
-          crowdSeeds: Math.floor(population / 4),
-          carry: Math.floor(population / 4),
-          // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
-          crowdScope: 'loop',
-          pollSeconds: 0.2,
-          // The newest critic whatever its AUC, the loop's default (docs/crowd-loop.md has runs that left critics below 0.5 out).
-          minCriticAuc: 0,
-          // Round 0 is A's first round, on fitness alone, even when an earlier seed left a critic: from random genomes a
-          // strongly weighted naturalness term found standing still before a gait (docs/crowd-loop.md).
-          criticFromRound,
-        },
-        base,
-      );
-      const { state } = await runCrowdLoop(
-        loop,
-        { checkpoint: join(dir, `loop-${seed}.json`), adminToken, pool },
-        {
-          afterPublish: async (round) => {
-            await simulateCrowd({ server: url, raters: votes + 2, noise, judge, seed: seed * 1000 + round });
-          },
-          onRoundEnd: (round) => {
-            const critic = round.criticAfter ? `critic-${round.criticAfter.criticId} AUC ${round.criticAfter.auc?.toFixed(3) ?? 'n/a'}` : 'no critic';
-            console.log(
-              `seed ${seed} round ${round.round}: best ${round.best.fitness.toFixed(3)}, distance ${round.distance.toFixed(2)} m, critic score ${round.naturalness?.toFixed(3) ?? 'n/a'}, ` +
-                `${round.votes.received} votes, ${critic} (${round.training?.outcome ?? 'no training'}), ${elapsed()}`,
-            );
-          },
-        },
-      );
-      for (const round of state.rounds) {
-        for (const p of round.published) published.add(p.genome);
-        for (const solution of distinctFame(round.hallOfFame)) unseen.push({ config: round.config, genome: solution.genome });
-      }
-      const last = state.rounds.at(-1)!;
-      rows.push({ seed, arm: 'B', ...hiddenNaturalness(judge, last.config, last.best.genome) });
     }
-    const ratings = (await serverClient(url).stats()).simulatedRatings;
-    const arm = (which: 'A' | 'B') => rows.filter((r) => r.arm === which);
+    for (const [index, arm] of arms.entries()) {
+      // The loop asks for a retraining after each round's votes; the server's own threshold is off so that it trains at those points only.
+      const server = await startCrowdServer({
+        db: join(dir, `loop-${index}.db`),
+        votes,
+        env: {
+          CROWDANIM_ADMIN_TOKEN: adminToken,
+          CROWDANIM_CRITIC_RETRAIN_RATINGS: '0',
+          CROWDANIM_CRITIC_MIN_SOLUTIONS: '16',
+          CROWDANIM_CRITIC_MIN_VOTES: String(Math.min(3, votes)),
+          ...(arm.mode === 'binary' ? { CROWDANIM_PAIR_SHARE: '0' } : arm.mode === 'pairwise' ? { CROWDANIM_PAIR_SHARE: '1' } : {}),
+        },
+      });
+      servers.push(server);
+      const url = server.url;
+      // The budget is spread evenly over the seeds' rounds.
+      const perCrowd = Math.floor(arm.budget / (seeds * rounds));
+      for (let seed = 1; seed <= seeds; seed++) {
+        const loop = newCrowdLoop(
+          {
+            server: url,
+            rounds,
+            generations: perRound,
+            publishTop: publishCount,
+            votes,
+            // The crowd has answered before the wait (afterPublish): the wait only lets the comparison scores refresh (every 2 s).
+            waitMinutes: arm.mode === 'binary' ? 10 : 0.05,
+            seed,
+            naturalnessWeight: weight,
+            crowdSeeds: Math.floor(population / 4),
+            carry: Math.floor(population / 4),
+            // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
+            crowdScope: 'loop',
+            seedSort: arm.mode === 'pairwise' ? 'comparison' : 'rating',
+            pollSeconds: 0.2,
+            // The newest critic whatever its AUC, the loop's default (docs/crowd-loop.md has runs that left critics below 0.5 out).
+            minCriticAuc: 0,
+            // Round 0 is A's first round, on fitness alone, even when an earlier seed left a critic: from random genomes a
+            // strongly weighted naturalness term found standing still before a gait (docs/crowd-loop.md).
+            criticFromRound,
+          },
+          base,
+        );
+        const { state } = await runCrowdLoop(
+          loop,
+          { checkpoint: join(dir, `loop-${index}-${seed}.json`), adminToken, pool },
+          {
+            afterPublish: async (round) => {
+              await simulateCrowd({
+                server: url,
+                raters: votes + 2,
+                noise,
+                judge,
+                seed: seed * 1000 + round,
+                maxVotes: perCrowd,
+                pairs: arm.mode !== 'binary',
+                tau,
+              });
+            },
+            onRoundEnd: (round) => {
+              const critic = round.criticAfter ? `critic-${round.criticAfter.criticId} AUC ${round.criticAfter.auc?.toFixed(3) ?? 'n/a'}` : 'no critic';
+              console.log(
+                `${arm.name} seed ${seed} round ${round.round}: best ${round.best.fitness.toFixed(3)}, distance ${round.distance.toFixed(2)} m, critic score ${round.naturalness?.toFixed(3) ?? 'n/a'}, ` +
+                  `${round.votes.received} votes, ${critic} (${round.training?.outcome ?? 'no training'}), ${elapsed()}`,
+              );
+            },
+          },
+        );
+        for (const round of state.rounds) {
+          for (const p of round.published) published.add(p.genome);
+          for (const solution of distinctFame(round.hallOfFame)) unseen.push({ config: round.config, genome: solution.genome });
+        }
+        const last = state.rounds.at(-1)!;
+        rows.push({ seed, arm: arm.name, ...hiddenNaturalness(judge, last.config, last.best.genome) });
+      }
+      const stats = await serverClient(url).stats();
+      const critic = await newestCritic(url);
+      outcomes.push({ arm, url, ratings: stats.simulatedRatings, critic });
+    }
+
+    const armRows = (which: string) => rows.filter((r) => r.arm === which);
     console.log('\n| seed | arm | hidden naturalness | distance (m) |');
     console.log('| ---: | --- | ---: | ---: |');
     for (const r of rows) console.log(`| ${r.seed} | ${r.arm} | ${r.naturalness.toFixed(3)} | ${r.distance.toFixed(3)} |`);
-    const nA = mean(arm('A').map((r) => r.naturalness));
-    const nB = mean(arm('B').map((r) => r.naturalness));
-    const dA = mean(arm('A').map((r) => r.distance));
-    const dB = mean(arm('B').map((r) => r.distance));
-    const critic = await newestCritic(url);
+    const nA = mean(armRows('A').map((r) => r.naturalness));
+    const dA = mean(armRows('A').map((r) => r.distance));
+    console.log('\n| arm | votes | ratings | mean naturalness | gain over A | natural and walking | final critic AUC (5-fold) |');
+    console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: |');
+    const summaries = outcomes.map(({ arm, ratings, critic }) => {
+      const b = armRows(arm.name);
+      const nB = mean(b.map((r) => r.naturalness));
+      const walking = b.filter((r) => r.naturalness >= 0.5 && r.distance >= 10).length;
+      console.log(`| ${arm.name} | ${arm.mode} | ${ratings} | ${nB.toFixed(3)} | ${(nB - nA).toFixed(3)} | ${walking} of ${b.length} | ${critic?.metrics.auc?.toFixed(3) ?? 'n/a'} |`);
+      return { arm, nB, dB: mean(b.map((r) => r.distance)), walking, ratings, critic };
+    });
+    console.log(`\nmean hidden naturalness A ${nA.toFixed(3)}; mean distance A ${dA.toFixed(3)} m; ${((performance.now() - started) / 60000).toFixed(1)} min`);
+
+    // The first arm's server answers the critic and policy questions, as before there were several arms.
+    const primary = summaries[0]!;
+    const primaryUrl = outcomes[0]!.url;
+    const critic = primary.critic;
     const criticAuc = critic?.metrics.auc ?? NaN;
-    console.log(
-      `\nmean hidden naturalness A ${nA.toFixed(3)}, B ${nB.toFixed(3)}; mean distance A ${dA.toFixed(3)} m, B ${dB.toFixed(3)} m; ${ratings} ratings; ` +
-        `final critic ${critic ? `critic-${critic.id} on ${critic.solutions} solutions, 5-fold AUC ${criticAuc.toFixed(3)}` : 'none'}; ${((performance.now() - started) / 60000).toFixed(1)} min`,
-    );
-    const onServer = await publishedSolutions(url, judge);
+    const onServer = await publishedSolutions(primaryUrl, judge);
     const ceiling = judgeCeiling(onServer);
     const neverRated = unseen.filter((s, i) => !published.has(s.genome) && unseen.findIndex((o) => o.genome === s.genome) === i);
     const held = critic ? unseenAuc(judge, parseCriticModel(critic.model, 'the final critic'), neverRated) : { auc: NaN, count: 0, good: 0 };
     console.log(
-      `critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${criticAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
+      `${primary.arm.name}: critic AUC on held-out rated solutions (5-fold, against the crowd's classes) ${criticAuc.toFixed(3)}; the judge's own AUC against those classes ${ceiling.toFixed(3)} (the ceiling label noise leaves); ` +
         `final critic on ${held.count} never-rated solutions (${held.good} good by the judge) against the judge's class ${held.auc.toFixed(3)}`,
     );
+    for (const other of outcomes.slice(1)) {
+      if (!other.critic) continue;
+      const auc = unseenAuc(judge, parseCriticModel(other.critic.model, 'the final critic'), neverRated).auc;
+      console.log(`${other.arm.name}: final critic on the never-rated solutions against the judge's class ${auc.toFixed(3)}`);
+    }
     // The newest 100, as the policies' servers rate them from scratch.
     const policies = await comparePolicies(onServer.slice(0, 100), judge, noise, votes, dir);
     console.log('\n| policy | votes until done | class accuracy vs the judge |');
@@ -333,17 +416,27 @@ async function main(argv: string[]): Promise<number> {
     console.log(`active_accuracy_minus_fewest: ${(active!.accuracy - fewest!.accuracy).toFixed(3)}`);
     console.log(`judge_auc_ceiling: ${ceiling.toFixed(3)}`);
     console.log(`critic_auc_unseen_vs_judge: ${held.auc.toFixed(3)}`);
-    console.log(`naturalness_ratio: ${(nB / nA).toFixed(3)}`);
-    console.log(`naturalness_gain: ${(nB - nA).toFixed(3)}`);
-    console.log(`distance_ratio: ${(dB / dA).toFixed(3)}`);
-    console.log(`ratings_used: ${ratings}`);
+    console.log(`naturalness_ratio: ${(primary.nB / nA).toFixed(3)}`);
+    console.log(`naturalness_gain: ${(primary.nB - nA).toFixed(3)}`);
+    console.log(`distance_ratio: ${(primary.dB / dA).toFixed(3)}`);
+    console.log(`ratings_used: ${primary.ratings}`);
     console.log(`critic_auc: ${criticAuc.toFixed(3)}`);
-    console.log(`distance_b_m: ${median(arm('B').map((r) => r.distance)).toFixed(3)}`);
+    console.log(`distance_b_m: ${median(armRows(primary.arm.name).map((r) => r.distance)).toFixed(3)}`);
+    console.log(`seeds_natural_and_walking: ${primary.walking}`);
+    // Every arm's own keys, when there are several: naturalness_gain_pairwise_320 and so on.
+    if (summaries.length > 1) {
+      for (const s of summaries) {
+        const key = `${s.arm.mode}_${s.arm.budget}`;
+        console.log(`naturalness_gain_${key}: ${(s.nB - nA).toFixed(3)}`);
+        console.log(`seeds_natural_and_walking_${key}: ${s.walking}`);
+        console.log(`ratings_used_${key}: ${s.ratings}`);
+      }
+    }
     return 0;
   } finally {
     await pool.close();
-    await server.stop();
-    if (values.keep) console.log(`kept the loop's database: ${db}`);
+    for (const server of servers) await server.stop();
+    if (values.keep) console.log(`kept the loops' databases in ${dir}`);
     else rmSync(dir, { recursive: true, force: true });
   }
 }

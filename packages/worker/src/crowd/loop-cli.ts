@@ -47,6 +47,8 @@ losing a round or publishing a genome twice.
                          is not used (default 0: the newest, whatever its AUC)
   --critic-from-round R  rounds before R run on fitness alone, whatever critic the
                          server has (default 0: every round takes the newest)
+  --seed-sort S          rating (the crowd's best by single votes, the default) or
+                         comparison (by the Bradley-Terry score of pair votes)
   --crowd-scope S        server (the crowd's best of the whole server, the default) or
                          loop (only of this loop's own publications)
   --admin-token TOKEN    POST /api/admin/critic/retrain after each round's votes
@@ -82,6 +84,7 @@ const OPTIONS = {
   'crowd-seeds': { type: 'string' },
   carry: { type: 'string' },
   'crowd-scope': { type: 'string' },
+  'seed-sort': { type: 'string' },
   'min-critic-auc': { type: 'string' },
   'critic-from-round': { type: 'string' },
   'admin-token': { type: 'string' },
@@ -181,6 +184,8 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
   if (values['episode-seconds'] !== undefined) config = { ...config, episodeSeconds: positiveNumber('episode-seconds', values['episode-seconds']) };
   const scope = values['crowd-scope'] ?? 'server';
   if (scope !== 'server' && scope !== 'loop') throw new UsageError(`--crowd-scope must be server or loop, got "${scope}"`);
+  const seedSort = values['seed-sort'] ?? 'rating';
+  if (seedSort !== 'rating' && seedSort !== 'comparison') throw new UsageError(`--seed-sort must be rating or comparison, got "${seedSort}"`);
   // The population decides the seeds' defaults; the config's check (newCrowdLoop) names a bad one.
   const population = typeof config.population === 'number' ? config.population : config.version === 1 ? 64 : 32;
   const quarter = Math.max(1, Math.floor(population / 4));
@@ -202,6 +207,7 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
       crowdScope: scope,
       minCriticAuc: fraction('min-critic-auc', values['min-critic-auc'] ?? '0'),
       criticFromRound: integer('critic-from-round', values['critic-from-round'] ?? '0', 0, 1000),
+      seedSort,
     },
     config,
   );

@@ -42,6 +42,7 @@ async function server(name: string): Promise<CrowdServer> {
 
 const settings = (url: string, rounds: number): CrowdLoopSettings => ({
   server: url,
+  seedSort: 'rating',
   rounds,
   generations: 2,
   publishTop: 5,

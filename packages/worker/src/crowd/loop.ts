@@ -6,7 +6,8 @@
  *      crowd's best of the same setup (core's seeds.ts rule) and the previous
  *      round's best;
  *   2. publishes the N best distinct solutions the server does not hold yet;
- *   3. waits until each has K votes, or the timeout;
+ *   3. waits until each has K votes (single votes and pair comparisons both
+ *      count), or the timeout;
  *   4. asks for a retraining (with an admin token), then takes the newest
  *      critic for the next round (none: the next round goes on without
  *      naturalness).
@@ -86,6 +87,12 @@ export const crowdLoopSettingsSchema = z
      * Absent from checkpoints written before it existed: 0.
      */
     criticFromRound: z.int().min(0).max(1000).default(0),
+    /**
+     * The order the crowd's best are taken in: `rating` (the Wilson bound of
+     * single votes) or `comparison` (the Bradley–Terry score of pair votes,
+     * for a crowd that answers pairs only). Absent from older checkpoints: rating.
+     */
+    seedSort: z.enum(['rating', 'comparison']).default('rating'),
   })
   .strict();
 export type CrowdLoopSettings = z.infer<typeof crowdLoopSettingsSchema>;
@@ -514,7 +521,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
     const crowd =
       settings.crowdScope === 'loop' && own.size === 0
         ? { genomes: [], ids: [], text: 'none yet from this loop' }
-        : await fetchCrowdSeeds(server, config, room, settings.crowdScope === 'loop' ? { only: (id) => own.has(id) } : {}).then((seeds) => ({
+        : await fetchCrowdSeeds(server, config, room, { sort: settings.seedSort, ...(settings.crowdScope === 'loop' ? { only: (id: number) => own.has(id) } : {}) }).then((seeds) => ({
             genomes: seeds.genomes,
             ids: seeds.ids,
             text: describeCrowdSeeds(seeds),
@@ -542,7 +549,9 @@ async function waitForVotes(server: string, ids: readonly number[], settings: Cr
   for (;;) {
     for (const id of ids) {
       if ((votes.get(id) ?? 0) >= settings.votes) continue;
-      votes.set(id, (await fetchSolutionAggregate(server, id)).votes);
+      const solution = await fetchSolutionAggregate(server, id);
+      const comparison = solution.comparison;
+      votes.set(id, solution.votes + (comparison ? comparison.wins + comparison.losses + comparison.ties : 0));
     }
     const reached = ids.filter((id) => (votes.get(id) ?? 0) >= settings.votes).length;
     const timedOut = reached < ids.length && Date.now() >= deadline;

@@ -1,12 +1,12 @@
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { runExperiment } from '@crowdanim/core/sim';
+import { createRng, runExperiment } from '@crowdanim/core/sim';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { publishSolutions } from '../cli/server-api.js';
 import { startCrowdServer, type CrowdServer } from './server-process.js';
 import { judge as defaultJudge } from './default-judge.js';
-import { simulateCrowd } from './simulate.js';
+import { pairChoice, simulateCrowd } from './simulate.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'crowdanim-crowd-'));
 let server: CrowdServer;
@@ -36,6 +36,40 @@ describe('simulated crowd', () => {
     expect(stats).toMatchObject({ simulation: true, ratings: 9, simulatedRatings: 9, complete: 3 });
     const list = (await (await fetch(`${url}/api/solutions?sort=recent`)).json()) as { items: { votes: number }[] };
     expect(list.items.map((i) => i.votes)).toEqual([3, 3, 3]);
+  });
+
+  it('answers pairs on a perceptual scale: the less bad of two bad motions, ties when the judge cannot tell', () => {
+    const rng = createRng('seeded', 7);
+    const picks = Array.from({ length: 400 }, () => pairChoice(0.05, 0.01, rng, 0));
+    // logit 0.05 - logit 0.01 = 1.65: P(left) = 0.84 at τ = 1, although both would get a "no".
+    const left = picks.filter((c) => c === 'left').length / picks.length;
+    expect(left).toBeGreaterThan(0.76);
+    expect(left).toBeLessThan(0.92);
+    expect(pairChoice(0.3, 0.3, rng, 0)).toBe('tie');
+    // Label noise 0.5 leaves a coin.
+    const noisy = Array.from({ length: 400 }, () => pairChoice(0.9, 0.01, rng, 0.5)).filter((c) => c === 'left').length / 400;
+    expect(noisy).toBeGreaterThan(0.4);
+    expect(noisy).toBeLessThan(0.6);
+  });
+
+  it('answers pair tasks through the API when the server gives them', async () => {
+    const pairServer = await startCrowdServer({ db: join(dir, 'pairs.db'), votes: 2, env: { CROWDANIM_PAIR_SHARE: '1' } });
+    try {
+      const run = runExperiment({ population: 4, generations: 1, episodeSeconds: 1 });
+      await publishSolutions(pairServer.url, run.hallOfFame.slice(0, 3).map((solution) => ({ config: run.config, solution })), { simulated: true });
+      const report = await simulateCrowd({ server: pairServer.url, raters: 4, noise: 0, judge: () => 0.5, seed: 3, pairs: true });
+      // Three solutions, two comparisons each: three pairs, all of them ties for a judge that says 0.5 to everything;
+      // then, with no pair left, the single tasks (two votes each).
+      expect(report).toMatchObject({ votes: 9, pairVotes: 3 });
+      const exported = (await (await fetch(`${pairServer.url}/api/export/pair-votes`)).json()) as { choice: string; simulated: boolean }[];
+      expect(exported.map((v) => [v.choice, v.simulated])).toEqual([
+        ['tie', true],
+        ['tie', true],
+        ['tie', true],
+      ]);
+    } finally {
+      await pairServer.stop();
+    }
   });
 
   it('ships a default judge that prefers an upright, calm motion to a fallen one', () => {

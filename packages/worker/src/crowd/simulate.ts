@@ -24,12 +24,42 @@ export interface CrowdOptions {
   seed: number;
   /** Stop after this many votes in all (default: until nothing is left to rate). */
   maxVotes?: number;
+  /** Ask for pair tasks too (`pairs=1`): the server's CROWDANIM_PAIR_SHARE decides the mix. */
+  pairs?: boolean;
+  /** The perceptual scale's temperature for pairs (default 1): P(left) = σ((logit j(L) − logit j(R)) / τ). */
+  tau?: number;
 }
 
 export interface CrowdReport {
+  /** Every vote, single and pair. */
   votes: number;
   yes: number;
+  /** Pair votes among them. */
+  pairVotes: number;
   raters: number;
+}
+
+/** Below this difference of the judge's log-odds a simulated rater cannot tell two motions apart. */
+export const TIE_LOGIT = 0.05;
+
+const logit = (p: number) => {
+  const q = Math.min(1 - 1e-6, Math.max(1e-6, p));
+  return Math.log(q / (1 - q));
+};
+
+/**
+ * A pair answer on a perceptual scale (Thurstone's law of comparative
+ * judgement in its logistic form): people can tell the less bad of two bad
+ * motions, so the choice follows the difference of the judge's log-odds,
+ * not its two yes/no draws. `noise` flips the choice as it flips a vote;
+ * motions the judge cannot tell apart are a tie.
+ */
+export function pairChoice(left: number, right: number, rng: Rng, noise: number, tau = 1): 'left' | 'right' | 'tie' {
+  const difference = logit(left) - logit(right);
+  if (Math.abs(difference) < TIE_LOGIT) return 'tie';
+  let prefersLeft = rng.next() < 1 / (1 + Math.exp(-difference / tau));
+  if (rng.next() < noise) prefersLeft = !prefersLeft;
+  return prefersLeft ? 'left' : 'right';
 }
 
 /** Loads `judge` from an ES module file (a .ts file works under tsx). */
@@ -48,18 +78,28 @@ async function createCrowd(options: CrowdOptions) {
   const raters: ApiClient[] = [];
   for (let i = 0; i < options.raters; i++) raters.push(server.withToken((await server.createRater({ simulated: true })).token));
   const seen = new Map<number, { spec: SkeletonSpec; clip: JudgeClip }>();
-  const report: CrowdReport = { votes: 0, yes: 0, raters: raters.length };
+  const report: CrowdReport = { votes: 0, yes: 0, pairVotes: 0, raters: raters.length };
+  async function judged(solutionId: number): Promise<number> {
+    let motion = seen.get(solutionId);
+    if (!motion) {
+      const spec = skeletonSpecOf(parseExperimentConfig((await server.solution(solutionId)).config));
+      motion = { spec, clip: decodeClip(await server.clip(solutionId)) };
+      seen.set(solutionId, motion);
+    }
+    return judge(motion.clip, motion.spec);
+  }
   /** One rater's turn: false when the server has nothing left for it. */
   async function turn(rater: ApiClient): Promise<boolean> {
-    const task = await rater.requestTask();
+    const task = await rater.requestTask({ pairs: options.pairs ?? false });
     if (task === null) return false;
-    let motion = seen.get(task.solutionId);
-    if (!motion) {
-      const spec = skeletonSpecOf(parseExperimentConfig((await server.solution(task.solutionId)).config));
-      motion = { spec, clip: decodeClip(await server.clip(task.solutionId)) };
-      seen.set(task.solutionId, motion);
+    if ('kind' in task) {
+      const choice = pairChoice(await judged(task.left), await judged(task.right), rng, options.noise, options.tau);
+      await rater.rate(task.taskId, { choice });
+      report.votes++;
+      report.pairVotes++;
+      return true;
     }
-    const probability = judge(motion.clip, motion.spec);
+    const probability = await judged(task.solutionId);
     let yes = rng.next() < probability;
     if (rng.next() < options.noise) yes = !yes;
     await rater.rate(task.taskId, { value: yes ? 1 : 0 });
