@@ -308,6 +308,8 @@ async function main(argv: string[]): Promise<number> {
       const url = server.url;
       // The budget is spread evenly over the seeds' rounds.
       const perCrowd = Math.floor(arm.budget / (seeds * rounds));
+      // Every rating the crowd gave, single votes and pair votes alike (the server's stats count single ratings only).
+      let crowdVotes = 0;
       for (let seed = 1; seed <= seeds; seed++) {
         const loop = newCrowdLoop(
           {
@@ -339,7 +341,7 @@ async function main(argv: string[]): Promise<number> {
           { checkpoint: join(dir, `loop-${index}-${seed}.json`), adminToken, pool },
           {
             afterPublish: async (round) => {
-              await simulateCrowd({
+              const report = await simulateCrowd({
                 server: url,
                 raters: votes + 2,
                 noise,
@@ -349,6 +351,7 @@ async function main(argv: string[]): Promise<number> {
                 pairs: arm.mode !== 'binary',
                 tau,
               });
+              crowdVotes += report.votes;
             },
             onRoundEnd: (round) => {
               const critic = round.criticAfter ? `critic-${round.criticAfter.criticId} AUC ${round.criticAfter.auc?.toFixed(3) ?? 'n/a'}` : 'no critic';
@@ -366,9 +369,8 @@ async function main(argv: string[]): Promise<number> {
         const last = state.rounds.at(-1)!;
         rows.push({ seed, arm: arm.name, ...hiddenNaturalness(judge, last.config, last.best.genome) });
       }
-      const stats = await serverClient(url).stats();
       const critic = await newestCritic(url);
-      outcomes.push({ arm, url, ratings: stats.simulatedRatings, critic });
+      outcomes.push({ arm, url, ratings: crowdVotes, critic });
     }
 
     const armRows = (which: string) => rows.filter((r) => r.arm === which);
