@@ -57,6 +57,12 @@ export interface ReliabilityInput {
   votes: readonly ReliabilityVote[];
   /** Known classes (gold): item index -> 1 good, 0 poor. */
   gold?: ReadonlyMap<number, 0 | 1>;
+  /**
+   * Answers to gold pairs (a poor gold against a good one): right when the
+   * rater chose the good one. They count in the gold accuracy, as gold votes
+   * do, but not in the fit's confusion (a comparison is no yes or no).
+   */
+  goldPairs?: readonly { rater: number; correct: boolean }[];
   /** Banned raters (weight 0). */
   banned?: ReadonlySet<number>;
 }
@@ -116,6 +122,10 @@ export function fitReliability(input: ReliabilityInput, options: ReliabilityOpti
       goldVotes[vote.rater]!++;
       if (label === vote.value) goldCorrect[vote.rater]!++;
     }
+  }
+  for (const answer of input.goldPairs ?? []) {
+    goldVotes[answer.rater]!++;
+    if (answer.correct) goldCorrect[answer.rater]!++;
   }
 
   // Start from the plain average (the gold class where known).

@@ -91,9 +91,16 @@ export class SqliteStore implements Store {
   }
 
   fitSnapshot(): Promise<FitSnapshot> {
-    const { ratings, solutions, raters } = this.repos;
+    const { ratings, solutions, raters, pairVotes } = this.repos;
     // One read transaction: one snapshot of votes, gold and bans (another process may write meanwhile).
-    return settle(() => this.db.transaction(() => ({ votes: ratings.allForFit(), goldLabels: solutions.goldLabels(), bannedIds: raters.bannedIds() }))());
+    return settle(() =>
+      this.db.transaction(() => ({
+        votes: ratings.allForFit(),
+        goldPairAnswers: pairVotes.goldAnswers(),
+        goldLabels: solutions.goldLabels(),
+        bannedIds: raters.bannedIds(),
+      }))(),
+    );
   }
 
   storeFit(result: FitResult): Promise<void> {

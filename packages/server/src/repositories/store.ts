@@ -16,7 +16,7 @@ import type { CriticsRepository } from './critics.js';
 import type { MetaRepository } from './meta.js';
 import type { RatersRepository } from './raters.js';
 import type { FitVote, RatingsRepository } from './ratings.js';
-import type { PairVotesRepository } from './pair-votes.js';
+import type { GoldPairAnswer, PairVotesRepository } from './pair-votes.js';
 import type { NewSolutionRow, SolutionsRepository } from './solutions.js';
 import type { TasksRepository } from './tasks.js';
 
@@ -30,7 +30,7 @@ export type RatersStore = Async<
 export type SolutionsStore = Async<Pick<SolutionsRepository, 'insert' | 'exists' | 'get' | 'clip' | 'genome' | 'children' | 'list' | 'count' | 'countComplete' | 'exportChunk'>>;
 export type RatingsStore = Async<Pick<RatingsRepository, 'count' | 'countSimulated' | 'exportChunk' | 'countsForRater' | 'daysForRater'>>;
 export type TasksStore = Async<Pick<TasksRepository, 'countOpen'>>;
-export type PairVotesStore = Async<Pick<PairVotesRepository, 'exportChunk' | 'allForFit' | 'watermark' | 'count' | 'storeScores'>>;
+export type PairVotesStore = Async<Pick<PairVotesRepository, 'exportChunk' | 'allForFit' | 'watermark' | 'count' | 'storeScores' | 'goldAnswers' | 'goldCountsForRater'>>;
 export type CriticsStore = Async<
   Pick<
     CriticsRepository,
@@ -72,6 +72,8 @@ export interface AdminLogEntryInput {
 /** Every vote, the gold classes and the banned raters, read in one snapshot. */
 export interface FitSnapshot {
   votes: FitVote[];
+  /** Answers to gold pairs: they count in the raters' gold accuracy. */
+  goldPairAnswers: GoldPairAnswer[];
   goldLabels: Map<number, 0 | 1>;
   bannedIds: Set<string>;
 }

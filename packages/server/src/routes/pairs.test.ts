@@ -189,6 +189,29 @@ forEachEngine(() => {
       expect((await pairLoads(h)).every((r) => r.wins + r.losses + r.ties + r.leases === 0)).toBe(true);
     });
 
+    it('counts gold pair answers in the rater\'s gold accuracy, and a rater who keeps choosing the poor one is down-weighted', async () => {
+      const h = await makeApp({ pairShare: 1, goldRate: 1, adminToken: ADMIN });
+      for (let i = 0; i < 4; i++) await insertSolution(h.app);
+      const golds: number[] = [];
+      for (const gold of [0, 0, 1, 1]) {
+        const id = await insertSolution(h.app);
+        await h.run('UPDATE solutions SET gold = ? WHERE id = ?', gold, id);
+        golds.push(id);
+      }
+      const good = new Set(golds.slice(2));
+      const rater = await newRater(h.app);
+      for (let i = 0; i < 3; i++) {
+        const task = (await ask(h, rater.auth)).body as PairTaskBody;
+        expect(golds).toContain(task.left);
+        // Always the poor one.
+        await answer(h, rater.auth, task.taskId, { choice: good.has(task.left) ? 'right' : 'left' }).expect(201);
+      }
+      const profile = async () => (await request(h.app).get('/api/raters/me').set('Authorization', rater.auth)).body as { goldVotes: number; goldAccuracy: number | null; downWeighted: boolean };
+      expect(await profile()).toMatchObject({ goldVotes: 3, goldAccuracy: 0, downWeighted: false });
+      await request(h.app).post('/api/admin/reliability/refit').set('Authorization', `Bearer ${ADMIN}`).expect(200);
+      expect(await profile()).toMatchObject({ downWeighted: true });
+    });
+
     it('fits Bradley–Terry scores: on the solution, as a gallery sort, and exported with the votes\' pseudonyms', async () => {
       const h = await makeApp({ pairShare: 1, adminToken: ADMIN, targetVotes: 100 });
       const ids = [await insertSolution(h.app), await insertSolution(h.app), await insertSolution(h.app)];

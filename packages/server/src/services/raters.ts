@@ -95,7 +95,14 @@ export class RaterService {
     const { raters, ratings } = this.repos;
     const row = await raters.get(raterId);
     if (!row) throw notFound(`no rater ${raterId}`);
-    const [counts, days, published] = await Promise.all([ratings.countsForRater(raterId), ratings.daysForRater(raterId), raters.published(raterId)]);
+    const [votes, goldPairs, days, published] = await Promise.all([
+      ratings.countsForRater(raterId),
+      this.repos.pairVotes.goldCountsForRater(raterId),
+      ratings.daysForRater(raterId),
+      raters.published(raterId),
+    ]);
+    // Gold pairs are gold checks too.
+    const counts = { ...votes, goldVotes: votes.goldVotes + goldPairs.goldVotes, goldCorrect: votes.goldCorrect + goldPairs.goldCorrect };
     const today = Math.floor(this.now() / DAY_MS);
     return {
       raterId,

@@ -87,12 +87,18 @@ export class ReliabilityService {
       const item = itemIndex.get(solutionId);
       if (item !== undefined) gold.set(item, label);
     }
+    // A rater who answered only gold pairs still gets a gold accuracy.
+    const goldPairs = snapshot.goldPairAnswers.map(([raterId, correct]) => {
+      let rater = raterIndex.get(raterId);
+      if (rater === undefined) raterIndex.set(raterId, (rater = raterIds.push(raterId) - 1));
+      return { rater, correct: correct === 1 };
+    });
     const banned = new Set<number>();
     for (const id of bannedIds) {
       const rater = raterIndex.get(id);
       if (rater !== undefined) banned.add(rater);
     }
-    const fit = fitReliability({ raters: raterIds.length, items: itemIds.length, votes, gold, banned }, { threshold: this.settings.threshold });
+    const fit = fitReliability({ raters: raterIds.length, items: itemIds.length, votes, gold, goldPairs, banned }, { threshold: this.settings.threshold });
     await this.repos.storeFit({
       clear: votes.length === 0,
       weighted: itemIds.map((id, item) => {

@@ -1,8 +1,8 @@
 import type pg from 'pg';
 import { inTransaction } from '../../db/pg/pool.js';
-import type { ExportPairVoteRow, FitPairVote } from '../pair-votes.js';
+import { GOLD_PAIR_ANSWERS_SQL, GOLD_PAIR_COUNTS_SQL, type ExportPairVoteRow, type FitPairVote, type GoldPairAnswer } from '../pair-votes.js';
 import type { PairVotesStore } from '../store.js';
-import { rows, scalar } from './query.js';
+import { first, rows, scalar } from './query.js';
 
 /** The `pair_votes` table outside the rating loop, and the fitted scores. */
 export function pgPairVotesStore(pool: pg.Pool): PairVotesStore {
@@ -16,6 +16,11 @@ export function pgPairVotesStore(pool: pg.Pool): PairVotesStore {
       rows<FitPairVote>(pool, 'SELECT s.skeleton, p.left_id, p.right_id, p.choice FROM pair_votes p JOIN solutions s ON s.id = p.left_id WHERE p.gold = 0 ORDER BY p.id'),
     watermark: async () => Number(await scalar<number>(pool, 'SELECT coalesce(max(id), 0) FROM pair_votes')),
     count: async () => Number(await scalar<number>(pool, 'SELECT count(*) FROM pair_votes WHERE gold = 0')),
+    goldAnswers: async () => (await rows<{ rater_id: string; correct: number }>(pool, GOLD_PAIR_ANSWERS_SQL)).map((r): GoldPairAnswer => [r.rater_id, r.correct === 1 ? 1 : 0]),
+    goldCountsForRater: async (raterId) => {
+      const row = await first<{ goldVotes: number; goldCorrect: number }>(pool, GOLD_PAIR_COUNTS_SQL, [raterId]);
+      return { goldVotes: Number(row?.goldVotes ?? 0), goldCorrect: Number(row?.goldCorrect ?? 0) };
+    },
     storeScores: (scores) =>
       inTransaction(pool, async (client) => {
         if (scores.length === 0) return;

@@ -10,6 +10,7 @@ import { pgCriticsStore } from './critics.js';
 import { pgMetaStore } from './meta.js';
 import { first, flag, rows } from './query.js';
 import { pgRatersStore } from './raters.js';
+import { GOLD_PAIR_ANSWERS_SQL, type GoldPairAnswer } from '../pair-votes.js';
 import { pgPairVotesStore } from './pair-votes.js';
 import { pgRatingsStore } from './ratings.js';
 import { pgSolutionsStore } from './solutions.js';
@@ -98,8 +99,14 @@ export class PgStore implements Store {
       );
       const gold = await rows<{ id: number; gold: number }>(client, 'SELECT id, gold FROM solutions WHERE gold IS NOT NULL');
       const banned = await rows<{ id: string }>(client, 'SELECT id FROM raters WHERE banned = 1');
+      const goldPairs = await rows<{ rater_id: string; correct: number }>(client, GOLD_PAIR_ANSWERS_SQL);
       await client.query('COMMIT');
-      return { votes, goldLabels: new Map(gold.map((r) => [r.id, r.gold === 1 ? 1 : 0])), bannedIds: new Set(banned.map((r) => r.id)) };
+      return {
+        votes,
+        goldPairAnswers: goldPairs.map((r): GoldPairAnswer => [r.rater_id, r.correct === 1 ? 1 : 0]),
+        goldLabels: new Map(gold.map((r) => [r.id, r.gold === 1 ? 1 : 0])),
+        bannedIds: new Set(banned.map((r) => r.id)),
+      };
     } catch (error) {
       await client.query('ROLLBACK').catch(() => undefined);
       throw error;
