@@ -133,6 +133,15 @@ const fitnessSchema = z
     terminateOnContact: z.boolean().optional(),
     /** The naturalness critic the `naturalness` term scores with (carried in the config so re-simulation matches). */
     critic: criticModelSchema.optional(),
+    /**
+     * Metres forward (over the episode) from which the critic's score counts
+     * in full; below, in proportion to the distance (0 at or behind the
+     * start). A crowd's critic likes calm motion, and a motion that stands
+     * still or shuffles is calm: with a weight of several metres the
+     * optimiser gave up metres for it (docs/crowd-loop.md). Absent: the score
+     * counts whatever the distance, as before.
+     */
+    naturalnessFullAt: z.number().positive().finite().optional(),
     /** With several scenarios: a genome's fitness is the mean of its episodes' (default), or the worst. */
     acrossScenarios: z.enum(SCENARIO_COMBINES).optional(),
   })

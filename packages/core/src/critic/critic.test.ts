@@ -191,6 +191,18 @@ describe('naturalness critic', () => {
     const again = runEpisode(JSON.parse(JSON.stringify(config)), genome);
     expect(again.fitness).toBe(result.fitness);
     expect(runEpisode({ episodeSeconds: 3 }, genome).terms.naturalness).toBe(0);
+    // Counted in full from naturalnessFullAt metres on, in proportion below, nothing behind the start.
+    const distance = result.terms.distance;
+    const near = runEpisode({ ...config, fitness: { ...config.fitness, naturalnessFullAt: Math.max(1e-3, Math.abs(distance)) / 2 } }, genome);
+    const far = runEpisode({ ...config, fitness: { ...config.fitness, naturalnessFullAt: 100 } }, genome);
+    if (distance > 0) {
+      expect(near.terms.naturalness).toBe(result.terms.naturalness);
+      expect(far.terms.naturalness).toBe(result.terms.naturalness * (distance / 100));
+    } else {
+      expect(near.terms.naturalness).toBe(0);
+      expect(far.terms.naturalness).toBe(0);
+    }
+    expect(() => parseExperimentConfig({ fitness: { naturalnessFullAt: 0 } })).toThrow(/naturalnessFullAt/);
   });
 });
 

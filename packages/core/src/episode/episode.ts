@@ -269,7 +269,10 @@ export class EpisodeRunner {
     stats.pelvisEndX = pelvis.getWorldCenter().x;
     stats.seconds = stats.steps * PHYSICS.timeStep;
     if (this.critic) {
-      stats.naturalness = this.critic.score(motionFeatures({ flat: this.frames, frameCount, fps: CLIP_FPS }, skeleton, config.episodeSeconds));
+      const score = this.critic.score(motionFeatures({ flat: this.frames, frameCount, fps: CLIP_FPS }, skeleton, config.episodeSeconds));
+      const fullAt = config.fitness.naturalnessFullAt;
+      // The critic's score of a walk: in proportion to the distance below fitness.naturalnessFullAt.
+      stats.naturalness = fullAt === undefined ? score : score * Math.min(1, Math.max(0, (stats.pelvisEndX - stats.pelvisStartX) / fullAt));
     }
 
     const terms = computeTerms(stats);

@@ -112,11 +112,15 @@ export async function loadCritic(text: string, path: string = text): Promise<Loa
   return /^https?:\/\//i.test(text) ? fromServer(text) : fromFile(path, text);
 }
 
-/** The config with the critic in `fitness.critic` and `naturalness` weighted `weight`. */
-export function withCritic(config: Record<string, unknown> | ExperimentConfig, model: CriticModel, weight: number): Record<string, unknown> {
+/**
+ * The config with the critic in `fitness.critic` and `naturalness` weighted
+ * `weight`; with `fullAt`, the critic's score counts in full only from that
+ * many metres on (fitness.naturalnessFullAt).
+ */
+export function withCritic(config: Record<string, unknown> | ExperimentConfig, model: CriticModel, weight: number, fullAt?: number): Record<string, unknown> {
   const fitness = { ...((config.fitness as Record<string, unknown> | undefined) ?? {}) };
   const weights = { ...((fitness.weights as Record<string, unknown> | undefined) ?? {}), naturalness: weight };
-  return { ...config, fitness: { ...fitness, weights, critic: model } };
+  return { ...config, fitness: { ...fitness, weights, critic: model, ...(fullAt !== undefined ? { naturalnessFullAt: fullAt } : {}) } };
 }
 
 /** One line about the critic in use. */

@@ -24,7 +24,9 @@
  * older form of --target-votes), --ratings N[,N...] (each mode's budget of
  * ratings over all seeds; default target x publish x rounds x seeds),
  * --target-votes N (10), --tau T (1, the pair answers' temperature),
- * --config-version V (default the newest; 2 leaves the crowd more to fix), --seeds N (3),
+ * --config-version V (default the newest; 2 leaves the crowd more to fix),
+ * --naturalness-full-at M (the critic's score counts in full from M metres
+ * on, in proportion below; default: whatever the distance), --seeds N (3),
  * --workers N, --generations N (per arm), --population N, --rounds N,
  * --publish N (8), --weight W (core's DEFAULT_NATURALNESS_WEIGHT), --critic-from-round R (1),
  * --keep (leave the temporary database).
@@ -224,6 +226,7 @@ async function main(argv: string[]): Promise<number> {
       'target-votes': { type: 'string', default: '10' },
       tau: { type: 'string', default: '1' },
       'config-version': { type: 'string' },
+      'naturalness-full-at': { type: 'string' },
       seeds: { type: 'string', default: '3' },
       workers: { type: 'string', default: '2' },
       generations: { type: 'string', default: '200' },
@@ -245,6 +248,8 @@ async function main(argv: string[]): Promise<number> {
     if (!VOTE_MODES.includes(mode as VoteMode)) throw new ExperimentUsageError(`--votes must be binary, pairwise or mixed (or a comma list of them), got "${mode}"`);
   }
   const tau = numberOption('tau', values.tau, (t) => t > 0, 'a number above 0');
+  const naturalnessFullAt =
+    values['naturalness-full-at'] === undefined ? undefined : numberOption('naturalness-full-at', values['naturalness-full-at'], (m) => m > 0, 'a distance in metres above 0');
   const seeds = wholeOption('seeds', values.seeds, 1);
   const generations = wholeOption('generations', values.generations, 1);
   const population = wholeOption('population', values.population, 4);
@@ -327,6 +332,7 @@ async function main(argv: string[]): Promise<number> {
             // Each seed's loop builds on its own crowd's verdicts, so the seeds stay independent.
             crowdScope: 'loop',
             seedSort: arm.mode === 'pairwise' ? 'comparison' : 'rating',
+            ...(naturalnessFullAt !== undefined ? { naturalnessFullAt } : {}),
             pollSeconds: 0.2,
             // The newest critic whatever its AUC, the loop's default (docs/crowd-loop.md has runs that left critics below 0.5 out).
             minCriticAuc: 0,

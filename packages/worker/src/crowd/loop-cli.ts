@@ -49,6 +49,8 @@ losing a round or publishing a genome twice.
                          server has (default 0: every round takes the newest)
   --seed-sort S          rating (the crowd's best by single votes, the default) or
                          comparison (by the Bradley-Terry score of pair votes)
+  --naturalness-full-at M  the critic's score counts in full from M metres on, in
+                         proportion below (default: whatever the distance)
   --crowd-scope S        server (the crowd's best of the whole server, the default) or
                          loop (only of this loop's own publications)
   --admin-token TOKEN    POST /api/admin/critic/retrain after each round's votes
@@ -85,6 +87,7 @@ const OPTIONS = {
   carry: { type: 'string' },
   'crowd-scope': { type: 'string' },
   'seed-sort': { type: 'string' },
+  'naturalness-full-at': { type: 'string' },
   'min-critic-auc': { type: 'string' },
   'critic-from-round': { type: 'string' },
   'admin-token': { type: 'string' },
@@ -208,6 +211,7 @@ export function parseLoopArgs(argv: string[], env: NodeJS.ProcessEnv = process.e
       minCriticAuc: fraction('min-critic-auc', values['min-critic-auc'] ?? '0'),
       criticFromRound: integer('critic-from-round', values['critic-from-round'] ?? '0', 0, 1000),
       seedSort,
+      ...(values['naturalness-full-at'] !== undefined ? { naturalnessFullAt: positiveNumber('naturalness-full-at', values['naturalness-full-at']) } : {}),
     },
     config,
   );

@@ -93,6 +93,8 @@ export const crowdLoopSettingsSchema = z
      * for a crowd that answers pairs only). Absent from older checkpoints: rating.
      */
     seedSort: z.enum(['rating', 'comparison']).default('rating'),
+    /** The critic's score counts in full from this many metres on, in proportion below (fitness.naturalnessFullAt); absent: whatever the distance. */
+    naturalnessFullAt: z.number().positive().finite().optional(),
   })
   .strict();
 export type CrowdLoopSettings = z.infer<typeof crowdLoopSettingsSchema>;
@@ -514,7 +516,7 @@ export async function runCrowdLoop(initial: CrowdLoopState, run: CrowdLoopRun, h
     const previous = s.rounds.at(-1);
     const critic = round < settings.criticFromRound ? null : previous ? previous.criticAfter : await takeCritic(server, settings.minCriticAuc, say);
     const plain = { ...s.config, seed: roundSeed(settings, round), generations: settings.generations };
-    const config = parseExperimentConfig(critic ? withCritic(plain, critic.model, settings.naturalnessWeight) : plain);
+    const config = parseExperimentConfig(critic ? withCritic(plain, critic.model, settings.naturalnessWeight, settings.naturalnessFullAt) : plain);
     const carried = previous ? distinct(previous.hallOfFame).slice(0, settings.carry).map((b) => b.genome) : [];
     const own = new Set(s.rounds.flatMap((r) => r.published.filter((p) => p.id !== null).map((p) => p.id!)));
     const room = Math.max(0, Math.min(settings.crowdSeeds, config.population - carried.length));
