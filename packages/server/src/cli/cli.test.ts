@@ -183,6 +183,10 @@ describe('pnpm crowd:export', () => {
     expect(csv[0]!.split(',')).toEqual(expect.arrayContaining(['average', 'votes', 'weighted', 'glitchFlags', 'gold']));
     expect(csv).toHaveLength(3);
     expect(readdirSync(dir).filter((f) => f.includes('.partial-'))).toEqual([]);
+
+    // Pair votes, gold pairs marked (none in this crowd: a header only).
+    expect(await runExport(['pair-votes', '--format', 'csv', '--out', join(dir, 'pairs.csv'), '--db', file], undefined, err.push)).toBe(0);
+    expect(readFileSync(join(dir, 'pairs.csv'), 'utf8')).toBe('id,rater,left,right,choice,createdAt,simulated,gold\r\n');
   });
 
   it('exits 2 naming the mistake', async () => {

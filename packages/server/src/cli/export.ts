@@ -4,13 +4,14 @@ import { finished } from 'node:stream/promises';
 import type { Writable } from 'node:stream';
 import { parseArgs } from 'node:util';
 import type { Store } from '../repositories/store.js';
-import { ExportService, GOLD_SOLUTION_COLUMNS, GOLD_VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
+import { ExportService, GOLD_PAIR_VOTE_COLUMNS, GOLD_SOLUTION_COLUMNS, GOLD_VOTE_COLUMNS, type ExportFormat } from '../services/export.js';
 import { writeExport } from '../services/export-stream.js';
 import { openCommandStore, UsageError, userFile } from './database.js';
 
-export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes [--format json|csv] [--out FILE] [--db FILE|URL]
+export const EXPORT_USAGE = `usage: pnpm crowd:export solutions|votes|pair-votes [--format json|csv] [--out FILE] [--db FILE|URL]
   solutions   every solution with its aggregates (plain, weighted, glitch flags), gold checks marked
   votes       every vote (pseudonymous rater, solution, value, time, simulated, glitch, gold)
+  pair-votes  every pair vote (the same pseudonyms, left, right, choice, time, simulated, gold)
   --format    json (default) or csv, as GET /api/export/*
   --out FILE  write there (atomically: a temporary file renamed at the end); default stdout
   --db FILE|URL  the database: an SQLite file or a postgres:// URL (else CROWDANIM_DB, else the server's default)`;
@@ -41,16 +42,19 @@ export async function runExport(
       return 0;
     }
     const [what, ...rest] = positionals;
-    if (what !== 'solutions' && what !== 'votes') throw new UsageError(`say what to export: solutions or votes\n${EXPORT_USAGE}`);
+    if (what !== 'solutions' && what !== 'votes' && what !== 'pair-votes') throw new UsageError(`say what to export: solutions or votes (or pair-votes)\n${EXPORT_USAGE}`);
     if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}"\n${EXPORT_USAGE}`);
     if (values.format !== 'json' && values.format !== 'csv') throw new UsageError(`--format must be json or csv, not "${values.format}"`);
     const format: ExportFormat = values.format;
     store = await openCommandStore(values.db, env);
     const exports = new ExportService(store);
     // The operator's export: gold checks included and marked (the API's leaves them out).
-    const columns = what === 'solutions' ? GOLD_SOLUTION_COLUMNS : GOLD_VOTE_COLUMNS;
     const scope = { gold: true };
-    const chunk = (after: number) => (what === 'solutions' ? exports.solutionChunk(after, scope) : exports.voteChunk(after, scope));
+    const { columns, chunk } = {
+      solutions: { columns: GOLD_SOLUTION_COLUMNS, chunk: (after: number) => exports.solutionChunk(after, scope) },
+      votes: { columns: GOLD_VOTE_COLUMNS, chunk: (after: number) => exports.voteChunk(after, scope) },
+      'pair-votes': { columns: GOLD_PAIR_VOTE_COLUMNS, chunk: (after: number) => exports.pairVoteChunk(after, scope) },
+    }[what];
     if (values.out === undefined) {
       await writeExport(stdout, format, columns, chunk);
       return 0;
