@@ -125,7 +125,7 @@ describe('naturalness critic', () => {
     const samples = crowd(160, 1);
     const a = await trainCritic(samples, createRng('seeded', 9), { epochs: 60 });
     const b = await trainCritic(samples, createRng('seeded', 9), { epochs: 60 });
-    console.log(`critic: out-of-fold AUC ${a.metrics.auc.toFixed(3)}, accuracy ${a.metrics.accuracy.toFixed(3)} (${a.metrics.folds} folds over ${a.metrics.heldOutSamples} samples)`);
+    console.log(`critic: out-of-fold AUC ${a.metrics.auc!.toFixed(3)}, accuracy ${a.metrics.accuracy.toFixed(3)} (${a.metrics.folds} folds over ${a.metrics.heldOutSamples} samples)`);
     expect(a.metrics.auc).toBeGreaterThan(0.85);
     expect(a.metrics).toMatchObject({ folds: 5, trainSamples: 160, heldOutSamples: 160 });
     expect(b.model).toEqual(a.model);
@@ -145,7 +145,7 @@ describe('naturalness critic', () => {
     const scorer = new CriticScorer(model);
     const inSample = rocAuc(noise.map((s) => scorer.score(s.features)), noise.map((s) => s.target >= 0.5));
     expect(metrics.auc).toBeLessThan(0.7);
-    expect(inSample).toBeGreaterThan(metrics.auc + 0.1);
+    expect(inSample).toBeGreaterThan(metrics.auc! + 0.1);
   });
 
   it('shrinks its weights under the L2 penalty, and checks its fold count', async () => {
