@@ -26,6 +26,7 @@ export * from './validation/format-issues.js';
 export * from './skeleton/templates.js';
 export * from './gait/body-plan.js';
 export * from './gait/report.js';
+export * from './gait/cycle.js';
 export * from './gait/verdict.js';
 export * from './gait/mirror.js';
 export * from './controller/clock.js';
