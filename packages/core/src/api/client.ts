@@ -15,6 +15,7 @@ import type {
   SingleTaskAssignment,
   SingleVoteBody,
   SingleVoteResult,
+  SolutionCycle,
   SolutionDetail,
   SolutionList,
   SolutionSummary,
@@ -25,7 +26,7 @@ import type {
   VoteBody,
   VoteResult,
 } from './contract.js';
-import type { SolutionSort } from './enums.js';
+import type { CycleVariant, SolutionSort } from './enums.js';
 import type { OperationId } from './routes.js';
 
 /**
@@ -198,6 +199,8 @@ export interface ApiClient {
   eachSolution(query?: Omit<ListQuery, 'cursor'>, options?: CallOptions): AsyncGenerator<SolutionSummary, void, undefined>;
   solution(id: number | string, options?: CallOptions): Promise<SolutionDetail>;
   clip(id: number | string, options?: CallOptions): Promise<Uint8Array>;
+  /** The gait cycle of the stored clip, or why it has none. */
+  cycle(id: number | string, options?: CallOptions): Promise<SolutionCycle>;
   genome(id: number | string, options?: CallOptions): Promise<Uint8Array>;
   upload(body: UploadBody, options?: CallOptions): Promise<UploadResult>;
 
@@ -232,7 +235,8 @@ export interface ApiClient {
     genome(id: number | string): string;
     clip(id: number | string): string;
     poster(id: number | string): string;
-    animation(id: number | string, format: 'gltf' | 'bvh'): string;
+    /** `cycle` other than `whole` (the default) exports the gait cycle only. */
+    animation(id: number | string, format: 'gltf' | 'bvh', cycle?: CycleVariant): string;
   };
 }
 
@@ -344,6 +348,7 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
       } while (cursor !== null);
     },
     solution: (id, o) => json({ operation: 'getSolution', method: 'GET', path: `/api/solutions/${segment(id)}`, options: o }),
+    cycle: (id, o) => json({ operation: 'getCycle', method: 'GET', path: `/api/solutions/${segment(id)}/cycle`, options: o }),
     clip: (id, o) => bytes({ operation: 'getClip', method: 'GET', path: `/api/solutions/${segment(id)}/clip`, options: o }),
     genome: (id, o) => bytes({ operation: 'getGenome', method: 'GET', path: `/api/solutions/${segment(id)}/genome`, options: o }),
     upload: (body, o) => json({ operation: 'uploadSolution', method: 'POST', path: '/api/solutions', body, options: o }),
@@ -387,7 +392,7 @@ export function createApiClient(options: ApiClientOptions): ApiClient {
       genome: (id) => `${base}/api/solutions/${segment(id)}/genome`,
       clip: (id) => `${base}/api/solutions/${segment(id)}/clip`,
       poster: (id) => `${base}/api/solutions/${segment(id)}/poster.png`,
-      animation: (id, format) => `${base}/api/solutions/${segment(id)}/animation.${format}`,
+      animation: (id, format, cycle = 'whole') => `${base}/api/solutions/${segment(id)}/animation.${format}${cycle === 'whole' ? '' : `?cycle=${cycle}`}`,
     },
   };
   return client;

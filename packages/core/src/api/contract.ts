@@ -12,6 +12,7 @@ import type {
   criticReportSchema,
   criticStatusSchema,
   criticTrainingSchema,
+  cycleSchema,
   leaderboardsSchema,
   newRaterSchema,
   raterProfileSchema,
@@ -38,6 +39,8 @@ export type NewRater = z.output<typeof newRaterSchema>;
 export type SolutionSummary = z.output<typeof solutionSummarySchema>;
 export type SolutionList = z.output<typeof solutionListSchema>;
 export type SolutionDetail = z.output<typeof solutionDetailSchema>;
+/** GET /api/solutions/:id/cycle: the gait cycle, or found: false with the reason. */
+export type SolutionCycle = z.output<typeof cycleSchema>;
 export type SolutionCriticScore = z.output<typeof solutionCriticScoreSchema>;
 export type GoldLabel = (typeof GOLD_LABELS)[number];
 export type VoteBody = z.input<typeof voteBodySchema>;

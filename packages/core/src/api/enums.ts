@@ -14,4 +14,9 @@ export type SolutionSource = (typeof SOLUTION_SOURCES)[number];
 
 export const GOLD_LABELS = ['good', 'poor'] as const;
 export const ANIMATION_FORMATS = ['gltf', 'bvh'] as const;
+/** What an animation export carries: the whole clip, the gait's cycle with its root motion, or the cycle in place (gait/cycle.ts). */
+export const CYCLE_VARIANTS = ['whole', 'root', 'inplace'] as const;
+export type CycleVariant = (typeof CYCLE_VARIANTS)[number];
+/** Why a clip has no gait cycle (gait/cycle.ts, NoCycleReason). */
+export const NO_CYCLE_REASONS = ['too_short', 'fell', 'still', 'stands', 'aperiodic', 'seam'] as const;
 export const EXPORT_FORMATS = ['json', 'csv'] as const;

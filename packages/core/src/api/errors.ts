@@ -36,6 +36,7 @@ export const ERROR_CODES = [
   'invalid_genome',
   'unknown_parent',
   'fitness_mismatch',
+  'no_cycle',
   // 429
   'rate_limited',
   // 500

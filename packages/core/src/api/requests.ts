@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import { documented } from './documented.js';
-import { ANIMATION_FORMATS, EXPORT_FORMATS, GOLD_LABELS, SOLUTION_SORTS, UPLOAD_SOURCES } from './enums.js';
+import { ANIMATION_FORMATS, CYCLE_VARIANTS, EXPORT_FORMATS, GOLD_LABELS, SOLUTION_SORTS, UPLOAD_SOURCES } from './enums.js';
 
 /**
  * The HTTP API's requests: bodies, query strings and path parameters as zod
@@ -44,6 +44,11 @@ export const raterIdParams = z.object({ raterId: z.uuid() });
 export const animationParams = z.object({
   id: pathId('solution'),
   format: documented(z.string(), { type: 'string', enum: [...ANIMATION_FORMATS] }),
+});
+
+/** GET /api/solutions/:id/animation.:format?cycle=: the whole clip (default), or its gait cycle with root motion or in place (400 naming the three otherwise). */
+export const animationQuerySchema = z.object({
+  cycle: z.enum(CYCLE_VARIANTS, `expected one of ${CYCLE_VARIANTS.join(', ')}`).default('whole'),
 });
 
 /** Base64 with its padding: A-Z a-z 0-9 + /, then at most two =. */

@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import { documented } from './documented.js';
-import { SOLUTION_SOURCES } from './enums.js';
+import { NO_CYCLE_REASONS, SOLUTION_SOURCES } from './enums.js';
 import { CURSOR_PATTERN } from './requests.js';
 
 /**
@@ -90,6 +90,33 @@ export const solutionDetailSchema = solutionSummarySchema
     critic: solutionCriticScoreSchema.nullable().describe('The newest critic\'s prediction for its motion; null before any critic.'),
   })
   .meta({ id: 'Solution' });
+
+/** GET /api/solutions/:id/cycle: the gait's cycle in the stored clip (core's findCycle), or why it has none. */
+const cycleFoundSchema = z.object({
+  solutionId: id,
+  version: z.int().min(1),
+  found: z.literal(true),
+  periodS: z.number().positive().describe('The gait period (s).'),
+  periods: z.int().min(1).describe('Whole periods in the window.'),
+  strideM: z.number().describe('Forward travel of the pelvis per period (m).'),
+  startFrame: count.describe('First frame of the window.'),
+  endFrame: count.describe('Last frame: its pose is the first one shifted by the travel; a loop plays startFrame..endFrame − 1.'),
+  fps: z.int().min(1),
+  travel: z.object({ x: z.number(), y: z.number() }).describe('Pelvis travel over the window (m).'),
+  periodicity: share.describe("The joint angles' autocorrelation at the period."),
+  seamErrorRad: z.number().min(0).describe('Largest difference of a joint angle or the pelvis angle between the first and last pose (rad), unblended.'),
+  seamSpeedErrorRadS: z.number().min(0).describe("Largest difference of a joint's angular speed (rad/s)."),
+  seamHeightErrorM: z.number().min(0).describe("Difference of the pelvis's height above the ground (m)."),
+});
+const cycleNotFoundSchema = z.object({
+  solutionId: id,
+  version: z.int().min(1),
+  found: z.literal(false),
+  reason: z.enum(NO_CYCLE_REASONS),
+  message: z.string().describe('The reason in words, with the figures that decided it.'),
+  fps: z.int().min(1),
+});
+export const cycleSchema = z.discriminatedUnion('found', [cycleFoundSchema, cycleNotFoundSchema]).meta({ id: 'GaitCycle' });
 
 export const uploadResultSchema = z.object({
   id,

@@ -3,6 +3,7 @@ import type { ErrorCode } from './errors.js';
 import {
   adminLogQuerySchema,
   animationParams,
+  animationQuerySchema,
   banBodySchema,
   criticIdParams,
   exportQuerySchema,
@@ -26,6 +27,7 @@ import {
   criticStatusSchema,
   comparisonFitSummarySchema,
   criticTrainingSchema,
+  cycleSchema,
   exportedSolutionSchema,
   exportedPairVoteSchema,
   exportedVoteSchema,
@@ -308,13 +310,28 @@ export const apiRoutes = {
     method: 'get',
     path: '/api/solutions/:id/animation.:format',
     summary:
-      'the stored clip as an animation file: glTF 2.0 (the skeleton as nodes in the XY plane, one animation with translation and rotation per body, buffer embedded) or BVH (a joint per body, centimetres and degrees); never changes',
+      'the stored clip as an animation file: glTF 2.0 (the skeleton as nodes in the XY plane, one animation with translation and rotation per body, buffer embedded) or BVH (a joint per body, centimetres and degrees); `cycle=root` or `inplace` exports the gait cycle only (GET /api/solutions/:id/cycle), with its travel or without (cached for an hour, since it may change with core\'s findCycle); the whole clip never changes',
     auth: 'none',
     params: animationParams,
+    query: animationQuerySchema,
     success: {
       200: { description: 'the animation', content: { 'model/gltf+json': { schema: { type: 'object' } }, 'text/plain': { schema: { type: 'string' } } } },
     },
-    errors: { 400: { description: 'not an animation format (the message names them)', codes: ['invalid_request'] }, ...noSuch('solution') },
+    errors: {
+      400: { description: 'not an animation format, or a cycle other than whole, root, inplace (the message names them)', codes: ['invalid_request'] },
+      ...noSuch('solution'),
+      422: { description: 'cycle=root or inplace, and the motion has no gait cycle (the message says why; GET /api/solutions/:id/cycle has the reason)', codes: ['no_cycle'] },
+    },
+  },
+  getCycle: {
+    method: 'get',
+    path: '/api/solutions/:id/cycle',
+    summary:
+      "the gait's cycle in the stored clip: the period, the stride, the window of whole periods whose last pose best matches its first, and the seam's errors (unblended); or found: false with the reason (a fall, a stand, no steady rhythm); cached for an hour, since it may change with core's findCycle",
+    auth: 'none',
+    params: solutionIdParams,
+    success: { 200: { description: 'the cycle, or why there is none', schema: cycleSchema } },
+    errors: noSuch('solution'),
   },
   exportSolutions: {
     method: 'get',

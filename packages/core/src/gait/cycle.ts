@@ -1,3 +1,4 @@
+import { CYCLE_VARIANTS, NO_CYCLE_REASONS, type CycleVariant } from '../api/enums.js';
 import type { DecodedClip } from '../clip/codec.js';
 import { sqrt } from '../math/detmath.js';
 import { wrapAngle } from '../observation/observation.js';
@@ -51,7 +52,7 @@ export interface FindCycleOptions {
  * or one that repeats too loosely), `seam` (no window's ends match well
  * enough to loop).
  */
-export const NO_CYCLE_REASONS = ['too_short', 'fell', 'still', 'stands', 'aperiodic', 'seam'] as const;
+export { NO_CYCLE_REASONS };
 export type NoCycleReason = (typeof NO_CYCLE_REASONS)[number];
 
 /** The seam's errors between the window's first and last pose. */
@@ -250,8 +251,7 @@ export function findCycle(clip: ClipLike, spec: SkeletonSpec, options: FindCycle
  * with the forward travel removed, for engines that move the character
  * themselves).
  */
-export const CYCLE_VARIANTS = ['whole', 'root', 'inplace'] as const;
-export type CycleVariant = (typeof CYCLE_VARIANTS)[number];
+export { CYCLE_VARIANTS, type CycleVariant };
 
 /**
  * The cycle's frames as a clip of its own: startFrame..endFrame, both ends

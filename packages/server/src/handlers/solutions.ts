@@ -1,7 +1,7 @@
 import type { Request, Response } from 'express';
 import { raterOf } from '../http/auth.js';
 import type { Input } from '../http/validate.js';
-import type { animationParams, listQuerySchema, solutionIdParams, uploadBodySchema } from '@crowdanim/core/api';
+import type { animationParams, animationQuerySchema, listQuerySchema, solutionIdParams, uploadBodySchema } from '@crowdanim/core/api';
 import type { Services } from '../services/index.js';
 
 type UploadInput = Input<{ body: typeof uploadBodySchema }>;
@@ -23,6 +23,8 @@ export const getSolution = (services: Services) => async (input: IdInput, _req: 
 
 /** Solutions never change, so their binaries may be cached for good. */
 const IMMUTABLE = 'public, max-age=31536000, immutable';
+/** What core computes from a stored clip (the gait cycle) may change with core's version (CYCLE_VERSION), so it is cached for an hour. */
+const DERIVED = 'public, max-age=3600';
 
 export const getClip = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
   const clip = await services.solutions.clip(input.params.id);
@@ -36,14 +38,21 @@ export const getGenome = (services: Services) => async (input: IdInput, _req: Re
   res.type('application/octet-stream').send(genome);
 };
 
-type AnimationInput = Input<{ params: typeof animationParams }>;
+type AnimationInput = Input<{ params: typeof animationParams; query: typeof animationQuerySchema }>;
 
-/** GET /api/solutions/:id/animation.gltf | animation.bvh: the stored clip as an animation file; never changes. */
+/** GET /api/solutions/:id/animation.gltf | animation.bvh[?cycle=whole|root|inplace]: the stored clip, or its gait cycle, as an animation file. */
 export const getAnimation = (services: Services) => async (input: AnimationInput, _req: Request, res: Response) => {
-  const { body, contentType, filename } = await services.animations.export(input.params.id, input.params.format);
-  res.setHeader('Cache-Control', IMMUTABLE);
+  const { body, contentType, filename } = await services.animations.export(input.params.id, input.params.format, input.query.cycle);
+  res.setHeader('Cache-Control', input.query.cycle === 'whole' ? IMMUTABLE : DERIVED);
   res.setHeader('Content-Disposition', `inline; filename="${filename}"`);
   res.type(contentType).send(body);
+};
+
+/** GET /api/solutions/:id/cycle: the gait cycle of the stored clip, or why it has none. */
+export const getCycle = (services: Services) => async (input: IdInput, _req: Request, res: Response) => {
+  const cycle = await services.animations.cycle(input.params.id);
+  res.setHeader('Cache-Control', DERIVED);
+  res.json(cycle);
 };
 
 /** GET /api/solutions/:id/poster.png: one frame of the motion (1200 × 630), for link previews; never changes. */

@@ -5,7 +5,7 @@ import { getHealth } from '../handlers/health.js';
 import { getOpenApi } from '../handlers/openapi.js';
 import { adminLog, banRater, markGold, refitComparisons, refitReliability, setHidden } from '../handlers/admin.js';
 import { createRater, getLeaderboards, getOwnProfile, updateOwnProfile } from '../handlers/raters.js';
-import { getAnimation, getClip, getPoster, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
+import { getAnimation, getClip, getCycle, getPoster, getGenome, getSolution, listSolutions, uploadSolution } from '../handlers/solutions.js';
 import { getStats } from '../handlers/stats.js';
 import { getCritic, getCriticById, getCriticModelJson, getCriticStatus, getCriticWeights, retrainCritic } from '../handlers/critic.js';
 import { rateTask, releaseTask, requestTask } from '../handlers/tasks.js';
@@ -90,6 +90,7 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
     getGenome: getGenome(services),
     getPoster: getPoster(services),
     getAnimation: getAnimation(services),
+    getCycle: getCycle(services),
     exportSolutions: exportSolutions(services),
     exportVotes: exportVotes(services),
     exportPairVotes: exportPairVotes(services),

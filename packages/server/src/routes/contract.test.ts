@@ -65,6 +65,10 @@ forEachEngine(() => {
         expect((await anonymous.clip(id)).length).toBeGreaterThan(0);
         expect((await anonymous.genome(id)).length).toBe(fixture.genomeLength * 4);
         for (const url of [anonymous.urls.poster(id), anonymous.urls.animation(id, 'gltf'), anonymous.urls.animation(id, 'bvh')]) expect((await raw(url)).status, url).toBe(200);
+        // The fixture's short episode has no gait cycle: the answer says why, and a cycle export is 422.
+        const cycle = await anonymous.cycle(id);
+        expect(cycle.solutionId).toBe(id);
+        if (!cycle.found) expect((await raw(anonymous.urls.animation(id, 'bvh', 'root'))).status).toBe(422);
 
         // Nobody rates their own solution: a second rater does.
         expect(await api.requestTask()).toBeNull();
