@@ -11,7 +11,8 @@ import { insertEpisodeSolutions } from '../test-support/episode-solutions.js';
 import { insertSolution, makeSqliteApp, newRater, snapshot, sqliteSql } from '../test-support/harness.js';
 import { runAdmin } from './admin.js';
 import { runClipExport } from './clip-export.js';
-import { createRng, encodeGenome, parseExperimentConfig, randomGenome, resolveExperiment } from '@crowdanim/core/sim';
+import { createRng, decodeClip, decodeGenome, encodeGenome, findCycle, parseExperimentConfig, randomGenome, resolveExperiment, runEpisode, skeletonSpecOf } from '@crowdanim/core/sim';
+import { readDemoSet } from '../demo/load.js';
 import { runExport } from './export.js';
 
 /** A database file with two solutions and one vote, made through the app. */
@@ -162,6 +163,35 @@ describe('pnpm clip:export', () => {
     const unknown = capture();
     expect(await runClipExport(['--id', '999', '--db', file, '--format', 'gltf', '--out', join(dir, 'x')], () => {}, unknown.push)).toBe(1);
     expect(unknown.lines[0]).toContain('no solution 999');
+    expect(readdirSync(dir).filter((f) => f.startsWith('x'))).toEqual([]);
+  });
+
+  it('--cycle root|inplace writes the gait cycle of a walk; a motion without one exits 1 with the reason, a bad value 2', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crowdanim-clip-cycle-'));
+    const demo = readDemoSet().solutions.find((s) => s.name === 'walker walks, seed 9')!;
+    writeFileSync(join(dir, 'walk.json'), JSON.stringify({ format: 'crowdanim-batch-result', version: 1, config: demo.config, history: [], best: { genome: demo.genome, fitness: demo.fitness } }));
+    const config = parseExperimentConfig(demo.config);
+    const cycle = findCycle(decodeClip(runEpisode(config, decodeGenome(demo.genome)).clip), skeletonSpecOf(config));
+    if (!cycle.found) throw new Error(`the demo walker has no cycle: ${cycle.message}`);
+    const out = capture();
+    for (const variant of ['root', 'inplace']) {
+      expect(await runClipExport(['--result', join(dir, 'walk.json'), '--format', 'json', '--cycle', variant, '--out', join(dir, `${variant}.json`)], out.push)).toBe(0);
+      const clip = JSON.parse(readFileSync(join(dir, `${variant}.json`), 'utf8')) as { frames: number[][][] };
+      expect(clip.frames).toHaveLength(cycle.endFrame - cycle.startFrame + 1);
+      const travel = clip.frames.at(-1)![0]![0]! - clip.frames[0]![0]![0]!;
+      expect(travel).toBeCloseTo(variant === 'root' ? cycle.travel.x : 0, 6);
+    }
+    expect(out.lines[0]).toMatch(/\(the root cycle\) as json/);
+    const err = capture();
+    expect(await runClipExport(['--result', join(dir, 'walk.json'), '--format', 'bvh', '--cycle', 'loop', '--out', join(dir, 'x')], () => {}, err.push)).toBe(2);
+    expect(err.lines[0]).toContain('--cycle must be one of whole, root, inplace, not "loop"');
+    // A one-second episode is too short for a cycle.
+    const short = parseExperimentConfig({ episodeSeconds: 1 });
+    const genome = encodeGenome(randomGenome(resolveExperiment(short).layout, createRng('seeded', 1)));
+    writeFileSync(join(dir, 'short.json'), JSON.stringify({ format: 'crowdanim-batch-result', version: 1, config: short, history: [], best: { genome, fitness: 0 } }));
+    const none = capture();
+    expect(await runClipExport(['--result', join(dir, 'short.json'), '--format', 'gltf', '--cycle', 'root', '--out', join(dir, 'x')], () => {}, none.push)).toBe(1);
+    expect(none.lines[0]).toMatch(/no gait cycle \((too_short|fell)\)/);
     expect(readdirSync(dir).filter((f) => f.startsWith('x'))).toEqual([]);
   });
 });

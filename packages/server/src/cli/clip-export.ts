@@ -1,21 +1,24 @@
 import { writeFile, rename } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
 import { clipToBvh, clipToGltf } from '@crowdanim/core/export';
-import { ConfigError, decodeClip, decodeGenome, parseExperimentConfig, runEpisode, skeletonSpecOf, type DecodedClip, type SkeletonSpec } from '@crowdanim/core/sim';
+import { ConfigError, CYCLE_VARIANTS, decodeClip, decodeGenome, parseExperimentConfig, runEpisode, skeletonSpecOf, type DecodedClip, type SkeletonSpec } from '@crowdanim/core/sim';
 import { readFileSync } from 'node:fs';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
+import { clipPart } from '../services/animation-export.js';
 import type { Store } from '../repositories/store.js';
 import { openCommandStore, UsageError, userFile } from './database.js';
 
 export const CLIP_EXPORT_FORMATS = ['gltf', 'bvh', 'json'] as const;
 
-export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE|URL] | --result FILE) --format gltf|bvh|json --out FILE
+export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE|URL] | --result FILE) --format gltf|bvh|json [--cycle whole|root|inplace] --out FILE
   --id N         a solution of the server's database (--db FILE or postgres:// URL, else CROWDANIM_DB): its stored clip
   --result FILE  a pnpm batch result file: its best genome, re-simulated with its config
   --format       gltf (glTF 2.0, one file), bvh (Biovision, cm and degrees) or json (the decoded clip)
+  --cycle        whole (default): the clip as recorded; root: its gait cycle, the pelvis travelling; inplace: the cycle
+                 with the forward travel removed (exit 1 with the reason when the motion has no cycle)
   --out FILE     where to write (atomically: a temporary file renamed at the end)
-The same files as GET /api/solutions/:id/animation.gltf and .bvh; works offline.`;
+The same files as GET /api/solutions/:id/animation.gltf and .bvh (?cycle=); works offline.`;
 
 /** What the command reads of a batch result file (pnpm batch --out). */
 const batchResultSchema = z.object({
@@ -32,7 +35,7 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     try {
       ({ values } = parseArgs({
         args: [...argv],
-        options: { id: { type: 'string' }, db: { type: 'string' }, result: { type: 'string' }, format: { type: 'string' }, out: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
+        options: { id: { type: 'string' }, db: { type: 'string' }, result: { type: 'string' }, format: { type: 'string' }, cycle: { type: 'string', default: 'whole' }, out: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
         strict: true,
       }));
     } catch (error) {
@@ -46,6 +49,8 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     if (format === undefined || !(CLIP_EXPORT_FORMATS as readonly string[]).includes(format)) {
       throw new UsageError(`--format must be one of ${CLIP_EXPORT_FORMATS.join(', ')}${format === undefined ? '' : `, not "${format}"`}\n${CLIP_EXPORT_USAGE}`);
     }
+    const variant = CYCLE_VARIANTS.find((v) => v === values.cycle);
+    if (variant === undefined) throw new UsageError(`--cycle must be one of ${CYCLE_VARIANTS.join(', ')}, not "${values.cycle}"\n${CLIP_EXPORT_USAGE}`);
     if (values.out === undefined) throw new UsageError(`--out FILE is missing\n${CLIP_EXPORT_USAGE}`);
     if ((values.id === undefined) === (values.result === undefined)) throw new UsageError(`give either --id N (with the database) or --result FILE\n${CLIP_EXPORT_USAGE}`);
     if (values.result !== undefined && values.db !== undefined) throw new UsageError('--db goes with --id, not with --result');
@@ -53,6 +58,8 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     let clip: DecodedClip;
     let spec: SkeletonSpec;
     let name: string;
+    let config: unknown;
+    let terms: Record<string, number>;
     if (values.id !== undefined) {
       if (!/^[1-9][0-9]{0,14}$/.test(values.id)) throw new UsageError(`--id "${values.id}": a solution id is a positive integer`);
       const id = Number(values.id);
@@ -61,7 +68,9 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
       const stored = await store.solutions.clip(id);
       if (!row || !stored) throw new ApiError(404, 'not_found', `no solution ${id}`);
       clip = decodeClip(new Uint8Array(stored));
-      spec = skeletonSpecOf(parseExperimentConfig(JSON.parse(row.config)));
+      config = JSON.parse(row.config) as unknown;
+      terms = JSON.parse(row.terms) as Record<string, number>;
+      spec = skeletonSpecOf(parseExperimentConfig(config));
       name = `crowdanim solution ${id}`;
     } else {
       const file = userFile(values.result!, env);
@@ -72,25 +81,31 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
         throw new UsageError(`--result ${values.result}: ${(error as Error).message}`);
       }
       if (!parsed.success) throw new UsageError(`--result ${values.result}: ${parsed.error.issues[0]!.message}`);
-      let config;
+      let parsedConfig;
       try {
-        config = parseExperimentConfig(parsed.data.config);
+        parsedConfig = parseExperimentConfig(parsed.data.config);
       } catch (error) {
         if (error instanceof ConfigError) throw new UsageError(`--result ${values.result}: ${error.message}`);
         throw error;
       }
-      clip = decodeClip(runEpisode(config, decodeGenome(parsed.data.best.genome)).clip);
-      spec = skeletonSpecOf(config);
+      const episode = runEpisode(parsedConfig, decodeGenome(parsed.data.best.genome));
+      clip = decodeClip(episode.clip);
+      config = parsedConfig;
+      terms = { ...episode.terms };
+      spec = skeletonSpecOf(parsedConfig);
       name = `crowdanim batch result ${values.result}`;
     }
 
+    // A motion without a cycle is 422 no_cycle on the server; here a failure with the same reason.
+    clip = clipPart(clip, config, terms, variant);
+    if (variant !== 'whole') name = `${name} cycle (${variant})`;
     const text =
       format === 'gltf' ? JSON.stringify(await clipToGltf(clip, spec, { name })) : format === 'bvh' ? clipToBvh(clip, spec) : `${JSON.stringify(clip)}\n`;
     const target = userFile(values.out, env);
     const partial = `${target}.partial-${process.pid}`;
     await writeFile(partial, text);
     await rename(partial, target);
-    out(`clip:export: ${clip.frames.length} frames of ${spec.id} at ${clip.fps} fps as ${format} to ${values.out} (${text.length} bytes)`);
+    out(`clip:export: ${clip.frames.length} frames of ${spec.id} at ${clip.fps} fps${variant === 'whole' ? '' : ` (the ${variant} cycle)`} as ${format} to ${values.out} (${text.length} bytes)`);
     return 0;
   } catch (error) {
     if (error instanceof UsageError) {
