@@ -1,4 +1,4 @@
-import { decodeClip, decodeGenome, describeGait, parseExperimentConfig, runEpisode, skeletonIdOf, skeletonSpecOf, builtInSkeletons } from '@crowdanim/core/sim';
+import { decodeClip, decodeGenome, describeGait, findCycle, parseExperimentConfig, runEpisode, skeletonIdOf, skeletonSpecOf, builtInSkeletons } from '@crowdanim/core/sim';
 import { pino } from 'pino';
 import request from 'supertest';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -53,6 +53,23 @@ describe('the committed demo set', () => {
       if (demo.claim.onFeet) expect(gait.nonFootContacts).toEqual([]);
       if (demo.claim.minPelvisHeight !== undefined) expect(gait.pelvisHeight.mean).toBeGreaterThanOrEqual(demo.claim.minPelvisHeight);
     }
+  });
+
+  it('has a seamless gait cycle for every walker, hopper and dinosaur that moves without falling, and "no cycle" with a reason for the others', () => {
+    const seams: number[] = [];
+    for (const demo of set.solutions.filter((s) => ['walker-v1', 'hopper-v1', 'dinosaur-v1'].includes(s.skeleton))) {
+      const config = parseExperimentConfig(demo.config);
+      const episode = runEpisode(config, decodeGenome(demo.genome));
+      const cycle = findCycle(decodeClip(episode.clip), skeletonSpecOf(config), { fell: episode.terminated });
+      const moves = demo.claim !== undefined && demo.claim.noFall && demo.claim.minDistance >= 5;
+      expect(cycle.found, `${demo.name}: ${cycle.found ? '' : cycle.message}`).toBe(moves);
+      if (cycle.found) seams.push(cycle.seamErrorRad);
+      else expect(cycle.reason, demo.name).toBe(episode.terminated ? 'fell' : 'stands');
+    }
+    seams.sort((a, b) => a - b);
+    expect(seams.length).toBeGreaterThanOrEqual(8);
+    // The bench's cycle_seam_error_rad_median, its goal.
+    expect(seams[Math.floor(seams.length / 2)]!).toBeLessThanOrEqual(0.05);
   });
 
   it('is made with config version 3, but for the paper\'s setting, kept as the walker that falls', () => {
