@@ -24,6 +24,22 @@ export function walkerClip(frames = 30, fps = 30): Uint8Array {
 }
 
 /**
+ * A walker clip that walks in place of a real one: the legs swing in
+ * antiphase with a 0.8 s period while the pelvis moves at 1.2 m/s, so it has
+ * a gait cycle of 0.8 s and a stride of 0.96 m (core's findCycle).
+ */
+export function walkingClip(seconds = 6, fps = 30): Uint8Array {
+  const names = WALKER.bodies.map((b) => b.name);
+  const flat: number[] = [];
+  for (let f = 0; f <= seconds * fps; f++) {
+    const a = (2 * Math.PI * f) / (0.8 * fps);
+    const angle: Record<string, number> = { thigh_left: 0.4 * Math.sin(a), shin_left: 0.2 * Math.sin(a), thigh_right: -0.4 * Math.sin(a), shin_right: -0.2 * Math.sin(a) };
+    for (const body of WALKER.bodies) flat.push(body.position.x + (1.2 * f) / fps, body.position.y, angle[body.name] ?? 0);
+  }
+  return encodeClip(WALKER.id, names, fps, flat, seconds * fps + 1);
+}
+
+/**
  * A walker clip in a world (version 2): frame f puts the walker's spawn pose
  * at pelvis x = x(f) and lifted by lift(f) m (its lowest body then
  * `lift(f)` above where it stood at the start).

@@ -1,7 +1,7 @@
 import { parseExperimentConfig } from '@crowdanim/core/schema';
 import { fireEvent, render, screen, waitFor, within } from '@testing-library/react';
 import { describe, expect, it, vi } from 'vitest';
-import { criticModel, fakeFetch, walkerClip } from '../../test/fixtures';
+import { criticModel, fakeFetch, walkerClip, walkingClip } from '../../test/fixtures';
 import { BrowsePage } from './BrowsePage';
 import { LeaderboardsPage } from './LeaderboardsPage';
 import { RaterPage } from './RaterPage';
@@ -35,12 +35,16 @@ function serve() {
       if (url.searchParams.get('cursor') === 'page2') return { status: 200, body: { items: [summary(3, null, 0)], nextCursor: null } };
       return { status: 200, body: { items: [summary(1, 0.75, 4), summary(2, 0.2, 5)], nextCursor: 'page2' } };
     }
+    if (url.pathname === '/api/solutions/8/clip') return { status: 200, bytes: walkingClip() };
     if (/^\/api\/solutions\/\d+\/clip$/.test(url.pathname)) return { status: 200, bytes: walkerClip(10) };
     if (url.pathname === '/api/solutions/2') {
       return {
         status: 200,
         body: { ...summary(2, 0.2, 5), config, terms, source: 'browser', generation: 2, parentId: 1, children: [5, 6], hidden: false, critic: null },
       };
+    }
+    if (url.pathname === '/api/solutions/8') {
+      return { status: 200, body: { ...summary(8, null, 0), config, terms: { ...terms, fell: 0 }, source: 'browser', generation: 1, parentId: null, children: [], hidden: false, critic: null } };
     }
     if (url.pathname === '/api/solutions/7') {
       return {
@@ -134,6 +138,34 @@ describe('SolutionPage', () => {
 
     fireEvent.click(screen.getByRole('button', { name: 'Continue evolving from this' }));
     expect(window.location.pathname + window.location.search).toBe('/studio?from=2');
+  });
+
+  it('shows the gait cycle (period, stride, seam) and plays it in a loop, or says why there is none', async () => {
+    serve();
+    window.history.replaceState(null, '', '/solutions/8');
+    const { unmount } = render(<SolutionPage id="8" />);
+    const fact = await screen.findByText('Loop', { selector: 'dt' });
+    expect(fact.nextElementSibling?.textContent).toMatch(/^Period 0\.80 s, stride 0\.96 m, seam 0\.000 rad \(\d periods?, frames \d+–\d+\)$/);
+    const whole = screen.getByRole('button', { name: 'Whole clip' });
+    const loop = screen.getByRole('button', { name: 'Gait cycle (loop)' });
+    expect(whole.getAttribute('aria-pressed')).toBe('true');
+    const slider = screen.getByRole('slider', { name: 'Position' }) as HTMLInputElement;
+    await waitFor(() => expect(Number(slider.max)).toBeGreaterThan(150));
+    fireEvent.click(loop);
+    expect(loop.getAttribute('aria-pressed')).toBe('true');
+    // The loop plays the cycle's frames, its last (the first pose again) left out.
+    const [, from, to] = /frames (\d+)–(\d+)/.exec(fact.nextElementSibling!.textContent!)!;
+    await waitFor(() => expect(Number(slider.max)).toBe(Number(to) - Number(from) - 1));
+    fireEvent.click(whole);
+    await waitFor(() => expect(Number(slider.max)).toBeGreaterThan(150));
+    unmount();
+
+    // Ten frames are too short for a cycle: the reason, and the loop cannot be chosen.
+    window.history.replaceState(null, '', '/solutions/2');
+    render(<SolutionPage id="2" />);
+    const none = await screen.findByText('Loop', { selector: 'dt' });
+    expect(none.nextElementSibling?.textContent).toMatch(/^No gait cycle: /);
+    expect((screen.getByRole('button', { name: 'Gait cycle (loop)' }) as HTMLButtonElement).disabled).toBe(true);
   });
 
   it("says what the newest critic predicts beside the crowd's average, and which critic the config was evolved with", async () => {

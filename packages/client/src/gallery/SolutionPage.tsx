@@ -1,4 +1,4 @@
-import { bytesToGenome, describeGait, FITNESS_TERM_IDS, parseExperimentConfig, resolveExperiment, WALKING_PRESETS, type FitnessTermId, type SkeletonSpec } from '@crowdanim/core/schema';
+import { bytesToGenome, cycleClip, describeGait, findCycle, FITNESS_TERM_IDS, type GaitCycle, parseExperimentConfig, resolveExperiment, WALKING_PRESETS, type FitnessTermId, type SkeletonSpec } from '@crowdanim/core/schema';
 import { lazy, Suspense, useEffect, useMemo, useState } from 'react';
 import { ApiError, genomeUrl, getGenomeBytes, getSolution } from '../api/client';
 import type { SolutionCriticScore, SolutionDetail } from '../api/types';
@@ -69,15 +69,35 @@ export const criticPrediction = (critic: SolutionCriticScore): string => `Critic
 /** "Evolved with critic-3 (naturalness weight 0.5)": the critic the config's naturalness term scored with. */
 export const evolvedWith = (critic: { id: string; weight: number }): string => `Evolved with ${critic.id} (naturalness weight ${critic.weight})`;
 
+/** "Period 0.88 s, stride 1.05 m, seam 0.017 rad": the gait cycle's line, or why there is none. */
+export function cycleLine(cycle: GaitCycle): string {
+  if (!cycle.found) return `No gait cycle: ${cycle.message}`;
+  const periods = cycle.periods === 1 ? '1 period' : `${cycle.periods} periods`;
+  return `Period ${cycle.periodS.toFixed(2)} s, stride ${cycle.strideM.toFixed(2)} m, seam ${cycle.seamErrorRad.toFixed(3)} rad (${periods}, frames ${cycle.startFrame}–${cycle.endFrame})`;
+}
+
+/**
+ * The scene that plays the cycle in a loop: its frames without the last,
+ * which is the first pose again (shifted by the stride), so the wrap shows
+ * no repeated frame; the camera follows the pelvis, so the jump back by the
+ * stride at the wrap does not show on the character.
+ */
+function loopScene(scene: Scene, cycle: Extract<GaitCycle, { found: true }>): Scene {
+  const frames = cycleClip(scene.clip, cycle, 'root').frames.slice(0, -1);
+  return { ...scene, clip: { ...scene.clip, frames } };
+}
+
 /** One solution: its player, figures, lineage, downloads and "continue evolving". */
 export function SolutionPage({ id }: { id: string }) {
   const [detail, setDetail] = useState<SolutionDetail | null>(null);
   const [scene, setScene] = useState<Scene | null>(null);
   const [error, setError] = useState<string | null>(null);
   const [exportState, setExportState] = useState<string | null>(null);
+  const [playCycle, setPlayCycle] = useState(false);
 
   useEffect(() => {
     const controller = new AbortController();
+    setPlayCycle(false);
     setDetail(null);
     setScene(null);
     setError(null);
@@ -103,6 +123,12 @@ export function SolutionPage({ id }: { id: string }) {
     if (!detail || !scene || !summary || scene.clip.bodyNames.length !== summary.skeleton.bodies.length) return null;
     return describeGait(scene.clip, summary.skeleton, { terms: detail.terms });
   }, [detail, scene, summary]);
+  // The same computation as GET /api/solutions/:id/cycle (core's findCycle on the stored clip), done here on the clip the page has.
+  const cycle = useMemo(() => {
+    if (!detail || !scene || !summary || scene.clip.bodyNames.length !== summary.skeleton.bodies.length) return null;
+    return findCycle(scene.clip, summary.skeleton, { fell: (detail.terms.fell ?? 0) > 0 });
+  }, [detail, scene, summary]);
+  const shown = useMemo(() => (scene && playCycle && cycle?.found ? loopScene(scene, cycle) : scene), [scene, playCycle, cycle]);
 
   const exportController = async () => {
     if (!detail) return;
@@ -141,7 +167,17 @@ export function SolutionPage({ id }: { id: string }) {
       {!detail ? <p role="status">Loading…</p> : null}
       <div className="solution-layout">
         <div className="solution-player">
-          <ClipPlayer scene={scene} label={`Animation of solution ${id}`} controls info placeholder="Loading the animation…" />
+          <ClipPlayer scene={shown} label={`Animation of solution ${id}`} controls info placeholder="Loading the animation…" />
+          {cycle ? (
+            <div className="cycle-toggle" role="group" aria-label="Play">
+              <button type="button" aria-pressed={!playCycle} onClick={() => setPlayCycle(false)}>
+                Whole clip
+              </button>
+              <button type="button" aria-pressed={playCycle} disabled={!cycle.found} onClick={() => setPlayCycle(true)}>
+                Gait cycle (loop)
+              </button>
+            </div>
+          ) : null}
         </div>
         {detail ? (
           <div className="solution-facts">
@@ -183,6 +219,12 @@ export function SolutionPage({ id }: { id: string }) {
               </dd>
               <dt>Fitness</dt>
               <dd>{formatFitness(detail.fitness)}</dd>
+              {cycle ? (
+                <>
+                  <dt>Loop</dt>
+                  <dd>{cycleLine(cycle)}</dd>
+                </>
+              ) : null}
               <dt>Skeleton</dt>
               <dd>{detail.skeleton}</dd>
               <dt>Source</dt>
