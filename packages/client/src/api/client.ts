@@ -84,7 +84,9 @@ export const getGenomeBytes = (id: number | string, signal?: AbortSignal): Promi
 export const genomeUrl = (id: number | string): string => anonymous.urls.genome(id);
 
 /** The stored clip as an animation file (the server's glTF 2.0 or BVH export). */
-export const animationUrl = (id: number | string, format: 'gltf' | 'bvh'): string => anonymous.urls.animation(id, format);
+/** The server's animation file; `cycle`: the whole clip (default), the gait cycle with its root motion, or in place. */
+export const animationUrl = (id: number | string, format: 'gltf' | 'bvh', cycle: 'whole' | 'root' | 'inplace' = 'whole'): string =>
+  anonymous.urls.animation(id, format, cycle);
 
 /** The server's poster of a solution (one frame, 1200 × 630 PNG; the link previews' og:image). */
 export const posterUrl = (id: number | string): string => anonymous.urls.poster(id);

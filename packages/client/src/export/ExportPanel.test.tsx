@@ -151,5 +151,15 @@ describe('animation files and embedding', () => {
     fireEvent.click(screen.getByRole('button', { name: 'Copy embed code' }));
     expect((await screen.findByText('Copied the embed code.')).getAttribute('aria-label')).toBe('Copy result');
     expect(writeText).toHaveBeenCalledWith(snippet);
+    // No cycle: no cycle files.
+    expect(screen.queryByRole('link', { name: /Gait cycle/ })).toBeNull();
+  });
+
+  it('links the gait cycle\'s files, with root motion and in place, when the motion has one', () => {
+    render(<SharePanel solution={7} cycle />);
+    expect(screen.getByRole('link', { name: 'Gait cycle .gltf' }).getAttribute('href')).toBe('/api/solutions/7/animation.gltf?cycle=root');
+    expect(screen.getByRole('link', { name: 'Gait cycle .bvh' }).getAttribute('href')).toBe('/api/solutions/7/animation.bvh?cycle=root');
+    expect(screen.getByRole('link', { name: 'Gait cycle in place .gltf' }).getAttribute('href')).toBe('/api/solutions/7/animation.gltf?cycle=inplace');
+    expect(screen.getByRole('link', { name: 'Gait cycle in place .bvh' }).getAttribute('download')).toBe('crowdanim-7-cycle-inplace.bvh');
   });
 });

@@ -8,10 +8,11 @@ export function embedSnippet(origin: string, solution: number | string, width = 
 
 /**
  * The solution page's "Animation files and embedding": the server's glTF
- * 2.0 and BVH of the clip (for Blender and game engines), its poster, and
- * the embed code with a copy button.
+ * 2.0 and BVH of the clip (for Blender and game engines), with `cycle` also
+ * of its gait cycle (root motion, or in place for engines that move the
+ * character themselves), its poster, and the embed code with a copy button.
  */
-export function SharePanel({ solution }: { solution: number }) {
+export function SharePanel({ solution, cycle = false }: { solution: number; cycle?: boolean }) {
   const id = useId();
   const snippet = embedSnippet(window.location.origin, solution);
   const area = useRef<HTMLTextAreaElement>(null);
@@ -31,7 +32,10 @@ export function SharePanel({ solution }: { solution: number }) {
   return (
     <section className="share" aria-labelledby={`${id}-title`}>
       <h2 id={`${id}-title`}>Animation files and embedding</h2>
-      <p className="hint">The motion as glTF 2.0 or BVH, for Blender and game engines; the poster image; the player for another page.</p>
+      <p className="hint">
+        The motion as glTF 2.0 or BVH, for Blender and game engines{cycle ? ', whole or as its seamless gait cycle (with its forward travel, or in place)' : ''}; the poster image; the player
+        for another page.
+      </p>
       <div className="downloads" role="group" aria-label="Animation files">
         <a className="button" href={animationUrl(solution, 'gltf')} download={`crowdanim-${solution}.gltf`}>
           Download animation.gltf
@@ -39,6 +43,15 @@ export function SharePanel({ solution }: { solution: number }) {
         <a className="button" href={animationUrl(solution, 'bvh')} download={`crowdanim-${solution}.bvh`}>
           Download animation.bvh
         </a>
+        {cycle
+          ? (['root', 'inplace'] as const).flatMap((variant) =>
+              (['gltf', 'bvh'] as const).map((format) => (
+                <a key={`${variant}-${format}`} className="button" href={animationUrl(solution, format, variant)} download={`crowdanim-${solution}-cycle-${variant}.${format}`}>
+                  {variant === 'root' ? 'Gait cycle' : 'Gait cycle in place'} .{format}
+                </a>
+              )),
+            )
+          : null}
         <a className="button" href={posterUrl(solution)} download={`crowdanim-${solution}-poster.png`}>
           Poster (PNG, 1200 × 630)
         </a>

@@ -291,7 +291,7 @@ export function SolutionPage({ id }: { id: string }) {
           <Suspense fallback={<p className="hint">Loading the export options…</p>}>
             <ExportPanel key={detail.id} scene={scene} solution={detail.id} />
           </Suspense>
-          <SharePanel solution={detail.id} />
+          <SharePanel solution={detail.id} cycle={cycle?.found ?? false} />
         </div>
       ) : null}
       {detail ? (
