@@ -5,6 +5,7 @@ export * from './clip.js';
 export * from './rng/index.js';
 export * from './optim/index.js';
 export * from './physics/world.js';
+export * from './physics/drop-test.js';
 export * from './controller/kernel.js';
 export * from './episode/episode.js';
 export * from './run/run.js';
