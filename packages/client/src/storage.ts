@@ -5,6 +5,7 @@ export const STORAGE_KEYS = {
   studioConfig: 'crowdanim.studio.config',
   studioRun: 'crowdanim.studio.run',
   voteQueue: 'crowdanim.voteQueue',
+  editor: 'crowdanim.studio.editor',
 } as const;
 
 function store(): Storage | undefined {

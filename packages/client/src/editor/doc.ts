@@ -1,4 +1,5 @@
-import type { BodySpec, JointSpec, SkeletonSpec, SkeletonSpecInput } from '@crowdanim/core-src/skeleton/spec.js';
+import { z } from 'zod';
+import { bodySpecSchema, jointSpecSchema, type BodySpec, type JointSpec, type SkeletonSpec, type SkeletonSpecInput } from '@crowdanim/core-src/skeleton/spec.js';
 
 /**
  * What the skeleton editor edits: a SkeletonSpec with every default filled
@@ -160,4 +161,34 @@ export function freshName(doc: EditorDoc, base: string): string {
 export function disconnectedBodies(doc: EditorDoc): Set<string> {
   const connected = new Set(doc.pelvis && findBody(doc, doc.pelvis) ? subtreeOf(doc, doc.pelvis) : []);
   return new Set(doc.bodies.map((b) => b.name).filter((n) => !connected.has(n)));
+}
+
+/** The doc as stored between visits (localStorage is a boundary: what is read back is checked). */
+export const storedEditorSchema = z.object({
+  doc: z.object({
+    id: z.string(),
+    description: z.string(),
+    bodies: z.array(bodySpecSchema),
+    joints: z.array(jointSpecSchema),
+    pelvis: z.string(),
+    feet: z.array(z.string()),
+    pelvisMinHeight: z.number(),
+    mirror: z.array(z.tuple([z.string(), z.string()])).optional(),
+    links: z.array(z.tuple([z.string(), z.string()])),
+  }),
+  /** The skeleton JSON the doc was last written out as: the draft's text when nothing else changed it. */
+  specText: z.string(),
+});
+
+/** The bodies and joints in words: the canvas's text alternative. */
+export function describeDoc(doc: EditorDoc): string {
+  if (doc.bodies.length === 0) return 'Empty: no bodies yet.';
+  const m = (v: number) => v.toFixed(2);
+  const bodies = doc.bodies.map((b) => {
+    const size = b.shape === 'box' ? `box ${m(b.width)} × ${m(b.height)} m` : `capsule of radius ${m(b.radius)} m and length ${m(b.length)} m`;
+    const roles = [b.name === doc.pelvis ? 'pelvis' : '', doc.feet.includes(b.name) ? 'foot' : ''].filter(Boolean).join(', ');
+    return `${b.name} (${size} at ${m(b.position.x)}, ${m(b.position.y)} m${roles ? `, ${roles}` : ''})`;
+  });
+  const joints = doc.joints.map((j) => `${j.name} (${j.parent} → ${j.child} at ${m(j.anchor.x)}, ${m(j.anchor.y)} m, limits ${m(j.lowerAngle)} to ${m(j.upperAngle)} rad)`);
+  return `${doc.bodies.length} bod${doc.bodies.length === 1 ? 'y' : 'ies'}: ${bodies.join('; ')}. ${doc.joints.length} joint${doc.joints.length === 1 ? '' : 's'}${joints.length ? `: ${joints.join('; ')}` : ''}.`;
 }

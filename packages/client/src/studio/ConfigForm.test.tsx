@@ -176,6 +176,7 @@ describe('ConfigForm', () => {
   it('points a broken custom skeleton error at the field path', async () => {
     const { user, last } = setup();
     await user.selectOptions(screen.getByRole('combobox', { name: 'Skeleton' }), 'Custom…');
+    await user.click(screen.getByRole('radio', { name: 'JSON' }));
     const field = screen.getByRole('textbox', { name: 'Custom skeleton JSON' });
     // Selecting Custom… starts from the current built-in skeleton, which is valid.
     expect(field.getAttribute('aria-invalid')).toBeNull();
@@ -207,6 +208,7 @@ describe('ConfigForm', () => {
   it('takes an uploaded skeleton file', async () => {
     const { user, last } = setup();
     await user.selectOptions(screen.getByRole('combobox', { name: 'Skeleton' }), 'Custom…');
+    await user.click(screen.getByRole('radio', { name: 'JSON' }));
     const spec = { ...builtInSkeletons['hopper-v1']!, id: 'uploaded-v1' };
     const file = new File([JSON.stringify(spec)], 'spec.json', { type: 'application/json' });
     await user.upload(screen.getByLabelText('Upload skeleton JSON'), file);

@@ -1,5 +1,5 @@
 import { CONFIG_PRESETS, parseSkeletonSpec } from '@crowdanim/core/schema';
-import { memo, useId, useMemo, type ChangeEvent } from 'react';
+import { lazy, memo, Suspense, useId, useMemo, useState, type ChangeEvent } from 'react';
 import { Field, ParamControl } from './fields';
 import {
   ACTUATION_CHOICES,
@@ -24,6 +24,9 @@ import type { CrowdCriticState } from './crowd-critic';
 import { CrowdCriticControl } from './CrowdCriticControl';
 import { draftSkeleton } from './scenario-model';
 import { ScenariosEditor } from './ScenariosEditor';
+
+/** The visual skeleton editor: a chunk of its own, loaded when a custom skeleton is first drawn. */
+const SkeletonEditor = lazy(() => import('../editor/SkeletonEditor'));
 
 export interface ConfigFormProps {
   draft: FormDraft;
@@ -64,6 +67,14 @@ function StartFrom({ version, disabled, onPick }: { version: unknown; disabled: 
   );
 }
 
+/** "Torso and 4 more bodies, 4 joints: valid", or the first problem: the line beside the editor's button. */
+function skeletonInWords(spec: ReturnType<typeof draftSkeleton>, problems: readonly string[] | undefined): string {
+  const problem = problems?.[0];
+  if (problem) return `Not valid yet: ${problem}`;
+  if (!spec) return 'No skeleton yet.';
+  return `${spec.id}: ${spec.bodies.length} bodies, ${spec.joints.length} joints.`;
+}
+
 /** The ExperimentConfig form: every field of the config, validated as the user types. */
 /** Memoised: its props stay the same while a run reports generation after generation, so the long form is not re-rendered each time. */
 export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, disabled = false, crowdCritic }: ConfigFormProps) {
@@ -71,6 +82,9 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
   const value = (key: 'seed' | 'population' | 'generations' | 'episodeSeconds' | 'hidden' | 'customSkeleton' | 'servoGain' | 'clockHz' | 'startsCount' | 'startsTrial') => (e: ChangeEvent<HTMLInputElement | HTMLTextAreaElement>) =>
     set(key, e.currentTarget.value);
   const uploadId = useId();
+  const [customView, setCustomView] = useState<'draw' | 'json'>('draw');
+  const [editorOpen, setEditorOpen] = useState(false);
+  const setCustomSkeleton = (text: string) => onChange({ ...draft, customSkeleton: text });
 
   const chooseSkeleton = (choice: string) => {
     if (choice === CUSTOM && draft.customSkeleton.trim() === '') {
@@ -119,15 +133,39 @@ export const ConfigForm = memo(function ConfigForm({ draft, errors, onChange, di
         </Field>
         {draft.skeleton === CUSTOM ? (
           <>
-            <Field label="Custom skeleton JSON" field="customSkeleton" errors={errors} className="wide" hint="A SkeletonSpec: bodies, joints, pelvis, feet, pelvisMinHeight.">
-              {(p) => <textarea {...p} rows={10} spellCheck={false} value={draft.customSkeleton} onChange={value('customSkeleton')} />}
-            </Field>
-            <div className="field file-field">
-              <label htmlFor={uploadId} className="button">
-                Upload skeleton JSON
-              </label>
-              <input id={uploadId} type="file" accept="application/json,.json" className="file-input" onChange={(e) => void upload(e)} />
+            <div className="toolbar custom-view" role="radiogroup" aria-label="Edit the skeleton as">
+              <button type="button" role="radio" aria-checked={customView === 'draw'} className={customView === 'draw' ? 'selected' : ''} onClick={() => setCustomView('draw')}>
+                Draw
+              </button>
+              <button type="button" role="radio" aria-checked={customView === 'json'} className={customView === 'json' ? 'selected' : ''} onClick={() => setCustomView('json')}>
+                JSON
+              </button>
             </div>
+            {customView === 'draw' ? (
+              <div className="field wide">
+                <button type="button" className="primary" onClick={() => setEditorOpen(true)}>
+                  Open the skeleton editor
+                </button>
+                <span className="hint">{skeletonInWords(spec, errors.customSkeleton)}</span>
+                {editorOpen ? (
+                  <Suspense fallback={<p className="hint">Loading the skeleton editor…</p>}>
+                    <SkeletonEditor specText={draft.customSkeleton} onSpecText={setCustomSkeleton} onClose={() => setEditorOpen(false)} />
+                  </Suspense>
+                ) : null}
+              </div>
+            ) : (
+              <>
+                <Field label="Custom skeleton JSON" field="customSkeleton" errors={errors} className="wide" hint="A SkeletonSpec: bodies, joints, pelvis, feet, pelvisMinHeight.">
+                  {(p) => <textarea {...p} rows={10} spellCheck={false} value={draft.customSkeleton} onChange={value('customSkeleton')} />}
+                </Field>
+                <div className="field file-field">
+                  <label htmlFor={uploadId} className="button">
+                    Upload skeleton JSON
+                  </label>
+                  <input id={uploadId} type="file" accept="application/json,.json" className="file-input" onChange={(e) => void upload(e)} />
+                </div>
+              </>
+            )}
           </>
         ) : null}
         <Field
