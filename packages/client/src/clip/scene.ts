@@ -22,6 +22,8 @@ export interface Scene {
   bodies: BodyView[];
   /** Index (in clip.bodyNames) of the pelvis body; the camera follows it. */
   pelvis: number;
+  /** The character's name: its skeleton's description, else the clip's skeleton id. */
+  character: string;
   /** Metres above the ground the view must show (the character's standing height plus room). */
   viewHeight: number;
   /** The order bodies are painted in: the far (left) side first. */
@@ -73,7 +75,8 @@ export function makeScene(clip: DecodedClip, spec: SkeletonLook | null): Scene {
   const rank = { left: 0, centre: 1, right: 2 } as const;
   const paintOrder = bodies.map((_, i) => i).sort((a, b) => rank[bodies[a]!.side] - rank[bodies[b]!.side] || a - b);
   const world = sceneWorld(clip, pelvis);
-  const scene: Scene = { clip, bodies, pelvis, viewHeight: top * 1.35, paintOrder };
+  const character = spec?.description?.trim() || clip.skeleton;
+  const scene: Scene = { clip, bodies, pelvis, character, viewHeight: top * 1.35, paintOrder };
   if (spec) scene.pelvisMinHeight = spec.pelvisMinHeight;
   if (world) scene.world = world;
   return scene;

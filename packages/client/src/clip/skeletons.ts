@@ -16,6 +16,8 @@ import { walkerV1 } from '@crowdanim/core-src/skeleton/walker.js';
  */
 export interface SkeletonLook {
   id: string;
+  /** What the character is called (the gallery and players name it so); optional in a SkeletonSpec. */
+  description?: string | undefined;
   pelvis: string;
   pelvisMinHeight: number;
   bodies: readonly SkeletonLookBody[];

@@ -1,5 +1,6 @@
 import { render, screen, waitFor } from '@testing-library/react';
 import { describe, expect, it, vi } from 'vitest';
+import { builtInSkeletons } from '@crowdanim/core/schema';
 import { fakeFetch, walkerClip } from '../../test/fixtures';
 import { App } from '../App';
 
@@ -27,7 +28,7 @@ describe('the embedded player (/embed/:id)', () => {
     expect(link.getAttribute('target')).toBe('_blank');
     expect(link.getAttribute('rel')).toBe('noopener');
     expect(document.documentElement.classList.contains('embed-document')).toBe(true);
-    expect(document.title).toBe('crowdanim solution 4');
+    expect(document.title).toBe(`${builtInSkeletons['walker-v1']!.description} · crowdanim solution 4`);
     // The clip alone: the built-in walker needs no solution detail.
     expect(server.requests.map((r) => r.path)).toEqual(['/api/solutions/4/clip']);
   });

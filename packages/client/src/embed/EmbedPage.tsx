@@ -27,7 +27,10 @@ export function EmbedPage({ id }: { id: string }) {
     const controller = new AbortController();
     setScene(null);
     setError(null);
-    loadSolutionScene(id, undefined, controller.signal).then(setScene, (e: unknown) => {
+    loadSolutionScene(id, undefined, controller.signal).then((loaded) => {
+      document.title = `${loaded.character} · crowdanim solution ${id}`;
+      setScene(loaded);
+    }, (e: unknown) => {
       if ((e as Error).name === 'AbortError') return;
       setError(e instanceof ApiError && e.status === 404 ? `There is no solution ${id}.` : 'The animation could not be loaded.');
     });
@@ -36,7 +39,7 @@ export function EmbedPage({ id }: { id: string }) {
 
   return (
     <div className="embed">
-      <ClipPlayer scene={scene} label={`Animation of solution ${id}`} size="fill" placeholder={error ?? 'Loading the animation…'} />
+      <ClipPlayer scene={scene} label={scene ? `Animation of solution ${id}: ${scene.character}` : `Animation of solution ${id}`} size="fill" placeholder={error ?? 'Loading the animation…'} />
       <a className="embed-link" href={`/solutions/${encodeURIComponent(id)}`} target="_blank" rel="noopener">
         crowdanim ↗
       </a>

@@ -28,6 +28,7 @@ export const sceneMessageSchema = z.object({
   pelvis: z.number().int().min(0),
   viewHeight: z.number().positive(),
   paintOrder: z.array(z.number().int().min(0)),
+  character: z.string(),
 });
 export type SceneMessage = z.infer<typeof sceneMessageSchema>;
 
@@ -65,7 +66,7 @@ export function clipBytes(clip: DecodedClip): Uint8Array {
 }
 
 export function sceneMessage(scene: Scene): SceneMessage {
-  return { clip: clipBytes(scene.clip) as Uint8Array<ArrayBuffer>, bodies: scene.bodies, pelvis: scene.pelvis, viewHeight: scene.viewHeight, paintOrder: scene.paintOrder };
+  return { clip: clipBytes(scene.clip) as Uint8Array<ArrayBuffer>, bodies: scene.bodies, pelvis: scene.pelvis, viewHeight: scene.viewHeight, paintOrder: scene.paintOrder, character: scene.character };
 }
 
 /** The scene again from its message (the world's camera heights are recomputed from the clip, as makeScene does). */
@@ -73,7 +74,7 @@ export function sceneFromMessage(message: SceneMessage): Scene {
   const clip = decodeClip(message.clip);
   if (message.bodies.length !== clip.bodyNames.length) throw new Error(`scene: ${message.bodies.length} body views for a clip of ${clip.bodyNames.length} bodies`);
   if (message.pelvis >= clip.bodyNames.length || message.paintOrder.some((b) => b >= clip.bodyNames.length)) throw new Error('scene: a body index outside the clip');
-  const scene: Scene = { clip, bodies: message.bodies, pelvis: message.pelvis, viewHeight: message.viewHeight, paintOrder: message.paintOrder };
+  const scene: Scene = { clip, bodies: message.bodies, pelvis: message.pelvis, character: message.character, viewHeight: message.viewHeight, paintOrder: message.paintOrder };
   const world = sceneWorld(clip, message.pelvis);
   if (world) scene.world = world;
   return scene;

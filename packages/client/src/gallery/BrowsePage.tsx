@@ -116,8 +116,12 @@ export function BrowsePage() {
           <li key={item.id}>
             <Link to={`/solutions/${item.id}`} className="card">
               <Preview id={item.id} />
-              <span className="card-title">Solution {item.id}</span>
-              <span className="card-meta">{item.skeleton}</span>
+              <span className="card-title" title={item.character}>
+                {item.character}
+              </span>
+              <span className="card-meta">
+                Solution {item.id} · {item.skeleton}
+              </span>
               <span className="card-stats">
                 <span className="average">{item.average === null ? 'no votes' : `Average ${formatAverage(item.average)}`}</span>
                 <span className="votes">{formatVotes(item.votes)}</span>

@@ -14,6 +14,7 @@ const terms = { distance: 1.5, uprightness: 0.9, footHeight: 0.1, energy: 2, jum
 const summary = (id: number, average: number | null, votes: number) => ({
   id,
   skeleton: 'walker-v1',
+  character: id === 1 ? 'A lizard drawn in the editor' : "The paper's walker",
   fitness: id / 10,
   average,
   votes,
@@ -67,6 +68,9 @@ describe('BrowsePage', () => {
     expect(first.getAttribute('href')).toBe('/solutions/1');
     expect(first.querySelector('canvas')).not.toBeNull();
     expect(within(first).getByText('Average 0.75')).toBeTruthy();
+    // Named by its character, with its number and skeleton beside.
+    expect(within(first).getByText('A lizard drawn in the editor')).toBeTruthy();
+    expect(within(first).getByText('Solution 1 · walker-v1')).toBeTruthy();
     expect(within(first).getByText('4 votes')).toBeTruthy();
     expect(within(first).getByText('good')).toBeTruthy();
     expect(within(screen.getByRole('link', { name: /Solution 2\b/ })).getByText('poor')).toBeTruthy();
@@ -110,6 +114,7 @@ describe('SolutionPage', () => {
     render(<SolutionPage id="2" />);
     expect(screen.getByRole('heading', { name: 'Solution 2' })).toBeTruthy();
     await screen.findByText('Average 0.20');
+    expect(screen.getByText("The paper's walker")).toBeTruthy();
     expect(screen.getByText('5 votes')).toBeTruthy();
     expect(screen.getByText('poor')).toBeTruthy();
     expect(screen.getByText('20% good')).toBeTruthy();

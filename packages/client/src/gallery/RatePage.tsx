@@ -348,6 +348,11 @@ export function RatePage() {
             data-right-solution-id={task && pair && (phase === 'task' || phase === 'held') ? task.right : undefined}
             {...swipe.handlers}
           >
+            {pair ? null : (
+              <p className="rate-character" aria-label="Character">
+                {scenes[0] && shown ? scenes[0].character : ' '}
+              </p>
+            )}
             {pair ? (
               <PairClips scenes={scenes} layout={layout} summaries={summaries} ids={[`${summaryId}l`, `${summaryId}r`]} shown={shown} lean={lean} placeholder={placeholder} />
             ) : (

@@ -164,7 +164,7 @@ export function SolutionPage({ id }: { id: string }) {
   return (
     <section className="page solution-page" aria-labelledby="solution-title">
       <h1 id="solution-title">Solution {id}</h1>
-      {!detail ? <p role="status">Loading…</p> : null}
+      {detail ? <p className="lead solution-character">{detail.character}</p> : <p role="status">Loading…</p>}
       <div className="solution-layout">
         <div className="solution-player">
           <ClipPlayer scene={shown} label={`Animation of solution ${id}`} controls info placeholder="Loading the animation…" />

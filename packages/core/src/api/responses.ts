@@ -55,6 +55,7 @@ export const solutionSummarySchema = z
   .object({
     id,
     skeleton: z.string().describe('Versioned skeleton id, e.g. walker-v1.'),
+    character: z.string().describe("The character's name: its config's own skeleton's description, else the built-in skeleton's description, else the skeleton id."),
     network: z.string().describe('Layer sizes, e.g. "21:30:30:30:4".'),
     fitness: z.number(),
     ...aggregateShape,

@@ -35,6 +35,7 @@ export const TABLES: readonly { name: string; key: string; identity: boolean; co
     columns: [
       'id',
       'skeleton',
+      'character_name',
       'network',
       'fitness',
       'source',

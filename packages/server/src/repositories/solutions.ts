@@ -5,6 +5,8 @@ import type { VoteStanding } from '../domain/wilson.js';
 
 export interface NewSolutionRow {
   skeleton: string;
+  /** The config's own skeleton's description ('' for a built-in, the default). */
+  characterName?: string;
   network: string;
   fitness: number;
   source: string;
@@ -27,6 +29,7 @@ export interface NewSolutionRow {
 export interface SolutionRow {
   id: number;
   skeleton: string;
+  character_name: string;
   network: string;
   fitness: number;
   source: string;
@@ -58,6 +61,7 @@ export interface SolutionRow {
 export interface SolutionListRow {
   id: number;
   skeleton: string;
+  character_name: string;
   network: string;
   fitness: number;
   vote_sum: number;
@@ -116,15 +120,16 @@ export const ORDER: Record<SolutionSort, { order: string; after: string; params:
 };
 
 export const LIST_COLUMNS =
-  'id, skeleton, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags, pair_wins, pair_losses, pair_ties, bt_score, bt_sd';
+  'id, skeleton, character_name, network, fitness, vote_sum, vote_count, wilson_lower, created_at, weighted, glitch_flags, pair_wins, pair_losses, pair_ties, bt_score, bt_sd';
 export const DETAIL_COLUMNS =
-  's.id, s.skeleton, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id, s.pair_wins, s.pair_losses, s.pair_ties, s.bt_score, s.bt_sd';
+  's.id, s.skeleton, s.character_name, s.network, s.fitness, s.source, s.parent_id, s.generation, s.contributor_id, s.created_at, s.vote_sum, s.vote_count, s.open_leases, s.wilson_lower, s.terms, s.gold, s.gold_sum, s.gold_count, s.hidden, s.glitch_flags, s.weighted, s.critic_score, s.critic_id, s.pair_wins, s.pair_losses, s.pair_ties, s.bt_score, s.bt_sd';
 
 /** What the solutions export reads: a solution row without contributor, leases or config. */
 export type ExportSolutionRow = Pick<
   SolutionRow,
   | 'id'
   | 'skeleton'
+  | 'character_name'
   | 'network'
   | 'fitness'
   | 'source'
@@ -165,14 +170,14 @@ export class SolutionsRepository {
 
   constructor(private readonly db: Db) {
     this.insertStmt = db.prepare<[NewSolutionRow & { criticScore: number | null; criticId: number | null }]>(
-      `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id)
-       VALUES (@skeleton, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms, @criticMargin, @criticScore, @criticId)`,
+      `INSERT INTO solutions (skeleton, character_name, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id)
+       VALUES (@skeleton, @characterName, @network, @fitness, @source, @parentId, @generation, @contributorId, @createdAt, @shuffle, @terms, @criticMargin, @criticScore, @criticId)`,
     );
     this.insertPayloadStmt = db.prepare<[number, string, Uint8Array, Uint8Array]>(
       'INSERT INTO solution_payloads (solution_id, config, genome, clip) VALUES (?, ?, ?, ?)',
     );
     this.insertTx = db.transaction((row: NewSolutionRow): number => {
-      const id = Number(this.insertStmt.run({ ...row, critic: null, criticMargin: row.criticMargin ?? 0, criticScore: row.critic?.score ?? null, criticId: row.critic?.id ?? null }).lastInsertRowid);
+      const id = Number(this.insertStmt.run({ ...row, characterName: row.characterName ?? '', critic: null, criticMargin: row.criticMargin ?? 0, criticScore: row.critic?.score ?? null, criticId: row.critic?.id ?? null }).lastInsertRowid);
       this.insertPayloadStmt.run(id, row.config, row.genome, row.clip);
       return id;
     });
@@ -196,7 +201,7 @@ export class SolutionsRepository {
     this.countStmt = db.prepare<[], number>('SELECT count(*) FROM solutions').pluck();
     this.completeStmt = db.prepare<[number], number>('SELECT count(*) FROM solutions WHERE vote_count >= ?').pluck();
     this.exportStmt = db.prepare<[number, number], ExportSolutionRow>(
-      `SELECT id, skeleton, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms,
+      `SELECT id, skeleton, character_name, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms,
          weighted, glitch_flags, gold, gold_sum, gold_count, hidden
        FROM solutions WHERE id > ? ORDER BY id LIMIT ?`,
     );

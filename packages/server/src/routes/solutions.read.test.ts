@@ -28,6 +28,19 @@ async function allPages(h: Harness, query: string, limit: number): Promise<Item[
 
 forEachEngine(() => {
   describe('GET /api/solutions', () => {
+    it("names each solution's character: its own skeleton's description, a built-in's description, or the skeleton id", async () => {
+      const h = await makeApp();
+      const drawn = await insertSolution(h.app, { skeleton: 'lizard-v1', characterName: 'A lizard drawn in the editor' });
+      const walker = await insertSolution(h.app);
+      const unnamed = await insertSolution(h.app, { skeleton: 'blob-v2' });
+      const items = ((await request(h.app).get('/api/solutions?sort=recent').expect(200)).body as Page).items as (Item & { character: string })[];
+      const character = (id: number) => items.find((i) => i.id === id)?.character;
+      expect(character(drawn)).toBe('A lizard drawn in the editor');
+      expect(character(walker)).toMatch(/^The paper's walker/);
+      expect(character(unnamed)).toBe('blob-v2');
+      expect(((await request(h.app).get(`/api/solutions/${drawn}`).expect(200)).body as { character: string }).character).toBe('A lizard drawn in the editor');
+    });
+
     it('ranks by the Wilson lower bound: many good votes beat one', async () => {
       const h = await makeApp();
       const one = await insertSolution(h.app);

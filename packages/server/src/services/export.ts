@@ -1,6 +1,7 @@
 import { createHmac, randomBytes } from 'node:crypto';
 import { aggregate } from '../domain/aggregate.js';
 import type { Store } from '../repositories/store.js';
+import { characterOf } from './solutions.js';
 
 export type ExportFormat = 'csv' | 'json';
 export type ExportRecord = Record<string, string | number | boolean | null | Record<string, number>>;
@@ -30,6 +31,7 @@ export const SOLUTION_COLUMNS = [
   'parentId',
   'createdAt',
   'terms',
+  'character',
 ] as const;
 export const VOTE_COLUMNS = ['id', 'rater', 'solutionId', 'value', 'createdAt', 'simulated', 'glitch'] as const;
 /** The operator's export (pnpm crowd:export) adds the gold checks. */
@@ -75,6 +77,7 @@ export class ExportService {
       records.push({
         id: row.id,
         skeleton: row.skeleton,
+        character: characterOf(row),
         network: row.network,
         fitness: row.fitness,
         ...aggregate(row.vote_sum, row.vote_count),

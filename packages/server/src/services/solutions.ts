@@ -1,6 +1,6 @@
 import type { ComparisonScore, SolutionSource } from '@crowdanim/core/api';
 import type { SolutionDetail, SolutionSummary, UploadResult } from '@crowdanim/core/schema';
-import { resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
+import { builtInSkeletons, resolveSkeletonId, type ExperimentConfig } from '@crowdanim/core/schema';
 import { aggregate, type Aggregate } from '../domain/aggregate.js';
 import { wilsonInterval } from '../domain/wilson.js';
 import { ApiError, badRequest, notFound, unavailable, unprocessable } from '../errors.js';
@@ -59,10 +59,26 @@ export interface ListQuery {
 
 const iso = (ms: number) => new Date(ms).toISOString();
 
+/** What a config's own skeleton is called: its description ('' for a built-in skeleton, named by id). */
+export function characterNameOf(config: unknown): string {
+  const skeleton = (config as { skeleton?: unknown } | null)?.skeleton;
+  if (skeleton === null || typeof skeleton !== 'object') return '';
+  const description = (skeleton as { description?: unknown }).description;
+  return typeof description === 'string' ? description.trim() : '';
+}
+
+/** The character's name in the API: its own description, else the built-in skeleton's, else the skeleton id. */
+export function characterOf(row: Pick<SolutionListRow, 'character_name' | 'skeleton'>): string {
+  if (row.character_name !== '') return row.character_name;
+  const builtIn = builtInSkeletons[row.skeleton]?.description;
+  return builtIn !== undefined && builtIn !== '' ? builtIn : row.skeleton;
+}
+
 function summary(row: SolutionListRow, glitchThreshold: number): SolutionSummary {
   return {
     id: row.id,
     skeleton: row.skeleton,
+    character: characterOf(row),
     network: row.network,
     fitness: row.fitness,
     ...aggregate(row.vote_sum, row.vote_count),
@@ -151,6 +167,7 @@ export class SolutionService {
     const view = critic ? criticView(critic.scorer, verified.config, own.clip) : undefined;
     return {
       skeleton: verified.skeleton,
+      characterName: characterNameOf(verified.config),
       network: verified.network,
       fitness: own.fitness,
       source: verified.source,

@@ -105,11 +105,12 @@ export async function newRater(app: CrowdApp): Promise<{ raterId: string; token:
 /** A stored solution without re-simulation (its clip and genome are placeholders), through an app or straight into a store. */
 export function insertSolution(
   into: CrowdApp | Store,
-  fields: { contributorId?: string | null; skeleton?: string; fitness?: number; parentId?: number | null; createdAt?: number } = {},
+  fields: { contributorId?: string | null; skeleton?: string; characterName?: string; fitness?: number; parentId?: number | null; createdAt?: number } = {},
 ): Promise<number> {
   const store = 'locals' in into ? into.locals.repos : into;
   return store.solutions.insert({
     skeleton: fields.skeleton ?? 'walker-v1',
+    characterName: fields.characterName ?? '',
     network: '21:30:30:30:4',
     fitness: fields.fitness ?? 1,
     source: 'api',

@@ -12,10 +12,11 @@ export function pgSolutionsStore(pool: pg.Pool): SolutionsStore {
       inTransaction(pool, async (client) => {
         const { id } = (await first<{ id: number }>(
           client,
-          `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id)
-           VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id`,
+          `INSERT INTO solutions (skeleton, character_name, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id)
+           VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id`,
           [
             row.skeleton,
+            row.characterName ?? '',
             row.network,
             row.fitness,
             row.source,
@@ -61,7 +62,7 @@ export function pgSolutionsStore(pool: pg.Pool): SolutionsStore {
     exportChunk: (afterId, limit) =>
       rows<ExportSolutionRow>(
         pool,
-        `SELECT id, skeleton, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms,
+        `SELECT id, skeleton, character_name, network, fitness, source, parent_id, generation, created_at, vote_sum, vote_count, wilson_lower, terms,
            weighted, glitch_flags, gold, gold_sum, gold_count, hidden
          FROM solutions WHERE id > ? ORDER BY id LIMIT ?`,
         [afterId, limit],

@@ -143,9 +143,9 @@ export class PgStore implements Store {
       for (const { row, gold } of items) {
         const { id } = (await first<{ id: number }>(
           client,
-          `INSERT INTO solutions (skeleton, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id, gold)
-           VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id`,
-          [row.skeleton, row.network, row.fitness, row.source, row.parentId, row.generation, row.contributorId, row.createdAt, row.shuffle, row.terms, row.criticMargin ?? 0, row.critic?.score ?? null, row.critic?.id ?? null, gold ?? null],
+          `INSERT INTO solutions (skeleton, character_name, network, fitness, source, parent_id, generation, contributor_id, created_at, shuffle, terms, critic_margin, critic_score, critic_id, gold)
+           VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id`,
+          [row.skeleton, row.characterName ?? '', row.network, row.fitness, row.source, row.parentId, row.generation, row.contributorId, row.createdAt, row.shuffle, row.terms, row.criticMargin ?? 0, row.critic?.score ?? null, row.critic?.id ?? null, gold ?? null],
         ))!;
         await client.query('INSERT INTO solution_payloads (solution_id, config, genome, clip) VALUES ($1, $2, $3, $4)', [id, row.config, Buffer.from(row.genome), Buffer.from(row.clip)]);
       }
