@@ -135,12 +135,24 @@ importers:
         specifier: ^4.1.0
         version: 4.6.7
     devDependencies:
+      '@cocos/dragonbones-js':
+        specifier: 1.0.2
+        version: 1.0.2
+      '@types/three':
+        specifier: ^0.187.0
+        version: 0.187.0
       esbuild:
         specifier: 0.28.2
         version: 0.28.2
+      gltf-validator:
+        specifier: 2.0.0-dev.3.10
+        version: 2.0.0-dev.3.10
       playwright-core:
         specifier: 1.66.0
         version: 1.66.0
+      three:
+        specifier: ~0.187.0
+        version: 0.187.0
       wabt:
         specifier: 1.0.39
         version: 1.0.39
@@ -764,6 +776,9 @@ packages:
   '@babel/types@7.29.20':
     resolution: {integrity: sha512-Ba/6lOf3owPUZdMZL2e28M8VRCJ9MTC8Kni0sIdTAneihvp+frPRIuVDBMktmpx2Wpk74ZH7OYQ+SZq+KN58Kg==}
     engines: {node: '>=6.9.0'}
+
+  '@cocos/dragonbones-js@1.0.2':
+    resolution: {integrity: sha512-QeTxZwLr4OeOZDo7ENJfdmwmv9mb68iNNGXUSGqazy/kHTXpBwe2thWvYwxJyM+8+RTsVFkyEhxRkCIfulfN7g==}
 
   '@colors/colors@1.5.0':
     resolution: {integrity: sha512-ooWCrlZP11i8GImSjTHYHLkvFDP48nS4+204nGb1RiX/WXYHmJA2III9/e2DWVabCESdW7hBAEzHRqUn9OUVvQ==}
@@ -4621,6 +4636,8 @@ snapshots:
     dependencies:
       '@babel/helper-string-parser': 7.29.20
       '@babel/helper-validator-identifier': 7.29.20
+
+  '@cocos/dragonbones-js@1.0.2': {}
 
   '@colors/colors@1.5.0':
     optional: true
