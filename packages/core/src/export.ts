@@ -4,4 +4,5 @@ export * from './export/rig.js';
 export * from './export/takes.js';
 export * from './export/gltf.js';
 export * from './export/bvh.js';
+export * from './export/dragonbones.js';
 export * from './export/svg.js';
