@@ -26,7 +26,7 @@ import type {
   VoteBody,
   VoteResult,
 } from './contract.js';
-import type { CycleVariant, SolutionSort } from './enums.js';
+import type { AnimationFormat, CycleVariant, SolutionSort } from './enums.js';
 import type { OperationId } from './routes.js';
 
 /**
@@ -236,7 +236,7 @@ export interface ApiClient {
     clip(id: number | string): string;
     poster(id: number | string): string;
     /** `cycle` other than `whole` (the default) exports the gait cycle only. */
-    animation(id: number | string, format: 'gltf' | 'bvh', cycle?: CycleVariant): string;
+    animation(id: number | string, format: AnimationFormat, cycle?: CycleVariant): string;
   };
 }
 

@@ -13,7 +13,9 @@ export const SOLUTION_SOURCES = [...UPLOAD_SOURCES, 'demo'] as const;
 export type SolutionSource = (typeof SOLUTION_SOURCES)[number];
 
 export const GOLD_LABELS = ['good', 'poor'] as const;
-export const ANIMATION_FORMATS = ['gltf', 'bvh'] as const;
+/** The animation files a solution exports (GET /api/solutions/:id/animation.<format>, pnpm clip:export --format): skinned glTF 2.0, BVH, DragonBones JSON 5.5. */
+export const ANIMATION_FORMATS = ['gltf', 'bvh', 'dragonbones'] as const;
+export type AnimationFormat = (typeof ANIMATION_FORMATS)[number];
 /** What an animation export carries: the whole clip, the gait's cycle with its root motion, or the cycle in place (gait/cycle.ts). */
 export const CYCLE_VARIANTS = ['whole', 'root', 'inplace'] as const;
 export type CycleVariant = (typeof CYCLE_VARIANTS)[number];

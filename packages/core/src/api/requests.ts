@@ -40,7 +40,7 @@ export const criticIdParams = z.object({ id: pathId('critic') });
 export const taskIdParams = z.object({ taskId: pathId('task') });
 export const raterIdParams = z.object({ raterId: z.uuid() });
 
-/** GET /api/solutions/:id/animation.:format: any other format is 400 naming the two (the export decides, so its message lists what it writes). */
+/** GET /api/solutions/:id/animation.:format: any other format is 400 naming gltf, bvh and dragonbones (the export decides, so its message lists what it writes). */
 export const animationParams = z.object({
   id: pathId('solution'),
   format: documented(z.string(), { type: 'string', enum: [...ANIMATION_FORMATS] }),

@@ -310,15 +310,18 @@ export const apiRoutes = {
     method: 'get',
     path: '/api/solutions/:id/animation.:format',
     summary:
-      'the stored clip as an animation file: glTF 2.0 (the skeleton as nodes in the XY plane, one animation with translation and rotation per body, buffer embedded) or BVH (a joint per body, centimetres and degrees); `cycle=root` or `inplace` exports the gait cycle only (GET /api/solutions/:id/cycle), with its travel or without (cached for an hour, since it may change with core\'s findCycle); the whole clip never changes',
+      "the stored clip as an animation file. `gltf`: skinned glTF 2.0 (an armature of a joint per body, one mesh of the outlines weighted to their joints, buffer embedded) holding the animations `whole`, `cycle_root` and `cycle_inplace` (the last two when the motion has a gait cycle), the one `cycle` names first. `bvh`: Biovision (a joint per body, centimetres and degrees), the part `cycle` names alone. `dragonbones`: DragonBones JSON 5.5 (a bone and a slot per body, the same animations as the glTF, the one `cycle` names the default), downloaded as crowdanim-<id>_ske.json. The whole clip's BVH never changes; the rest hold core's findCycle's cycle and are cached for an hour",
     auth: 'none',
     params: animationParams,
     query: animationQuerySchema,
     success: {
-      200: { description: 'the animation', content: { 'model/gltf+json': { schema: { type: 'object' } }, 'text/plain': { schema: { type: 'string' } } } },
+      200: {
+        description: 'the animation',
+        content: { 'model/gltf+json': { schema: { type: 'object' } }, 'text/plain': { schema: { type: 'string' } }, 'application/json': { schema: { type: 'object' } } },
+      },
     },
     errors: {
-      400: { description: 'not an animation format, or a cycle other than whole, root, inplace (the message names them)', codes: ['invalid_request'] },
+      400: { description: 'not an animation format (gltf, bvh, dragonbones), or a cycle other than whole, root, inplace (the message names them)', codes: ['invalid_request'] },
       ...noSuch('solution'),
       422: { description: 'cycle=root or inplace, and the motion has no gait cycle (the message says why; GET /api/solutions/:id/cycle has the reason)', codes: ['no_cycle'] },
     },

@@ -124,20 +124,21 @@ describe('pnpm crowd:admin retrain', () => {
 });
 
 describe('pnpm clip:export', () => {
-  it('writes a stored solution or a batch result as glTF, BVH or JSON, offline; bad input exits 2 and writes nothing', async () => {
+  it('writes a stored solution or a batch result as glTF, BVH, DragonBones or JSON, offline; bad input exits 2 and writes nothing', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'crowdanim-clip-'));
     const file = join(dir, 'crowd.db');
     const h = await makeSqliteApp({ db: openDatabase(file) });
     const { id } = (await insertEpisodeSolutions(h.app, 1, 3))[0]!;
     h.db.close();
     const out = capture();
-    for (const format of ['gltf', 'bvh', 'json']) {
+    for (const format of ['gltf', 'bvh', 'dragonbones', 'json']) {
       expect(await runClipExport(['--db', file, '--id', String(id), '--format', format, '--out', join(dir, `a.${format}`)], out.push)).toBe(0);
     }
-    expect(JSON.parse(readFileSync(join(dir, 'a.gltf'), 'utf8'))).toMatchObject({ asset: { version: '2.0' }, animations: [{ name: 'motion' }] });
+    expect(JSON.parse(readFileSync(join(dir, 'a.gltf'), 'utf8'))).toMatchObject({ asset: { version: '2.0' }, skins: [{ name: 'walker-v1' }], animations: [{ name: 'whole' }] });
+    expect(JSON.parse(readFileSync(join(dir, 'a.dragonbones'), 'utf8'))).toMatchObject({ name: `crowdanim-${id}`, version: '5.5', armature: [{ name: 'walker-v1', animation: [{ name: 'whole', duration: 30 }] }] });
     expect(readFileSync(join(dir, 'a.bvh'), 'utf8')).toMatch(/^HIERARCHY\nROOT torso/);
     expect(JSON.parse(readFileSync(join(dir, 'a.json'), 'utf8'))).toMatchObject({ skeleton: 'walker-v1', fps: 30 });
-    expect(out.lines[0]).toMatch(/^clip:export: 31 frames of walker-v1 at 30 fps as gltf to /);
+    expect(out.lines[0]).toMatch(/^clip:export: 31 frames of walker-v1 at 30 fps as gltf to .*; animations: whole\)$/);
 
     // A batch result with a stairs scenario: its best is re-simulated, and the JSON clip carries the world.
     const config = parseExperimentConfig({ episodeSeconds: 1, scenarios: [{ terrain: { kind: 'stairs' } }] });
@@ -148,7 +149,7 @@ describe('pnpm clip:export', () => {
 
     writeFileSync(join(dir, 'not-a-result.json'), JSON.stringify({ format: 'something' }));
     const bad: [string[], string][] = [
-      [['--id', String(id), '--db', file, '--format', 'fbx', '--out', join(dir, 'x')], '--format must be one of gltf, bvh, json, not "fbx"'],
+      [['--id', String(id), '--db', file, '--format', 'fbx', '--out', join(dir, 'x')], '--format must be one of gltf, bvh, dragonbones, json, not "fbx"'],
       [['--id', String(id), '--db', file, '--format', 'gltf'], '--out FILE is missing'],
       [['--format', 'gltf', '--out', join(dir, 'x')], 'give either --id N'],
       [['--id', 'x', '--db', file, '--format', 'gltf', '--out', join(dir, 'x')], 'a solution id is a positive integer'],
@@ -171,7 +172,8 @@ describe('pnpm clip:export', () => {
     const demo = readDemoSet().solutions.find((s) => s.name === 'walker walks, seed 9')!;
     writeFileSync(join(dir, 'walk.json'), JSON.stringify({ format: 'crowdanim-batch-result', version: 1, config: demo.config, history: [], best: { genome: demo.genome, fitness: demo.fitness } }));
     const config = parseExperimentConfig(demo.config);
-    const cycle = findCycle(decodeClip(runEpisode(config, decodeGenome(demo.genome)).clip), skeletonSpecOf(config));
+    const recorded = decodeClip(runEpisode(config, decodeGenome(demo.genome)).clip);
+    const cycle = findCycle(recorded, skeletonSpecOf(config));
     if (!cycle.found) throw new Error(`the demo walker has no cycle: ${cycle.message}`);
     const out = capture();
     for (const variant of ['root', 'inplace']) {
@@ -182,6 +184,17 @@ describe('pnpm clip:export', () => {
       expect(travel).toBeCloseTo(variant === 'root' ? cycle.travel.x : 0, 6);
     }
     expect(out.lines[0]).toMatch(/\(the root cycle\) as json/);
+    // glTF and DragonBones: the three animations in one file, the one --cycle names first.
+    for (const format of ['gltf', 'dragonbones']) {
+      expect(await runClipExport(['--result', join(dir, 'walk.json'), '--format', format, '--cycle', 'inplace', '--out', join(dir, `walk.${format}`)], out.push)).toBe(0);
+      expect(out.lines.at(-1)).toMatch(/\(the inplace cycle\) as .*; animations: cycle_inplace, whole, cycle_root\)$/);
+    }
+    const data = JSON.parse(readFileSync(join(dir, 'walk.dragonbones'), 'utf8')) as { armature: { animation: { name: string; duration: number }[] }[] };
+    expect(data.armature[0]!.animation.map((a) => [a.name, a.duration])).toEqual([
+      ['cycle_inplace', cycle.endFrame - cycle.startFrame],
+      ['whole', recorded.frames.length - 1],
+      ['cycle_root', cycle.endFrame - cycle.startFrame],
+    ]);
     const err = capture();
     expect(await runClipExport(['--result', join(dir, 'walk.json'), '--format', 'bvh', '--cycle', 'loop', '--out', join(dir, 'x')], () => {}, err.push)).toBe(2);
     expect(err.lines[0]).toContain('--cycle must be one of whole, root, inplace, not "loop"');

@@ -1,24 +1,28 @@
 import { writeFile, rename } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
-import { clipToBvh, clipToGltf } from '@crowdanim/core/export';
+import { ANIMATION_FORMATS } from '@crowdanim/core/api';
 import { ConfigError, CYCLE_VARIANTS, decodeClip, decodeGenome, parseExperimentConfig, runEpisode, skeletonSpecOf, type DecodedClip, type SkeletonSpec } from '@crowdanim/core/sim';
 import { readFileSync } from 'node:fs';
 import { z } from 'zod';
 import { ApiError } from '../errors.js';
-import { clipPart } from '../services/animation-export.js';
+import { animationFile, clipPart } from '../services/animation-export.js';
 import type { Store } from '../repositories/store.js';
 import { openCommandStore, UsageError, userFile } from './database.js';
 
-export const CLIP_EXPORT_FORMATS = ['gltf', 'bvh', 'json'] as const;
+export const CLIP_EXPORT_FORMATS = [...ANIMATION_FORMATS, 'json'] as const;
 
-export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE|URL] | --result FILE) --format gltf|bvh|json [--cycle whole|root|inplace] --out FILE
+export const CLIP_EXPORT_USAGE = `usage: pnpm clip:export (--id N [--db FILE|URL] | --result FILE) --format gltf|bvh|dragonbones|json [--cycle whole|root|inplace] --out FILE
   --id N         a solution of the server's database (--db FILE or postgres:// URL, else CROWDANIM_DB): its stored clip
   --result FILE  a pnpm batch result file: its best genome, re-simulated with its config
-  --format       gltf (glTF 2.0, one file), bvh (Biovision, cm and degrees) or json (the decoded clip)
+  --format       gltf (skinned glTF 2.0, one file: the animations whole, cycle_root, cycle_inplace),
+                 bvh (Biovision, cm and degrees: one animation), dragonbones (DragonBones JSON 5.5, a _ske.json:
+                 the same animations as the glTF) or json (the decoded clip: one part)
   --cycle        whole (default): the clip as recorded; root: its gait cycle, the pelvis travelling; inplace: the cycle
-                 with the forward travel removed (exit 1 with the reason when the motion has no cycle)
+                 with the forward travel removed. bvh and json hold that part alone; gltf and dragonbones hold all
+                 three when the motion has a cycle (else the whole clip) and put that one first (exit 1 with the
+                 reason when the motion has no cycle and --cycle asks for one)
   --out FILE     where to write (atomically: a temporary file renamed at the end)
-The same files as GET /api/solutions/:id/animation.gltf and .bvh (?cycle=); works offline.`;
+The same files as GET /api/solutions/:id/animation.gltf, .bvh and .dragonbones (?cycle=); works offline.`;
 
 /** What the command reads of a batch result file (pnpm batch --out). */
 const batchResultSchema = z.object({
@@ -58,6 +62,7 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
     let clip: DecodedClip;
     let spec: SkeletonSpec;
     let name: string;
+    let filename: string;
     let config: unknown;
     let terms: Record<string, number>;
     if (values.id !== undefined) {
@@ -72,6 +77,7 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
       terms = JSON.parse(row.terms) as Record<string, number>;
       spec = skeletonSpecOf(parseExperimentConfig(config));
       name = `crowdanim solution ${id}`;
+      filename = `crowdanim-${id}`;
     } else {
       const file = userFile(values.result!, env);
       let parsed;
@@ -94,18 +100,21 @@ export async function runClipExport(argv: readonly string[], out: (line: string)
       terms = { ...episode.terms };
       spec = skeletonSpecOf(parsedConfig);
       name = `crowdanim batch result ${values.result}`;
+      filename = `crowdanim-${spec.id}`;
     }
 
     // A motion without a cycle is 422 no_cycle on the server; here a failure with the same reason.
-    clip = clipPart(clip, config, terms, variant);
-    if (variant !== 'whole') name = `${name} cycle (${variant})`;
-    const text =
-      format === 'gltf' ? JSON.stringify(await clipToGltf(clip, spec, { name })) : format === 'bvh' ? clipToBvh(clip, spec) : `${JSON.stringify(clip)}\n`;
+    const chosen = ANIMATION_FORMATS.find((f) => f === format);
+    const file = chosen === undefined ? undefined : await animationFile(chosen, clip, spec, { config, terms, name, filename }, variant);
+    const part = file === undefined ? clipPart(clip, config, terms, variant) : undefined;
+    const text = file?.body ?? `${JSON.stringify(part)}\n`;
     const target = userFile(values.out, env);
     const partial = `${target}.partial-${process.pid}`;
     await writeFile(partial, text);
     await rename(partial, target);
-    out(`clip:export: ${clip.frames.length} frames of ${spec.id} at ${clip.fps} fps${variant === 'whole' ? '' : ` (the ${variant} cycle)`} as ${format} to ${values.out} (${text.length} bytes)`);
+    const frames = file?.frames ?? part!.frames.length;
+    const held = file === undefined ? '' : `; animations: ${file.animations.join(', ')}`;
+    out(`clip:export: ${frames} frames of ${spec.id} at ${clip.fps} fps${variant === 'whole' ? '' : ` (the ${variant} cycle)`} as ${format} to ${values.out} (${text.length} bytes${held})`);
     return 0;
   } catch (error) {
     if (error instanceof UsageError) {

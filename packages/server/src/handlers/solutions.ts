@@ -40,11 +40,15 @@ export const getGenome = (services: Services) => async (input: IdInput, _req: Re
 
 type AnimationInput = Input<{ params: typeof animationParams; query: typeof animationQuerySchema }>;
 
-/** GET /api/solutions/:id/animation.gltf | animation.bvh[?cycle=whole|root|inplace]: the stored clip, or its gait cycle, as an animation file. */
+/**
+ * GET /api/solutions/:id/animation.gltf | .bvh | .dragonbones[?cycle=whole|root|inplace]: the stored clip, or its gait
+ * cycle, as an animation file. The whole clip's BVH never changes; glTF and DragonBones hold the cycle that core's
+ * findCycle finds, which may change with it. DragonBones JSON is a download (crowdanim-<id>_ske.json).
+ */
 export const getAnimation = (services: Services) => async (input: AnimationInput, _req: Request, res: Response) => {
-  const { body, contentType, filename } = await services.animations.export(input.params.id, input.params.format, input.query.cycle);
-  res.setHeader('Cache-Control', input.query.cycle === 'whole' ? IMMUTABLE : DERIVED);
-  res.setHeader('Content-Disposition', `inline; filename="${filename}"`);
+  const { body, contentType, filename, disposition } = await services.animations.export(input.params.id, input.params.format, input.query.cycle);
+  res.setHeader('Cache-Control', input.params.format === 'bvh' && input.query.cycle === 'whole' ? IMMUTABLE : DERIVED);
+  res.setHeader('Content-Disposition', `${disposition}; filename="${filename}"`);
   res.type(contentType).send(body);
 };
 

@@ -48,19 +48,42 @@ forEachEngine(() => {
   }
 
   describe('GET /api/solutions/:id/animation.gltf', () => {
-    it('passes the Khronos glTF-Validator without errors for every demo solution, and is cacheable for good', async () => {
+    it('passes the Khronos glTF-Validator with no errors and no warnings for every demo solution: a skinned mesh on a joint per body, the whole clip and its cycles', async () => {
+      let withCycles = 0;
       for (const id of ids) {
         const res = await request(h.app).get(`/api/solutions/${id}/animation.gltf`).expect(200);
         expect(res.headers['content-type']).toMatch(/^model\/gltf\+json/);
-        expect(res.headers['cache-control']).toMatch(/immutable/);
+        expect(res.headers['content-disposition']).toBe(`inline; filename="crowdanim-${id}.gltf"`);
         const report = await validateGltf(res.text);
-        const errors = report.issues.messages.filter((m) => m.severity === 0);
-        expect(errors, `solution ${id}: ${JSON.stringify(errors.slice(0, 3))}`).toEqual([]);
+        const problems = report.issues.messages.filter((m) => m.severity <= 1);
+        expect(problems, `solution ${id}: ${JSON.stringify(problems.slice(0, 3))}`).toEqual([]);
+        expect([report.issues.numErrors, report.issues.numWarnings]).toEqual([0, 0]);
         const { spec, clip } = await stored(id);
-        const json = JSON.parse(res.text) as { nodes: unknown[]; animations: { channels: unknown[] }[] };
-        expect(json.nodes).toHaveLength(spec.bodies.length);
-        expect(json.animations[0]!.channels).toHaveLength(spec.bodies.length * 2);
+        const json = JSON.parse(res.text) as { skins: { joints: number[] }[]; nodes: { name: string }[]; animations: { name: string; channels: unknown[] }[]; accessors: { count: number }[] };
+        expect(json.skins[0]!.joints.map((n) => json.nodes[n]!.name)).toEqual(skeletonTree(spec).map((b) => b.name));
+        expect(json.animations[0]!.name).toBe('whole');
+        for (const animation of json.animations) expect(animation.channels).toHaveLength(spec.bodies.length * 2);
+        expect(['whole', 'whole,cycle_root,cycle_inplace']).toContain(json.animations.map((a) => a.name).join());
+        if (json.animations.length === 3) withCycles++;
         expect(clip.frames.length).toBeGreaterThan(0);
+      }
+      expect(withCycles).toBeGreaterThanOrEqual(8);
+    });
+  });
+
+  describe('GET /api/solutions/:id/animation.dragonbones', () => {
+    it('is DragonBones JSON 5.5 for every demo solution, downloaded as crowdanim-<id>_ske.json: a bone and a slot per body, the whole clip at the clip\'s rate', async () => {
+      for (const id of ids) {
+        const res = await request(h.app).get(`/api/solutions/${id}/animation.dragonbones`).expect(200);
+        expect(res.headers['content-type']).toMatch(/^application\/json/);
+        expect(res.headers['content-disposition']).toBe(`attachment; filename="crowdanim-${id}_ske.json"`);
+        const { spec, clip } = await stored(id);
+        const data = JSON.parse(res.text) as { version: string; frameRate: number; armature: { bone: { name: string }[]; slot: unknown[]; animation: { name: string; duration: number }[] }[] };
+        expect(data.version).toBe('5.5');
+        expect(data.frameRate).toBe(clip.fps);
+        expect(data.armature[0]!.bone.map((b) => b.name)).toEqual(skeletonTree(spec).map((b) => b.name));
+        expect(data.armature[0]!.slot).toHaveLength(spec.bodies.length);
+        expect(data.armature[0]!.animation[0]).toMatchObject({ name: 'whole', duration: clip.frames.length - 1 });
       }
     });
   });
@@ -131,7 +154,7 @@ forEachEngine(() => {
       expect(errorCode(await request(h.app).get('/api/solutions/abc/animation.bvh').expect(404))).toBe('not_found');
       const fbx = await request(h.app).get(`/api/solutions/${ids[0]}/animation.fbx`).expect(400);
       expect(errorCode(fbx)).toBe('invalid_request');
-      expect((fbx.body as { error: { message: string } }).error.message).toMatch(/use one of animation.gltf, animation.bvh/);
+      expect((fbx.body as { error: { message: string } }).error.message).toMatch(/use one of animation.gltf, animation.bvh, animation.dragonbones/);
       expect(await snapshot(h)).toEqual(before);
     });
   });

@@ -67,7 +67,7 @@ forEachEngine(() => {
     });
   });
 
-  describe('GET /api/solutions/:id/animation.gltf|bvh?cycle=', () => {
+  describe('GET /api/solutions/:id/animation.gltf|bvh|dragonbones?cycle=', () => {
     const walking = () => cycles.find((c) => c.body.found && c.distance >= 10)!;
     const length = (c: { body: ReturnType<typeof cycleSchema.parse> }) => (c.body.found ? c.body.endFrame - c.body.startFrame : 0);
 
@@ -96,30 +96,44 @@ forEachEngine(() => {
       expect(inplace[5]!.slice(3)).toEqual(root[5]!.slice(3));
     });
 
-    it('gltf: the animation lasts the cycle', async () => {
+    it('gltf and dragonbones: one file holds the whole clip and both cycles, the one ?cycle= names first, each lasting its part', async () => {
       const c = walking();
       if (!c.body.found) throw new Error('no cycle');
-      for (const variant of ['root', 'inplace']) {
-        const res = await request(h.app).get(`/api/solutions/${c.id}/animation.gltf?cycle=${variant}`).expect(200);
-        const json = JSON.parse(res.text) as { accessors: { name?: string; max?: number[] }[] };
-        const time = json.accessors.find((a) => a.name === 'time')!;
-        expect(time.max![0]!).toBeCloseTo(length(c) / c.body.fps, 4);
+      const orders = { whole: ['whole', 'cycle_root', 'cycle_inplace'], root: ['cycle_root', 'whole', 'cycle_inplace'], inplace: ['cycle_inplace', 'whole', 'cycle_root'] } as const;
+      for (const [variant, order] of Object.entries(orders)) {
+        const gltf = await request(h.app).get(`/api/solutions/${c.id}/animation.gltf${variant === 'whole' ? '' : `?cycle=${variant}`}`).expect(200);
+        expect(gltf.headers['cache-control']).not.toMatch(/immutable/);
+        const json = JSON.parse(gltf.text) as { animations: { name: string; samplers: { input: number }[] }[]; accessors: { max?: number[] }[] };
+        expect(json.animations.map((a) => a.name)).toEqual(order);
+        for (const animation of json.animations.filter((a) => a.name !== 'whole')) {
+          expect(json.accessors[animation.samplers[0]!.input]!.max![0]!).toBeCloseTo(length(c) / c.body.fps, 4);
+        }
+        const dragonbones = await request(h.app).get(`/api/solutions/${c.id}/animation.dragonbones${variant === 'whole' ? '' : `?cycle=${variant}`}`).expect(200);
+        expect(dragonbones.headers['content-disposition']).toBe(`attachment; filename="crowdanim-${c.id}${variant === 'whole' ? '' : `-cycle-${variant}`}_ske.json"`);
+        const data = JSON.parse(dragonbones.text) as { armature: { animation: { name: string; duration: number }[]; defaultActions: { gotoAndPlay: string }[] }[] };
+        expect(data.armature[0]!.animation.map((a) => a.name)).toEqual(order);
+        expect(data.armature[0]!.defaultActions).toEqual([{ gotoAndPlay: order[0] }]);
+        expect(data.armature[0]!.animation.find((a) => a.name === 'cycle_root')!.duration).toBe(length(c));
       }
     });
 
     it('is 400 naming the valid values for any other cycle, and 422 no_cycle for a motion without one', async () => {
       const { id } = walking();
-      for (const format of ['gltf', 'bvh']) {
+      for (const format of ['gltf', 'bvh', 'dragonbones']) {
         const res = await request(h.app).get(`/api/solutions/${id}/animation.${format}?cycle=loop`).expect(400);
         expect(errorCode(res)).toBe('invalid_request');
         expect(JSON.stringify(res.body)).toMatch(/whole, root, inplace/);
       }
       const none = cycles.find((c) => !c.body.found)!;
-      const res = await request(h.app).get(`/api/solutions/${none.id}/animation.gltf?cycle=root`).expect(422);
-      expect(errorCode(res)).toBe('no_cycle');
-      expect(res.body.error.message).toMatch(none.body.found ? /./ : new RegExp(none.body.reason));
-      // The whole clip is still there.
-      await request(h.app).get(`/api/solutions/${none.id}/animation.gltf`).expect(200);
+      for (const format of ['gltf', 'bvh', 'dragonbones']) {
+        const res = await request(h.app).get(`/api/solutions/${none.id}/animation.${format}?cycle=root`).expect(422);
+        expect(errorCode(res)).toBe('no_cycle');
+        expect(res.body.error.message).toMatch(none.body.found ? /./ : new RegExp(none.body.reason));
+      }
+      // The whole clip is still there, alone in a file that holds several.
+      const whole = JSON.parse((await request(h.app).get(`/api/solutions/${none.id}/animation.gltf`).expect(200)).text) as { animations: { name: string }[] };
+      expect(whole.animations.map((a) => a.name)).toEqual(['whole']);
+      await request(h.app).get(`/api/solutions/${none.id}/animation.dragonbones`).expect(200);
     });
 
     it('is in the route table with its query and its 422', () => {
