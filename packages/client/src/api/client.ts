@@ -83,9 +83,8 @@ export const getGenomeBytes = (id: number | string, signal?: AbortSignal): Promi
 
 export const genomeUrl = (id: number | string): string => anonymous.urls.genome(id);
 
-/** The stored clip as an animation file (the server's glTF 2.0 or BVH export). */
-/** The server's animation file; `cycle`: the whole clip (default), the gait cycle with its root motion, or in place. */
-export const animationUrl = (id: number | string, format: 'gltf' | 'bvh', cycle: 'whole' | 'root' | 'inplace' = 'whole'): string =>
+/** The server's animation file (skinned glTF 2.0, BVH, DragonBones JSON); `cycle`: the whole clip (default), the gait cycle with its root motion, or in place (the glTF and DragonBones files start with it). */
+export const animationUrl = (id: number | string, format: 'gltf' | 'bvh' | 'dragonbones', cycle: 'whole' | 'root' | 'inplace' = 'whole'): string =>
   anonymous.urls.animation(id, format, cycle);
 
 /** The server's poster of a solution (one frame, 1200 × 630 PNG; the link previews' og:image). */

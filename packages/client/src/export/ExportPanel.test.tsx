@@ -138,12 +138,14 @@ describe('the Export section', () => {
 });
 
 describe('animation files and embedding', () => {
-  it('links the server\'s glTF, BVH and poster, and copies the iframe snippet', async () => {
+  it('links the server\'s glTF, BVH, DragonBones and poster, and copies the iframe snippet', async () => {
     const writeText = vi.fn(async () => undefined);
     vi.stubGlobal('navigator', { ...navigator, clipboard: { writeText } });
     render(<SharePanel solution={12} />);
     expect(screen.getByRole('link', { name: 'Download animation.gltf' }).getAttribute('href')).toBe('/api/solutions/12/animation.gltf');
     expect(screen.getByRole('link', { name: 'Download animation.bvh' }).getAttribute('href')).toBe('/api/solutions/12/animation.bvh');
+    const dragonbones = screen.getByRole('link', { name: 'Download DragonBones (_ske.json)' });
+    expect([dragonbones.getAttribute('href'), dragonbones.getAttribute('download')]).toEqual(['/api/solutions/12/animation.dragonbones', 'crowdanim-12_ske.json']);
     expect(screen.getByRole('link', { name: 'Poster (PNG, 1200 × 630)' }).getAttribute('href')).toBe('/api/solutions/12/poster.png');
     const snippet = embedSnippet(window.location.origin, 12);
     expect(snippet).toBe(`<iframe src="${window.location.origin}/embed/12" width="480" height="270" title="crowdanim solution 12" style="border:0" loading="lazy" allowfullscreen></iframe>`);

@@ -7,9 +7,11 @@ export function embedSnippet(origin: string, solution: number | string, width = 
 }
 
 /**
- * The solution page's "Animation files and embedding": the server's glTF
- * 2.0 and BVH of the clip (for Blender and game engines), with `cycle` also
- * of its gait cycle (root motion, or in place for engines that move the
+ * The solution page's "Animation files and embedding": the server's skinned
+ * glTF 2.0, BVH and DragonBones JSON of the clip (for Blender, three.js,
+ * game engines and 2D tools; the glTF and DragonBones files also hold the
+ * gait cycle's animations), with `cycle` also the files that start with
+ * its gait cycle (root motion, or in place for engines that move the
  * character themselves), its poster, and the embed code with a copy button.
  */
 export function SharePanel({ solution, cycle = false }: { solution: number; cycle?: boolean }) {
@@ -33,8 +35,8 @@ export function SharePanel({ solution, cycle = false }: { solution: number; cycl
     <section className="share" aria-labelledby={`${id}-title`}>
       <h2 id={`${id}-title`}>Animation files and embedding</h2>
       <p className="hint">
-        The motion as glTF 2.0 or BVH, for Blender and game engines{cycle ? ', whole or as its seamless gait cycle (with its forward travel, or in place)' : ''}; the poster image; the player
-        for another page.
+        The motion as glTF 2.0 or BVH, for Blender and game engines, or as DragonBones JSON for 2D engines{cycle ? ', whole or as its seamless gait cycle (with its forward travel, or in place)' : ''}; the poster image; the
+        player for another page.
       </p>
       <div className="downloads" role="group" aria-label="Animation files">
         <a className="button" href={animationUrl(solution, 'gltf')} download={`crowdanim-${solution}.gltf`}>
@@ -42,6 +44,9 @@ export function SharePanel({ solution, cycle = false }: { solution: number; cycl
         </a>
         <a className="button" href={animationUrl(solution, 'bvh')} download={`crowdanim-${solution}.bvh`}>
           Download animation.bvh
+        </a>
+        <a className="button" href={animationUrl(solution, 'dragonbones')} download={`crowdanim-${solution}_ske.json`}>
+          Download DragonBones (_ske.json)
         </a>
         {cycle
           ? (['root', 'inplace'] as const).flatMap((variant) =>
