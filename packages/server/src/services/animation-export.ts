@@ -89,7 +89,7 @@ export class AnimationExportService {
     const detail = await this.solutions.get(id);
     const clip = decodeClip(new Uint8Array(await this.solutions.clip(id)));
     const spec = skeletonSpecOf(parseExperimentConfig(detail.config));
-    return animationFile(chosen, clip, spec, { config: detail.config, terms: detail.terms, name: `crowdanim solution ${id}`, filename: `crowdanim-${id}` }, variant);
+    return animationFile(chosen, clip, spec, { config: detail.config, terms: detail.terms, name: `${detail.character} (crowdanim solution ${id})`, filename: `crowdanim-${id}` }, variant);
   }
 
   /** The gait cycle of a solution's stored clip (GET /api/solutions/:id/cycle). */
