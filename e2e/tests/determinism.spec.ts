@@ -1,4 +1,5 @@
 import { readFileSync, writeFileSync } from 'node:fs';
+import { skeletonTemplates } from '@crowdanim/core/schema';
 import { expect, test } from '@playwright/test';
 import { runBatch } from '../support/app.js';
 
@@ -16,13 +17,15 @@ const configs = [
   // The newest defaults (natural-walk priors, the adaptive clock, a symmetric network) with both evolution strategies.
   { skeleton: 'walker-v1', optimizer: { id: 'sep-cma-es' }, noise: 'seeded', seed: 15 },
   { skeleton: 'walker-v1', optimizer: { id: 'openai-es' }, noise: 'chaos', seed: 16 },
+  // A custom skeleton (the editor's bird template), carried whole in the config.
+  { skeleton: skeletonTemplates['bird-v1']!, optimizer: { id: 'sep-cma-es' }, noise: 'seeded', seed: 17 },
 ].map((c) => ({ ...c, population: 6, generations: 2, episodeSeconds: 2 }));
 
 type History = { generation: number; best: number; mean: number; std: number; diversity: number; evaluations: number }[];
 const pick = (history: History) => history.map(({ generation, best, mean, std, diversity, evaluations }) => ({ generation, best, mean, std, diversity, evaluations }));
 
 for (const [index, config] of configs.entries()) {
-  test(`browser workers = pnpm batch: ${config.skeleton} ${config.optimizer.id} ${config.noise}`, async ({ page }, testInfo) => {
+  test(`browser workers = pnpm batch: ${typeof config.skeleton === 'string' ? config.skeleton : config.skeleton.id} ${config.optimizer.id} ${config.noise}`, async ({ page }, testInfo) => {
     const file = testInfo.outputPath(`config-${index}.json`);
     const out = testInfo.outputPath(`batch-${index}.json`);
     writeFileSync(file, JSON.stringify(config));

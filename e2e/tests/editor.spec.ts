@@ -163,6 +163,17 @@ test('the published character is drawn and named on its page and in the gallery'
   await page.goto('/');
   const card = page.locator(`a[href="/solutions/${publishedId}"]`);
   await expect(card).toContainText('Quadruped drawn in the editor');
+  await expect(card.locator('canvas')).toBeVisible();
+
+  // On the rating page: the server is asked for a task, and this one is given (the rest is the real server's).
+  await page.route((url) => url.pathname === '/api/tasks', async (route) => {
+    if (route.request().method() !== 'POST') return route.fallback();
+    await route.fulfill({ status: 201, contentType: 'application/json', body: JSON.stringify({ taskId: 999_999, solutionId: Number(publishedId), expiresAt: new Date(Date.now() + 600_000).toISOString() }) });
+  });
+  await page.goto('/rate');
+  await expect(page.locator(`[data-solution-id="${publishedId}"]`)).toBeVisible();
+  await expect(page.getByLabel('Character')).toHaveText('Quadruped drawn in the editor');
+  await screenshot(page, 'editor-quadruped-rate');
 });
 
 test.describe('on a phone', () => {
