@@ -6,8 +6,10 @@
 //            asks for the first task: src/boot/early.ts) and their static imports
 //   studio = that, plus the lazy studio chunk with its static and dynamic
 //            imports, plus the Web Worker chunks it starts
+//            (but the skeleton editor's lazy chunk, which loads only when a person opens the editor)
+//   editor = what opening the skeleton editor adds to the studio (its lazy chunk and the drop-test worker)
 //   embed  = the entry and the lazy embedded player's chunk (/embed/:id in an iframe)
-// Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb, embed_js_gzip_kb.
+// Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb, editor_js_gzip_kb, embed_js_gzip_kb.
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -27,26 +29,27 @@ const entryKey = Object.keys(manifest).find((k) => manifest[k].isEntry && /index
 const earlyKey = Object.keys(manifest).find((k) => manifest[k].isEntry && /boot\/early\.ts$/.test(k));
 const studioKey = Object.keys(manifest).find((k) => /studio\/StudioPage\.tsx$/.test(k));
 const embedKey = Object.keys(manifest).find((k) => /embed\/EmbedPage\.tsx$/.test(k));
-if (!entryKey || !earlyKey || !studioKey || !embedKey) {
-  console.error('the manifest has no entry, no early entry, no studio chunk or no embed chunk');
+const editorKey = Object.keys(manifest).find((k) => /editor\/SkeletonEditor\.tsx$/.test(k));
+if (!entryKey || !earlyKey || !studioKey || !embedKey || !editorKey) {
+  console.error('the manifest has no entry, no early entry, no studio chunk, no embed chunk or no skeleton editor chunk');
   process.exit(1);
 }
 
 /** Files of a chunk and of its static imports (and, with `dynamic`, its dynamic imports and the worker chunks it references). */
-function closure(keys, { dynamic = false } = {}, seen = new Set()) {
+function closure(keys, { dynamic = false, skip = new Set() } = {}, seen = new Set()) {
   for (const key of keys) {
     const chunk = manifest[key];
-    if (!chunk || seen.has(chunk.file)) continue;
+    if (!chunk || seen.has(chunk.file) || skip.has(key)) continue;
     seen.add(chunk.file);
-    closure(chunk.imports ?? [], { dynamic }, seen);
+    closure(chunk.imports ?? [], { dynamic, skip }, seen);
     if (dynamic) {
-      closure(chunk.dynamicImports ?? [], { dynamic }, seen);
+      closure(chunk.dynamicImports ?? [], { dynamic, skip }, seen);
       // Worker chunks appear as the chunk's assets; follow them (and anything they import).
       for (const asset of chunk.assets ?? []) {
         if (!asset.endsWith('.js')) continue;
         const worker = byFile.get(asset);
         const workerKey = worker ? Object.keys(manifest).find((k) => manifest[k] === worker) : undefined;
-        if (workerKey) closure([workerKey], { dynamic }, seen);
+        if (workerKey) closure([workerKey], { dynamic, skip }, seen);
         else seen.add(asset);
       }
     }
@@ -65,7 +68,8 @@ function sizes(file) {
 
 const rater = [...closure([earlyKey, entryKey])].filter((f) => f.endsWith('.js'));
 // The entry is already loaded when the studio chunk arrives: its own dynamic imports (the on-click tfjs export) are not the studio's.
-const studio = [...closure([studioKey], { dynamic: true }, new Set(rater))].filter((f) => f.endsWith('.js'));
+const studio = [...closure([studioKey], { dynamic: true, skip: new Set([editorKey]) }, new Set(rater))].filter((f) => f.endsWith('.js'));
+const editor = [...closure([editorKey], { dynamic: true }, new Set([...rater, ...studio]))].filter((f) => f.endsWith('.js') && !rater.includes(f) && !studio.includes(f));
 const embed = [...closure([earlyKey, entryKey, embedKey])].filter((f) => f.endsWith('.js'));
 const kb = (n) => (n / 1024).toFixed(1);
 const total = (files) => files.reduce((n, f) => n + sizes(f).gzip, 0);
@@ -78,6 +82,7 @@ function table(title, files) {
 
 table('/rate (and /, /solutions/:id)', rater);
 table('/studio', studio);
+table('/studio, the skeleton editor opened', editor);
 table('/embed/:id', embed);
 
 // The rating pages must not carry tfjs or planck: string literals of both survive minification.
@@ -106,5 +111,6 @@ if (raterKb > 300) console.log(`rater bundle over budget: ${raterKb.toFixed(1)} 
 
 console.log(`rater_js_gzip_kb: ${raterKb.toFixed(1)}`);
 console.log(`studio_js_gzip_kb: ${(total(studio) / 1024).toFixed(1)}`);
+console.log(`editor_js_gzip_kb: ${(total(editor) / 1024).toFixed(1)}`);
 console.log(`embed_js_gzip_kb: ${(total(embed) / 1024).toFixed(1)}`);
 if (!clean) process.exit(1);

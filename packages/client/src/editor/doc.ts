@@ -148,9 +148,14 @@ export function linkedTwin(doc: EditorDoc, body: string): string | undefined {
   return undefined;
 }
 
-/** `base_1`, `base_2`, ...: the first name not yet taken by a body or a joint. */
+/**
+ * `base_1`, `base_2`, ...: the first name not yet taken by a body or a
+ * joint, nor by one side of a mirrored pair (`capsule_1_left` takes
+ * `capsule_1`, so that the new body can get its own other side).
+ */
 export function freshName(doc: EditorDoc, base: string): string {
-  const taken = new Set([...doc.bodies.map((b) => b.name), ...doc.joints.map((j) => j.name)]);
+  const names = [...doc.bodies.map((b) => b.name), ...doc.joints.map((j) => j.name)];
+  const taken = new Set([...names, ...names.map((n) => n.replace(SIDE, ''))]);
   for (let i = 1; ; i++) {
     const name = `${base}_${i}`;
     if (!taken.has(name)) return name;

@@ -172,6 +172,16 @@ describe('mirroring', () => {
     expect(() => mirrorChain(mirrored, 'torso')).toThrow(/pelvis/);
   });
 
+  it('names a new body so that it can get its other side too', () => {
+    let doc = torsoAndThigh();
+    doc = renameBody(doc, 'thigh', 'capsule_1');
+    doc = mirrorChain(doc, 'capsule_1').doc;
+    const { doc: more, name } = addBody(doc, 'capsule', { x: -0.05, y: 0.4 }, { x: 0.05, y: 1 });
+    expect(name).toBe('capsule_2');
+    const joined = addJoint(more, 'torso', name, { x: 0, y: 0.95 }).doc;
+    expect(mirrorChain(joined, name).twinRoot).toBe('capsule_2_right');
+  });
+
   it('links twins by name when a skeleton is loaded, and keeps its spec exactly', () => {
     const doc = docFromSpec(walkerV1);
     expect(doc.links).toEqual([

@@ -9,9 +9,12 @@
  *     when it loads them), or
  *   - with --publish URL posts each run's best to a running server.
  *
- * Options: --out FILE (another demo file), --publish URL, --workers N.
+ * Options: --out FILE (another demo file), --publish URL, --workers N,
+ * --only TEXT (run only the entries whose name contains TEXT; the others are
+ * kept as they are in the file, which must hold them).
  * Exit codes: 0 success, 2 bad arguments, 1 failure.
  */
+import { readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -105,6 +108,7 @@ export const DEMO_RUNS: { name: string; config: Record<string, unknown>; gold?: 
   // Characters nobody tuned for (core's skeleton templates), with the same defaults.
   { name: 'quadruped walks, seed 1', config: { ...GAIT, skeleton: skeletonTemplates['quadruped-v1'], seed: 1 }, claim: MOVES_ON },
   { name: 'bird walks, seed 2', config: { ...GAIT, skeleton: skeletonTemplates['bird-v1'], seed: 2 }, claim: MOVES_ON },
+  { name: 'footed biped walks, seed 1', config: { ...GAIT, skeleton: skeletonTemplates['footed_biped-v1'], seed: 1 }, claim: MOVES_ON },
   { name: 'walker, the paper\'s setting, DE seed 1', config: { ...SHORT, version: 1, skeleton: 'walker', seed: 1 } },
   { name: 'walker, stand, sep-CMA-ES seed 3', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'stand' }, seed: 3 }, gold: 'good' },
   { name: 'walker, jump, sep-CMA-ES seed 4', config: { ...SHORT, skeleton: 'walker', fitness: { preset: 'jump' }, seed: 4 } },
@@ -137,9 +141,9 @@ export const DEMO_FIXED: { name: string; config: Record<string, unknown>; gold: 
 ];
 
 async function main(argv: string[]): Promise<number> {
-  let values: { out?: string; publish?: string; workers?: string };
+  let values: { out?: string; publish?: string; workers?: string; only?: string };
   try {
-    ({ values } = parseArgs({ args: argv, options: { out: { type: 'string' }, publish: { type: 'string' }, workers: { type: 'string' } }, strict: true }));
+    ({ values } = parseArgs({ args: argv, options: { out: { type: 'string' }, publish: { type: 'string' }, workers: { type: 'string' }, only: { type: 'string' } }, strict: true }));
   } catch (error) {
     console.error(`seed:demo: ${(error as Error).message}`);
     return 2;
@@ -150,12 +154,36 @@ async function main(argv: string[]): Promise<number> {
     return 2;
   }
   const out = resolve(process.env.INIT_CWD ?? process.cwd(), values.out ?? DEFAULT_OUT);
+  const only = values.only;
+  if (only !== undefined && !DEMO_RUNS.some((r) => r.name.includes(only))) {
+    console.error(`seed:demo: --only "${only}" names no demo run (runs: ${DEMO_RUNS.map((r) => r.name).join('; ')})`);
+    return 2;
+  }
+  if (only !== undefined && values.publish !== undefined) {
+    console.error('seed:demo: --only rewrites part of a demo file; it cannot be combined with --publish');
+    return 2;
+  }
+  // With --only, the entries not run come from the file as it is.
+  const kept = new Map<string, unknown>();
+  if (only !== undefined) {
+    const existing = JSON.parse(readFileSync(out, 'utf8')) as { solutions?: { name: string }[] };
+    for (const solution of existing.solutions ?? []) kept.set(solution.name, solution);
+    const missing = DEMO_RUNS.filter((r) => !r.name.includes(only) && !kept.has(r.name)).map((r) => r.name);
+    if (missing.length > 0) {
+      console.error(`seed:demo: --only keeps the other runs from ${out}, but it lacks: ${missing.join('; ')}; run without --only`);
+      return 2;
+    }
+  }
   const pool = createNodePool({ workers });
   const solutions = [];
   const runs: ExperimentRun[] = [];
   const unmet: string[] = [];
   try {
     for (const { name, config, claim } of DEMO_RUNS) {
+      if (only !== undefined && !name.includes(only)) {
+        solutions.push(kept.get(name));
+        continue;
+      }
       const started = performance.now();
       const run = ExperimentRun.create(config);
       await driveRun(run, pool);
