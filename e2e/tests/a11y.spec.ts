@@ -20,6 +20,19 @@ const TARGETS: Target[] = [
   { name: 'rater', path: () => '/me', ready: (page) => expect(page.getByRole('textbox', { name: 'Display name' })).toBeVisible() },
   { name: 'leaderboards', path: () => '/leaderboards', ready: (page) => expect(page.getByRole('table', { name: 'Top raters' })).toBeVisible() },
   { name: 'studio', path: () => '/studio', ready: (page) => expect(page.getByRole('button', { name: 'Start' })).toBeEnabled() },
+  {
+    name: 'skeleton editor',
+    path: () => '/studio',
+    ready: async (page) => {
+      await page.getByLabel('Skeleton', { exact: true }).selectOption('custom');
+      await page.getByRole('button', { name: 'Open the skeleton editor' }).click();
+      const editor = page.getByRole('dialog', { name: 'Skeleton editor' });
+      await editor.getByLabel('Start from').selectOption('quadruped-v1');
+      await editor.getByRole('button', { name: 'Open', exact: true }).click();
+      await editor.getByRole('button', { name: 'front_thigh_left', exact: true }).click();
+      await expect(editor.getByRole('group', { name: 'Body front_thigh_left' })).toBeVisible();
+    },
+  },
 ];
 
 for (const [profile, options] of [

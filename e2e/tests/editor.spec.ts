@@ -160,6 +160,12 @@ test('the published character is drawn and named on its page and in the gallery'
   await page.goto(`/solutions/${publishedId}`);
   await expect(page.getByText('Quadruped drawn in the editor').first()).toBeVisible();
   await expect(page.getByText('drawn_quadruped-v1').first()).toBeVisible();
+
+  // "Use this character": the studio opens with it as the custom skeleton.
+  await page.getByRole('button', { name: 'Use this character' }).click();
+  await expect(page.getByRole('status', { name: 'Studio message' })).toContainText(`Using the character of solution ${publishedId} (Quadruped drawn in the editor)`);
+  await page.getByRole('button', { name: 'Open the skeleton editor' }).click();
+  await expect(page.getByRole('status', { name: 'Skeleton checks' })).toContainText('drawn_quadruped-v1: valid, 9 bodies and 8 joints');
   await page.goto('/');
   const card = page.locator(`a[href="/solutions/${publishedId}"]`);
   await expect(card).toContainText('Quadruped drawn in the editor');

@@ -266,6 +266,9 @@ export function SolutionPage({ id }: { id: string }) {
               <button type="button" className="primary" onClick={() => navigate(`/studio?from=${detail.id}`)}>
                 Continue evolving from this
               </button>
+              <button type="button" onClick={() => navigate(`/studio?character=${detail.id}`)}>
+                Use this character
+              </button>
             </div>
             <div className="downloads" role="group" aria-label="Downloads">
               <a className="button" href={configUrl} download={`solution-${detail.id}-config.json`}>

@@ -11,9 +11,9 @@ import { readJson, STORAGE_KEYS, writeJson } from '../storage';
 import { bestEpisodeFacts, bestSummary, scenarioLines } from './best-summary';
 import { RunCharts as PlainRunCharts } from './Charts';
 import { ConfigForm as PlainConfigForm } from './ConfigForm';
-import { crowdSeededPopulation, fetchCrowdSeeds, fetchSolutionSeed } from './crowd';
+import { crowdSeededPopulation, fetchCrowdSeeds, fetchSolutionCharacter, fetchSolutionSeed } from './crowd';
 import { useCrowdCritic, type CrowdCriticState } from './crowd-critic';
-import { defaultDraft, draftFromConfig, evaluateDraft, type FormDraft } from './form-model';
+import { CUSTOM, defaultDraft, draftFromConfig, evaluateDraft, type FormDraft } from './form-model';
 import { StudioRunner, type RunSnapshot } from './runner';
 
 /** One runner per page load: a run goes on while the user visits the gallery, and is restored after a reload. */
@@ -60,12 +60,13 @@ export default function StudioPage() {
   const snapshot = useSyncExternalStore(runner.subscribe, runner.getSnapshot);
   const { search } = useLocation();
   const from = search.get('from');
+  const character = search.get('character');
   const [draft, setDraft] = useState<FormDraft>(initialDraft);
   const [parentId, setParentId] = useState<number | null>(null);
   const [notice, setNotice] = useState<string | null>(null);
   const [problem, setProblem] = useState<string | null>(null);
   // Loading ?from=<id> disables the form, so nothing typed meanwhile is overwritten.
-  const [busy, setBusy] = useState(() => Boolean(from));
+  const [busy, setBusy] = useState(() => Boolean(from) || Boolean(character));
   const [publish, setPublish] = useState<PublishState>({ kind: 'none' });
   const evaluated = useMemo(() => evaluateDraft(draft), [draft]);
   const scene = useBestScene(snapshot);
@@ -118,6 +119,32 @@ export default function StudioPage() {
       cancelled = true;
     };
   }, [from]);
+
+  // /studio?character=<id>: that solution's skeleton as this draft's custom skeleton, the rest of the draft as it was.
+  useEffect(() => {
+    if (!character || from) return;
+    let cancelled = false;
+    setBusy(true);
+    setNotice(`Loading the character of solution ${character}…`);
+    fetchSolutionCharacter(character).then(
+      (found) => {
+        if (cancelled) return;
+        setDraft((d) => ({ ...d, skeleton: CUSTOM, customSkeleton: found.skeletonJson, initialPopulation: [] }));
+        setParentId(null);
+        setNotice(`Using the character of solution ${found.id} (${found.name}). Open the skeleton editor to change it, or press Start.`);
+        setBusy(false);
+      },
+      (e: unknown) => {
+        if (cancelled) return;
+        setProblem(`Could not load solution ${character}: ${describe(e)}`);
+        setNotice(null);
+        setBusy(false);
+      },
+    );
+    return () => {
+      cancelled = true;
+    };
+  }, [character, from]);
 
   const changeDraft = useCallback((next: FormDraft) => {
     if (next.initialPopulation.length === 0) setParentId(null);

@@ -1,5 +1,6 @@
 import { bytesToBase64, collectCrowdSeeds, compatibleSeed, seededPopulation, type CrowdSeeds, type ExperimentConfig } from '@crowdanim/core/schema';
 import { getGenomeBytes, getSolution, listSolutions } from '../api/client';
+import { skeletonTemplate } from './form-model';
 
 export type { CrowdSeeds } from '@crowdanim/core/schema';
 
@@ -36,6 +37,18 @@ export function fetchCrowdSeeds(config: ExperimentConfig, max: number): Promise<
 export const crowdSeededPopulation = (config: ExperimentConfig, seeds: CrowdSeeds): string[] => seededPopulation(config, seeds.genomes);
 
 /** A solution's config with its genome as the initial population ("Continue evolving from this"). */
+/**
+ * "Use this character": a solution's skeleton as custom SkeletonSpec JSON
+ * for the studio's editor (a built-in one as its spec, under a new id so
+ * that a changed copy is not mistaken for the built-in), with its name.
+ */
+export async function fetchSolutionCharacter(id: number | string): Promise<{ id: number; name: string; skeletonJson: string }> {
+  const detail = await getSolution(id);
+  const skeleton = (detail.config as { skeleton?: unknown }).skeleton;
+  const skeletonJson = typeof skeleton === 'object' && skeleton !== null ? JSON.stringify(skeleton, null, 2) : skeletonTemplate(typeof skeleton === 'string' ? skeleton : detail.skeleton);
+  return { id: detail.id, name: detail.character, skeletonJson };
+}
+
 export async function fetchSolutionSeed(id: number | string): Promise<{ config: Record<string, unknown>; genome: string; id: number }> {
   const [detail, bytes] = await Promise.all([getSolution(id), getGenomeBytes(id)]);
   const genome = bytesToBase64(bytes);
