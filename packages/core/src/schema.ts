@@ -30,3 +30,5 @@ export * from './gait/cycle.js';
 export * from './gait/verdict.js';
 export * from './gait/mirror.js';
 export * from './controller/clock.js';
+export * from './run/records.js';
+export * from './run/result-file.js';

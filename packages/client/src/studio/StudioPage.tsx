@@ -9,6 +9,9 @@ import { GaitReportView } from '../gait/GaitReport';
 import { Link, useLocation } from '../router';
 import { readJson, STORAGE_KEYS, writeJson } from '../storage';
 import { bestEpisodeFacts, bestSummary, scenarioLines } from './best-summary';
+import { BestFiles } from './BestFiles';
+import { readResultFile, replayInWorker, type OpenedResult } from './opened-result';
+import type { BestSource } from './run-files';
 import { RunCharts as PlainRunCharts } from './Charts';
 import { ConfigForm as PlainConfigForm } from './ConfigForm';
 import { crowdSeededPopulation, fetchCrowdSeeds, fetchSolutionCharacter, fetchSolutionSeed } from './crowd';
@@ -219,6 +222,59 @@ export default function StudioPage() {
 
   const saveConfiguration = () => downloadJson('crowdanim-config.json', evaluated.config ?? evaluated.input);
 
+  // The live run's best, as files (its clip once the evaluation workers have recorded this best's).
+  const liveSource = useMemo<BestSource | null>(() => {
+    const { best, config, bestClip, bestClipGenome, history } = snapshot;
+    if (!best || !config || !bestClip || bestClipGenome !== best.genome) return null;
+    return { config, best, history: [...history], top: [best], clip: bestClip, gait, name: `crowdanim-studio-${resolveExperiment(config).skeleton.id}-seed${config.seed}` };
+  }, [snapshot, gait]);
+
+  // "Open a run result": a result file's config in the form (its best in the initial population), its best replayed in a worker.
+  const [opened, setOpened] = useState<OpenedResult | null>(null);
+  const openResult = async (e: ChangeEvent<HTMLInputElement>) => {
+    const input = e.currentTarget;
+    const file = input.files?.[0];
+    if (!file) return;
+    const text = await file.text();
+    input.value = '';
+    const read = readResultFile(text, file.name);
+    if ('error' in read) {
+      setProblem(`Open a run result: ${read.error}.`);
+      return;
+    }
+    setProblem(null);
+    setNotice(`Replaying the best of ${file.name}…`);
+    try {
+      const { clip, fitness } = await replayInWorker(read.config, read.result.best.genome);
+      setOpened({ fileName: file.name, config: read.config, result: read.result, clip });
+      setParentId(null);
+      setDraft(draftFromConfig({ ...read.config, initialPopulation: [read.result.best.genome] }));
+      const same = fitness === read.result.best.fitness;
+      setNotice(
+        `Opened ${file.name}: its best (generation ${read.result.best.generation}, fitness ${read.result.best.fitness.toFixed(3)}) plays below${same ? ', replayed to the same fitness' : `; replayed here it scores ${fitness.toFixed(3)} (the file says ${read.result.best.fitness.toFixed(3)})`}. Its config is in the form, its best in the initial population.`,
+      );
+    } catch (error) {
+      setNotice(null);
+      setProblem(`Open a run result: ${file.name}: its best could not be replayed: ${(error as Error).message}.`);
+    }
+  };
+  const openedScene = useMemo(() => (opened ? makeScene(decodeClip(opened.clip), resolveExperiment(opened.config).skeleton) : null), [opened]);
+  const openedSource = useMemo<BestSource | null>(
+    () =>
+      opened
+        ? {
+            config: opened.config,
+            best: opened.result.best,
+            history: opened.result.history,
+            top: opened.result.top,
+            clip: opened.clip,
+            gait: (opened.result.gait ?? null) as BestSource['gait'],
+            name: opened.fileName.replace(/(-result)?\.json$/i, ''),
+          }
+        : null,
+    [opened],
+  );
+
   const loadConfiguration = async (e: ChangeEvent<HTMLInputElement>) => {
     const input = e.currentTarget;
     const file = input.files?.[0];
@@ -348,6 +404,17 @@ export default function StudioPage() {
             ) : null}
             {publish.kind === 'rejected' || publish.kind === 'failed' ? publish.text : null}
           </p>
+          <BestFiles source={liveSource} />
+          {opened && openedScene ? (
+            <section className="opened-result" aria-labelledby="opened-result-title">
+              <h2 id="opened-result-title">Opened run result: {opened.fileName}</h2>
+              <ClipPlayer scene={openedScene} label="Best of the opened run result" controls />
+              <p className="hint">
+                {openedScene.character}: generation {opened.result.best.generation}, fitness {opened.result.best.fitness.toFixed(3)}, {opened.result.history.length} generations in the file.
+              </p>
+              <BestFiles source={openedSource} label="Files of the opened result" />
+            </section>
+          ) : null}
           <RunCharts history={snapshot.history} population={snapshot.population} rates={snapshot.rates} />
         </div>
 
@@ -361,6 +428,10 @@ export default function StudioPage() {
               Load configuration
             </label>
             <input id="load-configuration" type="file" accept="application/json,.json" className="file-input" onChange={(e) => void loadConfiguration(e)} />
+            <label className="button" htmlFor="open-run-result">
+              Open a run result
+            </label>
+            <input id="open-run-result" type="file" accept="application/json,.json" className="file-input" onChange={(e) => void openResult(e)} />
           </div>
           {active ? <p className="hint">The run uses the configuration it started with; changes here apply to the next run.</p> : null}
           <ConfigForm draft={draft} errors={evaluated.errors} onChange={changeDraft} disabled={busy} crowdCritic={crowdCritic} />

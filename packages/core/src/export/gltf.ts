@@ -109,7 +109,7 @@ function buildMesh(doc: Document, buffer: Buffer, spec: SkeletonSpec, tree: read
     }
     for (let t = 1; t + 1 < outline.length; t++) indices.push(first, first + t, first + t + 1);
   });
-  const accessor = (name: string, type: 'VEC3' | 'VEC4' | 'SCALAR', array: Float32Array | Uint8Array | Uint16Array) => doc.createAccessor(name).setType(type).setArray(array).setBuffer(buffer);
+  const accessor = (name: string, type: 'VEC3' | 'VEC4' | 'SCALAR', array: Float32Array<ArrayBuffer> | Uint8Array<ArrayBuffer> | Uint16Array<ArrayBuffer>) => doc.createAccessor(name).setType(type).setArray(array).setBuffer(buffer);
   const material = doc.createMaterial('body').setBaseColorFactor([1, 1, 1, 1]).setDoubleSided(true).setMetallicFactor(0).setRoughnessFactor(1);
   const primitive = doc
     .createPrimitive()

@@ -12,6 +12,7 @@ import { createRng, restoreRng } from '../rng/factory.js';
 import { rngStateSchema } from '../rng/schema.js';
 import type { Rng } from '../rng/types.js';
 import { formatZodIssues } from '../validation/format-issues.js';
+import { bestSolutionSchema, generationStatsSchema } from './records.js';
 
 /** One generation's figures. */
 export interface GenerationStats {
@@ -63,7 +64,6 @@ export interface RunCheckpoint {
 const jsonValue: z.ZodType<JsonValue> = z.lazy(() =>
   z.union([z.null(), z.boolean(), z.number(), z.string(), z.array(jsonValue), z.record(z.string(), jsonValue)]),
 );
-const termsSchema = z.record(z.string(), z.number()) as unknown as z.ZodType<FitnessTerms>;
 
 export const runCheckpointSchema = z
   .object({
@@ -72,27 +72,8 @@ export const runCheckpointSchema = z
     generation: z.int().min(0),
     optimizerState: jsonValue,
     rngState: rngStateSchema,
-    history: z.array(
-      z.object({
-        generation: z.int(),
-        best: z.number(),
-        mean: z.number(),
-        std: z.number(),
-        diversity: z.number(),
-        evaluations: z.int(),
-      }),
-    ),
-    hallOfFame: z
-      .array(
-        z.object({
-          genome: z.string(),
-          fitness: z.number(),
-          terms: termsSchema,
-          generation: z.int(),
-          scenarios: z.array(z.object({ fitness: z.number(), terms: termsSchema, steps: z.int(), terminated: z.boolean() })).optional(),
-        }),
-      )
-      .max(HALL_OF_FAME_SIZE),
+    history: z.array(generationStatsSchema),
+    hallOfFame: z.array(bestSolutionSchema).max(HALL_OF_FAME_SIZE),
   })
   .strict();
 

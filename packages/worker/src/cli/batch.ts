@@ -7,6 +7,8 @@ import { existsSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
 import {
+  RESULT_FILE_FORMAT,
+  RESULT_FILE_VERSION,
   ConfigError,
   decodeClip,
   decodeGenome,
@@ -59,11 +61,11 @@ export function bestGait(run: ExperimentRun): GaitReport | null {
   return describeGait(decodeClip(episode.clip), skeletonSpecOf(run.config), { terms: episode.terms });
 }
 
-/** The result file: only what the run determines, so an interrupted and resumed run writes the same bytes. */
+/** The result file (core's resultFileSchema): only what the run determines, so an interrupted and resumed run writes the same bytes. */
 export function resultOf(run: ExperimentRun, gait: GaitReport | null = bestGait(run)) {
   return {
-    format: 'crowdanim-batch-result',
-    version: 1,
+    format: RESULT_FILE_FORMAT,
+    version: RESULT_FILE_VERSION,
     config: run.config,
     history: run.history.map(({ generation, best, mean, std, diversity, evaluations }) => ({ generation, best, mean, std, diversity, evaluations })),
     best: run.best,
