@@ -6,7 +6,9 @@
 //            asks for the first task: src/boot/early.ts) and their static imports
 //   studio = that, plus the lazy studio chunk with its static and dynamic
 //            imports, plus the Web Worker chunks it starts
-//            (but the skeleton editor's lazy chunk, which loads only when a person opens the editor)
+//            (but what loads only on a person's request: the skeleton editor's lazy chunk, and the
+//            animation encoders core/src/export.ts behind the best's file downloads, and the replay
+//            worker that starts when a run result is opened)
 //   editor = what opening the skeleton editor adds to the studio (its lazy chunk and the drop-test worker)
 //   embed  = the entry and the lazy embedded player's chunk (/embed/:id in an iframe)
 // Ends with the benchmark keys (docs/benchmarks.md): rater_js_gzip_kb, studio_js_gzip_kb, editor_js_gzip_kb, embed_js_gzip_kb.
@@ -30,26 +32,27 @@ const earlyKey = Object.keys(manifest).find((k) => manifest[k].isEntry && /boot\
 const studioKey = Object.keys(manifest).find((k) => /studio\/StudioPage\.tsx$/.test(k));
 const embedKey = Object.keys(manifest).find((k) => /embed\/EmbedPage\.tsx$/.test(k));
 const editorKey = Object.keys(manifest).find((k) => /editor\/SkeletonEditor\.tsx$/.test(k));
+const encodersKey = Object.keys(manifest).find((k) => /core\/src\/export\.ts$/.test(k));
 if (!entryKey || !earlyKey || !studioKey || !embedKey || !editorKey) {
   console.error('the manifest has no entry, no early entry, no studio chunk, no embed chunk or no skeleton editor chunk');
   process.exit(1);
 }
 
 /** Files of a chunk and of its static imports (and, with `dynamic`, its dynamic imports and the worker chunks it references). */
-function closure(keys, { dynamic = false, skip = new Set() } = {}, seen = new Set()) {
+function closure(keys, { dynamic = false, skip = new Set(), skipWorkers = null } = {}, seen = new Set()) {
   for (const key of keys) {
     const chunk = manifest[key];
     if (!chunk || seen.has(chunk.file) || skip.has(key)) continue;
     seen.add(chunk.file);
-    closure(chunk.imports ?? [], { dynamic, skip }, seen);
+    closure(chunk.imports ?? [], { dynamic, skip, skipWorkers }, seen);
     if (dynamic) {
-      closure(chunk.dynamicImports ?? [], { dynamic, skip }, seen);
+      closure(chunk.dynamicImports ?? [], { dynamic, skip, skipWorkers }, seen);
       // Worker chunks appear as the chunk's assets; follow them (and anything they import).
       for (const asset of chunk.assets ?? []) {
-        if (!asset.endsWith('.js')) continue;
+        if (!asset.endsWith('.js') || skipWorkers?.test(asset)) continue;
         const worker = byFile.get(asset);
         const workerKey = worker ? Object.keys(manifest).find((k) => manifest[k] === worker) : undefined;
-        if (workerKey) closure([workerKey], { dynamic, skip }, seen);
+        if (workerKey) closure([workerKey], { dynamic, skip, skipWorkers }, seen);
         else seen.add(asset);
       }
     }
@@ -68,7 +71,9 @@ function sizes(file) {
 
 const rater = [...closure([earlyKey, entryKey])].filter((f) => f.endsWith('.js'));
 // The entry is already loaded when the studio chunk arrives: its own dynamic imports (the on-click tfjs export) are not the studio's.
-const studio = [...closure([studioKey], { dynamic: true, skip: new Set([editorKey]) }, new Set(rater))].filter((f) => f.endsWith('.js'));
+const onRequest = new Set([editorKey, ...(encodersKey ? [encodersKey] : [])]);
+const onRequestWorkers = /replay-worker/;
+const studio = [...closure([studioKey], { dynamic: true, skip: onRequest, skipWorkers: onRequestWorkers }, new Set(rater))].filter((f) => f.endsWith('.js'));
 const editor = [...closure([editorKey], { dynamic: true }, new Set([...rater, ...studio]))].filter((f) => f.endsWith('.js') && !rater.includes(f) && !studio.includes(f));
 const embed = [...closure([earlyKey, entryKey, embedKey])].filter((f) => f.endsWith('.js'));
 const kb = (n) => (n / 1024).toFixed(1);
@@ -83,6 +88,11 @@ function table(title, files) {
 table('/rate (and /, /solutions/:id)', rater);
 table('/studio', studio);
 table('/studio, the skeleton editor opened', editor);
+const replayKeys = Object.keys(manifest).filter((k) => onRequestWorkers.test(manifest[k].file));
+const replayFiles = Object.values(manifest).flatMap((c) => (c.assets ?? []).filter((a) => onRequestWorkers.test(a)));
+const replay = [...closure(replayKeys, { dynamic: true }, new Set([...rater, ...studio])), ...replayFiles].filter((f, i, all) => f.endsWith('.js') && !rater.includes(f) && !studio.includes(f) && all.indexOf(f) === i);
+table('/studio, a run result opened (the replay worker)', replay);
+if (encodersKey) table('/studio, a glTF/BVH/DragonBones download (the encoders)', [...closure([encodersKey], { dynamic: true }, new Set([...rater, ...studio]))].filter((f) => f.endsWith('.js') && !rater.includes(f) && !studio.includes(f)));
 table('/embed/:id', embed);
 
 // The rating pages must not carry tfjs or planck: string literals of both survive minification.
