@@ -306,7 +306,7 @@ export default function StudioPage() {
     <section className="page studio-page" aria-labelledby="studio-title">
       <h1 id="studio-title">Studio</h1>
       <div className="toolbar" role="group" aria-label="Run controls">
-        <button type="button" className="primary" onClick={start} disabled={!canStart}>
+        <button type="button" className="primary" onClick={start} disabled={!canStart} aria-describedby={evaluated.config ? undefined : 'start-blocked'}>
           Start
         </button>
         <button type="button" onClick={() => runner.pause()} disabled={!running}>
@@ -329,8 +329,9 @@ export default function StudioPage() {
         {statusText(snapshot, evaluated.config?.generations)}
       </p>
       {!evaluated.config ? (
-        <p className="hint">
-          {invalidCount} field{invalidCount === 1 ? '' : 's'} to fix before a run can start.
+        <p className="hint" id="start-blocked">
+          {invalidCount} field{invalidCount === 1 ? '' : 's'} to fix before a run can start
+          {evaluated.errors.customSkeleton?.[0] ? `; the skeleton: ${evaluated.errors.customSkeleton[0]}` : ''}.
         </p>
       ) : null}
       {notice || snapshot.note ? (
