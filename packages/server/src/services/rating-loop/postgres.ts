@@ -1,9 +1,12 @@
 import type pg from 'pg';
 import type { GroupCommitStats } from '../../db/group-commit.js';
+import { PgBatcher, settledError, settledValue, type Settled } from '../../db/pg/batcher.js';
+import { installPgFunctions, type PgFunction } from '../../db/pg/functions.js';
 import { inTransaction } from '../../db/pg/pool.js';
 import { rows, statement } from '../../repositories/pg/query.js';
 import type { LoopWrites, PairChoice, PairVoteResult, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
 import { assertKind, choosePartner, drawsPair, FIRST_CANDIDATES, PARTNER_CANDIDATES, pairOutcome, placeSides, type PairCandidate } from './pair-rules.js';
+import { leaseFunction, VOTE_FUNCTION } from './postgres-functions.js';
 import { TASK_FOR_VOTE_COLUMNS, type TaskForVote, type TaskRow } from './rows.js';
 import {
   alreadyRated,
@@ -20,6 +23,7 @@ import {
   SweepSchedule,
   voteEffect,
   type AssignmentQueue,
+  type VoteEffect,
 } from './rules.js';
 
 /** Eligibility ($1 the rater, $2 and $3 the solutions of the rater's other open task or 0), and the same with `?` placeholders (rater, except, except2, rater). */
@@ -29,6 +33,34 @@ const ELIGIBLE_Q = ELIGIBLE.replaceAll(/\$[123]/g, '?');
 const PAIR_ELIGIBLE = pairEligibleSql('$1', '$2', '$3');
 
 type Except = { except: number; except2: number };
+
+/** What the lease function answers (postgres-functions.ts), per lease that found a task. */
+interface LeaseRow {
+  o_index: number;
+  o_task: number;
+  o_solution: number;
+  o_other: number | null;
+  o_expires: number;
+}
+
+interface LeaseUnit {
+  raterId: string;
+  limit: 1 | 2;
+  pairs: boolean;
+  gold: boolean;
+}
+
+interface VoteUnit {
+  raterId: string;
+  taskId: number;
+  value: 0 | 1;
+  glitch: boolean;
+}
+
+/** Rounds a vote may take (or calls a lease batch, after deadlocks) before it fails: each needs another instance's write to have slipped in first. */
+const MAX_VOTE_ROUNDS = 16;
+/** PostgreSQL's deadlock_detected: one of two batches locking the same rows was cancelled; it is retried. */
+const DEADLOCK = '40P01';
 
 interface TallyRow {
   pair_wins: number;
@@ -63,6 +95,10 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   readonly tasks: TaskAssigner = this;
   readonly ratings: VoteRecorder = this;
   readonly writes: LoopWrites = this;
+  private readonly lease: PgFunction;
+  private installing: Promise<void> | undefined;
+  private readonly leases = new PgBatcher<LeaseUnit, Task | undefined>((units) => this.leaseBatch(units));
+  private readonly votes = new PgBatcher<VoteUnit, VoteResult>((units) => this.voteBatch(units));
 
   constructor(
     private readonly pool: pg.Pool,
@@ -70,45 +106,98 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     private readonly now: () => number,
     /** Called after each vote's commit. */
     private readonly onVote: () => void = () => {},
-  ) {}
+  ) {
+    this.lease = leaseFunction(settings.assignment);
+  }
 
   assign(raterId: string, ahead = false, pairs = false): Promise<Task | undefined> {
     return this.track(async () => {
       const now = this.now();
       if (this.schedule.due(now)) await this.sweep(now);
-      return inTransaction(this.pool, async (client) => {
-        await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
-        const open = openTaskToGive(
-          await rows<TaskRow>(
-            client,
-            `SELECT * FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ?${pairs ? '' : ' AND other_solution_id IS NULL'} ORDER BY id LIMIT ?`,
-            [raterId, now, openLimit(ahead)],
-          ),
-          ahead,
+      // A pair needs its partner chosen here (pair-rules.ts): that lease is a transaction of several statements.
+      if (drawsPair(this.settings.pairShare, pairs)) return this.assignWithPair(raterId, now, ahead, pairs);
+      await this.installed();
+      return this.leases.run({ raterId, limit: openLimit(ahead), pairs, gold: drawsGold(this.settings.goldRate) });
+    }, false);
+  }
+
+  /** A batch of single tasks' leases in one call of the lease function (postgres-functions.ts); a deadlock with another instance's batch is retried. */
+  private async leaseBatch(units: LeaseUnit[]): Promise<Settled<Task | undefined>[]> {
+    const now = this.now();
+    const expiresAt = now + this.settings.leaseMs;
+    const call = () =>
+      rows<LeaseRow>(this.pool, `SELECT * FROM ${this.lease.name}(?::text[], ?::int[], ?::boolean[], ?::boolean[], ?::bigint[], ?::bigint[], ?, ?, ?)`, [
+        units.map((u) => u.raterId),
+        units.map((u) => u.limit),
+        units.map((u) => u.pairs),
+        units.map((u) => u.gold),
+        units.map(() => drawShuffle()),
+        units.map(() => drawShuffle()),
+        now,
+        expiresAt,
+        this.settings.targetVotes,
+      ]);
+    let answer: LeaseRow[] | undefined;
+    for (let attempt = 1; answer === undefined; attempt++) {
+      try {
+        answer = await call();
+      } catch (error) {
+        if ((error as { code?: unknown }).code !== DEADLOCK || attempt === MAX_VOTE_ROUNDS) throw error;
+      }
+    }
+    this.stats.transactions++;
+    this.stats.units += units.length;
+    const byIndex = new Map(answer.map((row) => [row.o_index, row]));
+    return units.map((_, k) => {
+      const row = byIndex.get(k + 1);
+      if (!row) return settledValue(undefined);
+      this.schedule.leased(row.o_expires);
+      const task: Task = { taskId: row.o_task, solutionId: row.o_solution, expiresAt: row.o_expires };
+      if (row.o_other !== null) task.otherSolutionId = row.o_other;
+      return settledValue(task);
+    });
+  }
+
+  /** The server-side functions, created once per process when the schema lacks them (a failure is tried again on the next call). */
+  private installed(): Promise<void> {
+    return (this.installing ??= installPgFunctions(this.pool, [this.lease, VOTE_FUNCTION]).catch((error: unknown) => {
+      this.installing = undefined;
+      throw error;
+    }));
+  }
+
+  /** A lease that tries a pair first (one transaction of several statements), a single task when no pair is left for the rater. */
+  private assignWithPair(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
+    return inTransaction(this.pool, async (client) => {
+      await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
+      const open = openTaskToGive(
+        await rows<TaskRow>(
+          client,
+          `SELECT * FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ?${pairs ? '' : ' AND other_solution_id IS NULL'} ORDER BY id LIMIT ?`,
+          [raterId, now, openLimit(ahead)],
+        ),
+        ahead,
+      );
+      if (open.given) return taskAnswer(open.given);
+      const except: Except = { except: open.except, except2: open.except2 };
+      const expiresAt = now + this.settings.leaseMs;
+      const pair = await this.assignPair(client, raterId, now, expiresAt, except);
+      if (pair) return pair;
+      const solutionId = await this.pick(client, raterId, except);
+      if (solutionId === undefined) return undefined;
+      this.schedule.leased(expiresAt);
+      if (drawsGold(this.settings.goldRate)) {
+        const gold = await client.query<{ id: number }>(
+          statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except.except, except.except2]),
         );
-        if (open.given) return taskAnswer(open.given);
-        const except: Except = { except: open.except, except2: open.except2 };
-        const expiresAt = now + this.settings.leaseMs;
-        if (drawsPair(this.settings.pairShare, pairs)) {
-          const pair = await this.assignPair(client, raterId, now, expiresAt, except);
-          if (pair) return pair;
+        if (gold.rows[0]) {
+          const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1, null);
+          return { taskId, solutionId: gold.rows[0].id, expiresAt };
         }
-        const solutionId = await this.pick(client, raterId, except);
-        if (solutionId === undefined) return undefined;
-        this.schedule.leased(expiresAt);
-        if (drawsGold(this.settings.goldRate)) {
-          const gold = await client.query<{ id: number }>(
-            statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except.except, except.except2]),
-          );
-          if (gold.rows[0]) {
-            const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1, null);
-            return { taskId, solutionId: gold.rows[0].id, expiresAt };
-          }
-        }
-        const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0, null);
-        await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
-        return { taskId, solutionId, expiresAt };
-      });
+      }
+      const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0, null);
+      await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
+      return { taskId, solutionId, expiresAt };
     });
   }
 
@@ -189,41 +278,101 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
 
   vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> {
     return this.track(async () => {
-      const now = this.now();
-      const result = await inTransaction(this.pool, async (client) => {
-        const task = (await rows<TaskForVote>(client, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`, [taskId]))[0];
-        assertVotable(task, raterId, taskId, now);
-        assertKind(task, 'single');
-        const effect = voteEffect(task, value);
-        const inserted = await client.query(statement(
-          `INSERT INTO ratings (rater_id, solution_id, task_id, value, created_at, simulated, gold, glitch) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
-           ON CONFLICT (rater_id, solution_id) DO NOTHING`,
-          [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0]));
-        if (inserted.rowCount !== 1) throw alreadyRated(task.solution_id);
-        await client.query(statement('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]));
-        const lease = effect.leaseHeld ? 1 : 0;
-        await client.query(statement(
-          `UPDATE solutions SET vote_sum = $1, vote_count = $2, gold_sum = gold_sum + $3::int * $4::int, gold_count = gold_count + $3,
-             open_leases = open_leases - $5, load = load + $6 - $5, wilson_lower = $7, uncertain = $8, settled = $9, glitch_flags = glitch_flags + $10
-           WHERE id = $11`,
-          [
-            effect.voteSum,
-            effect.voteCount,
-            1 - effect.counted,
-            value,
-            lease,
-            effect.counted,
-            effect.standing.wilsonLower,
-            effect.standing.uncertain ? 1 : 0,
-            effect.standing.settled ? 1 : 0,
-            glitch ? 1 : 0,
-            task.solution_id,
-          ]));
-        return { solutionId: task.solution_id, ...effect.shown };
-      });
+      await this.installed();
+      const result = await this.votes.run({ raterId, taskId, value, glitch });
       this.onVote();
       return result;
-    });
+    }, false);
+  }
+
+  /**
+   * A batch of votes (PgBatcher): one read of their tasks and solutions, the
+   * rules' checks and effects here (a vote per solution per round, so each
+   * is worked out from its solution's current counts), then one call of the
+   * vote function that writes them all in one transaction, each only if
+   * its task and solution are still as read. Those that changed meanwhile
+   * (another instance's vote, an expiry) and those of a solution already in
+   * the round go again in the next round; a deadlock between two
+   * instances' batches is retried the same way.
+   */
+  private async voteBatch(units: VoteUnit[]): Promise<Settled<VoteResult>[]> {
+    const results: (Settled<VoteResult> | undefined)[] = units.map(() => undefined);
+    let pending = units.map((_, i) => i);
+    for (let round = 0; pending.length > 0; round++) {
+      if (round === MAX_VOTE_ROUNDS) {
+        for (const i of pending) results[i] = settledError(new Error(`vote on task ${units[i]!.taskId}: its solution kept changing (${MAX_VOTE_ROUNDS} rounds)`));
+        break;
+      }
+      const now = this.now();
+      const read = await rows<TaskForVote>(this.pool, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ANY(?::bigint[])`, [
+        [...new Set(pending.map((i) => units[i]!.taskId))],
+      ]);
+      const byTask = new Map(read.map((task) => [task.id, task]));
+      const next: number[] = [];
+      const batch: { i: number; task: TaskForVote; effect: VoteEffect }[] = [];
+      const solutions = new Set<number>();
+      for (const i of pending) {
+        const unit = units[i]!;
+        const task = byTask.get(unit.taskId);
+        try {
+          assertVotable(task, unit.raterId, unit.taskId, now);
+          assertKind(task, 'single');
+        } catch (error) {
+          results[i] = settledError(error);
+          continue;
+        }
+        // One vote per solution (and so per task) a round: the next one is worked out from the counts this one leaves.
+        if (solutions.has(task.solution_id)) {
+          next.push(i);
+          continue;
+        }
+        solutions.add(task.solution_id);
+        batch.push({ i, task, effect: voteEffect(task, unit.value) });
+      }
+      if (batch.length > 0) {
+        batch.sort((a, b) => a.task.solution_id - b.task.solution_id);
+        const column = <T>(f: (v: (typeof batch)[number]) => T) => batch.map(f);
+        let statuses: { o_task: number; o_status: 'stored' | 'changed' | 'already_rated' }[];
+        try {
+          statuses = await rows(this.pool, `SELECT * FROM ${VOTE_FUNCTION.name}(?::bigint[], ?::text[], ?::bigint[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::float8[], ?::int[], ?::int[], ?, ?)`, [
+            column((v) => v.task.id),
+            column((v) => units[v.i]!.raterId),
+            column((v) => v.task.solution_id),
+            column((v) => units[v.i]!.value),
+            column((v) => (units[v.i]!.glitch ? 1 : 0)),
+            column((v) => (v.effect.goldVote ? 1 : 0)),
+            column((v) => (v.effect.leaseHeld ? 1 : 0)),
+            column((v) => v.task.vote_sum),
+            column((v) => v.task.vote_count),
+            column((v) => v.task.gold_sum),
+            column((v) => v.task.gold_count),
+            column((v) => v.effect.voteSum),
+            column((v) => v.effect.voteCount),
+            column((v) => v.effect.standing.wilsonLower),
+            column((v) => (v.effect.standing.uncertain ? 1 : 0)),
+            column((v) => (v.effect.standing.settled ? 1 : 0)),
+            now,
+            this.settings.simulation ? 1 : 0,
+          ]);
+        } catch (error) {
+          if ((error as { code?: unknown }).code !== DEADLOCK) throw error;
+          statuses = batch.map((v) => ({ o_task: v.task.id, o_status: 'changed' }));
+        }
+        this.stats.transactions++;
+        const statusOf = new Map(statuses.map((row) => [row.o_task, row.o_status]));
+        for (const v of batch) {
+          const status = statusOf.get(v.task.id);
+          if (status === 'stored') {
+            this.stats.units++;
+            results[v.i] = settledValue({ solutionId: v.task.solution_id, ...v.effect.shown });
+          } else if (status === 'already_rated') results[v.i] = settledError(alreadyRated(v.task.solution_id));
+          else if (status === 'changed') next.push(v.i);
+          else results[v.i] = settledError(new Error(`the vote function answered ${String(status)} for task ${v.task.id}`));
+        }
+      }
+      pending = next;
+    }
+    return results.map((result) => result ?? settledError(new Error('a vote was left unsettled')));
   }
 
   votePair(raterId: string, taskId: number, choice: PairChoice): Promise<PairVoteResult> {
@@ -275,12 +424,15 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     return new Promise((resolve) => this.idleWaiters.push(resolve));
   }
 
-  private async track<T>(work: () => Promise<T>): Promise<T> {
+  /** Runs `work` as one of this instance's writes; `ownTransaction`: it was one transaction of one unit (a vote batch counts its own). */
+  private async track<T>(work: () => Promise<T>, ownTransaction = true): Promise<T> {
     this.inFlight++;
     try {
       const value = await work();
-      this.stats.transactions++;
-      this.stats.units++;
+      if (ownTransaction) {
+        this.stats.transactions++;
+        this.stats.units++;
+      }
       return value;
     } finally {
       if (--this.inFlight === 0) {
