@@ -231,6 +231,9 @@ async function sqliteToPg(file: string, url: string, out: (line: string) => void
         db.exec('COMMIT');
       }
       await client.query('COMMIT');
+      // A bulk copy leaves the planner no statistics until autovacuum's next look (a minute or more): without them it
+      // estimates a dozen rows of a table of thousands and sorts the whole queue for every lease.
+      await client.query('ANALYZE');
       out(summary(copied, file, target.describe));
     } catch (error) {
       await client.query('ROLLBACK').catch(() => undefined);
