@@ -1,4 +1,4 @@
-import type { RequestHandler } from 'express';
+import type { ErrorRequestHandler, RequestHandler } from 'express';
 import { ApiError } from '../errors.js';
 
 /** Takes a token for a key: 0 when allowed, else the seconds until one is available (in this process, or shared: PgRateLimiter, RedisRateLimiter). */
@@ -91,6 +91,59 @@ export function rateLimit(limiter: Limiter, what: string, key: (req: Parameters<
     if (typeof wait === 'number') settle(wait, next);
     else wait.then((seconds) => settle(seconds, next), next);
   };
+}
+
+/** A request's takes still under way (deferredRateLimit), in the order they were asked. */
+const pendingTakes = new WeakMap<Parameters<RequestHandler>[1], { what: string; wait: Promise<number> }[]>();
+
+/**
+ * Like rateLimit, but a shared limiter's take (a promise: PostgreSQL,
+ * Redis) does not hold the request up: the next middleware runs meanwhile,
+ * so the per-IP and per-rater takes of one request go to the database
+ * together, and limitsSettled(), placed before anything that changes state
+ * or answers, waits for them. The middleware between must change nothing
+ * (authentication reads only). An in-process limiter answers at once, as
+ * rateLimit's.
+ */
+export function deferredRateLimit(limiter: Limiter, what: string, key: (req: Parameters<RequestHandler>[0], res: Parameters<RequestHandler>[1]) => string): RequestHandler {
+  return (req, res, next) => {
+    const wait = limiter.take(key(req, res));
+    if (typeof wait === 'number') {
+      if (wait > 0) next(rateLimited(what, wait));
+      else next();
+      return;
+    }
+    // Answered by limitsSettled; until then a rejection must not count as unhandled.
+    wait.catch(() => undefined);
+    const pending = pendingTakes.get(res);
+    if (pending) pending.push({ what, wait });
+    else pendingTakes.set(res, [{ what, wait }]);
+    next();
+  };
+}
+
+/**
+ * Waits for the request's deferred takes: the first that found its bucket
+ * empty answers 429 (before any other error the middleware between raised,
+ * as if it had been checked first); else the request goes on (or on to
+ * that error). A pair of middleware: the plain one and its error form.
+ */
+export function limitsSettled(): [RequestHandler, ErrorRequestHandler] {
+  const settle = async (res: Parameters<RequestHandler>[1], next: (error?: unknown) => void, error?: unknown): Promise<void> => {
+    const pending = pendingTakes.get(res);
+    if (!pending) return next(error);
+    pendingTakes.delete(res);
+    let waits: number[];
+    try {
+      waits = await Promise.all(pending.map((take) => take.wait));
+    } catch (takeError) {
+      return next(takeError);
+    }
+    const refused = waits.findIndex((wait) => wait > 0);
+    if (refused >= 0) return next(rateLimited(pending[refused]!.what, waits[refused]!));
+    next(error);
+  };
+  return [(_req, res, next) => void settle(res, next), (error: unknown, _req, res, next) => void settle(res, next, error)];
 }
 
 export type ClientIp = (req: Parameters<RequestHandler>[0]) => string;

@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import request from 'supertest';
 import { describe, expect, it } from 'vitest';
 import { openDatabase } from '../db/open.js';
-import { errorCode, makeSqliteApp } from '../test-support/harness.js';
+import { errorCode, forEachEngine, makeApp, makeSqliteApp } from '../test-support/harness.js';
 
 describe('security headers', () => {
   it('sends helmet\'s headers with a CSP the client works under, and no X-Powered-By', async () => {
@@ -66,22 +66,40 @@ describe('CORS', () => {
 });
 
 describe('rate limits', () => {
-  it('limits requests per IP address (429 rate_limited)', async () => {
-    const { app, clock } = await makeSqliteApp({ rateLimits: { perIp: 5, windowMs: 10_000 } });
-    for (let i = 0; i < 5; i++) await request(app).get('/api/health').expect(200);
-    const res = await request(app).get('/api/stats').expect(429);
-    expect(errorCode(res)).toBe('rate_limited');
-    expect(res.headers['retry-after']).toBe('2');
-    clock.advance(2_000);
-    await request(app).get('/api/health').expect(200);
-  });
+  // On PostgreSQL the buckets are shared (PgRateLimiter) and a request's per-IP and per-rater takes are answered together.
+  forEachEngine(() => {
+    it('limits requests per IP address (429 rate_limited)', async () => {
+      const { app, clock } = await makeApp({ rateLimits: { perIp: 5, windowMs: 10_000 } });
+      for (let i = 0; i < 5; i++) await request(app).get('/api/health').expect(200);
+      const res = await request(app).get('/api/stats').expect(429);
+      expect(errorCode(res)).toBe('rate_limited');
+      expect(res.headers['retry-after']).toBe('2');
+      clock.advance(2_000);
+      await request(app).get('/api/health').expect(200);
+    });
 
-  it('limits requests per rater', async () => {
-    const { app } = await makeSqliteApp({ rateLimits: { perRater: 3 } });
-    const { token } = (await request(app).post('/api/raters').expect(201)).body as { token: string };
-    for (let i = 0; i < 3; i++) await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(204);
-    const res = await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(429);
-    expect(errorCode(res)).toBe('rate_limited');
+    it('answers an empty per-IP bucket first: before a bad token, an unknown path or a wrong method', async () => {
+      const { app } = await makeApp({ rateLimits: { perIp: 1, windowMs: 60_000 } });
+      await request(app).get('/api/health').expect(200);
+      for (const res of [
+        await request(app).post('/api/tasks').set('Authorization', 'Bearer not-a-token'),
+        await request(app).get('/api/no-such-thing'),
+        await request(app).delete('/api/health'),
+      ]) {
+        expect(res.status).toBe(429);
+        expect(errorCode(res)).toBe('rate_limited');
+      }
+    });
+
+    it('limits requests per rater', async () => {
+      const { app } = await makeApp({ rateLimits: { perRater: 3 } });
+      const { token } = (await request(app).post('/api/raters').expect(201)).body as { token: string };
+      for (let i = 0; i < 3; i++) await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(204);
+      const res = await request(app).post('/api/tasks').set('Authorization', `Bearer ${token}`).expect(429);
+      expect(errorCode(res)).toBe('rate_limited');
+      // Without a token the per-rater bucket is not asked: the answer is 401.
+      await request(app).post('/api/tasks').expect(401);
+    });
   });
 });
 

@@ -13,7 +13,7 @@ import { requireAdmin } from '../http/admin-auth.js';
 import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
-import { rateLimit, type ClientIp, type Limiter } from '../http/rate-limit.js';
+import { deferredRateLimit, limitsSettled, rateLimit, type ClientIp, type Limiter } from '../http/rate-limit.js';
 import { validate, type Input } from '../http/validate.js';
 import { jsonBody } from '../http/json-body.js';
 import type { Services } from '../services/index.js';
@@ -49,12 +49,15 @@ export type OperationHandler<O extends OperationId> = (
  * its method, path, who may call it, its own rate limit and its schemas come
  * from there, so that the OpenAPI document cannot disagree with what the
  * server does. Each route runs: per-IP limit -> authentication (and the
- * per-rater limit) -> its own limit -> JSON body -> validation -> handler.
+ * per-rater limit; with shared buckets both takes go out together and are
+ * awaited here) -> its own limit -> JSON body -> validation -> handler.
  */
 export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminToken }: ApiRouterOptions): Router {
   const api = express.Router();
   const json = jsonBody(bodyLimitBytes);
-  const perRater = rateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
+  const perRater = deferredRateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
+  // The per-IP and per-rater takes of a request go to a shared store together (deferredRateLimit); these wait for them.
+  const settled = limitsSettled();
   const auth: Record<RouteAuth, RequestHandler[]> = {
     none: [],
     optionalRater: [optionalRater(services.raters)],
@@ -103,7 +106,7 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
     adminLog: adminLog(services),
   };
 
-  api.use(rateLimit(limiters.perIp, 'per IP address', (req) => clientIp(req)));
+  api.use(deferredRateLimit(limiters.perIp, 'per IP address', (req) => clientIp(req)));
   // In the table's order: the rating loop's two routes first (most of the traffic), literal paths before parameters.
   for (const [operation, route] of Object.entries(apiRoutes) as [OperationId, RouteSpec][]) {
     const schemas = { params: route.params, query: route.query, body: route.body };
@@ -111,12 +114,14 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
     api[route.method](
       route.path.replace(/^\/api/, ''),
       ...auth[route.auth],
+      ...settled,
       ...(route.limit ? [ownLimit[route.limit]] : []),
       ...(route.body ? [json] : []),
       validate(schemas, handler),
     );
   }
 
+  api.use(...settled);
   api.use(methodNotAllowed(api));
   api.use(apiNotFound);
   return api;
