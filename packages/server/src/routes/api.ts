@@ -13,7 +13,7 @@ import { requireAdmin } from '../http/admin-auth.js';
 import { methodNotAllowed } from '../http/method-not-allowed.js';
 import { optionalRater, raterOf, requireRater } from '../http/auth.js';
 import { apiNotFound } from '../http/errors.js';
-import { deferredRateLimit, limitsSettled, rateLimit, type ClientIp, type Limiter } from '../http/rate-limit.js';
+import { deferredRateLimit, limitsSettled, rateLimit, RateLimiter, type ClientIp, type Limiter } from '../http/rate-limit.js';
 import { validate, type Input } from '../http/validate.js';
 import { jsonBody } from '../http/json-body.js';
 import type { Services } from '../services/index.js';
@@ -57,7 +57,9 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
   const json = jsonBody(bodyLimitBytes);
   const perRater = deferredRateLimit(limiters.perRater, 'per rater', (_req, res) => raterOf(res));
   // The per-IP and per-rater takes of a request go to a shared store together (deferredRateLimit); these wait for them.
-  const settled = limitsSettled();
+  // In-process buckets answer at once: no layers to wait in.
+  const shared = !(limiters.perIp instanceof RateLimiter && limiters.perRater instanceof RateLimiter);
+  const settled = shared ? limitsSettled() : [];
   const auth: Record<RouteAuth, RequestHandler[]> = {
     none: [],
     optionalRater: [optionalRater(services.raters)],
@@ -121,7 +123,7 @@ export function apiRouter({ services, limiters, bodyLimitBytes, clientIp, adminT
     );
   }
 
-  api.use(...settled);
+  if (settled.length > 0) api.use(...settled);
   api.use(methodNotAllowed(api));
   api.use(apiNotFound);
   return api;
