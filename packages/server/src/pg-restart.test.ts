@@ -25,6 +25,19 @@ afterAll(async () => {
   await postgres.stop();
 });
 
+/** A count that can be awaited: `atLeast(n)` resolves once it has reached n. */
+class Counter {
+  value = 0;
+  private waiters: { n: number; resolve: () => void }[] = [];
+  add(): void {
+    this.value++;
+    this.waiters = this.waiters.filter((w) => (this.value >= w.n ? (w.resolve(), false) : true));
+  }
+  atLeast(n: number): Promise<void> {
+    return this.value >= n ? Promise.resolve() : new Promise((resolve) => this.waiters.push({ n, resolve }));
+  }
+}
+
 interface Answer {
   status: number;
   retryAfter: string | null;
@@ -65,7 +78,8 @@ describe('PostgreSQL restarted under 40 raters', () => {
     const acknowledged: number[] = [];
     let phase: 'before' | 'during' | 'after' = 'before';
     let stop = false;
-    let votesAfter = 0;
+    const votes = new Counter();
+    const votesAfter = new Counter();
     const load = Promise.all(
       raters.map(async (auth) => {
         while (!stop) {
@@ -73,6 +87,7 @@ describe('PostgreSQL restarted under 40 raters', () => {
           answers.push({ what: 'lease', answer: task, phase });
           if (task.status === 204) break;
           if (task.status !== 201) {
+            // A client honours Retry-After (here a tenth of it, to keep the test short).
             await delay(Number(task.retryAfter ?? 1) * 100);
             continue;
           }
@@ -81,20 +96,22 @@ describe('PostgreSQL restarted under 40 raters', () => {
           answers.push({ what: 'vote', answer: vote, phase });
           if (vote.status === 201) {
             acknowledged.push(taskId);
-            if (phase === 'after') votesAfter++;
+            votes.add();
+            if (phase === 'after') votesAfter.add();
           }
         }
       }),
     );
     // Load first, then the restart in the middle of it, then load again until every rater has voted after it.
-    while (acknowledged.length < 60) await delay(20);
+    await votes.atLeast(60);
     phase = 'during';
     await postgres.restart();
     phase = 'after';
-    while (votesAfter < RATERS) {
-      if (server.child.exitCode !== null) throw new Error(`the server exited after the restart:\n${server.stderr().slice(-3000)}`);
-      await delay(20);
-    }
+    const running = server;
+    await Promise.race([
+      votesAfter.atLeast(RATERS),
+      running.exited.then(() => Promise.reject(new Error(`the server exited after the restart:\n${running.stderr().slice(-3000)}`))),
+    ]);
     stop = true;
     await load;
 
