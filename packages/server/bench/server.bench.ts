@@ -13,23 +13,28 @@
  * 3. Re-simulation: median round trip of uploading a paper walker (10 s,
  *    21:30:30:30:4, no early termination: all 600 steps) to the real server.
  *
- * 4. PostgreSQL: the same solutions copied (crowd:migrate-db) into a
- *    PostgreSQL 15 server of the benchmark's own (test-support's
- *    startPostgres: a temporary directory, fsync off), the same loop
- *    against one instance on it, then against two instances on the one
- *    database (raters split between them). On this two-core machine the
- *    two instances, PostgreSQL and the load generator share the cores, so
- *    the second figure shows the multi-instance path under contention
- *    (row locks, advisory locks, shared rate limits), not scaling. Their
- *    cpu ms/trip counts the crowd servers only, not PostgreSQL.
+ * 4. PostgreSQL: a PostgreSQL 15 server of the benchmark's own
+ *    (test-support's startPostgres: a temporary directory, fsync off);
+ *    first pgbench on a scratch database of it (Debian's, beside initdb:
+ *    `-b tpcb-like`, scale 10, 8 clients on 2 threads, prepared,
+ *    BENCH_PGBENCH_SECONDS, 20 by default), then the same solutions copied
+ *    (crowd:migrate-db) into another database, BENCH_PG_RATERS (40)
+ *    raters against one instance on it, then against two instances on the
+ *    one database (raters split between them). On this two-core machine
+ *    the two instances, PostgreSQL and the load generator share the cores,
+ *    so the second figure shows the multi-instance path under contention
+ *    (row locks, advisory locks, shared rate limits), not scaling. The
+ *    table's cpu ms/trip counts the crowd servers; pg cpu ms counts
+ *    PostgreSQL's processes.
  *
  * Also prints how many lease and vote writes shared a transaction (the
  * server logs its group commit's totals when it shuts down).
  *
  * Prints a table, then `key: value` lines: ratings_per_s, p99_ms (per
  * request, both kinds), bare_round_trips_per_s, ratio_vs_bare, resim_ms,
- * pg_ratings_per_s, pg_p99_ms, pg2_ratings_per_s, pg2_p99_ms, and
- * pg2_solutions_over_target (0: no solution leased past the target).
+ * pgbench_tpcb_tps, pg_ratings_per_s, pg_ratio_vs_pgbench, pg_p99_ms,
+ * pg2_ratings_per_s, pg2_p99_ms, and pg2_solutions_over_target (0: no
+ * solution leased past the target). BENCH_ONLY=sqlite or pg runs one part.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { once } from 'node:events';
