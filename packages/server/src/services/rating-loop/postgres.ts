@@ -3,11 +3,12 @@ import type { GroupCommitStats } from '../../db/group-commit.js';
 import { PgBatcher, settledError, settledValue, type Settled } from '../../db/pg/batcher.js';
 import { installPgFunctions, type PgFunction } from '../../db/pg/functions.js';
 import { inTransaction } from '../../db/pg/pool.js';
+import { notFound } from '../../errors.js';
 import { rows, statement } from '../../repositories/pg/query.js';
 import type { LoopWrites, PairChoice, PairVoteResult, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
 import { assertKind, choosePartner, drawsPair, FIRST_CANDIDATES, PARTNER_CANDIDATES, pairOutcome, placeSides, type PairCandidate } from './pair-rules.js';
 import { leaseFunction, VOTE_FUNCTION } from './postgres-functions.js';
-import { TASK_FOR_VOTE_COLUMNS, type TaskForVote, type TaskRow } from './rows.js';
+import type { TaskForVote, TaskRow } from './rows.js';
 import {
   alreadyRated,
   assertReleasable,
@@ -35,12 +36,61 @@ const PAIR_ELIGIBLE = pairEligibleSql('$1', '$2', '$3');
 type Except = { except: number; except2: number };
 
 /** What the lease function answers (postgres-functions.ts), per lease that found a task. */
-interface LeaseRow {
+interface LeaseRow extends SolutionCountRow {
   o_index: number;
   o_task: number;
   o_solution: number;
   o_other: number | null;
   o_expires: number;
+  o_issued: number;
+  o_gold: number;
+}
+
+/** A solution's counts as the functions answer them. */
+interface SolutionCountRow {
+  o_vote_sum: number;
+  o_vote_count: number;
+  o_uncertain: number;
+  o_settled: number;
+  o_solution_gold: number | null;
+  o_gold_sum: number;
+  o_gold_count: number;
+}
+
+/** The vote function's answer for one vote; with `changed`, the task and solution as they are (VOTE_ROW_COLUMNS). */
+interface VoteAnswerRow extends SolutionCountRow {
+  o_task: number;
+  o_status: 'stored' | 'changed' | 'already_rated' | 'missing';
+  o_rater: string;
+  o_solution: number;
+  o_issued: number;
+  o_expires: number;
+  o_used: number;
+  o_released: number;
+  o_gold: number;
+  o_other: number | null;
+}
+
+type SolutionCounts = Pick<TaskForVote, 'vote_sum' | 'vote_count' | 'uncertain' | 'settled' | 'solution_gold' | 'gold_sum' | 'gold_count'>;
+
+const countsOf = (row: SolutionCountRow): SolutionCounts => ({
+  vote_sum: row.o_vote_sum,
+  vote_count: row.o_vote_count,
+  uncertain: row.o_uncertain,
+  settled: row.o_settled,
+  solution_gold: row.o_solution_gold,
+  gold_sum: row.o_gold_sum,
+  gold_count: row.o_gold_count,
+});
+
+/** Entries the instance's caches keep at most (the oldest go first): tasks leased and not yet voted on, and their solutions' counts. */
+const CACHE_ENTRIES = 50_000;
+
+/** `map.set`, forgetting the oldest entry past CACHE_ENTRIES. */
+function remember<K, V>(map: Map<K, V>, key: K, value: V): void {
+  map.delete(key);
+  map.set(key, value);
+  if (map.size > CACHE_ENTRIES) map.delete(map.keys().next().value!);
 }
 
 interface LeaseUnit {
@@ -97,6 +147,9 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   readonly writes: LoopWrites = this;
   private readonly lease: PgFunction;
   private installing: Promise<void> | undefined;
+  /** Single tasks this instance leased and that were not voted on yet, and the latest counts it knows of their solutions. */
+  private readonly leased = new Map<number, TaskRow>();
+  private readonly counts = new Map<number, SolutionCounts>();
   private readonly leases = new PgBatcher<LeaseUnit, Task | undefined>((units) => this.leaseBatch(units));
   private readonly votes = new PgBatcher<VoteUnit, VoteResult>((units) => this.voteBatch(units));
 
@@ -154,6 +207,21 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
       this.schedule.leased(row.o_expires);
       const task: Task = { taskId: row.o_task, solutionId: row.o_solution, expiresAt: row.o_expires };
       if (row.o_other !== null) task.otherSolutionId = row.o_other;
+      else {
+        // What a vote on it will be worked out from, without reading it again.
+        remember(this.leased, row.o_task, {
+          id: row.o_task,
+          rater_id: units[k]!.raterId,
+          solution_id: row.o_solution,
+          issued_at: row.o_issued,
+          expires_at: row.o_expires,
+          used: 0,
+          released: 0,
+          gold: row.o_gold,
+          other_solution_id: null,
+        });
+        remember(this.counts, row.o_solution, countsOf(row));
+      }
       return settledValue(task);
     });
   }
@@ -286,17 +354,21 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   }
 
   /**
-   * A batch of votes (PgBatcher): one read of their tasks and solutions, the
-   * rules' checks and effects here (a vote per solution per round, so each
-   * is worked out from its solution's current counts), then one call of the
-   * vote function that writes them all in one transaction, each only if
-   * its task and solution are still as read. Those that changed meanwhile
-   * (another instance's vote, an expiry) and those of a solution already in
-   * the round go again in the next round; a deadlock between two
-   * instances' batches is retried the same way.
+   * A batch of votes (PgBatcher) in one call of the vote function
+   * (postgres-functions.ts), each worked out by the rules from what this
+   * instance last knew of its task and solution (the lease's answer, its
+   * own later votes): checked (assertVotable) and its effect computed
+   * here, one vote per solution a round. The function writes a vote only if
+   * its task and solution are still as assumed; otherwise (another
+   * instance's vote, an expiry, a task this instance did not lease) it
+   * answers them as they are, and the vote is checked and worked out again
+   * in the next round. A deadlock between two instances' batches is retried
+   * the same way.
    */
   private async voteBatch(units: VoteUnit[]): Promise<Settled<VoteResult>[]> {
     const results: (Settled<VoteResult> | undefined)[] = units.map(() => undefined);
+    // Rows the function answered in this batch: the freshest there are.
+    const answered = new Map<number, TaskForVote>();
     let pending = units.map((_, i) => i);
     for (let round = 0; pending.length > 0; round++) {
       if (round === MAX_VOTE_ROUNDS) {
@@ -304,20 +376,28 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
         break;
       }
       const now = this.now();
-      const read = await rows<TaskForVote>(this.pool, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ANY(?::bigint[])`, [
-        [...new Set(pending.map((i) => units[i]!.taskId))],
-      ]);
-      const byTask = new Map(read.map((task) => [task.id, task]));
       const next: number[] = [];
-      const batch: { i: number; task: TaskForVote; effect: VoteEffect }[] = [];
+      // `task` undefined: nothing known, the call only answers the rows (nothing can match).
+      const batch: { i: number; task: TaskForVote | undefined; effect: VoteEffect | undefined }[] = [];
       const solutions = new Set<number>();
+      const tasks = new Set<number>();
       for (const i of pending) {
         const unit = units[i]!;
-        const task = byTask.get(unit.taskId);
+        if (tasks.has(unit.taskId)) {
+          next.push(i);
+          continue;
+        }
+        const task = answered.get(unit.taskId) ?? this.known(unit.taskId);
+        if (!task) {
+          tasks.add(unit.taskId);
+          batch.push({ i, task: undefined, effect: undefined });
+          continue;
+        }
         try {
           assertVotable(task, unit.raterId, unit.taskId, now);
           assertKind(task, 'single');
         } catch (error) {
+          this.leased.delete(unit.taskId);
           results[i] = settledError(error);
           continue;
         }
@@ -327,52 +407,100 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
           continue;
         }
         solutions.add(task.solution_id);
+        tasks.add(unit.taskId);
         batch.push({ i, task, effect: voteEffect(task, unit.value) });
       }
       if (batch.length > 0) {
-        batch.sort((a, b) => a.task.solution_id - b.task.solution_id);
+        batch.sort((a, b) => (a.task?.solution_id ?? 0) - (b.task?.solution_id ?? 0));
         const column = <T>(f: (v: (typeof batch)[number]) => T) => batch.map(f);
-        let statuses: { o_task: number; o_status: 'stored' | 'changed' | 'already_rated' }[];
+        const impossible = -1;
+        let answers: VoteAnswerRow[];
         try {
-          statuses = await rows(this.pool, `SELECT * FROM ${VOTE_FUNCTION.name}(?::bigint[], ?::text[], ?::bigint[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::float8[], ?::int[], ?::int[], ?, ?)`, [
-            column((v) => v.task.id),
-            column((v) => units[v.i]!.raterId),
-            column((v) => v.task.solution_id),
-            column((v) => units[v.i]!.value),
-            column((v) => (units[v.i]!.glitch ? 1 : 0)),
-            column((v) => (v.effect.goldVote ? 1 : 0)),
-            column((v) => (v.effect.leaseHeld ? 1 : 0)),
-            column((v) => v.task.vote_sum),
-            column((v) => v.task.vote_count),
-            column((v) => v.task.gold_sum),
-            column((v) => v.task.gold_count),
-            column((v) => v.effect.voteSum),
-            column((v) => v.effect.voteCount),
-            column((v) => v.effect.standing.wilsonLower),
-            column((v) => (v.effect.standing.uncertain ? 1 : 0)),
-            column((v) => (v.effect.standing.settled ? 1 : 0)),
-            now,
-            this.settings.simulation ? 1 : 0,
-          ]);
+          answers = await rows<VoteAnswerRow>(
+            this.pool,
+            `SELECT * FROM ${VOTE_FUNCTION.name}(?::bigint[], ?::text[], ?::bigint[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::float8[], ?::int[], ?::int[], ?, ?)`,
+            [
+              column((v) => units[v.i]!.taskId),
+              column((v) => units[v.i]!.raterId),
+              column((v) => v.task?.solution_id ?? impossible),
+              column((v) => units[v.i]!.value),
+              column((v) => (units[v.i]!.glitch ? 1 : 0)),
+              column((v) => (v.effect?.goldVote ? 1 : 0)),
+              column((v) => (v.effect?.leaseHeld ? 1 : 0)),
+              column((v) => v.task?.vote_sum ?? impossible),
+              column((v) => v.task?.vote_count ?? impossible),
+              column((v) => v.task?.gold_sum ?? impossible),
+              column((v) => v.task?.gold_count ?? impossible),
+              column((v) => v.effect?.voteSum ?? 0),
+              column((v) => v.effect?.voteCount ?? 0),
+              column((v) => v.effect?.standing.wilsonLower ?? 0),
+              column((v) => (v.effect?.standing.uncertain ? 1 : 0)),
+              column((v) => (v.effect?.standing.settled ? 1 : 0)),
+              now,
+              this.settings.simulation ? 1 : 0,
+            ],
+          );
         } catch (error) {
           if ((error as { code?: unknown }).code !== DEADLOCK) throw error;
-          statuses = batch.map((v) => ({ o_task: v.task.id, o_status: 'changed' }));
+          for (const v of batch) next.push(v.i);
+          pending = next;
+          continue;
         }
         this.stats.transactions++;
-        const statusOf = new Map(statuses.map((row) => [row.o_task, row.o_status]));
+        const answerOf = new Map(answers.map((row) => [row.o_task, row]));
         for (const v of batch) {
-          const status = statusOf.get(v.task.id);
-          if (status === 'stored') {
+          const unit = units[v.i]!;
+          const answer = answerOf.get(unit.taskId);
+          const status = answer?.o_status;
+          if (status === 'stored' && v.task && v.effect) {
             this.stats.units++;
-            results[v.i] = settledValue({ solutionId: v.task.solution_id, ...v.effect.shown });
-          } else if (status === 'already_rated') results[v.i] = settledError(alreadyRated(v.task.solution_id));
-          else if (status === 'changed') next.push(v.i);
-          else results[v.i] = settledError(new Error(`the vote function answered ${String(status)} for task ${v.task.id}`));
+            this.leased.delete(unit.taskId);
+            const { effect, task } = v;
+            remember(this.counts, task.solution_id, {
+              vote_sum: effect.voteSum,
+              vote_count: effect.voteCount,
+              uncertain: effect.standing.uncertain ? 1 : 0,
+              settled: effect.standing.settled ? 1 : 0,
+              solution_gold: task.solution_gold,
+              gold_sum: task.gold_sum + (effect.goldVote ? unit.value : 0),
+              gold_count: task.gold_count + (effect.goldVote ? 1 : 0),
+            });
+            results[v.i] = settledValue({ solutionId: task.solution_id, ...effect.shown });
+          } else if (status === 'already_rated' && v.task) {
+            this.leased.delete(unit.taskId);
+            results[v.i] = settledError(alreadyRated(v.task.solution_id));
+          } else if (status === 'missing') {
+            this.leased.delete(unit.taskId);
+            results[v.i] = settledError(notFound(`no task ${unit.taskId}`));
+          } else if (status === 'changed' && answer) {
+            const row: TaskForVote = {
+              id: unit.taskId,
+              rater_id: answer.o_rater,
+              solution_id: answer.o_solution,
+              issued_at: answer.o_issued,
+              expires_at: answer.o_expires,
+              used: answer.o_used,
+              released: answer.o_released,
+              gold: answer.o_gold,
+              other_solution_id: answer.o_other,
+              ...countsOf(answer),
+            };
+            answered.set(unit.taskId, row);
+            remember(this.counts, row.solution_id, countsOf(answer));
+            next.push(v.i);
+          } else results[v.i] = settledError(new Error(`the vote function answered ${String(status)} for task ${unit.taskId}`));
         }
       }
       pending = next;
     }
     return results.map((result) => result ?? settledError(new Error('a vote was left unsettled')));
+  }
+
+  /** What this instance knows of a task it leased: the lease's row with its solution's latest known counts. */
+  private known(taskId: number): TaskForVote | undefined {
+    const task = this.leased.get(taskId);
+    const counts = task && this.counts.get(task.solution_id);
+    return task && counts ? { ...task, ...counts } : undefined;
   }
 
   votePair(raterId: string, taskId: number, choice: PairChoice): Promise<PairVoteResult> {
