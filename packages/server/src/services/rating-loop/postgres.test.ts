@@ -33,7 +33,7 @@ async function twoInstances() {
     clock,
     rater: async () => {
       const id = randomUUID();
-      await first.store.raters.insert(id, new Uint8Array(Buffer.from(id.replaceAll('-', ''), 'hex')), now);
+      await first.store.raters.insert(id, Buffer.from(id.replaceAll('-', ''), 'hex'), now);
       return id;
     },
   };
