@@ -3,6 +3,7 @@ import type { PgStore } from '../repositories/pg/store.js';
 import { openTestPgStore } from '../test-support/pg-test-store.js';
 import { PgRateLimiter } from './pg-rate-limit.js';
 import { RateLimiter } from './rate-limit.js';
+import { besideInProcessRule } from '../test-support/token-bucket-rule.js';
 
 const stores: PgStore[] = [];
 async function pool() {
@@ -16,15 +17,8 @@ afterAll(async () => {
 
 describe('PgRateLimiter', () => {
   it('keeps the in-process token bucket’s rule: a burst of `limit`, then a continuous refill', async () => {
-    let now = 1_000_000;
-    const shared = new PgRateLimiter(await pool(), 'rule', 4, 1000, () => now);
-    const local = new RateLimiter(4, 1000, () => now);
-    const steps = [0, 0, 0, 0, 0, 0, 250, 0, 0, 100, 400, 0, 0, 0, 5000, 0];
-    const answers: [number, number][] = [];
-    for (const step of steps) {
-      now += step;
-      answers.push([await shared.take('a'), local.take('a')]);
-    }
+    const p = await pool();
+    const answers = await besideInProcessRule((limit, windowMs, now) => new PgRateLimiter(p, 'rule', limit, windowMs, now));
     expect(answers.map(([pgAnswer]) => pgAnswer)).toEqual(answers.map(([, localAnswer]) => localAnswer));
     expect(answers.filter(([pgAnswer]) => pgAnswer === 0).length).toBeGreaterThan(4);
   });

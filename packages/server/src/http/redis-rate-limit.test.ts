@@ -1,7 +1,7 @@
 import { Redis } from 'ioredis';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startRedis, type RedisProcess } from '../test-support/redis-server.js';
-import { RateLimiter } from './rate-limit.js';
+import { besideInProcessRule } from '../test-support/token-bucket-rule.js';
 import { RedisRateLimiter } from './redis-rate-limit.js';
 
 let redis: RedisProcess;
@@ -22,18 +22,11 @@ afterAll(async () => {
 
 describe('RedisRateLimiter', () => {
   it('keeps the in-process token bucket’s rule: a burst of `limit`, then a continuous refill', async () => {
-    let now = 1_000_000;
-    const shared = new RedisRateLimiter(client(), 'rule', 4, 1000, () => now);
-    const local = new RateLimiter(4, 1000, () => now);
-    const steps = [0, 0, 0, 0, 0, 0, 250, 0, 0, 100, 400, 0, 0, 0, 5000, 0];
-    const answers: [number, number][] = [];
-    for (const step of steps) {
-      now += step;
-      answers.push([await shared.take('a'), local.take('a')]);
-    }
+    const answers = await besideInProcessRule((limit, windowMs, now) => new RedisRateLimiter(client(), 'rule', limit, windowMs, now));
     expect(answers.map(([redisAnswer]) => redisAnswer)).toEqual(answers.map(([, localAnswer]) => localAnswer));
     expect(answers.filter(([redisAnswer]) => redisAnswer === 0).length).toBeGreaterThan(4);
-    expect(await shared.take('b')).toBe(0);
+    // Another key has a bucket of its own.
+    expect(await new RedisRateLimiter(client(), 'rule', 4, 1000).take('b')).toBe(0);
   });
 
   it('is one bucket per key for every instance, never giving the same token twice', async () => {
