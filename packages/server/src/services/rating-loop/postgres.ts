@@ -235,7 +235,14 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   }
 
   /** A lease that tries a pair first (one transaction of several statements), a single task when no pair is left for the rater. */
-  private assignWithPair(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
+  private async assignWithPair(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
+    const task = await this.pairLease(raterId, now, ahead, pairs);
+    this.stats.transactions++;
+    this.stats.units++;
+    return task;
+  }
+
+  private pairLease(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
     return inTransaction(this.pool, async (client) => {
       await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
       const open = openTaskToGive(
