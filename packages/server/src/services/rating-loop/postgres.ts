@@ -120,22 +120,27 @@ interface TallyRow {
 
 /**
  * The rating loop on PostgreSQL, correct with any number of instances on
- * one database:
- * - a lease is one transaction that takes the rater's transaction-level
- *   advisory lock (at most two open tasks per rater, the second only when
- *   asked ahead, however many requests race),
- *   picks its solution with FOR UPDATE SKIP LOCKED among those whose load
- *   (votes + open leases) is below the target, and increments the load of
- *   that locked row: the row lock and the re-checked `load < target` mean
- *   no two instances ever lease past the target (a row another
- *   transaction holds is skipped, not waited for);
- * - a vote locks its task and solution rows (FOR UPDATE), so the counters
- *   it writes are computed from the current row: no lost update;
+ * one database, in few round trips (the leases, and the votes, that arrive
+ * together are one call each: PgBatcher, postgres-functions.ts):
+ * - a lease batch is one transaction that takes its raters'
+ *   transaction-level advisory locks (at most two open tasks per rater, the
+ *   second only when asked ahead, however many requests race), picks each
+ *   solution FOR NO KEY UPDATE SKIP LOCKED among those whose load (votes +
+ *   open leases) is below the target, and increments the load of that
+ *   locked row: the row lock and the re-checked `load < target` mean no two
+ *   instances ever lease past the target (a row another transaction holds
+ *   is skipped, not waited for); a lease that tries a pair (its partner is
+ *   chosen here) is a transaction of several statements, under the same
+ *   rater lock;
+ * - a vote batch locks each vote's task and solution rows and writes a vote
+ *   only if they are what its effect was computed from (what this instance
+ *   last knew); otherwise it is worked out again from the rows the call
+ *   answers: no lost update;
  * - expired leases are handed back by whichever instance gets the sweep's
  *   try-lock first (pg_try_advisory_xact_lock), in a transaction of its
  *   own, never by two at once.
  * Ties among equal loads start at a random point of the shuffle order and
- * wrap around, as on SQLite, in one ORDER BY.
+ * wrap around, as on SQLite.
  */
 export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, RatingLoop {
   private readonly schedule = new SweepSchedule();
