@@ -1,10 +1,14 @@
 import type pg from 'pg';
 import type { GroupCommitStats } from '../../db/group-commit.js';
+import { PgBatcher, settledError, settledValue, type Settled } from '../../db/pg/batcher.js';
+import { installPgFunctions, type PgFunction } from '../../db/pg/functions.js';
 import { inTransaction } from '../../db/pg/pool.js';
+import { notFound } from '../../errors.js';
 import { rows, statement } from '../../repositories/pg/query.js';
 import type { LoopWrites, PairChoice, PairVoteResult, RatingLoop, RatingLoopSettings, Task, TaskAssigner, VoteRecorder, VoteResult } from './contract.js';
 import { assertKind, choosePartner, drawsPair, FIRST_CANDIDATES, PARTNER_CANDIDATES, pairOutcome, placeSides, type PairCandidate } from './pair-rules.js';
-import { TASK_FOR_VOTE_COLUMNS, type TaskForVote, type TaskRow } from './rows.js';
+import { leaseFunction, VOTE_FUNCTION } from './postgres-functions.js';
+import type { TaskForVote, TaskRow } from './rows.js';
 import {
   alreadyRated,
   assertReleasable,
@@ -20,6 +24,7 @@ import {
   SweepSchedule,
   voteEffect,
   type AssignmentQueue,
+  type VoteEffect,
 } from './rules.js';
 
 /** Eligibility ($1 the rater, $2 and $3 the solutions of the rater's other open task or 0), and the same with `?` placeholders (rater, except, except2, rater). */
@@ -30,6 +35,83 @@ const PAIR_ELIGIBLE = pairEligibleSql('$1', '$2', '$3');
 
 type Except = { except: number; except2: number };
 
+/** What the lease function answers (postgres-functions.ts), per lease that found a task. */
+interface LeaseRow extends SolutionCountRow {
+  o_index: number;
+  o_task: number;
+  o_solution: number;
+  o_other: number | null;
+  o_expires: number;
+  o_issued: number;
+  o_gold: number;
+}
+
+/** A solution's counts as the functions answer them. */
+interface SolutionCountRow {
+  o_vote_sum: number;
+  o_vote_count: number;
+  o_uncertain: number;
+  o_settled: number;
+  o_solution_gold: number | null;
+  o_gold_sum: number;
+  o_gold_count: number;
+}
+
+/** The vote function's answer for one vote; with `changed`, the task and solution as they are (VOTE_ROW_COLUMNS). */
+interface VoteAnswerRow extends SolutionCountRow {
+  o_task: number;
+  o_status: 'stored' | 'changed' | 'already_rated' | 'missing';
+  o_rater: string;
+  o_solution: number;
+  o_issued: number;
+  o_expires: number;
+  o_used: number;
+  o_released: number;
+  o_gold: number;
+  o_other: number | null;
+}
+
+type SolutionCounts = Pick<TaskForVote, 'vote_sum' | 'vote_count' | 'uncertain' | 'settled' | 'solution_gold' | 'gold_sum' | 'gold_count'>;
+
+const countsOf = (row: SolutionCountRow): SolutionCounts => ({
+  vote_sum: row.o_vote_sum,
+  vote_count: row.o_vote_count,
+  uncertain: row.o_uncertain,
+  settled: row.o_settled,
+  solution_gold: row.o_solution_gold,
+  gold_sum: row.o_gold_sum,
+  gold_count: row.o_gold_count,
+});
+
+/** Entries the instance's caches keep at most (the oldest go first): tasks leased and not yet voted on, and their solutions' counts. */
+const CACHE_ENTRIES = 50_000;
+
+/** `map.set`, forgetting the oldest entry past CACHE_ENTRIES. */
+function remember<K, V>(map: Map<K, V>, key: K, value: V): void {
+  map.delete(key);
+  map.set(key, value);
+  if (map.size > CACHE_ENTRIES) map.delete(map.keys().next().value!);
+}
+
+interface LeaseUnit {
+  raterId: string;
+  limit: 1 | 2;
+  pairs: boolean;
+  gold: boolean;
+}
+
+interface VoteUnit {
+  raterId: string;
+  taskId: number;
+  value: 0 | 1;
+  glitch: boolean;
+}
+
+/** Rounds a vote may take (or calls a lease batch, after deadlocks) before it fails: each needs another instance's write to have slipped in first. */
+const MAX_VOTE_ROUNDS = 16;
+/** PostgreSQL's deadlock_detected: one of two batches locking the same rows was cancelled; it is retried. */
+const DEADLOCK = '40P01';
+
 interface TallyRow {
   pair_wins: number;
   pair_losses: number;
@@ -38,22 +120,27 @@ interface TallyRow {
 
 /**
  * The rating loop on PostgreSQL, correct with any number of instances on
- * one database:
- * - a lease is one transaction that takes the rater's transaction-level
- *   advisory lock (at most two open tasks per rater, the second only when
- *   asked ahead, however many requests race),
- *   picks its solution with FOR UPDATE SKIP LOCKED among those whose load
- *   (votes + open leases) is below the target, and increments the load of
- *   that locked row: the row lock and the re-checked `load < target` mean
- *   no two instances ever lease past the target (a row another
- *   transaction holds is skipped, not waited for);
- * - a vote locks its task and solution rows (FOR UPDATE), so the counters
- *   it writes are computed from the current row: no lost update;
+ * one database, in few round trips (the leases, and the votes, that arrive
+ * together are one call each: PgBatcher, postgres-functions.ts):
+ * - a lease batch is one transaction that takes its raters'
+ *   transaction-level advisory locks (at most two open tasks per rater, the
+ *   second only when asked ahead, however many requests race), picks each
+ *   solution FOR NO KEY UPDATE SKIP LOCKED among those whose load (votes +
+ *   open leases) is below the target, and increments the load of that
+ *   locked row: the row lock and the re-checked `load < target` mean no two
+ *   instances ever lease past the target (a row another transaction holds
+ *   is skipped, not waited for); a lease that tries a pair (its partner is
+ *   chosen here) is a transaction of several statements, under the same
+ *   rater lock;
+ * - a vote batch locks each vote's task and solution rows and writes a vote
+ *   only if they are what its effect was computed from (what this instance
+ *   last knew); otherwise it is worked out again from the rows the call
+ *   answers: no lost update;
  * - expired leases are handed back by whichever instance gets the sweep's
  *   try-lock first (pg_try_advisory_xact_lock), in a transaction of its
  *   own, never by two at once.
  * Ties among equal loads start at a random point of the shuffle order and
- * wrap around, as on SQLite, in one ORDER BY.
+ * wrap around, as on SQLite.
  */
 export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, RatingLoop {
   private readonly schedule = new SweepSchedule();
@@ -63,6 +150,13 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
   readonly tasks: TaskAssigner = this;
   readonly ratings: VoteRecorder = this;
   readonly writes: LoopWrites = this;
+  private readonly lease: PgFunction;
+  private installing: Promise<void> | undefined;
+  /** Single tasks this instance leased and that were not voted on yet, and the latest counts it knows of their solutions. */
+  private readonly leased = new Map<number, TaskRow>();
+  private readonly counts = new Map<number, SolutionCounts>();
+  private readonly leases = new PgBatcher<LeaseUnit, Task | undefined>((units) => this.leaseBatch(units));
+  private readonly votes = new PgBatcher<VoteUnit, VoteResult>((units) => this.voteBatch(units));
 
   constructor(
     private readonly pool: pg.Pool,
@@ -70,45 +164,120 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     private readonly now: () => number,
     /** Called after each vote's commit. */
     private readonly onVote: () => void = () => {},
-  ) {}
+  ) {
+    this.lease = leaseFunction(settings.assignment);
+  }
 
   assign(raterId: string, ahead = false, pairs = false): Promise<Task | undefined> {
     return this.track(async () => {
       const now = this.now();
       if (this.schedule.due(now)) await this.sweep(now);
-      return inTransaction(this.pool, async (client) => {
-        await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
-        const open = openTaskToGive(
-          await rows<TaskRow>(
-            client,
-            `SELECT * FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ?${pairs ? '' : ' AND other_solution_id IS NULL'} ORDER BY id LIMIT ?`,
-            [raterId, now, openLimit(ahead)],
-          ),
-          ahead,
+      // A pair needs its partner chosen here (pair-rules.ts): that lease is a transaction of several statements.
+      if (drawsPair(this.settings.pairShare, pairs)) return this.assignWithPair(raterId, now, ahead, pairs);
+      await this.installed();
+      return this.leases.run({ raterId, limit: openLimit(ahead), pairs, gold: drawsGold(this.settings.goldRate) });
+    }, false);
+  }
+
+  /** A batch of single tasks' leases in one call of the lease function (postgres-functions.ts); a deadlock with another instance's batch is retried. */
+  private async leaseBatch(units: LeaseUnit[]): Promise<Settled<Task | undefined>[]> {
+    const now = this.now();
+    const expiresAt = now + this.settings.leaseMs;
+    const call = () =>
+      rows<LeaseRow>(this.pool, `SELECT * FROM ${this.lease.name}(?::text[], ?::int[], ?::boolean[], ?::boolean[], ?::bigint[], ?::bigint[], ?, ?, ?)`, [
+        units.map((u) => u.raterId),
+        units.map((u) => u.limit),
+        units.map((u) => u.pairs),
+        units.map((u) => u.gold),
+        units.map(() => drawShuffle()),
+        units.map(() => drawShuffle()),
+        now,
+        expiresAt,
+        this.settings.targetVotes,
+      ]);
+    let answer: LeaseRow[] | undefined;
+    for (let attempt = 1; answer === undefined; attempt++) {
+      try {
+        answer = await call();
+      } catch (error) {
+        if ((error as { code?: unknown }).code !== DEADLOCK || attempt === MAX_VOTE_ROUNDS) throw error;
+      }
+    }
+    this.stats.transactions++;
+    this.stats.units += units.length;
+    const byIndex = new Map(answer.map((row) => [row.o_index, row]));
+    return units.map((_, k) => {
+      const row = byIndex.get(k + 1);
+      if (!row) return settledValue(undefined);
+      this.schedule.leased(row.o_expires);
+      const task: Task = { taskId: row.o_task, solutionId: row.o_solution, expiresAt: row.o_expires };
+      if (row.o_other !== null) task.otherSolutionId = row.o_other;
+      else {
+        // What a vote on it will be worked out from, without reading it again.
+        remember(this.leased, row.o_task, {
+          id: row.o_task,
+          rater_id: units[k]!.raterId,
+          solution_id: row.o_solution,
+          issued_at: row.o_issued,
+          expires_at: row.o_expires,
+          used: 0,
+          released: 0,
+          gold: row.o_gold,
+          other_solution_id: null,
+        });
+        remember(this.counts, row.o_solution, countsOf(row));
+      }
+      return settledValue(task);
+    });
+  }
+
+  /** The server-side functions, created once per process when the schema lacks them (a failure is tried again on the next call). */
+  private installed(): Promise<void> {
+    return (this.installing ??= installPgFunctions(this.pool, [this.lease, VOTE_FUNCTION]).catch((error: unknown) => {
+      this.installing = undefined;
+      throw error;
+    }));
+  }
+
+  /** A lease that tries a pair first (one transaction of several statements), a single task when no pair is left for the rater. */
+  private async assignWithPair(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
+    const task = await this.pairLease(raterId, now, ahead, pairs);
+    this.stats.transactions++;
+    this.stats.units++;
+    return task;
+  }
+
+  private pairLease(raterId: string, now: number, ahead: boolean, pairs: boolean): Promise<Task | undefined> {
+    return inTransaction(this.pool, async (client) => {
+      await client.query(statement('SELECT pg_advisory_xact_lock(hashtext(current_schema() || $1), hashtext($2))', ['crowdanim:rater', raterId]));
+      const open = openTaskToGive(
+        await rows<TaskRow>(
+          client,
+          `SELECT * FROM tasks WHERE rater_id = ? AND used = 0 AND released = 0 AND expires_at > ?${pairs ? '' : ' AND other_solution_id IS NULL'} ORDER BY id LIMIT ?`,
+          [raterId, now, openLimit(ahead)],
+        ),
+        ahead,
+      );
+      if (open.given) return taskAnswer(open.given);
+      const except: Except = { except: open.except, except2: open.except2 };
+      const expiresAt = now + this.settings.leaseMs;
+      const pair = await this.assignPair(client, raterId, now, expiresAt, except);
+      if (pair) return pair;
+      const solutionId = await this.pick(client, raterId, except);
+      if (solutionId === undefined) return undefined;
+      this.schedule.leased(expiresAt);
+      if (drawsGold(this.settings.goldRate)) {
+        const gold = await client.query<{ id: number }>(
+          statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except.except, except.except2]),
         );
-        if (open.given) return taskAnswer(open.given);
-        const except: Except = { except: open.except, except2: open.except2 };
-        const expiresAt = now + this.settings.leaseMs;
-        if (drawsPair(this.settings.pairShare, pairs)) {
-          const pair = await this.assignPair(client, raterId, now, expiresAt, except);
-          if (pair) return pair;
+        if (gold.rows[0]) {
+          const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1, null);
+          return { taskId, solutionId: gold.rows[0].id, expiresAt };
         }
-        const solutionId = await this.pick(client, raterId, except);
-        if (solutionId === undefined) return undefined;
-        this.schedule.leased(expiresAt);
-        if (drawsGold(this.settings.goldRate)) {
-          const gold = await client.query<{ id: number }>(
-            statement(`SELECT id FROM solutions WHERE gold IS NOT NULL AND ${ELIGIBLE} ORDER BY random() LIMIT 1`, [raterId, except.except, except.except2]),
-          );
-          if (gold.rows[0]) {
-            const taskId = await this.insertTask(client, raterId, gold.rows[0].id, now, expiresAt, 1, null);
-            return { taskId, solutionId: gold.rows[0].id, expiresAt };
-          }
-        }
-        const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0, null);
-        await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
-        return { taskId, solutionId, expiresAt };
-      });
+      }
+      const taskId = await this.insertTask(client, raterId, solutionId, now, expiresAt, 0, null);
+      await client.query(statement('UPDATE solutions SET open_leases = open_leases + 1, load = load + 1, shuffle = $1 WHERE id = $2', [drawShuffle(), solutionId]));
+      return { taskId, solutionId, expiresAt };
     });
   }
 
@@ -189,41 +358,161 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
 
   vote(raterId: string, taskId: number, value: 0 | 1, glitch = false): Promise<VoteResult> {
     return this.track(async () => {
-      const now = this.now();
-      const result = await inTransaction(this.pool, async (client) => {
-        const task = (await rows<TaskForVote>(client, `SELECT ${TASK_FOR_VOTE_COLUMNS} FROM tasks t JOIN solutions s ON s.id = t.solution_id WHERE t.id = ? FOR UPDATE`, [taskId]))[0];
-        assertVotable(task, raterId, taskId, now);
-        assertKind(task, 'single');
-        const effect = voteEffect(task, value);
-        const inserted = await client.query(statement(
-          `INSERT INTO ratings (rater_id, solution_id, task_id, value, created_at, simulated, gold, glitch) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
-           ON CONFLICT (rater_id, solution_id) DO NOTHING`,
-          [raterId, task.solution_id, taskId, value, now, this.settings.simulation ? 1 : 0, effect.goldVote ? 1 : 0, glitch ? 1 : 0]));
-        if (inserted.rowCount !== 1) throw alreadyRated(task.solution_id);
-        await client.query(statement('UPDATE tasks SET used = 1 WHERE id = $1', [taskId]));
-        const lease = effect.leaseHeld ? 1 : 0;
-        await client.query(statement(
-          `UPDATE solutions SET vote_sum = $1, vote_count = $2, gold_sum = gold_sum + $3::int * $4::int, gold_count = gold_count + $3,
-             open_leases = open_leases - $5, load = load + $6 - $5, wilson_lower = $7, uncertain = $8, settled = $9, glitch_flags = glitch_flags + $10
-           WHERE id = $11`,
-          [
-            effect.voteSum,
-            effect.voteCount,
-            1 - effect.counted,
-            value,
-            lease,
-            effect.counted,
-            effect.standing.wilsonLower,
-            effect.standing.uncertain ? 1 : 0,
-            effect.standing.settled ? 1 : 0,
-            glitch ? 1 : 0,
-            task.solution_id,
-          ]));
-        return { solutionId: task.solution_id, ...effect.shown };
-      });
+      await this.installed();
+      const result = await this.votes.run({ raterId, taskId, value, glitch });
       this.onVote();
       return result;
-    });
+    }, false);
+  }
+
+  /**
+   * A batch of votes (PgBatcher) in one call of the vote function
+   * (postgres-functions.ts), each worked out by the rules from what this
+   * instance last knew of its task and solution (the lease's answer, its
+   * own later votes): checked (assertVotable) and its effect computed
+   * here, one vote per solution a round. The function writes a vote only if
+   * its task and solution are still as assumed; otherwise (another
+   * instance's vote, an expiry, a task this instance did not lease) it
+   * answers them as they are, and the vote is checked and worked out again
+   * in the next round. A deadlock between two instances' batches is retried
+   * the same way.
+   */
+  private async voteBatch(units: VoteUnit[]): Promise<Settled<VoteResult>[]> {
+    const results: (Settled<VoteResult> | undefined)[] = units.map(() => undefined);
+    // Rows the function answered in this batch: the freshest there are.
+    const answered = new Map<number, TaskForVote>();
+    let pending = units.map((_, i) => i);
+    for (let round = 0; pending.length > 0; round++) {
+      if (round === MAX_VOTE_ROUNDS) {
+        for (const i of pending) results[i] = settledError(new Error(`vote on task ${units[i]!.taskId}: its solution kept changing (${MAX_VOTE_ROUNDS} rounds)`));
+        break;
+      }
+      const now = this.now();
+      const next: number[] = [];
+      // `task` undefined: nothing known, the call only answers the rows (nothing can match).
+      const batch: { i: number; task: TaskForVote | undefined; effect: VoteEffect | undefined }[] = [];
+      const solutions = new Set<number>();
+      const tasks = new Set<number>();
+      for (const i of pending) {
+        const unit = units[i]!;
+        if (tasks.has(unit.taskId)) {
+          next.push(i);
+          continue;
+        }
+        const task = answered.get(unit.taskId) ?? this.known(unit.taskId);
+        if (!task) {
+          tasks.add(unit.taskId);
+          batch.push({ i, task: undefined, effect: undefined });
+          continue;
+        }
+        try {
+          assertVotable(task, unit.raterId, unit.taskId, now);
+          assertKind(task, 'single');
+        } catch (error) {
+          this.leased.delete(unit.taskId);
+          results[i] = settledError(error);
+          continue;
+        }
+        // One vote per solution (and so per task) a round: the next one is worked out from the counts this one leaves.
+        if (solutions.has(task.solution_id)) {
+          next.push(i);
+          continue;
+        }
+        solutions.add(task.solution_id);
+        tasks.add(unit.taskId);
+        batch.push({ i, task, effect: voteEffect(task, unit.value) });
+      }
+      if (batch.length > 0) {
+        batch.sort((a, b) => (a.task?.solution_id ?? 0) - (b.task?.solution_id ?? 0));
+        const column = <T>(f: (v: (typeof batch)[number]) => T) => batch.map(f);
+        const impossible = -1;
+        let answers: VoteAnswerRow[];
+        try {
+          answers = await rows<VoteAnswerRow>(
+            this.pool,
+            `SELECT * FROM ${VOTE_FUNCTION.name}(?::bigint[], ?::text[], ?::bigint[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::int[], ?::float8[], ?::int[], ?::int[], ?, ?)`,
+            [
+              column((v) => units[v.i]!.taskId),
+              column((v) => units[v.i]!.raterId),
+              column((v) => v.task?.solution_id ?? impossible),
+              column((v) => units[v.i]!.value),
+              column((v) => (units[v.i]!.glitch ? 1 : 0)),
+              column((v) => (v.effect?.goldVote ? 1 : 0)),
+              column((v) => (v.effect?.leaseHeld ? 1 : 0)),
+              column((v) => v.task?.vote_sum ?? impossible),
+              column((v) => v.task?.vote_count ?? impossible),
+              column((v) => v.task?.gold_sum ?? impossible),
+              column((v) => v.task?.gold_count ?? impossible),
+              column((v) => v.effect?.voteSum ?? 0),
+              column((v) => v.effect?.voteCount ?? 0),
+              column((v) => v.effect?.standing.wilsonLower ?? 0),
+              column((v) => (v.effect?.standing.uncertain ? 1 : 0)),
+              column((v) => (v.effect?.standing.settled ? 1 : 0)),
+              now,
+              this.settings.simulation ? 1 : 0,
+            ],
+          );
+        } catch (error) {
+          if ((error as { code?: unknown }).code !== DEADLOCK) throw error;
+          for (const v of batch) next.push(v.i);
+          pending = next;
+          continue;
+        }
+        this.stats.transactions++;
+        const answerOf = new Map(answers.map((row) => [row.o_task, row]));
+        for (const v of batch) {
+          const unit = units[v.i]!;
+          const answer = answerOf.get(unit.taskId);
+          const status = answer?.o_status;
+          if (status === 'stored' && v.task && v.effect) {
+            this.stats.units++;
+            this.leased.delete(unit.taskId);
+            const { effect, task } = v;
+            remember(this.counts, task.solution_id, {
+              vote_sum: effect.voteSum,
+              vote_count: effect.voteCount,
+              uncertain: effect.standing.uncertain ? 1 : 0,
+              settled: effect.standing.settled ? 1 : 0,
+              solution_gold: task.solution_gold,
+              gold_sum: task.gold_sum + (effect.goldVote ? unit.value : 0),
+              gold_count: task.gold_count + (effect.goldVote ? 1 : 0),
+            });
+            results[v.i] = settledValue({ solutionId: task.solution_id, ...effect.shown });
+          } else if (status === 'already_rated' && v.task) {
+            this.leased.delete(unit.taskId);
+            results[v.i] = settledError(alreadyRated(v.task.solution_id));
+          } else if (status === 'missing') {
+            this.leased.delete(unit.taskId);
+            results[v.i] = settledError(notFound(`no task ${unit.taskId}`));
+          } else if (status === 'changed' && answer) {
+            const row: TaskForVote = {
+              id: unit.taskId,
+              rater_id: answer.o_rater,
+              solution_id: answer.o_solution,
+              issued_at: answer.o_issued,
+              expires_at: answer.o_expires,
+              used: answer.o_used,
+              released: answer.o_released,
+              gold: answer.o_gold,
+              other_solution_id: answer.o_other,
+              ...countsOf(answer),
+            };
+            answered.set(unit.taskId, row);
+            remember(this.counts, row.solution_id, countsOf(answer));
+            next.push(v.i);
+          } else results[v.i] = settledError(new Error(`the vote function answered ${String(status)} for task ${unit.taskId}`));
+        }
+      }
+      pending = next;
+    }
+    return results.map((result) => result ?? settledError(new Error('a vote was left unsettled')));
+  }
+
+  /** What this instance knows of a task it leased: the lease's row with its solution's latest known counts. */
+  private known(taskId: number): TaskForVote | undefined {
+    const task = this.leased.get(taskId);
+    const counts = task && this.counts.get(task.solution_id);
+    return task && counts ? { ...task, ...counts } : undefined;
   }
 
   votePair(raterId: string, taskId: number, choice: PairChoice): Promise<PairVoteResult> {
@@ -275,12 +564,15 @@ export class PgRatingLoop implements TaskAssigner, VoteRecorder, LoopWrites, Rat
     return new Promise((resolve) => this.idleWaiters.push(resolve));
   }
 
-  private async track<T>(work: () => Promise<T>): Promise<T> {
+  /** Runs `work` as one of this instance's writes; `ownTransaction`: it was one transaction of one unit (a vote batch counts its own). */
+  private async track<T>(work: () => Promise<T>, ownTransaction = true): Promise<T> {
     this.inFlight++;
     try {
       const value = await work();
-      this.stats.transactions++;
-      this.stats.units++;
+      if (ownTransaction) {
+        this.stats.transactions++;
+        this.stats.units++;
+      }
       return value;
     } finally {
       if (--this.inFlight === 0) {
