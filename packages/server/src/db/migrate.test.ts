@@ -26,6 +26,7 @@ describe('migrations', () => {
       { version: 7, name: 'critic_retraining', applied_at: 42 },
       { version: 8, name: 'pair_votes', applied_at: 42 },
       { version: 9, name: 'critic_pair_watermark', applied_at: 42 },
+      { version: 10, name: 'character_name', applied_at: 42 },
     ]);
     const tables = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name").pluck().all();
     expect(tables).toEqual(expect.arrayContaining(['meta', 'raters', 'ratings', 'schema_migrations', 'solution_payloads', 'solutions', 'tasks', 'critics', 'admin_log', 'critic_trainings', 'pair_votes']));

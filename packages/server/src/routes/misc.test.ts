@@ -97,7 +97,7 @@ forEachEngine(() => {
       expect(rows[0]).toMatchObject({ fitness: 1.5, terms: { distance: 1.5 } });
       const csv = await request(h.app).get('/api/export/solutions?format=csv').expect(200).expect('Content-Type', /text\/csv/);
       const lines = csv.text.trim().split('\r\n');
-      expect(lines[0]).toBe('id,skeleton,network,fitness,average,votes,good,score,weighted,glitchFlags,hidden,source,generation,parentId,createdAt,terms');
+      expect(lines[0]).toBe('id,skeleton,network,fitness,average,votes,good,score,weighted,glitchFlags,hidden,source,generation,parentId,createdAt,terms,character');
       expect(lines).toHaveLength(3);
       expect(lines[1]).toContain('"{""distance"":1.5}"');
       expect(csv.headers['content-disposition']).toContain('crowdanim-solutions.csv');
