@@ -8,6 +8,7 @@ export * from './physics/world.js';
 export * from './physics/drop-test.js';
 export * from './controller/kernel.js';
 export * from './episode/episode.js';
+export * from './episode/live.js';
 export * from './run/run.js';
 export * from './run/local.js';
 export * from './run/drive.js';

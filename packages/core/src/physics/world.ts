@@ -11,7 +11,25 @@ setTrigonometry({ sin, cos, atan2 });
 /** Character fixtures share this negative group: its limbs never collide with each other. */
 const CHARACTER_GROUP = -1;
 
-/** One character on the ground of its scenario (flat without one) in its own planck world. */
+/**
+ * Where a character goes when it joins a planck world someone else owns (a
+ * game's; core/runtime). Without a placement a CharacterWorld makes its own
+ * world and ground, as every episode does.
+ */
+export interface CharacterPlacement {
+  /** The planck world to build the character in; the character adds no ground to it. */
+  world: World;
+  /** Added to every body's and joint anchor's spawn position (m). Default (0, 0). */
+  offset?: { x: number; y: number } | undefined;
+  /**
+   * The height (m, y up) of the world's ground under x, which the controller's
+   * observations measure heights from. Default: offset.y everywhere (flat
+   * ground at the height the character's feet spawn on).
+   */
+  groundHeight?: ((x: number) => number) | undefined;
+}
+
+/** One character on the ground of its scenario (flat without one) in its own planck world, or in a host's (CharacterPlacement). */
 export class CharacterWorld {
   readonly spec: SkeletonSpec;
   readonly world: World;
@@ -27,13 +45,22 @@ export class CharacterWorld {
   private readonly parentOfJoint: Body[];
   private readonly childOfJoint: Body[];
   private readonly maxTorques: Float64Array;
+  /** A host's ground height (placement); undefined in the character's own world. */
+  private readonly hostGroundHeight: ((x: number) => number) | undefined;
 
-  constructor(spec: SkeletonSpec, ground?: Ground) {
+  constructor(spec: SkeletonSpec, ground?: Ground, placement?: CharacterPlacement) {
     this.spec = spec;
-    this.world = new World({ gravity: new Vec2(0, PHYSICS.gravity), continuousPhysics: PHYSICS.continuousPhysics });
+    this.world = placement?.world ?? new World({ gravity: new Vec2(0, PHYSICS.gravity), continuousPhysics: PHYSICS.continuousPhysics });
     this.ground = ground?.kind === 'flat' ? undefined : ground;
-    const groundBody = this.world.createBody({ type: 'static' });
-    if (this.ground === undefined) {
+    const offset = placement?.offset;
+    if (placement) {
+      const floor = offset?.y ?? 0;
+      this.hostGroundHeight = placement.groundHeight ?? (() => floor);
+    }
+    const groundBody = placement ? undefined : this.world.createBody({ type: 'static' });
+    if (!groundBody) {
+      // A host's world has its own ground.
+    } else if (this.ground === undefined) {
       // Flat ground is this one box, bit for bit as before scenarios existed.
       const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
       groundBody.createFixture({
@@ -49,7 +76,7 @@ export class CharacterWorld {
 
     const byName = new Map<string, Body>();
     this.bodies = spec.bodies.map((bodySpec) => {
-      const body = this.createBody(bodySpec);
+      const body = this.createBody(bodySpec, offset);
       byName.set(bodySpec.name, body);
       return body;
     });
@@ -69,17 +96,17 @@ export class CharacterWorld {
         },
         this.parentOfJoint[i]!,
         this.childOfJoint[i]!,
-        new Vec2(jointSpec.anchor.x, jointSpec.anchor.y),
+        offset ? new Vec2(jointSpec.anchor.x + offset.x, jointSpec.anchor.y + offset.y) : new Vec2(jointSpec.anchor.x, jointSpec.anchor.y),
       );
       this.world.createJoint(joint);
       return joint;
     });
   }
 
-  private createBody(spec: BodySpec): Body {
+  private createBody(spec: BodySpec, offset: { x: number; y: number } | undefined): Body {
     const body = this.world.createBody({
       type: 'dynamic',
-      position: new Vec2(spec.position.x, spec.position.y),
+      position: offset ? new Vec2(spec.position.x + offset.x, spec.position.y + offset.y) : new Vec2(spec.position.x, spec.position.y),
       angle: spec.angle,
     });
     const fixture = { density: spec.density, friction: spec.friction, filterGroupIndex: CHARACTER_GROUP };
@@ -122,6 +149,7 @@ export class CharacterWorld {
 
   /** The ground's height under x (0 on flat ground). */
   groundHeight(x: number): number {
+    if (this.hostGroundHeight) return this.hostGroundHeight(x);
     return this.ground === undefined ? 0 : groundHeightAt(this.ground, x);
   }
 
