@@ -52,7 +52,7 @@ function earlyEntry(): Plugin {
  * index.html offline (but the embeddable player's); /api is never answered from a cache (votes go through
  * the page's queue, src/offline).
  */
-const STUDIO_ONLY = ['**/StudioPage-*.js', '**/StudioPage-*.css', '**/run-worker-*.js', '**/evaluator-worker-*.js', '**/export-worker-*.js', '**/src-*.js', '**/sim-*.js', '**/job-*.js'];
+const STUDIO_ONLY = ['**/StudioPage-*.js', '**/StudioPage-*.css', '**/run-worker-*.js', '**/evaluator-worker-*.js', '**/export-worker-*.js', '**/play-worker-*.js', '**/src-*.js', '**/sim-*.js', '**/job-*.js'];
 
 const pwa = VitePWA({
   injectRegister: false,

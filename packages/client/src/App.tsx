@@ -18,6 +18,8 @@ const LeaderboardsPage = lazy(() => import('./gallery/LeaderboardsPage').then((m
 const StudioPage = lazy(() => import('./studio/StudioPage'));
 /** The embedded player (/embed/:id, shown in other sites' iframes) is a chunk of its own, drawn without the header. */
 const EmbedPage = lazy(() => import('./embed/EmbedPage'));
+/** The live controller (/play/:id: its worker carries the physics and the controller) is a chunk of its own. */
+const PlayPage = lazy(() => import('./play/PlayPage'));
 
 function Lazy({ children, what = 'the page' }: { children: ReactNode; what?: string }) {
   return (
@@ -57,6 +59,13 @@ function Route({ pathname }: { pathname: string }) {
     return (
       <Lazy what="the studio">
         <StudioPage />
+      </Lazy>
+    );
+  const play = matchPath('/play/:id', pathname);
+  if (play)
+    return (
+      <Lazy what="the live character">
+        <PlayPage id={play.id!} />
       </Lazy>
     );
   const solution = matchPath('/solutions/:id', pathname);

@@ -269,6 +269,9 @@ export function SolutionPage({ id }: { id: string }) {
               <button type="button" onClick={() => navigate(`/studio?character=${detail.id}`)}>
                 Use this character
               </button>
+              <button type="button" onClick={() => navigate(`/play/${detail.id}`)}>
+                Play live
+              </button>
             </div>
             <div className="downloads" role="group" aria-label="Downloads">
               <a className="button" href={configUrl} download={`solution-${detail.id}-config.json`}>

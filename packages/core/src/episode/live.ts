@@ -172,7 +172,9 @@ export class LiveEpisode {
   }
 
   private record(event: LiveEvent): LiveEvent {
-    // Events land at the current step, so the list stays sorted; a replay's own events come first at a step.
+    // Events land at the current step, so the list stays sorted. In a replay a new event branches the
+    // timeline: the recorded events not yet applied are dropped.
+    this.session.events.length = this.nextEvent;
     this.session.events.push(event);
     return event;
   }
