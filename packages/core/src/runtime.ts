@@ -11,6 +11,12 @@ import { CharacterWorld } from './physics/world.js';
 export { LiveEpisode, CharacterDriver, replaySession, LIVE_LIMITS, BOX_DENSITY } from './episode/live.js';
 export type { LiveEvent, LiveOptions, LiveSession, LiveStatus } from './episode/live.js';
 export { CharacterWorld } from './physics/world.js';
+/**
+ * The planck.js the characters are built with (patched for deterministic
+ * trigonometry): a game makes its World, ground and props from this one, so
+ * that they share one engine with the character.
+ */
+export * as planck from 'planck';
 export type { CharacterPlacement } from './physics/world.js';
 
 /**

@@ -89,6 +89,7 @@ export default function PlayPage({ id }: { id: string }) {
   const sizeRef = useRef({ width: 640, height: 320 });
   const groundRef = useRef<Ground | undefined>(undefined);
   const baseRef = useRef(0);
+  /** A drag in canvas CSS pixels (the camera follows the character, so world points under a still pointer move). */
   const dragRef = useRef<{ pointer: number; body: number; x0: number; y0: number; x1: number; y1: number } | null>(null);
   const shownRef = useRef<{ body: number; x: number; y: number; until: number } | null>(null);
   const statusKey = useRef('');
@@ -204,7 +205,7 @@ export default function PlayPage({ id }: { id: string }) {
       let arrows = 0;
       const drag = dragRef.current;
       if (drag) {
-        drawArrow(ctx, toX(drag.x0), toY(drag.y0), toX(drag.x1), toY(drag.y1));
+        drawArrow(ctx, drag.x0, drag.y0, drag.x1, drag.y1);
         arrows++;
       }
       const shown = shownRef.current;
@@ -232,18 +233,17 @@ export default function PlayPage({ id }: { id: string }) {
     };
   }, [loaded]);
 
-  const toWorld = (event: ReactPointerEvent<HTMLCanvasElement>): { x: number; y: number } | null => {
-    const view = viewRef.current;
-    if (!view) return null;
+  const onCanvas = (event: ReactPointerEvent<HTMLCanvasElement>): { x: number; y: number } => {
     const rect = event.currentTarget.getBoundingClientRect();
-    return { x: (event.clientX - rect.left - view.originX) / view.scale, y: (view.originY - (event.clientY - rect.top)) / view.scale };
+    return { x: event.clientX - rect.left, y: event.clientY - rect.top };
   };
 
   const onPointerDown = (event: ReactPointerEvent<HTMLCanvasElement>) => {
     const frame = frameRef.current;
-    const at = toWorld(event);
-    if (!frame || !at || !loaded) return;
-    const body = bodyAt(loaded.scene.bodies, loaded.scene.paintOrder, frame.poses, at.x, at.y);
+    const view = viewRef.current;
+    if (!frame || !view || !loaded) return;
+    const at = onCanvas(event);
+    const body = bodyAt(loaded.scene.bodies, loaded.scene.paintOrder, frame.poses, (at.x - view.originX) / view.scale, (view.originY - at.y) / view.scale);
     if (body < 0) return;
     event.preventDefault();
     event.currentTarget.setPointerCapture(event.pointerId);
@@ -251,8 +251,8 @@ export default function PlayPage({ id }: { id: string }) {
   };
   const onPointerMove = (event: ReactPointerEvent<HTMLCanvasElement>) => {
     const drag = dragRef.current;
-    const at = toWorld(event);
-    if (!drag || drag.pointer !== event.pointerId || !at) return;
+    if (!drag || drag.pointer !== event.pointerId) return;
+    const at = onCanvas(event);
     drag.x1 = at.x;
     drag.y1 = at.y;
   };
@@ -260,8 +260,10 @@ export default function PlayPage({ id }: { id: string }) {
     const drag = dragRef.current;
     if (!drag || drag.pointer !== event.pointerId) return;
     dragRef.current = null;
-    const at = toWorld(event) ?? { x: drag.x1, y: drag.y1 };
-    const impulse = dragImpulse(at.x - drag.x0, at.y - drag.y0);
+    const at = onCanvas(event);
+    const scale = viewRef.current?.scale ?? 1;
+    // Pixels to metres at the drawn scale; canvas y points down.
+    const impulse = dragImpulse((at.x - drag.x0) / scale, -(at.y - drag.y0) / scale);
     if (!impulse) return;
     send({ type: 'push', body: drag.body, x: impulse.x, y: impulse.y });
     shownRef.current = { body: drag.body, x: impulse.x, y: impulse.y, until: performance.now() / 1000 + ARROW_SHOW_S };
