@@ -43,4 +43,10 @@ test('a batch result opens in the studio and replays; the studio best downloads 
   expect(studio.best.fitness).toBeGreaterThanOrEqual(node.best.fitness);
   const [genome] = await Promise.all([page.waitForEvent('download'), files.getByRole('button', { name: 'Download genome' }).click()]);
   expect(genome.suggestedFilename()).toBe('crowdanim-studio-walker-v1-seed21-genome.bin');
+
+  // Play live: the unpublished best's controller runs on the play page.
+  await page.getByRole('button', { name: 'Play live' }).click();
+  await expect(page.getByRole('heading', { name: "Play the studio's best live" })).toBeVisible();
+  await expect(page.getByRole('status', { name: 'What happened' })).not.toHaveText(/Loading/);
+  await expect(page.getByRole('img', { name: /Live character of the studio's best/ }).or(page.getByLabel(/Live character of the studio's best/))).toBeVisible();
 });

@@ -1,11 +1,13 @@
 import type { DecodedClip } from '@crowdanim/core/clip';
-import { buildGround, groundHeightAt, parseExperimentConfig, resolveExperiment, TERRAIN_KINDS, terrainSchema, type Ground, type Terrain, type TerrainKind } from '@crowdanim/core/schema';
+import { base64ToBytes, buildGround, groundHeightAt, parseExperimentConfig, resolveExperiment, TERRAIN_KINDS, terrainSchema, type Ground, type Terrain, type TerrainKind } from '@crowdanim/core/schema';
 import { useEffect, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
 import { ApiError, getGenomeBytes, getSolution } from '../api/client';
 import { drawScene, fitCanvas, observeSize, type Draw2D, type FrameView } from '../clip/render';
 import { makeScene, type Scene } from '../clip/scene';
 import { pushArrow } from '../clip/world';
 import { Link } from '../router';
+import { readJson, STORAGE_KEYS } from '../storage';
+import { z } from 'zod';
 import { bodyAt, dragImpulse } from './view';
 import { fromPlayWorkerSchema, type PlayStatus, type ToPlayWorker } from './protocol';
 import { statusText, tallyText } from './view';
@@ -31,8 +33,29 @@ interface Frame {
   replayMatches: boolean | undefined;
 }
 
+/** `/play/studio`: the studio's last run (crowdanim.studio.run), its best, unpublished. */
+export const STUDIO_PLAY_ID = 'studio';
+const storedBestSchema = z.object({
+  checkpoint: z.object({ config: z.unknown(), hallOfFame: z.array(z.object({ genome: z.string() })) }).nullable(),
+  summary: z.object({ config: z.unknown(), best: z.object({ genome: z.string() }).nullable() }).optional(),
+});
+
+/** The studio's best, from the page's storage: its config and genome, or why there is none. */
+function studioBest(): { config: unknown; genome: Uint8Array } {
+  const stored = storedBestSchema.safeParse(readJson(STORAGE_KEYS.studioRun));
+  if (!stored.success) throw new Error('The studio has no run in this browser yet: start one in the studio, then press Play live there.');
+  const { checkpoint, summary } = stored.data;
+  const genome = checkpoint?.hallOfFame[0]?.genome ?? summary?.best?.genome;
+  const config = checkpoint?.config ?? summary?.config;
+  if (genome === undefined || config === undefined) throw new Error("The studio's run has no best yet: let it finish a generation first.");
+  return { config, genome: base64ToBytes(genome) };
+}
+
 async function load(id: string, signal: AbortSignal): Promise<Loaded> {
-  const [detail, genome] = await Promise.all([getSolution(id, signal), getGenomeBytes(id, signal)]);
+  const [detail, genome] = id === STUDIO_PLAY_ID ? (() => {
+    const best = studioBest();
+    return [{ config: best.config }, best.genome] as const;
+  })() : await Promise.all([getSolution(id, signal), getGenomeBytes(id, signal)]);
   const config = parseExperimentConfig(detail.config);
   const { skeleton } = resolveExperiment(config);
   const clipTerrain = config.scenarios?.[0]?.terrain ?? { kind: 'flat' };
@@ -274,15 +297,17 @@ export default function PlayPage({ id }: { id: string }) {
     dragRef.current = null;
   };
 
+  const subject = id === STUDIO_PLAY_ID ? "the studio's best" : `solution ${id}`;
+  const back = id === STUDIO_PLAY_ID ? '/studio' : `/solutions/${id}`;
   if (error) {
     return (
       <section className="page">
-        <h1>Play solution {id}</h1>
+        <h1>Play {subject}</h1>
         <p className="error" role="alert">
           {error}
         </p>
         <p>
-          Back to the <Link to={`/solutions/${id}`}>solution</Link>.
+          Back to the <Link to={back}>{id === STUDIO_PLAY_ID ? 'studio' : 'solution'}</Link>.
         </p>
       </section>
     );
@@ -293,16 +318,16 @@ export default function PlayPage({ id }: { id: string }) {
   const clipGround = loaded ? `The clip's (${loaded.clipTerrain.kind})` : "The clip's";
   return (
     <section className="page play-page" aria-labelledby="play-title">
-      <h1 id="play-title">Play solution {id} live</h1>
+      <h1 id="play-title">Play {subject} live</h1>
       <p className="muted">
-        Its controller runs here in real time (60 steps a second, in a worker). Drag on a body to push it; the arrow shows the push. <Link to={`/solutions/${id}`}>Back to the solution</Link>.
+        Its controller runs here in real time (60 steps a second, in a worker). Drag on a body to push it; the arrow shows the push. <Link to={back}>Back to the {id === STUDIO_PLAY_ID ? 'studio' : 'solution'}</Link>.
       </p>
       <div className="play-stage">
         <canvas
           ref={canvasRef}
           className="player-canvas play-canvas"
           role="img"
-          aria-label={`Live character of solution ${id}: drag a body to push it`}
+          aria-label={`Live character of ${subject}: drag a body to push it`}
           onPointerDown={onPointerDown}
           onPointerMove={onPointerMove}
           onPointerUp={onPointerUp}

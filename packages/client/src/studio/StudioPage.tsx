@@ -6,7 +6,7 @@ import { ClipPlayer } from '../clip/ClipPlayer';
 import { makeScene, type Scene } from '../clip/scene';
 import { downloadJson } from '../download';
 import { GaitReportView } from '../gait/GaitReport';
-import { Link, useLocation } from '../router';
+import { Link, navigate, useLocation } from '../router';
 import { readJson, STORAGE_KEYS, writeJson } from '../storage';
 import { bestEpisodeFacts, bestSummary, scenarioLines } from './best-summary';
 import { BestFiles } from './BestFiles';
@@ -323,6 +323,18 @@ export default function StudioPage() {
         </button>
         <button type="button" onClick={() => void publishBest()} disabled={!snapshot.best || publish.kind === 'pending'}>
           Publish best
+        </button>
+        <button
+          type="button"
+          disabled={!snapshot.best || running}
+          title={running ? 'pause or stop the run first' : undefined}
+          onClick={() => {
+            // The play page reads the run from storage: write the newest state first.
+            runner.flush();
+            navigate('/play/studio');
+          }}
+        >
+          Play live
         </button>
       </div>
       <p className="run-status" role="status" aria-label="Run status">
