@@ -32,7 +32,7 @@ function fakeServer(reply: (sent: Sent) => FetchResponse): { fetch: FetchLike; s
   };
 }
 
-const summary = { id: 1, skeleton: 'walker-v1', network: '21:4', fitness: 1, average: null, votes: 0, good: null, score: 0, weighted: null, glitchFlags: 0, flagged: false, comparison: null, createdAt: '2026-01-01T00:00:00.000Z' };
+const summary = { id: 1, skeleton: 'walker-v1', character: "The paper's walker", network: '21:4', fitness: 1, average: null, votes: 0, good: null, score: 0, weighted: null, glitchFlags: 0, flagged: false, comparison: null, createdAt: '2026-01-01T00:00:00.000Z' };
 
 describe('createApiClient', () => {
   it('calls each operation at the method and path the route table gives it', async () => {
