@@ -27,6 +27,7 @@ test('save the configuration, change the form, load the file: the form is restor
 test('a broken custom skeleton shows an error at the field', async ({ page }) => {
   await page.goto('/studio');
   await page.getByLabel('Skeleton', { exact: true }).selectOption({ label: 'Custom…' });
+  await page.getByRole('radio', { name: 'JSON' }).click();
   const field = page.getByLabel('Custom skeleton JSON');
   const broken = {
     id: 'mine-v1',
@@ -41,4 +42,9 @@ test('a broken custom skeleton shows an error at the field', async ({ page }) =>
   await field.fill(JSON.stringify(broken));
   await expect(field).toHaveAttribute('aria-invalid', 'true');
   await expect(page.getByRole('alert').filter({ hasText: /joints\[0\]\.parent/ }).first()).toBeVisible();
+  // Start says why it cannot start; the drawing view says it beside the editor's button.
+  await expect(page.getByRole('button', { name: 'Start' })).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Start' })).toHaveAccessibleDescription(/the skeleton: joints\[0\]\.parent: unknown body "femur"/);
+  await page.getByRole('radio', { name: 'Draw' }).click();
+  await expect(page.getByText(/^Not valid yet: joints\[0\]\.parent/)).toBeVisible();
 });
