@@ -380,7 +380,7 @@ async function main(argv: string[]): Promise<number> {
     }
 
     const armRows = (which: string) => rows.filter((r) => r.arm === which);
-    console.log('\n| seed | arm | hidden naturalness | distance (m) |');
+    console.log('\n| seed | arm | naturalness | distance |');
     console.log('| ---: | --- | ---: | ---: |');
     for (const r of rows) console.log(`| ${r.seed} | ${r.arm} | ${r.naturalness.toFixed(3)} | ${r.distance.toFixed(3)} |`);
     const nA = mean(armRows('A').map((r) => r.naturalness));
