@@ -195,3 +195,14 @@ test('a vote cast offline is kept and sent once when the network returns', async
   expect(ratingResponses).toBe(1);
   expect(await page.evaluate(() => localStorage.getItem('crowdanim.voteQueue'))).toBeNull();
 });
+
+test('the leaderboards fit the phone with rows in both boards', async ({ page }) => {
+  const body = {
+    contributors: [{ rank: 1, name: 'anonymous 356404', anonymous: true, you: false, solutions: 1, rated: 1, good: 1, bestScore: 0.2065 }],
+    raters: [1, 2].map((rank) => ({ rank, name: `anonymous ${rank}9dfba`, anonymous: true, you: false, usefulVotes: 1, votes: 1 })),
+  };
+  await page.route((url) => url.pathname === '/api/leaderboards', (route) => route.fulfill({ status: 200, contentType: 'application/json', body: JSON.stringify(body) }));
+  await page.goto('/leaderboards');
+  await expect(page.getByRole('table', { name: 'Top contributors' }).getByText('anonymous 356404')).toBeVisible();
+  expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+});
