@@ -33,7 +33,7 @@ function centipede(): EditorDoc {
   return doc;
 }
 
-const stub = new Proxy({}, { get: (_, key) => (key === 'canvas' ? undefined : () => undefined), set: () => true }) as unknown as Draw2D;
+const noopContext = new Proxy({}, { get: (_, key) => (key === 'canvas' ? undefined : () => undefined), set: () => true }) as unknown as Draw2D;
 
 const doc = centipede();
 if (doc.bodies.length !== 30) throw new Error(`the bench skeleton has ${doc.bodies.length} bodies, not 30`);
@@ -66,7 +66,7 @@ for (let i = 0; i < 200; i++) history = redo(history);
 for (let i = 0; i < 50; i++) {
   checkDoc(history.present);
   describeDoc(history.present);
-  drawEditor(stub, 1000, 600, view, history.present, { selection, problems });
+  drawEditor(noopContext, 1000, 600, view, history.present, { selection, problems });
 }
 
 const times: number[] = [];
@@ -79,7 +79,7 @@ for (let i = 0; i < 200; i++) {
   const t2 = performance.now();
   describeDoc(history.present);
   const t3 = performance.now();
-  drawEditor(stub, 1000, 600, view, history.present, { selection, problems });
+  drawEditor(noopContext, 1000, 600, view, history.present, { selection, problems });
   const t4 = performance.now();
   parts.undo += t1 - started;
   parts.check += t2 - t1;

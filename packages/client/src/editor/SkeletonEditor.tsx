@@ -35,15 +35,28 @@ const STARTS: { id: string; label: string; spec?: SkeletonSpec }[] = [
 const textOf = (doc: EditorDoc) => JSON.stringify(specOfDoc(doc), null, 2);
 
 /** The doc to open with: the stored one when the draft still holds what it wrote, else the draft's skeleton, else an empty canvas. */
+/**
+ * A doc from SkeletonSpec JSON text, or why not. Only the lists are required
+ * here: the drawing opens what it can draw, and core's checks say the rest.
+ */
+function docFromText(text: string): { doc: EditorDoc } | { error: string } {
+  let parsed: unknown;
+  try {
+    parsed = JSON.parse(text);
+  } catch (e) {
+    return { error: `not JSON: ${e instanceof Error ? e.message : String(e)}` };
+  }
+  const spec = parsed as Partial<SkeletonSpec> | null;
+  if (!spec || typeof spec !== 'object' || !Array.isArray(spec.bodies) || !Array.isArray(spec.joints)) return { error: 'not a SkeletonSpec: it needs "bodies" and "joints" lists' };
+  return { doc: docFromSpec(spec as SkeletonSpec) };
+}
+
 function openingDoc(specText: string): EditorDoc {
   const stored = storedEditorSchema.safeParse(readJson(STORAGE_KEYS.editor));
   if (stored.success && stored.data.specText === specText) return stored.data.doc;
-  try {
-    const parsed = JSON.parse(specText) as unknown;
-    if (parsed && typeof parsed === 'object' && Array.isArray((parsed as { bodies?: unknown }).bodies)) return docFromSpec(parsed as SkeletonSpec);
-  } catch {
-    // Not JSON yet: start from what was stored, or empty.
-  }
+  const opened = docFromText(specText);
+  if ('doc' in opened) return opened.doc;
+  // Not a skeleton yet: start from what was stored, or empty.
   return stored.success ? stored.data.doc : EMPTY_DOC;
 }
 
@@ -94,15 +107,12 @@ export default function SkeletonEditor({ specText, onSpecText, onClose }: Skelet
   // The draft's JSON changed elsewhere (typed, uploaded, a solution's character): open it as an edit.
   useEffect(() => {
     if (specText === emitted.current) return;
-    try {
-      const parsed = JSON.parse(specText) as SkeletonSpec;
-      if (!parsed || !Array.isArray(parsed.bodies) || !Array.isArray(parsed.joints)) return;
-      emitted.current = specText;
-      setHistory((h) => record(h, docFromSpec(parsed)));
-      setSelection(NOTHING);
-    } catch {
-      // Half-typed JSON: the JSON field shows the error; the drawing waits.
-    }
+    // Half-typed JSON: the JSON field shows the error; the drawing waits.
+    const opened = docFromText(specText);
+    if (!('doc' in opened)) return;
+    emitted.current = specText;
+    setHistory((h) => record(h, opened.doc));
+    setSelection(NOTHING);
   }, [specText]);
 
   const commit = useCallback((next: EditorDoc, gesture?: string) => {
@@ -183,14 +193,13 @@ export default function SkeletonEditor({ specText, onSpecText, onClose }: Skelet
     const file = input.files?.[0];
     input.value = '';
     if (!file) return;
-    try {
-      const parsed = JSON.parse(await file.text()) as SkeletonSpec;
-      if (!parsed || !Array.isArray(parsed.bodies) || !Array.isArray(parsed.joints)) throw new Error('not a SkeletonSpec: it needs "bodies" and "joints" lists');
-      commit(docFromSpec(parsed));
-      setSelection(NOTHING);
-    } catch (err) {
-      setMessage(`Could not load ${file.name}: ${err instanceof Error ? err.message : String(err)}`);
+    const opened = docFromText(await file.text());
+    if ('error' in opened) {
+      setMessage(`Could not load ${file.name}: ${opened.error}`);
+      return;
     }
+    commit(opened.doc);
+    setSelection(NOTHING);
   };
 
   const tools: { id: Tool; label: string; hint: string }[] = [

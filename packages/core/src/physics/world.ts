@@ -57,22 +57,8 @@ export class CharacterWorld {
       const floor = offset?.y ?? 0;
       this.hostGroundHeight = placement.groundHeight ?? (() => floor);
     }
-    const groundBody = placement ? undefined : this.world.createBody({ type: 'static' });
-    if (!groundBody) {
-      // A host's world has its own ground.
-    } else if (this.ground === undefined) {
-      // Flat ground is this one box, bit for bit as before scenarios existed.
-      const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
-      groundBody.createFixture({
-        shape: new Box(halfLength, PHYSICS.groundThickness / 2, new Vec2(PHYSICS.groundStart + halfLength, -PHYSICS.groundThickness / 2), 0),
-        friction: PHYSICS.groundFriction,
-      });
-    } else {
-      for (const piece of this.ground.pieces) {
-        const outline = [new Vec2(piece.x0, piece.bottom), new Vec2(piece.x1, piece.bottom), new Vec2(piece.x1, piece.y1), new Vec2(piece.x0, piece.y0)];
-        groundBody.createFixture({ shape: new Polygon(outline), friction: PHYSICS.groundFriction });
-      }
-    }
+    // A host's world has its own ground; the character's own world gets its scenario's, first (body order is part of the physics).
+    if (!placement) this.addGround();
 
     const byName = new Map<string, Body>();
     this.bodies = spec.bodies.map((bodySpec) => {
@@ -101,6 +87,24 @@ export class CharacterWorld {
       this.world.createJoint(joint);
       return joint;
     });
+  }
+
+  /** The ground of the character's own world: flat, or its terrain's pieces. */
+  private addGround(): void {
+    const groundBody = this.world.createBody({ type: 'static' });
+    if (this.ground === undefined) {
+      // Flat ground is this one box, bit for bit as before scenarios existed.
+      const halfLength = (PHYSICS.groundEnd - PHYSICS.groundStart) / 2;
+      groundBody.createFixture({
+        shape: new Box(halfLength, PHYSICS.groundThickness / 2, new Vec2(PHYSICS.groundStart + halfLength, -PHYSICS.groundThickness / 2), 0),
+        friction: PHYSICS.groundFriction,
+      });
+    } else {
+      for (const piece of this.ground.pieces) {
+        const outline = [new Vec2(piece.x0, piece.bottom), new Vec2(piece.x1, piece.bottom), new Vec2(piece.x1, piece.y1), new Vec2(piece.x0, piece.y0)];
+        groundBody.createFixture({ shape: new Polygon(outline), friction: PHYSICS.groundFriction });
+      }
+    }
   }
 
   private createBody(spec: BodySpec, offset: { x: number; y: number } | undefined): Body {
